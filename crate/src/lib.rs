@@ -1,0 +1,11 @@
+//! railcar: the vertical suspension of a railroad car, after Mixson & Steiner (NASA Langley,
+//! 1969). A plain numerical core (no web dependency) and, on wasm32, a thin binding layer.
+
+pub mod metrics;
+pub mod model;
+pub mod optimise;
+pub mod quadrature;
+pub mod reproduce;
+pub mod response;
+pub mod spectra;
+pub mod sweeps;

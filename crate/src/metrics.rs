@@ -1,0 +1,246 @@
+//! What the paper minimises: the peaks of a response over a band (every local maximum, located
+//! by refinement), and the rms acceleration A_rms = [∫ |TF|² φ df]^½ (eq. B7).
+
+use crate::model::Location;
+use crate::optimise::brent_minimise;
+use crate::quadrature::integrate;
+use crate::response::{acceleration_gain, Mode, Response};
+use crate::spectra::{Band, Input, PowerLawSpectrum};
+use serde::{Deserialize, Serialize};
+
+/// A local maximum of a response over a band.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Peak {
+    /// Its frequency, Hz, located to 1e-6 relative.
+    pub f_hz: f64,
+    /// Its value: g/ft for sine input, g²/Hz per unit K for random input; `None` when the
+    /// response is unbounded there (an undamped resonance).
+    pub value: Option<f64>,
+    /// True when the maximum is at an end of the band (the response still rising there).
+    pub at_band_edge: bool,
+}
+
+impl Peak {
+    /// The value for comparisons: +∞ when unbounded.
+    pub fn magnitude(&self) -> f64 {
+        self.value.unwrap_or(f64::INFINITY)
+    }
+}
+
+/// Relative frequency tolerance of each located peak.
+pub const PEAK_F_TOL: f64 = 1e-7;
+/// Intervals of the uniform part of the peak-search grid over a band.
+const GRID_INTERVALS: usize = 60;
+/// Points of the grid on each side of a mode, spaced by a quarter of its half-power bandwidth.
+const MODE_POINTS: i32 = 4;
+
+/// Frequencies at which to look for peaks: a uniform grid over the band (it finds the broad
+/// peaks of heavily damped motion) plus a fine cluster around every mode, spaced by a fraction
+/// of the mode's bandwidth, so that a lightly damped peak is never stepped over.
+fn search_grid(modes: &[Mode], band: Band) -> Vec<f64> {
+    let span = band.hi_hz - band.lo_hz;
+    let mut grid: Vec<f64> = (0..=GRID_INTERVALS)
+        .map(|i| band.lo_hz + span * i as f64 / GRID_INTERVALS as f64)
+        .collect();
+    for m in modes {
+        let step = m.f_hz * (0.5 * m.damping_ratio).clamp(1e-5, 0.03);
+        for j in -MODE_POINTS..=MODE_POINTS {
+            let x = m.f_hz + j as f64 * step;
+            if x > band.lo_hz && x < band.hi_hz {
+                grid.push(x);
+            }
+        }
+    }
+    grid.sort_by(f64::total_cmp);
+    grid.dedup();
+    grid
+}
+
+/// Every peak of the response quantity of `input` (transfer function for sine, output spectral
+/// density for random) over `band`, at each of `locations`: one list per location, ascending
+/// in frequency. Interior maxima are refined by Brent's method from the grid bracket; an end of
+/// the band counts when the response rises towards it; undamped resonances give `value: None`.
+pub fn peaks(r: &Response, input: &Input, band: Band, locations: &[Location]) -> Vec<Vec<Peak>> {
+    let modes = r.modes();
+    let grid = search_grid(&modes, band);
+    let nl = locations.len();
+    let mut values = vec![0.0; grid.len() * nl];
+    for (i, &f) in grid.iter().enumerate() {
+        let q = r.amplitudes(f);
+        for (li, &loc) in locations.iter().enumerate() {
+            let tf = acceleration_gain(f, r.displacement(&q, loc));
+            values[i * nl + li] = input.response_quantity(f, tf);
+        }
+    }
+    let unbounded = r.undamped_resonances(&modes);
+    locations
+        .iter()
+        .enumerate()
+        .map(|(li, &loc)| {
+            let y = |i: usize| values[i * nl + li];
+            let q = |f: f64| input.response_quantity(f, r.transfer_function(f, loc));
+            let last = grid.len() - 1;
+            let mut out = Vec::new();
+            if y(0) > y(1) {
+                out.push(Peak {
+                    f_hz: grid[0],
+                    value: Some(y(0)),
+                    at_band_edge: true,
+                });
+            }
+            for i in 1..last {
+                if y(i) > y(i - 1) && y(i) >= y(i + 1) {
+                    let tol = PEAK_F_TOL * grid[i];
+                    let (f, v) = brent_minimise(|f| -q(f), grid[i - 1], grid[i + 1], tol);
+                    let (f, v) = if -v >= y(i) { (f, -v) } else { (grid[i], y(i)) };
+                    out.push(Peak {
+                        f_hz: f,
+                        value: Some(v),
+                        at_band_edge: false,
+                    });
+                }
+            }
+            if y(last) > y(last - 1) {
+                out.push(Peak {
+                    f_hz: grid[last],
+                    value: Some(y(last)),
+                    at_band_edge: true,
+                });
+            }
+            for mode in &unbounded {
+                let fu = mode.f_hz;
+                if fu < band.lo_hz || fu > band.hi_hz || !r.mode_moves(mode, loc) {
+                    continue;
+                }
+                out.retain(|p| (p.f_hz - fu).abs() > 1e-3 * fu);
+                out.push(Peak {
+                    f_hz: fu,
+                    value: None,
+                    at_band_edge: false,
+                });
+            }
+            out.sort_by(|a, b| a.f_hz.total_cmp(&b.f_hz));
+            out
+        })
+        .collect()
+}
+
+/// The largest value over the band of the response quantity at one location (the paper's
+/// "maximum function" at one parameter value); +∞ when unbounded.
+pub fn largest_peak(r: &Response, input: &Input, band: Band, loc: Location) -> f64 {
+    peaks(r, input, band, &[loc])[0]
+        .iter()
+        .map(Peak::magnitude)
+        .fold(0.0, f64::max)
+}
+
+/// The rms acceleration at one location.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Rms {
+    /// A_rms in g per unit K^½ (K in ft²·Hz^(n−1)); `None` when unbounded (an undamped
+    /// resonance in the band).
+    pub rms_g: Option<f64>,
+    /// Estimated relative error of the mean square.
+    pub rel_error: f64,
+}
+
+/// Relative tolerance of the mean-square integral (half of it on the rms).
+pub const RMS_REL_TOL: f64 = 1e-9;
+
+/// A_rms = [∫_band |TF(f)|² φ(f) df]^½ at each location (eq. B7 with f in Hz), by adaptive
+/// Gauss–Kronrod quadrature started from pieces split at the modes.
+pub fn rms_acceleration(
+    r: &Response,
+    spectrum: &PowerLawSpectrum,
+    band: Band,
+    locations: &[Location],
+) -> Vec<Rms> {
+    let modes = r.modes();
+    let unbounded: Vec<Mode> = r
+        .undamped_resonances(&modes)
+        .into_iter()
+        .filter(|m| m.f_hz >= band.lo_hz && m.f_hz <= band.hi_hz)
+        .collect();
+    let mut breaks = vec![band.lo_hz, band.hi_hz];
+    for &Mode {
+        f_hz: f,
+        damping_ratio: zeta,
+        ..
+    } in &modes
+    {
+        for x in [f * (1.0 - 2.0 * zeta), f, f * (1.0 + 2.0 * zeta)] {
+            if x > band.lo_hz && x < band.hi_hz {
+                breaks.push(x);
+            }
+        }
+    }
+    breaks.sort_by(f64::total_cmp);
+    breaks.dedup();
+    // Integrate one component per location (the const-size integrator takes three at a time).
+    locations
+        .chunks(3)
+        .flat_map(|chunk| {
+            let integrand = |f: f64| {
+                let q = r.amplitudes(f);
+                let mut out = [0.0; 3];
+                for (o, &loc) in out.iter_mut().zip(chunk) {
+                    let tf = acceleration_gain(f, r.displacement(&q, loc));
+                    *o = Input::Random(*spectrum).response_quantity(f, tf);
+                }
+                out
+            };
+            let res = integrate_from_zero(integrand, &breaks);
+            chunk
+                .iter()
+                .enumerate()
+                .map(|(c, &loc)| {
+                    if unbounded.iter().any(|m| r.mode_moves(m, loc)) {
+                        return Rms {
+                            rms_g: None,
+                            rel_error: 0.0,
+                        };
+                    }
+                    let ms = res.value[c];
+                    Rms {
+                        rms_g: Some(ms.max(0.0).sqrt()),
+                        rel_error: res.error[c] / ms.abs().max(f64::MIN_POSITIVE),
+                    }
+                })
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+/// ∫ over the pieces between `breaks`. When the band starts at 0 Hz the first piece is taken in
+/// u = √f (df = 2u du): the integrand ∝ f^(4−n) there has a non-integer power that Gauss–Kronrod
+/// converges on slowly, while u^(9−2n) is smooth enough.
+fn integrate_from_zero(
+    mut integrand: impl FnMut(f64) -> [f64; 3],
+    breaks: &[f64],
+) -> crate::quadrature::Integral<3> {
+    if breaks[0] > 0.0 || breaks.len() < 3 {
+        return integrate(integrand, breaks, RMS_REL_TOL, MAX_PIECES);
+    }
+    let head = integrate(
+        |u| integrand(u * u).map(|v| 2.0 * u * v),
+        &[0.0, breaks[1].sqrt()],
+        RMS_REL_TOL,
+        MAX_PIECES,
+    );
+    let tail = integrate(&mut integrand, &breaks[1..], RMS_REL_TOL, MAX_PIECES);
+    let mut total = tail.clone();
+    for c in 0..3 {
+        total.value[c] += head.value[c];
+        total.error[c] += head.error[c];
+    }
+    total.converged = head.converged && tail.converged;
+    total
+}
+
+/// Most pieces the rms quadrature may split the band into.
+const MAX_PIECES: usize = 4000;
+
+/// The output spectral density S(f) = |TF(f)|² φ(f), g²/Hz per unit K, at `f_hz`.
+pub fn output_psd(r: &Response, spectrum: &PowerLawSpectrum, f_hz: f64, loc: Location) -> f64 {
+    Input::Random(*spectrum).response_quantity(f_hz, r.transfer_function(f_hz, loc))
+}

@@ -1,0 +1,161 @@
+//! Globally adaptive Gauss–Kronrod (7–15) quadrature of a vector of integrands, the scheme of
+//! QUADPACK's QAG: bisect the interval with the largest error estimate until the total estimate
+//! is below the tolerance.
+
+/// Kronrod abscissae on [−1, 1] (the non-negative half), QUADPACK `qk15`.
+const XGK: [f64; 8] = [
+    0.991_455_371_120_812_6,
+    0.949_107_912_342_758_5,
+    0.864_864_423_359_769_1,
+    0.741_531_185_599_394_4,
+    0.586_087_235_467_691_1,
+    0.405_845_151_377_397_2,
+    0.207_784_955_007_898_5,
+    0.0,
+];
+/// Kronrod weights for `XGK`.
+const WGK: [f64; 8] = [
+    0.022_935_322_010_529_22,
+    0.063_092_092_629_978_55,
+    0.104_790_010_322_250_18,
+    0.140_653_259_715_525_92,
+    0.169_004_726_639_267_9,
+    0.190_350_578_064_785_4,
+    0.204_432_940_075_298_9,
+    0.209_482_141_084_727_83,
+];
+/// Gauss weights for the 7-point rule at XGK[1], XGK[3], XGK[5], XGK[7].
+const WG: [f64; 4] = [
+    0.129_484_966_168_869_7,
+    0.279_705_391_489_276_7,
+    0.381_830_050_505_118_9,
+    0.417_959_183_673_469_4,
+];
+
+/// The result of [`integrate`]: one integral per component, and whether the tolerance was met.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Integral<const N: usize> {
+    pub value: [f64; N],
+    pub error: [f64; N],
+    pub converged: bool,
+}
+
+struct Piece<const N: usize> {
+    a: f64,
+    b: f64,
+    value: [f64; N],
+    error: [f64; N],
+}
+
+fn gauss_kronrod<const N: usize>(f: &mut impl FnMut(f64) -> [f64; N], a: f64, b: f64) -> Piece<N> {
+    let centre = 0.5 * (a + b);
+    let half = 0.5 * (b - a);
+    let fc = f(centre);
+    let mut kronrod = fc.map(|v| v * WGK[7]);
+    let mut gauss = fc.map(|v| v * WG[3]);
+    for j in 0..7 {
+        let dx = half * XGK[j];
+        let (f1, f2) = (f(centre - dx), f(centre + dx));
+        for c in 0..N {
+            let s = f1[c] + f2[c];
+            kronrod[c] += WGK[j] * s;
+            if j % 2 == 1 {
+                gauss[c] += WG[j / 2] * s;
+            }
+        }
+    }
+    let value = kronrod.map(|v| v * half);
+    let mut error = [0.0; N];
+    for c in 0..N {
+        error[c] = ((kronrod[c] - gauss[c]) * half).abs();
+    }
+    Piece { a, b, value, error }
+}
+
+/// ∫ f over [breaks[0], breaks.last()], each component to a relative tolerance `rel_tol` of its
+/// own integral, starting from the pieces between consecutive `breaks` (put them at peaks).
+/// Stops after `max_pieces` pieces with `converged = false`.
+pub fn integrate<const N: usize>(
+    mut f: impl FnMut(f64) -> [f64; N],
+    breaks: &[f64],
+    rel_tol: f64,
+    max_pieces: usize,
+) -> Integral<N> {
+    let mut pieces: Vec<Piece<N>> = breaks
+        .windows(2)
+        .filter(|w| w[1] > w[0])
+        .map(|w| gauss_kronrod(&mut f, w[0], w[1]))
+        .collect();
+    loop {
+        let mut value = [0.0; N];
+        let mut error = [0.0; N];
+        for p in &pieces {
+            for c in 0..N {
+                value[c] += p.value[c];
+                error[c] += p.error[c];
+            }
+        }
+        // The component furthest from its tolerance decides which piece to split.
+        let ratio = |c: usize| error[c] / (rel_tol * value[c].abs()).max(f64::MIN_POSITIVE);
+        let worst = (0..N).max_by(|&i, &j| ratio(i).total_cmp(&ratio(j)));
+        let done = worst.is_none_or(|c| ratio(c) <= 1.0);
+        if done || pieces.len() >= max_pieces {
+            return Integral {
+                value,
+                error,
+                converged: done,
+            };
+        }
+        let c = worst.unwrap_or(0);
+        let (k, _) = pieces
+            .iter()
+            .enumerate()
+            .max_by(|x, y| x.1.error[c].total_cmp(&y.1.error[c]))
+            .expect("at least one piece");
+        let p = pieces.swap_remove(k);
+        let mid = 0.5 * (p.a + p.b);
+        if mid <= p.a || mid >= p.b {
+            // The piece cannot be split further in floating point.
+            return Integral {
+                value,
+                error,
+                converged: false,
+            };
+        }
+        pieces.push(gauss_kronrod(&mut f, p.a, mid));
+        pieces.push(gauss_kronrod(&mut f, mid, p.b));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn closed_forms() {
+        // ∫₀^π sin = 2, ∫₀¹ x⁴ = 1/5, and a sharp Lorentzian ∫ 1/(x² + ε²) = (2/ε) atan(1/ε).
+        let eps = 1e-3;
+        let r = integrate(
+            |x| {
+                [
+                    x.sin(),
+                    x.powi(4),
+                    1.0 / ((x - 0.5) * (x - 0.5) + eps * eps),
+                ]
+            },
+            &[0.0, 0.5, 1.0],
+            1e-11,
+            2000,
+        );
+        assert!(r.converged);
+        // The first two components run over [0, 1]: sin gives 1 − cos 1.
+        assert!((r.value[0] - (1.0 - 1f64.cos())).abs() < 1e-12);
+        assert!((r.value[1] - 0.2).abs() < 1e-13);
+        let lorentz = 2.0 / eps * (0.5 / eps).atan();
+        assert!(
+            (r.value[2] / lorentz - 1.0).abs() < 1e-10,
+            "{}",
+            r.value[2] / lorentz
+        );
+    }
+}

@@ -1,0 +1,208 @@
+//! Track input: a sine of unit amplitude, or random roughness with the power-law displacement
+//! spectral density φ(f) = K f^(−n) of the paper (Figs. 7 and 8).
+
+use crate::model::{check_range, InputError};
+use serde::{Deserialize, Serialize};
+
+/// φ(f) = K f^(−n): f in Hz, φ in ft²/Hz, K in ft²·Hz^(n−1).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PowerLawSpectrum {
+    /// Roughness level K, ft²·Hz^(n−1).
+    pub k: f64,
+    /// Slope n.
+    pub n: f64,
+}
+
+/// Largest slope accepted for a random input: above 4 the output spectral density of an
+/// acceleration (∝ f⁴ φ at low frequency) is unbounded at 0 Hz.
+pub const MAX_RANDOM_SLOPE: f64 = 4.0;
+
+impl PowerLawSpectrum {
+    /// The paper's "high estimate", n = 2.07 (Fig. 8), with K = 1.
+    pub const HIGH: PowerLawSpectrum = PowerLawSpectrum { k: 1.0, n: 2.07 };
+    /// The paper's "middle estimate", n = 2.64 (Fig. 8), with K = 1.
+    pub const MIDDLE: PowerLawSpectrum = PowerLawSpectrum { k: 1.0, n: 2.64 };
+
+    /// A slope-`n` spectrum with K = 1, validated as a random input.
+    pub fn with_slope(n: f64) -> Result<PowerLawSpectrum, InputError> {
+        let s = PowerLawSpectrum { k: 1.0, n };
+        s.validate()?;
+        Ok(s)
+    }
+
+    pub fn validate(&self) -> Result<(), InputError> {
+        check_range(
+            "k",
+            "roughness level K (ft²·Hz^(n−1))",
+            self.k,
+            0.0,
+            false,
+            1.0e6,
+        )?;
+        if !(self.n.is_finite() && self.n >= 0.0 && self.n < MAX_RANDOM_SLOPE) {
+            return Err(InputError::new(
+                "n",
+                format!(
+                    "spectrum slope n must be a number with 0 ≤ n < {MAX_RANDOM_SLOPE} \
+                     (the output acceleration spectrum is unbounded at 0 Hz beyond), got {}",
+                    self.n
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Displacement spectral density φ(f) = K f^(−n), ft²/Hz.
+    pub fn psd_ft2_per_hz(&self, f_hz: f64) -> f64 {
+        self.k * f_hz.powf(-self.n)
+    }
+}
+
+/// What moves the track under the car.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum Input {
+    /// A sine of unit amplitude at each frequency: responses are transfer functions (g/ft).
+    Sine,
+    /// Random roughness: responses are output spectral densities S = |TF|² φ (g²/Hz).
+    Random(PowerLawSpectrum),
+}
+
+impl Input {
+    pub fn validate(&self) -> Result<(), InputError> {
+        match self {
+            Input::Sine => Ok(()),
+            Input::Random(s) => s.validate(),
+        }
+    }
+
+    /// The quantity whose peaks the paper minimises, from the transfer function `tf` (g/ft) at
+    /// `f_hz`: `tf` itself for sine input, the output spectral density |TF|² φ(f) for random.
+    /// At 0 Hz the random value is its limit, 0 (n < 4 and TF ∝ f²).
+    pub fn response_quantity(&self, f_hz: f64, tf: f64) -> f64 {
+        match self {
+            Input::Sine => tf,
+            Input::Random(_) if f_hz <= 0.0 => 0.0,
+            Input::Random(s) => tf * tf * s.psd_ft2_per_hz(f_hz),
+        }
+    }
+
+    /// A short name: `sine`, `high_random`, `middle_random` or `random_n=<n>`.
+    pub fn name(&self) -> String {
+        match self {
+            Input::Sine => "sine".into(),
+            Input::Random(s) if s.n == PowerLawSpectrum::HIGH.n => "high_random".into(),
+            Input::Random(s) if s.n == PowerLawSpectrum::MIDDLE.n => "middle_random".into(),
+            Input::Random(s) => format!("random_n={}", s.n),
+        }
+    }
+}
+
+/// A frequency band [lo, hi] in Hz.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Band {
+    pub lo_hz: f64,
+    pub hi_hz: f64,
+}
+
+/// Highest frequency accepted for an analysis band, Hz.
+pub const MAX_BAND_HZ: f64 = 200.0;
+
+impl Band {
+    /// The paper's peak search band, 0–15 Hz (Fig. 3).
+    pub const PEAKS: Band = Band {
+        lo_hz: 0.0,
+        hi_hz: 15.0,
+    };
+    /// The band over which the paper's rms values (Table II) are reproduced, 0–10 Hz.
+    pub const RMS: Band = Band {
+        lo_hz: 0.0,
+        hi_hz: 10.0,
+    };
+
+    pub fn new(lo_hz: f64, hi_hz: f64) -> Result<Band, InputError> {
+        let b = Band { lo_hz, hi_hz };
+        b.validate()?;
+        Ok(b)
+    }
+
+    pub fn validate(&self) -> Result<(), InputError> {
+        check_range(
+            "fmin",
+            "band start (Hz)",
+            self.lo_hz,
+            0.0,
+            true,
+            MAX_BAND_HZ,
+        )?;
+        check_range("fmax", "band end (Hz)", self.hi_hz, 0.0, false, MAX_BAND_HZ)?;
+        if self.hi_hz <= self.lo_hz {
+            return Err(InputError::new(
+                "fmax",
+                format!(
+                    "band end (Hz) must be greater than the band start {} Hz, got {}",
+                    self.lo_hz, self.hi_hz
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Figure 7: K ν^(−n) against spatial frequency ν (cycles/ft) for a family of slopes, every
+/// curve through the same value at ν_ref so that only the slope differs.
+pub fn roughness_family(
+    slopes: &[f64],
+    nu_cycles_per_ft: &[f64],
+    nu_ref: f64,
+    psd_ref_ft2_per_cycle_per_ft: f64,
+) -> Vec<Vec<f64>> {
+    slopes
+        .iter()
+        .map(|&n| {
+            nu_cycles_per_ft
+                .iter()
+                .map(|&nu| psd_ref_ft2_per_cycle_per_ft * (nu / nu_ref).powf(-n))
+                .collect()
+        })
+        .collect()
+}
+
+/// `count` points spaced evenly in log between `lo` and `hi` (both > 0).
+pub fn log_space(lo: f64, hi: f64, count: usize) -> Vec<f64> {
+    let (a, b) = (lo.ln(), hi.ln());
+    let last = count.saturating_sub(1).max(1) as f64;
+    (0..count)
+        .map(|i| (a + (b - a) * i as f64 / last).exp())
+        .collect()
+}
+
+/// `count` points spaced evenly between `lo` and `hi`.
+pub fn lin_space(lo: f64, hi: f64, count: usize) -> Vec<f64> {
+    let last = count.saturating_sub(1).max(1) as f64;
+    (0..count)
+        .map(|i| lo + (hi - lo) * i as f64 / last)
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn power_law_and_validation() {
+        let s = PowerLawSpectrum::HIGH;
+        assert!((s.psd_ft2_per_hz(2.0) - 2f64.powf(-2.07)).abs() < 1e-15);
+        assert_eq!(PowerLawSpectrum::with_slope(4.5).unwrap_err().field, "n");
+        assert_eq!(Band::new(5.0, 2.0).unwrap_err().field, "fmax");
+        assert_eq!(Band::new(-1.0, 2.0).unwrap_err().field, "fmin");
+        assert_eq!(
+            Input::Random(PowerLawSpectrum::MIDDLE).name(),
+            "middle_random"
+        );
+        let fam = roughness_family(&[2.0, 3.0], &[0.01, 0.1], 0.1, 1e-3);
+        assert!((fam[0][0] - 1e-1).abs() < 1e-12 && (fam[1][0] - 1.0).abs() < 1e-12);
+        let ls = log_space(1.0, 100.0, 3);
+        assert!((ls[1] - 10.0).abs() < 1e-12 && (ls[2] - 100.0).abs() < 1e-12);
+    }
+}

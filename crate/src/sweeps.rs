@@ -1,0 +1,488 @@
+//! The data behind the paper's figures: transfer functions (Fig. 3), peak curves and maximum
+//! functions against a varied parameter (Figs. 4–6 for sine input, Fig. 9 for random), rms
+//! curves (Figs. 10–11) and the roughness spectra (Figs. 7–8).
+
+use crate::metrics::{peaks, rms_acceleration, Peak};
+use crate::model::{CarParameters, InputError, Location, Parameter};
+use crate::optimise::{brent_minimise, Minimum1d, FLAT_TOLERANCE, X_TOL};
+use crate::response::Response;
+use crate::spectra::{lin_space, log_space, roughness_family, Band, Input, PowerLawSpectrum};
+use serde::{Deserialize, Serialize};
+
+/// Most points accepted for one curve or sweep.
+pub const MAX_POINTS: usize = 20_000;
+
+/// Checks a requested number of points, 2 ≤ points ≤ [`MAX_POINTS`].
+pub fn check_points(field: &str, points: usize) -> Result<(), InputError> {
+    if (2..=MAX_POINTS).contains(&points) {
+        Ok(())
+    } else {
+        Err(InputError::new(
+            field,
+            format!("number of points must be between 2 and {MAX_POINTS}, got {points}"),
+        ))
+    }
+}
+
+/// Figure 3: acceleration transfer functions (g per ft of track displacement) against frequency.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TransferCurves {
+    pub f_hz: Vec<f64>,
+    pub end: Vec<f64>,
+    pub centre: Vec<f64>,
+    pub transformer: Vec<f64>,
+}
+
+/// The transfer functions at the paper's three locations at `points` frequencies over `band`.
+pub fn transfer_curves(p: &CarParameters, band: Band, points: usize) -> TransferCurves {
+    let r = Response::new(p);
+    let f_hz = lin_space(band.lo_hz, band.hi_hz, points);
+    let mut out = TransferCurves {
+        end: Vec::with_capacity(points),
+        centre: Vec::with_capacity(points),
+        transformer: Vec::with_capacity(points),
+        f_hz: Vec::new(),
+    };
+    for &f in &f_hz {
+        let [e, c, t] = r.transfer_functions3(f);
+        out.end.push(e);
+        out.centre.push(c);
+        out.transformer.push(t);
+    }
+    out.f_hz = f_hz;
+    out
+}
+
+/// A varied parameter and its range.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Sweep {
+    pub parameter: Parameter,
+    pub from: f64,
+    pub to: f64,
+    pub points: usize,
+}
+
+impl Sweep {
+    pub fn values(&self) -> Vec<f64> {
+        lin_space(self.from, self.to, self.points)
+    }
+
+    /// Checks the range against the parameter's own limits (with the rest of `base`).
+    pub fn validate(&self, base: &CarParameters) -> Result<(), InputError> {
+        check_points("points", self.points)?;
+        base.set(self.parameter, self.from)?;
+        base.set(self.parameter, self.to)?;
+        if self.to <= self.from {
+            return Err(InputError::new(
+                self.parameter.key(),
+                format!(
+                    "sweep of {} must end above its start {}, got {}",
+                    self.parameter.label(),
+                    self.from,
+                    self.to
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// One peak traced against the varied parameter: a "peak acceleration curve" (Fig. 4).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PeakCurve {
+    /// The median frequency of the peak over the sweep, Hz: the paper names its curves so
+    /// ("the 1, 4.5 and 5.5 cps peaks").
+    pub near_hz: f64,
+    /// True for the value at an end of the band rather than an interior maximum.
+    pub at_band_edge: bool,
+    /// The peak's frequency at each sweep value (`None` where this peak does not exist).
+    pub f_hz: Vec<Option<f64>>,
+    /// Its value at each sweep value (`None` where absent or unbounded).
+    pub value: Vec<Option<f64>>,
+}
+
+/// Every peak curve and the maximum function at one location.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LocationPeaks {
+    pub location: Location,
+    pub curves: Vec<PeakCurve>,
+    /// The maximum function: the largest peak at each sweep value (`None` if unbounded).
+    pub maximum: Vec<Option<f64>>,
+    /// Which curve gives the maximum at each sweep value.
+    pub maximum_curve: Vec<Option<usize>>,
+    /// The minimiser of the maximum function within the sweep range.
+    pub minimum: Minimum1d,
+}
+
+/// Figures 4, 5, 6 (sine) and 9 (random): peak curves against a varied parameter.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PeakSweep {
+    pub sweep: Sweep,
+    pub input: Input,
+    pub band: Band,
+    pub values: Vec<f64>,
+    pub locations: Vec<LocationPeaks>,
+}
+
+/// Traces every peak of `input`'s response over `band` at each location as `sweep` varies.
+/// Peaks are joined into curves by nearest frequency from one sweep value to the next.
+pub fn peak_sweep(
+    base: &CarParameters,
+    input: &Input,
+    band: Band,
+    sweep: &Sweep,
+    locations: &[Location],
+) -> PeakSweep {
+    let values = sweep.values();
+    let all: Vec<Vec<Vec<Peak>>> = values
+        .iter()
+        .map(|&x| {
+            peaks(
+                &Response::new(&sweep.parameter.with(base, x)),
+                input,
+                band,
+                locations,
+            )
+        })
+        .collect();
+    let locations = locations
+        .iter()
+        .enumerate()
+        .map(|(li, &location)| {
+            let per_value: Vec<&[Peak]> = all.iter().map(|v| v[li].as_slice()).collect();
+            let curves = trace_curves(&per_value);
+            let (maximum, maximum_curve) = maximum_function(&curves, &per_value);
+            let objective = |x: f64| {
+                let r = Response::new(&sweep.parameter.with(base, x));
+                peaks(&r, input, band, &[location])[0]
+                    .iter()
+                    .map(Peak::magnitude)
+                    .fold(0.0, f64::max)
+            };
+            let minimum = refine_minimum(objective, &values, &maximum);
+            LocationPeaks {
+                location,
+                curves,
+                maximum,
+                maximum_curve,
+                minimum,
+            }
+        })
+        .collect();
+    PeakSweep {
+        sweep: *sweep,
+        input: *input,
+        band,
+        values,
+        locations,
+    }
+}
+
+/// Joins the peaks found at successive sweep values into curves: each peak continues the curve
+/// whose last frequency is nearest (within 30 %), the closest pairs first; the rest start new
+/// curves.
+fn trace_curves(per_value: &[&[Peak]]) -> Vec<PeakCurve> {
+    let n = per_value.len();
+    let mut curves: Vec<PeakCurve> = Vec::new();
+    let mut last_f: Vec<f64> = Vec::new();
+    for (i, peaks) in per_value.iter().enumerate() {
+        let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+        for (pi, p) in peaks.iter().enumerate() {
+            for (ci, &lf) in last_f.iter().enumerate() {
+                let d = (p.f_hz - lf).abs() / lf.max(p.f_hz).max(1e-9);
+                if d < 0.3 && curves[ci].at_band_edge == p.at_band_edge {
+                    pairs.push((d, pi, ci));
+                }
+            }
+        }
+        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut peak_used = vec![false; peaks.len()];
+        let mut curve_used = vec![false; curves.len()];
+        for (_, pi, ci) in pairs {
+            if peak_used[pi] || curve_used[ci] {
+                continue;
+            }
+            peak_used[pi] = true;
+            curve_used[ci] = true;
+            curves[ci].f_hz[i] = Some(peaks[pi].f_hz);
+            curves[ci].value[i] = peaks[pi].value;
+            last_f[ci] = peaks[pi].f_hz;
+        }
+        for (_, p) in peaks.iter().enumerate().filter(|(pi, _)| !peak_used[*pi]) {
+            let mut c = PeakCurve {
+                near_hz: p.f_hz,
+                at_band_edge: p.at_band_edge,
+                f_hz: vec![None; n],
+                value: vec![None; n],
+            };
+            c.f_hz[i] = Some(p.f_hz);
+            c.value[i] = p.value;
+            curves.push(c);
+            last_f.push(p.f_hz);
+        }
+    }
+    for c in &mut curves {
+        let mut fs: Vec<f64> = c.f_hz.iter().flatten().copied().collect();
+        fs.sort_by(f64::total_cmp);
+        c.near_hz = fs.get(fs.len() / 2).copied().unwrap_or(c.near_hz);
+    }
+    curves.sort_by(|a, b| a.near_hz.total_cmp(&b.near_hz));
+    curves
+}
+
+/// The largest peak at each sweep value and the curve it belongs to.
+fn maximum_function(
+    curves: &[PeakCurve],
+    per_value: &[&[Peak]],
+) -> (Vec<Option<f64>>, Vec<Option<usize>>) {
+    per_value
+        .iter()
+        .enumerate()
+        .map(|(i, peaks)| {
+            let top = peaks
+                .iter()
+                .max_by(|a, b| a.magnitude().total_cmp(&b.magnitude()));
+            let Some(top) = top else {
+                return (Some(0.0), None);
+            };
+            let curve = curves.iter().position(|c| c.f_hz[i] == Some(top.f_hz));
+            (top.value, curve)
+        })
+        .unzip()
+}
+
+/// The minimum of a swept objective: the best sweep value, refined by Brent's method between
+/// its neighbours; the flat range is read off the sweep.
+fn refine_minimum(objective: impl FnMut(f64) -> f64, xs: &[f64], ys: &[Option<f64>]) -> Minimum1d {
+    let y = |i: usize| ys[i].unwrap_or(f64::INFINITY);
+    let best = (0..xs.len())
+        .min_by(|&a, &b| y(a).total_cmp(&y(b)))
+        .unwrap_or(0);
+    let (a, b) = (xs[best.saturating_sub(1)], xs[(best + 1).min(xs.len() - 1)]);
+    let (mut x, mut v) = brent_minimise(objective, a, b, X_TOL);
+    if y(best) < v {
+        (x, v) = (xs[best], y(best));
+    }
+    let flat: Vec<f64> = (0..xs.len())
+        .filter(|&i| y(i) <= v + FLAT_TOLERANCE * v.abs())
+        .map(|i| xs[i])
+        .collect();
+    let lo = flat.first().copied().unwrap_or(x).min(x);
+    let hi = flat.last().copied().unwrap_or(x).max(x);
+    Minimum1d {
+        x,
+        value: v.is_finite().then_some(v),
+        flat_range: [lo, hi],
+    }
+}
+
+/// rms acceleration against the varied parameter at one location.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LocationRms {
+    pub location: Location,
+    /// A_rms in g per unit K^½ at each sweep value (`None` if unbounded).
+    pub rms_g: Vec<Option<f64>>,
+    pub minimum: Minimum1d,
+}
+
+/// Figures 10 (a: f_g, b: n_g) and 11 (n_s): rms acceleration against a varied parameter.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RmsSweep {
+    pub sweep: Sweep,
+    pub spectrum: PowerLawSpectrum,
+    pub band: Band,
+    pub values: Vec<f64>,
+    pub locations: Vec<LocationRms>,
+}
+
+pub fn rms_sweep(
+    base: &CarParameters,
+    spectrum: &PowerLawSpectrum,
+    band: Band,
+    sweep: &Sweep,
+    locations: &[Location],
+) -> RmsSweep {
+    let values = sweep.values();
+    let all: Vec<Vec<Option<f64>>> = values
+        .iter()
+        .map(|&x| {
+            let r = Response::new(&sweep.parameter.with(base, x));
+            rms_acceleration(&r, spectrum, band, locations)
+                .into_iter()
+                .map(|v| v.rms_g)
+                .collect()
+        })
+        .collect();
+    let locations = locations
+        .iter()
+        .enumerate()
+        .map(|(li, &location)| {
+            let rms_g: Vec<Option<f64>> = all.iter().map(|v| v[li]).collect();
+            let objective = |x: f64| {
+                let r = Response::new(&sweep.parameter.with(base, x));
+                rms_acceleration(&r, spectrum, band, &[location])[0]
+                    .rms_g
+                    .unwrap_or(f64::INFINITY)
+            };
+            let minimum = refine_minimum(objective, &values, &rms_g);
+            LocationRms {
+                location,
+                rms_g,
+                minimum,
+            }
+        })
+        .collect();
+    RmsSweep {
+        sweep: *sweep,
+        spectrum: *spectrum,
+        band,
+        values,
+        locations,
+    }
+}
+
+/// Figure 7: roughness spectra K ν^(−n) over spatial frequency and wavelength for the family of
+/// slopes the paper found in measured surfaces (n from 2.0 to 4.1) and its two chosen inputs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RoughnessCurves {
+    pub nu_cycles_per_ft: Vec<f64>,
+    pub wavelength_ft: Vec<f64>,
+    pub slopes: Vec<f64>,
+    /// One curve per slope, ft² per (cycle/ft).
+    pub psd_ft2_per_cycle_per_ft: Vec<Vec<f64>>,
+}
+
+/// The slopes drawn in Fig. 7: the range the paper reports (2.0–4.1) and its two inputs.
+pub const FIGURE7_SLOPES: [f64; 5] = [2.0, 2.07, 2.64, 3.0, 4.1];
+/// Spatial frequency where every Fig. 7 curve passes through the same value, cycles/ft.
+pub const FIGURE7_NU_REF: f64 = 0.01;
+/// Value of every Fig. 7 curve at [`FIGURE7_NU_REF`], ft²/(cycle/ft).
+pub const FIGURE7_PSD_REF: f64 = 1.0;
+
+pub fn roughness_curves(points: usize) -> RoughnessCurves {
+    let nu = log_space(1e-3, 1.0, points);
+    RoughnessCurves {
+        wavelength_ft: nu.iter().map(|v| 1.0 / v).collect(),
+        psd_ft2_per_cycle_per_ft: roughness_family(
+            &FIGURE7_SLOPES,
+            &nu,
+            FIGURE7_NU_REF,
+            FIGURE7_PSD_REF,
+        ),
+        slopes: FIGURE7_SLOPES.to_vec(),
+        nu_cycles_per_ft: nu,
+    }
+}
+
+/// Figure 8: the paper's two input spectra φ(f) = K f^(−n) (K = 1) against frequency in Hz.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InputSpectra {
+    pub f_hz: Vec<f64>,
+    pub high: Vec<f64>,
+    pub middle: Vec<f64>,
+}
+
+pub fn input_spectra(band: Band, points: usize) -> InputSpectra {
+    let f_hz = log_space(band.lo_hz.max(band.hi_hz * 1e-3), band.hi_hz, points);
+    InputSpectra {
+        high: f_hz
+            .iter()
+            .map(|&f| PowerLawSpectrum::HIGH.psd_ft2_per_hz(f))
+            .collect(),
+        middle: f_hz
+            .iter()
+            .map(|&f| PowerLawSpectrum::MIDDLE.psd_ft2_per_hz(f))
+            .collect(),
+        f_hz,
+    }
+}
+
+/// What the figure set is computed for.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FigureSettings {
+    /// Values per sweep and frequencies per transfer-function curve.
+    pub points: usize,
+    /// Band of the peak figures (3–6, 9).
+    pub peak_band: Band,
+    /// Band of the rms figures (10–11).
+    pub rms_band: Band,
+    /// Random input of Figs. 9–11 (the paper's high estimate by default).
+    pub spectrum: PowerLawSpectrum,
+}
+
+impl Default for FigureSettings {
+    fn default() -> Self {
+        FigureSettings {
+            points: 201,
+            peak_band: Band::PEAKS,
+            rms_band: Band::RMS,
+            spectrum: PowerLawSpectrum::HIGH,
+        }
+    }
+}
+
+impl FigureSettings {
+    pub fn validate(&self) -> Result<(), InputError> {
+        check_points("points", self.points)?;
+        self.peak_band.validate()?;
+        self.rms_band.validate()?;
+        self.spectrum.validate()
+    }
+}
+
+/// The sweep ranges of the paper's figures.
+pub fn figure_sweep(figure: &str, points: usize) -> Option<Sweep> {
+    let (parameter, from, to) = match figure {
+        "4" | "10a" => (Parameter::Fg, 3.0, 7.0),
+        "5" | "10b" => (Parameter::Ng, 0.0, 0.5),
+        "6" => (Parameter::Ns, 0.0, 0.3),
+        "9" => (Parameter::Ns, 0.0, 0.8),
+        "11" => (Parameter::Ns, 0.0, 0.5),
+        _ => return None,
+    };
+    Some(Sweep {
+        parameter,
+        from,
+        to,
+        points,
+    })
+}
+
+/// The data of every figure of the paper (3–11) for one car.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Figures {
+    pub settings: FigureSettings,
+    pub fig3: TransferCurves,
+    pub fig4: PeakSweep,
+    pub fig5: PeakSweep,
+    pub fig6: PeakSweep,
+    pub fig7: RoughnessCurves,
+    pub fig8: InputSpectra,
+    pub fig9: PeakSweep,
+    pub fig10a: RmsSweep,
+    pub fig10b: RmsSweep,
+    pub fig11: RmsSweep,
+}
+
+/// Computes every figure for the car `p` (each sweep varies one parameter of `p`).
+pub fn all_figures(p: &CarParameters, s: &FigureSettings) -> Result<Figures, InputError> {
+    p.validate()?;
+    s.validate()?;
+    let n = s.points;
+    let sweep = |fig: &str| figure_sweep(fig, n).expect("a figure of the paper");
+    let locs = &Location::PAPER;
+    let random = Input::Random(s.spectrum);
+    Ok(Figures {
+        settings: *s,
+        fig3: transfer_curves(p, s.peak_band, n),
+        fig4: peak_sweep(p, &Input::Sine, s.peak_band, &sweep("4"), locs),
+        fig5: peak_sweep(p, &Input::Sine, s.peak_band, &sweep("5"), locs),
+        fig6: peak_sweep(p, &Input::Sine, s.peak_band, &sweep("6"), locs),
+        fig7: roughness_curves(n),
+        fig8: input_spectra(s.peak_band, n),
+        fig9: peak_sweep(p, &random, s.peak_band, &sweep("9"), locs),
+        fig10a: rms_sweep(p, &s.spectrum, s.rms_band, &sweep("10a"), locs),
+        fig10b: rms_sweep(p, &s.spectrum, s.rms_band, &sweep("10b"), locs),
+        fig11: rms_sweep(p, &s.spectrum, s.rms_band, &sweep("11"), locs),
+    })
+}
