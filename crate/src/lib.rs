@@ -1,6 +1,9 @@
 //! railcar: the vertical suspension of a railroad car, after Mixson & Steiner (NASA Langley,
 //! 1969). A plain numerical core (no web dependency) and, on wasm32, a thin binding layer.
 
+#[cfg(target_arch = "wasm32")]
+pub mod bindings;
+pub mod figures;
 pub mod metrics;
 pub mod model;
 pub mod optimise;

@@ -213,7 +213,8 @@ impl CarParameters {
         match p {
             Parameter::CarWeight | Parameter::TransformerWeight => (0.0, false, MAX_WEIGHT_LB),
             Parameter::Length => (0.0, false, MAX_LENGTH_FT),
-            Parameter::Truck => (0.0, false, 0.5 * self.length_ft),
+            // Strictly below L/2: `validate` checks the upper end itself.
+            Parameter::Truck => (0.0, false, f64::MAX),
             Parameter::Fs | Parameter::Fb | Parameter::Fg => (0.0, false, MAX_FREQUENCY_HZ),
             Parameter::Ng | Parameter::Ns => (0.0, true, MAX_DAMPING),
         }
@@ -230,7 +231,7 @@ impl CarParameters {
             return Err(InputError::new(
                 Parameter::Truck.key(),
                 format!(
-                    "{} must be less than half the car length ({} ft), got {}",
+                    "{} must be a number with 0 < value < {} (half the car length), got {}",
                     Parameter::Truck.label(),
                     0.5 * self.length_ft,
                     self.truck_ft

@@ -1,0 +1,197 @@
+//! The thin JavaScript layer (wasm32 only): plain objects in and out through
+//! serde-wasm-bindgen, every error a JavaScript exception with its message.
+
+use crate::metrics::{peaks, rms_acceleration};
+use crate::model::{CarParameters, InputError, Location};
+use crate::optimise::{cyclic_optimise, Bounds, Objective};
+use crate::reproduce;
+use crate::response::Response;
+use crate::spectra::{Band, Input};
+use crate::sweeps::{self, check_points, FigureSettings};
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+use wasm_bindgen::prelude::*;
+
+/// Installs the panic hook once, so that a bug (never user input) still reports its message.
+#[wasm_bindgen(start)]
+pub fn start() {
+    console_error_panic_hook::set_once();
+}
+
+fn js_error(e: impl std::fmt::Display) -> JsValue {
+    message_error(&e.to_string())
+}
+
+fn message_error(message: &str) -> JsValue {
+    JsError::new(message).into()
+}
+
+fn from_js<T: DeserializeOwned>(what: &str, v: JsValue) -> Result<T, JsValue> {
+    serde_wasm_bindgen::from_value(v).map_err(|e| message_error(&format!("{what}: {e}")))
+}
+
+fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
+    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(js_error)
+}
+
+fn car(params: JsValue) -> Result<CarParameters, JsValue> {
+    let p: CarParameters = from_js("car parameters", params)?;
+    p.validate().map_err(js_error)?;
+    Ok(p)
+}
+
+/// The paper's car at its sine optimum (f_g = 4.65 Hz, n_g = 0.18, n_s = 0.085).
+#[wasm_bindgen]
+pub fn paper_parameters() -> Result<JsValue, JsValue> {
+    to_js(&CarParameters::PAPER)
+}
+
+/// Checks car parameters; throws with the field and its allowed range.
+#[wasm_bindgen]
+pub fn validate_parameters(params: JsValue) -> Result<(), JsValue> {
+    car(params).map(|_| ())
+}
+
+/// A validated car, prepared for repeated evaluation.
+#[wasm_bindgen]
+pub struct Car {
+    params: CarParameters,
+    response: Response,
+}
+
+#[wasm_bindgen]
+impl Car {
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: JsValue) -> Result<Car, JsValue> {
+        let params = car(params)?;
+        Ok(Car {
+            response: Response::new(&params),
+            params,
+        })
+    }
+
+    /// Transfer functions (end, centre, transformer) at one frequency, g per ft.
+    pub fn transfer_function_at(&self, f_hz: f64) -> Result<Vec<f64>, JsValue> {
+        if !(f_hz.is_finite() && f_hz >= 0.0) {
+            return Err(message_error("f_hz: frequency must be a number ≥ 0"));
+        }
+        Ok(self.response.transfer_functions3(f_hz).to_vec())
+    }
+
+    /// Fig. 3 data: {f_hz, end, centre, transformer} over [fmin, fmax] at `points` frequencies.
+    pub fn transfer_functions(
+        &self,
+        fmin_hz: f64,
+        fmax_hz: f64,
+        points: usize,
+    ) -> Result<JsValue, JsValue> {
+        let band = Band::new(fmin_hz, fmax_hz).map_err(js_error)?;
+        check_points("points", points).map_err(js_error)?;
+        to_js(&sweeps::transfer_curves(&self.params, band, points))
+    }
+
+    /// Peaks of the input's response over a band at the three locations (and rms for random).
+    pub fn metrics(&self, input: JsValue, band: JsValue) -> Result<JsValue, JsValue> {
+        let input: Input = from_js("input", input)?;
+        input.validate().map_err(js_error)?;
+        let band: Band = from_js("band", band)?;
+        band.validate().map_err(js_error)?;
+        let peaks = peaks(&self.response, &input, band, &Location::PAPER);
+        let rms = match input {
+            Input::Random(s) => Some(rms_acceleration(&self.response, &s, band, &Location::PAPER)),
+            Input::Sine => None,
+        };
+        #[derive(Serialize)]
+        struct Out<T, U> {
+            peaks: T,
+            rms: U,
+        }
+        to_js(&Out { peaks, rms })
+    }
+}
+
+/// The data of every figure (3–11) for a car: `settings` may set `points`, `peak_band`,
+/// `rms_band` and `spectrum`; missing keys take the paper's values.
+#[wasm_bindgen]
+pub fn all_figures(params: JsValue, settings: JsValue) -> Result<JsValue, JsValue> {
+    let p = car(params)?;
+    let s = figure_settings(settings)?;
+    to_js(&sweeps::all_figures(&p, &s).map_err(js_error)?)
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PartialSettings {
+    points: Option<usize>,
+    peak_band: Option<Band>,
+    rms_band: Option<Band>,
+    spectrum: Option<crate::spectra::PowerLawSpectrum>,
+}
+
+fn figure_settings(settings: JsValue) -> Result<FigureSettings, JsValue> {
+    let d = FigureSettings::default();
+    if settings.is_undefined() || settings.is_null() {
+        return Ok(d);
+    }
+    let s: PartialSettings = from_js("figure settings", settings)?;
+    Ok(FigureSettings {
+        points: s.points.unwrap_or(d.points),
+        peak_band: s.peak_band.unwrap_or(d.peak_band),
+        rms_band: s.rms_band.unwrap_or(d.rms_band),
+        spectrum: s.spectrum.unwrap_or(d.spectrum),
+    })
+}
+
+/// Figure `id` as an SVG document, drawn by the same code as the canvas figures.
+#[wasm_bindgen]
+pub fn figure_svg(
+    id: &str,
+    params: JsValue,
+    settings: JsValue,
+    width: u32,
+    height: u32,
+) -> Result<String, JsValue> {
+    let p = car(params)?;
+    let s = figure_settings(settings)?;
+    if !(100..=8000).contains(&width) || !(100..=8000).contains(&height) {
+        return Err(message_error(
+            "size: width and height must be 100–8000 pixels",
+        ));
+    }
+    let figs = sweeps::all_figures(&p, &s).map_err(js_error)?;
+    crate::figures::figure_svg(id, &figs, &p, (width, height)).map_err(|e| message_error(&e))
+}
+
+/// The paper's cyclic optimisation. `objective` is {input, criterion, location, band};
+/// `order` an array of "fg", "ng", "ns"; `bounds` (optional) {fg_hz, ng, ns} as [lo, hi].
+#[wasm_bindgen]
+pub fn optimise(
+    params: JsValue,
+    objective: JsValue,
+    order: JsValue,
+    bounds: JsValue,
+    max_cycles: usize,
+) -> Result<JsValue, JsValue> {
+    let p = car(params)?;
+    let objective: Objective = from_js("objective", objective)?;
+    let order: Vec<crate::model::Parameter> = from_js("order", order)?;
+    let bounds: Bounds = if bounds.is_undefined() || bounds.is_null() {
+        Bounds::PAPER
+    } else {
+        from_js("bounds", bounds)?
+    };
+    if !(1..=50).contains(&max_cycles) {
+        return Err(js_error(InputError::new(
+            "cycles",
+            "number of cycles must be 1–50",
+        )));
+    }
+    to_js(&cyclic_optimise(&objective, &p, &order, &bounds, max_cycles).map_err(js_error)?)
+}
+
+/// The paper's whole study: every published value beside the computed one.
+#[wasm_bindgen]
+pub fn reproduce_paper() -> Result<JsValue, JsValue> {
+    to_js(&reproduce::reproduce_paper())
+}

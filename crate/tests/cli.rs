@@ -1,0 +1,122 @@
+//! The `railcar` command line (native only).
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::process::Command;
+
+fn railcar(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_railcar"))
+        .args(args)
+        .output()
+        .expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn reproduce_json_matches_the_paper() {
+    let (code, out, _) = railcar(&["reproduce", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let cases = v["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 25);
+    for c in cases {
+        for key in [
+            "input",
+            "criterion",
+            "location",
+            "parameter",
+            "computed",
+            "paper",
+        ] {
+            assert!(c.get(key).is_some(), "{key} missing in {c}");
+        }
+        let (computed, paper) = (
+            c["computed"].as_f64().unwrap(),
+            c["paper"].as_f64().unwrap(),
+        );
+        assert!(
+            (computed - paper).abs() <= c["tolerance"].as_f64().unwrap(),
+            "{c}"
+        );
+    }
+    let inputs: std::collections::BTreeSet<_> =
+        cases.iter().map(|c| c["input"].as_str().unwrap()).collect();
+    assert_eq!(
+        inputs.into_iter().collect::<Vec<_>>(),
+        ["high_random", "middle_random", "sine"]
+    );
+}
+
+#[test]
+fn tf_csv_has_the_header_and_model_md_values() {
+    let (code, out, _) = railcar(&["tf", "--fmin", "1", "--fmax", "5.5", "--points", "10"]);
+    assert_eq!(code, 0);
+    let mut lines = out.lines();
+    assert_eq!(lines.next(), Some("f_hz,end,centre,transformer"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 10);
+    assert!((rows[0][1] - 5.80939).abs() < 1e-4 && (rows[9][3] - 8.84290).abs() < 1e-4);
+}
+
+#[test]
+fn metrics_and_optimise_give_json() {
+    let (code, out, _) = railcar(&["metrics", "--input", "random", "--n", "2.07"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let end = &v["locations"][0];
+    assert_eq!(end["location"], "end");
+    assert!(end["rms_g"].as_f64().unwrap() > 0.0 && end["peak"]["f_hz"].as_f64().unwrap() > 0.0);
+    let (code, out, _) = railcar(&[
+        "--ns",
+        "0.3",
+        "optimise",
+        "--input",
+        "sine",
+        "--criterion",
+        "peak",
+        "--location",
+        "end",
+        "--order",
+        "ns",
+    ]);
+    assert_eq!(code, 0, "{out}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!((v["optimum"]["ns"].as_f64().unwrap() - 0.057).abs() < 0.005);
+    assert!(!v["history"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn bad_input_exits_non_zero_with_one_line_naming_it() {
+    for (args, needle) in [
+        (vec!["metrics", "--bogus"], "--bogus"),
+        (vec!["--ng", "-1", "tf"], "ng"),
+        (vec!["--truck", "50", "tf"], "truck_ft"),
+        (vec!["metrics", "--input", "random", "--n", "5"], "n"),
+        (vec!["tf", "--points", "1"], "points"),
+        (
+            vec!["optimise", "--input", "sine", "--criterion", "rms"],
+            "criterion",
+        ),
+        (vec!["metrics", "--input", "sine", "--band", "4,2"], "band"),
+    ] {
+        let (code, out, err) = railcar(&args);
+        assert_ne!(code, 0, "{args:?}");
+        assert!(out.is_empty(), "{args:?}: {out}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn figure_svg_is_drawn_with_title_and_curves() {
+    let (code, out, _) = railcar(&["figure", "4"]);
+    assert_eq!(code, 0);
+    assert!(
+        out.starts_with("<svg") && out.contains("Fig. 4") && out.matches("<polyline").count() > 5
+    );
+}
