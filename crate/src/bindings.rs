@@ -26,8 +26,12 @@ fn message_error(message: &str) -> JsValue {
     JsError::new(message).into()
 }
 
+/// A plain object to `T`, through a JSON value so that unknown keys are refused (serde-wasm-bindgen
+/// reads only the fields it knows).
 fn from_js<T: DeserializeOwned>(what: &str, v: JsValue) -> Result<T, JsValue> {
-    serde_wasm_bindgen::from_value(v).map_err(|e| message_error(&format!("{what}: {e}")))
+    let fail = |e: &dyn std::fmt::Display| message_error(&format!("{what}: {e}"));
+    let json: serde_json::Value = serde_wasm_bindgen::from_value(v).map_err(|e| fail(&e))?;
+    serde_json::from_value(json).map_err(|e| fail(&e))
 }
 
 fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {

@@ -17,6 +17,7 @@ pub const CENTRE_SHAPE: f64 = 1.0 - PI / 2.0;
 
 /// Every parameter of the model, in the paper's US customary units (Fig. 2).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct CarParameters {
     /// Car body weight W, lb.
     pub car_weight_lb: f64,

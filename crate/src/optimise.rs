@@ -160,6 +160,7 @@ impl Criterion {
 
 /// A criterion at a location for an input, with its analysis band.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Objective {
     pub input: Input,
     pub criterion: Criterion,
@@ -233,6 +234,7 @@ pub const X_TOL: f64 = 1e-5;
 
 /// The search range of each optimised parameter.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Bounds {
     pub fg_hz: [f64; 2],
     pub ng: [f64; 2],

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 /// φ(f) = K f^(−n): f in Hz, φ in ft²/Hz, K in ft²·Hz^(n−1).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PowerLawSpectrum {
     /// Roughness level K, ft²·Hz^(n−1).
     pub k: f64,
@@ -100,6 +101,7 @@ impl Input {
 
 /// A frequency band [lo, hi] in Hz.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Band {
     pub lo_hz: f64,
     pub hi_hz: f64,

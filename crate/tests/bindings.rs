@@ -1,0 +1,89 @@
+//! The JavaScript binding layer, inside wasm under node: plain objects in and out, every bad
+//! input a thrown Error naming the field, never a panic.
+#![cfg(target_arch = "wasm32")]
+
+use railcar::bindings::{
+    all_figures, optimise, paper_parameters, reproduce_paper, validate_parameters, Car,
+};
+use serde_json::Value;
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::wasm_bindgen_test;
+
+fn js(v: Value) -> JsValue {
+    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .unwrap()
+}
+
+fn value(v: JsValue) -> Value {
+    serde_wasm_bindgen::from_value(v).unwrap()
+}
+
+fn message(e: JsValue) -> String {
+    js_sys::Error::from(e).message().into()
+}
+
+use serde::Serialize;
+
+fn paper() -> Value {
+    value(paper_parameters().unwrap())
+}
+
+#[wasm_bindgen_test]
+fn reproduction_through_the_bindings_matches_the_paper() {
+    let r = value(reproduce_paper().unwrap());
+    let cases = r["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 25);
+    for c in cases {
+        let d = (c["computed"].as_f64().unwrap() - c["paper"].as_f64().unwrap()).abs();
+        assert!(d <= c["tolerance"].as_f64().unwrap(), "{c}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn car_gives_model_md_values_and_rejects_bad_input() {
+    let car = Car::new(js(paper())).unwrap();
+    let tf = car.transfer_function_at(4.5).unwrap();
+    assert!((tf[0] - 10.1823).abs() < 1e-3 && (tf[2] - 15.0731).abs() < 1e-3);
+    let mut bad = paper();
+    bad["ng"] = (-0.5).into();
+    let e = message(Car::new(js(bad)).err().expect("refused"));
+    assert!(e.starts_with("ng:") && e.contains("0 ≤ value ≤ 10"), "{e}");
+    let mut bad = paper();
+    bad["fg_hz"] = "4.65<script>".into();
+    assert!(message(validate_parameters(js(bad)).unwrap_err()).starts_with("car parameters:"));
+    let mut bad = paper();
+    bad["colour"] = "red".into();
+    assert!(message(validate_parameters(js(bad)).unwrap_err()).contains("colour"));
+    assert!(message(
+        car.transfer_functions(0.0, 15.0, 10_000_000)
+            .err()
+            .expect("refused")
+    )
+    .starts_with("points:"));
+    assert!(message(car.transfer_function_at(f64::NAN).unwrap_err()).starts_with("f_hz:"));
+}
+
+#[wasm_bindgen_test]
+fn figures_and_optimisation_take_plain_objects() {
+    let f = value(all_figures(js(paper()), js(serde_json::json!({ "points": 21 }))).unwrap());
+    assert_eq!(f["fig6"]["values"].as_array().unwrap().len(), 21);
+    let e = all_figures(js(paper()), js(serde_json::json!({ "pionts": 21 })))
+        .err()
+        .expect("refused");
+    assert!(message(e).contains("pionts"));
+    let objective = serde_json::json!({
+        "input": { "kind": "sine" }, "criterion": "peak",
+        "location": { "kind": "end" }, "band": { "lo_hz": 0.0, "hi_hz": 15.0 }
+    });
+    let r = value(
+        optimise(
+            js(paper()),
+            js(objective),
+            js(serde_json::json!(["ns"])),
+            JsValue::UNDEFINED,
+            5,
+        )
+        .unwrap(),
+    );
+    assert!((r["optimum"]["ns"].as_f64().unwrap() - 0.057).abs() < 0.005);
+}

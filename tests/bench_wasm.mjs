@@ -1,0 +1,94 @@
+// Wasm benchmarks under node: loads dist/railcar.js (wasm-bindgen --target web) and times the same
+// workloads as the criterion benches in crate/benches/core.rs.  Prints ONE JSON line on stdout:
+//   {"tf_eval_ns":…, "figure3_ms":…, "all_figures_ms":…, "reproduce_ms":…}
+// (medians).  Progress goes to stderr.  Run `./build.sh build` first.
+import { readFileSync } from 'node:fs';
+import { performance } from 'node:perf_hooks';
+import { initSync } from '../dist/railcar.js';
+import * as rc from '../dist/railcar.js';
+
+initSync({ module: readFileSync(new URL('../dist/railcar_bg.wasm', import.meta.url)) });
+
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
+};
+
+// Something the results feed into, so no call can be optimised away.
+let sink = 0;
+
+// Runs `fn` `warmup` times, then up to `reps` timed runs (at least `minReps`, stopping early once
+// `budgetMs` of timed runs have elapsed).  Returns the median time of one run in ms.
+function bench(name, fn, { warmup = 3, reps, minReps = 5, budgetMs = 30000 }) {
+  for (let i = 0; i < warmup; i++) fn();
+  const times = [];
+  const start = performance.now();
+  while (times.length < reps && (times.length < minReps || performance.now() - start < budgetMs)) {
+    const t0 = performance.now();
+    fn();
+    times.push(performance.now() - t0);
+  }
+  const m = median(times);
+  process.stderr.write(`  ${name}: median ${m.toPrecision(4)} ms over ${times.length} runs\n`);
+  return m;
+}
+
+const params = rc.paper_parameters();
+const car = new rc.Car(params);
+
+// tf_eval: one transfer_function_at call, at frequencies swept over 0.1–15 Hz.
+const CALLS = 100000;
+const freqs = new Float64Array(1024);
+for (let i = 0; i < freqs.length; i++) freqs[i] = 0.1 + (14.9 * i) / (freqs.length - 1);
+const tfBatchMs = bench(
+  'tf_eval (batch of 100000 calls)',
+  () => {
+    let acc = 0;
+    for (let i = 0; i < CALLS; i++) {
+      const h = car.transfer_function_at(freqs[i & 1023]);
+      acc += h[0];
+    }
+    sink += acc;
+  },
+  { warmup: 2, reps: 20, minReps: 5 },
+);
+
+const figure3Ms = bench(
+  'figure3 (transfer_functions 0–15 Hz, 1501 points)',
+  () => {
+    const tf = car.transfer_functions(0, 15, 1501);
+    sink += tf.end.length;
+  },
+  { reps: 50 },
+);
+
+const allFiguresMs = bench(
+  'all_figures (201 points)',
+  () => {
+    const figs = rc.all_figures(params, { points: 201 });
+    sink += Object.keys(figs).length;
+  },
+  { warmup: 2, reps: 20 },
+);
+
+const reproduceMs = bench(
+  'reproduce_paper',
+  () => {
+    const r = rc.reproduce_paper();
+    sink += r.cases.length;
+  },
+  { warmup: 1, reps: 15, minReps: 3 },
+);
+
+if (typeof car.free === 'function') car.free();
+if (!Number.isFinite(sink)) process.stderr.write('  (warning: non-finite checksum)\n');
+
+console.log(
+  JSON.stringify({
+    tf_eval_ns: (tfBatchMs * 1e6) / CALLS,
+    figure3_ms: figure3Ms,
+    all_figures_ms: allFiguresMs,
+    reproduce_ms: reproduceMs,
+  }),
+);
