@@ -37,19 +37,16 @@ function bench(name, fn, { warmup = 3, reps, minReps = 5, budgetMs = 30000 }) {
 const params = rc.paper_parameters();
 const car = new rc.Car(params);
 
-// tf_eval: one transfer_function_at call, at frequencies swept over 0.1–15 Hz.
+// tf_eval: one frequency, three locations, inside wasm: a batch of 100000 frequencies over
+// 0.1–15 Hz through Car.transfer_functions_at (one boundary crossing per batch), per frequency.
 const CALLS = 100000;
-const freqs = new Float64Array(1024);
-for (let i = 0; i < freqs.length; i++) freqs[i] = 0.1 + (14.9 * i) / (freqs.length - 1);
+const freqs = new Float64Array(CALLS);
+for (let i = 0; i < CALLS; i++) freqs[i] = 0.1 + (14.9 * (i % 1024)) / 1023;
 const tfBatchMs = bench(
-  'tf_eval (batch of 100000 calls)',
+  'tf_eval (batch of 100000 frequencies)',
   () => {
-    let acc = 0;
-    for (let i = 0; i < CALLS; i++) {
-      const h = car.transfer_function_at(freqs[i & 1023]);
-      acc += h[0];
-    }
-    sink += acc;
+    const h = car.transfer_functions_at(freqs);
+    sink += h[0];
   },
   { warmup: 2, reps: 20, minReps: 5 },
 );

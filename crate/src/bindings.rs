@@ -83,6 +83,21 @@ impl Car {
         Ok(self.response.transfer_functions3(f_hz).to_vec())
     }
 
+    /// Transfer functions at many frequencies, flattened: (end, centre, transformer) for each.
+    pub fn transfer_functions_at(&self, f_hz: &[f64]) -> Result<Vec<f64>, JsValue> {
+        if f_hz.len() > 10 * sweeps::MAX_POINTS {
+            return Err(message_error("f_hz: at most 200000 frequencies at once"));
+        }
+        let mut out = Vec::with_capacity(3 * f_hz.len());
+        for &f in f_hz {
+            if !(f.is_finite() && f >= 0.0) {
+                return Err(message_error("f_hz: every frequency must be a number ≥ 0"));
+            }
+            out.extend(self.response.transfer_functions3(f));
+        }
+        Ok(out)
+    }
+
     /// Fig. 3 data: {f_hz, end, centre, transformer} over [fmin, fmax] at `points` frequencies.
     pub fn transfer_functions(
         &self,

@@ -2,9 +2,10 @@
 //! by refinement), and the rms acceleration A_rms = [∫ |TF|² φ df]^½ (eq. B7).
 
 use crate::model::Location;
+use crate::model::GRAVITY_FT_S2;
 use crate::optimise::brent_minimise;
-use crate::quadrature::integrate;
-use crate::response::{acceleration_gain, Mode, Response};
+use crate::quadrature::{integrate, Integral};
+use crate::response::{Mode, Response};
 use crate::spectra::{Band, Input, PowerLawSpectrum};
 use serde::{Deserialize, Serialize};
 
@@ -66,11 +67,7 @@ pub fn peaks(r: &Response, input: &Input, band: Band, locations: &[Location]) ->
     let nl = locations.len();
     let mut values = vec![0.0; grid.len() * nl];
     for (i, &f) in grid.iter().enumerate() {
-        let q = r.amplitudes(f);
-        for (li, &loc) in locations.iter().enumerate() {
-            let tf = acceleration_gain(f, r.displacement(&q, loc));
-            values[i * nl + li] = input.response_quantity(f, tf);
-        }
+        response_quantities(r, input, f, locations, &mut values[i * nl..(i + 1) * nl]);
     }
     let unbounded = r.undamped_resonances(&modes);
     locations
@@ -78,7 +75,11 @@ pub fn peaks(r: &Response, input: &Input, band: Band, locations: &[Location]) ->
         .enumerate()
         .map(|(li, &loc)| {
             let y = |i: usize| values[i * nl + li];
-            let q = |f: f64| input.response_quantity(f, r.transfer_function(f, loc));
+            let q = |f: f64| {
+                let mut v = [0.0];
+                response_quantities(r, input, f, &[loc], &mut v);
+                v[0]
+            };
             let last = grid.len() - 1;
             let mut out = Vec::new();
             if y(0) > y(1) {
@@ -161,35 +162,17 @@ pub fn rms_acceleration(
         .into_iter()
         .filter(|m| m.f_hz >= band.lo_hz && m.f_hz <= band.hi_hz)
         .collect();
-    let mut breaks = vec![band.lo_hz, band.hi_hz];
-    for &Mode {
-        f_hz: f,
-        damping_ratio: zeta,
-        ..
-    } in &modes
-    {
-        for x in [f * (1.0 - 2.0 * zeta), f, f * (1.0 + 2.0 * zeta)] {
-            if x > band.lo_hz && x < band.hi_hz {
-                breaks.push(x);
-            }
-        }
-    }
-    breaks.sort_by(f64::total_cmp);
-    breaks.dedup();
     // Integrate one component per location (the const-size integrator takes three at a time).
     locations
         .chunks(3)
         .flat_map(|chunk| {
+            let input = Input::Random(*spectrum);
             let integrand = |f: f64| {
-                let q = r.amplitudes(f);
                 let mut out = [0.0; 3];
-                for (o, &loc) in out.iter_mut().zip(chunk) {
-                    let tf = acceleration_gain(f, r.displacement(&q, loc));
-                    *o = Input::Random(*spectrum).response_quantity(f, tf);
-                }
+                response_quantities(r, &input, f, chunk, &mut out[..chunk.len()]);
                 out
             };
-            let res = integrate_from_zero(integrand, &breaks);
+            let res = mean_square(integrand, band, &modes);
             chunk
                 .iter()
                 .enumerate()
@@ -211,15 +194,29 @@ pub fn rms_acceleration(
         .collect()
 }
 
-/// ∫ over the pieces between `breaks`. When the band starts at 0 Hz the first piece is taken in
-/// u = √f (df = 2u du): the integrand ∝ f^(4−n) there has a non-integer power that Gauss–Kronrod
-/// converges on slowly, while u^(9−2n) is smooth enough.
-fn integrate_from_zero(
+/// ∫_band of a spectral density with resonance peaks, by pieces cut at f_k (1 ± 3ζ_k) around
+/// every mode, so that each resonance gets pieces matched to its width. When the band starts at
+/// 0 Hz the first piece is taken in u = √f (df = 2u du): the integrand ∝ f^(4−n) there has a
+/// non-integer power that Gauss–Kronrod converges on slowly, while u^(9−2n) is smooth enough.
+fn mean_square(
     mut integrand: impl FnMut(f64) -> [f64; 3],
-    breaks: &[f64],
-) -> crate::quadrature::Integral<3> {
+    band: Band,
+    modes: &[Mode],
+) -> Integral<3> {
+    let mut breaks = vec![band.lo_hz, band.hi_hz];
+    for m in modes {
+        let width = m.damping_ratio.clamp(1e-4, 0.3);
+        for c in [-3.0, 3.0] {
+            let x = m.f_hz * (1.0 + c * width);
+            if x > band.lo_hz && x < band.hi_hz {
+                breaks.push(x);
+            }
+        }
+    }
+    breaks.sort_by(f64::total_cmp);
+    breaks.dedup();
     if breaks[0] > 0.0 || breaks.len() < 3 {
-        return integrate(integrand, breaks, RMS_REL_TOL, MAX_PIECES);
+        return integrate(integrand, &breaks, RMS_REL_TOL, MAX_PIECES);
     }
     let head = integrate(
         |u| integrand(u * u).map(|v| 2.0 * u * v),
@@ -227,18 +224,42 @@ fn integrate_from_zero(
         RMS_REL_TOL,
         MAX_PIECES,
     );
-    let tail = integrate(&mut integrand, &breaks[1..], RMS_REL_TOL, MAX_PIECES);
-    let mut total = tail.clone();
+    let mut total = integrate(&mut integrand, &breaks[1..], RMS_REL_TOL, MAX_PIECES);
     for c in 0..3 {
         total.value[c] += head.value[c];
         total.error[c] += head.error[c];
     }
-    total.converged = head.converged && tail.converged;
+    total.converged &= head.converged;
     total
 }
 
 /// Most pieces the rms quadrature may split the band into.
 const MAX_PIECES: usize = 4000;
+
+/// The response quantity of `input` at `f_hz` (see [`Input::response_quantity`]) at each of
+/// `locations`, into `out`, from one solve and one evaluation of the input spectrum.
+fn response_quantities(
+    r: &Response,
+    input: &Input,
+    f_hz: f64,
+    locations: &[Location],
+    out: &mut [f64],
+) {
+    let q = r.amplitudes(f_hz);
+    let w2 = (2.0 * std::f64::consts::PI * f_hz).powi(2) / GRAVITY_FT_S2;
+    let phi = match input {
+        Input::Sine => None,
+        Input::Random(_) if f_hz <= 0.0 => Some(0.0),
+        Input::Random(s) => Some(s.psd_ft2_per_hz(f_hz)),
+    };
+    for (o, &loc) in out.iter_mut().zip(locations) {
+        let gain2 = r.displacement(&q, loc).norm_sqr() * w2 * w2;
+        *o = match phi {
+            None => gain2.sqrt(),
+            Some(phi) => gain2 * phi,
+        };
+    }
+}
 
 /// The output spectral density S(f) = |TF(f)|² φ(f), g²/Hz per unit K, at `f_hz`.
 pub fn output_psd(r: &Response, spectrum: &PowerLawSpectrum, f_hz: f64, loc: Location) -> f64 {

@@ -51,11 +51,15 @@ fn gauss_kronrod<const N: usize>(f: &mut impl FnMut(f64) -> [f64; N], a: f64, b:
     let centre = 0.5 * (a + b);
     let half = 0.5 * (b - a);
     let fc = f(centre);
+    let mut samples = [[0.0; N]; 15];
+    samples[14] = fc;
     let mut kronrod = fc.map(|v| v * WGK[7]);
     let mut gauss = fc.map(|v| v * WG[3]);
     for j in 0..7 {
         let dx = half * XGK[j];
         let (f1, f2) = (f(centre - dx), f(centre + dx));
+        samples[2 * j] = f1;
+        samples[2 * j + 1] = f2;
         for c in 0..N {
             let s = f1[c] + f2[c];
             kronrod[c] += WGK[j] * s;
@@ -67,7 +71,22 @@ fn gauss_kronrod<const N: usize>(f: &mut impl FnMut(f64) -> [f64; N], a: f64, b:
     let value = kronrod.map(|v| v * half);
     let mut error = [0.0; N];
     for c in 0..N {
-        error[c] = ((kronrod[c] - gauss[c]) * half).abs();
+        // QUADPACK's estimate: |K − G| scaled by the size of f about its mean, (200 e / s)^1.5,
+        // which is realistic for a converged rule where |K − G| alone is far too pessimistic.
+        let mean = kronrod[c] * 0.5;
+        let mut asc = WGK[7] * (fc[c] - mean).abs();
+        for j in 0..7 {
+            asc +=
+                WGK[j] * ((samples[2 * j][c] - mean).abs() + (samples[2 * j + 1][c] - mean).abs());
+        }
+        asc *= half.abs();
+        let raw = ((kronrod[c] - gauss[c]) * half).abs();
+        error[c] = if asc > 0.0 && raw > 0.0 {
+            asc * (200.0 * raw / asc).powf(1.5).min(1.0)
+        } else {
+            raw
+        };
+        error[c] = error[c].max(50.0 * f64::EPSILON * value[c].abs());
     }
     Piece { a, b, value, error }
 }

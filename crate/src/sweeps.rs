@@ -252,14 +252,16 @@ fn maximum_function(
 }
 
 /// The minimum of a swept objective: the best sweep value, refined by Brent's method between
-/// its neighbours; the flat range is read off the sweep.
+/// its neighbours to a hundredth of the sweep step (at least [`X_TOL`]); the flat range is read
+/// off the sweep.
 fn refine_minimum(objective: impl FnMut(f64) -> f64, xs: &[f64], ys: &[Option<f64>]) -> Minimum1d {
     let y = |i: usize| ys[i].unwrap_or(f64::INFINITY);
     let best = (0..xs.len())
         .min_by(|&a, &b| y(a).total_cmp(&y(b)))
         .unwrap_or(0);
     let (a, b) = (xs[best.saturating_sub(1)], xs[(best + 1).min(xs.len() - 1)]);
-    let (mut x, mut v) = brent_minimise(objective, a, b, X_TOL);
+    let step = (xs[xs.len() - 1] - xs[0]).abs() / (xs.len() - 1).max(1) as f64;
+    let (mut x, mut v) = brent_minimise(objective, a, b, X_TOL.max(0.01 * step));
     if y(best) < v {
         (x, v) = (xs[best], y(best));
     }
