@@ -178,6 +178,13 @@ pub fn figure_svg(
             "size: width and height must be 100–8000 pixels",
         ));
     }
+    // plotters measures text through the page's canvas: without a document it cannot draw.
+    let document = js_sys::Reflect::get(&js_sys::global(), &JsValue::from_str("document"))?;
+    if document.is_undefined() {
+        return Err(message_error(
+            "figure_svg needs a browser page (plotters measures text with its canvas)",
+        ));
+    }
     let figs = sweeps::all_figures(&p, &s).map_err(js_error)?;
     crate::figures::figure_svg(id, &figs, &p, (width, height)).map_err(|e| message_error(&e))
 }

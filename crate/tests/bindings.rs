@@ -3,7 +3,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use railcar::bindings::{
-    all_figures, optimise, paper_parameters, reproduce_paper, validate_parameters, Car,
+    all_figures, figure_svg, optimise, paper_parameters, reproduce_paper, validate_parameters, Car,
 };
 use serde_json::Value;
 use wasm_bindgen::JsValue;
