@@ -71,6 +71,9 @@ fn figures_and_optimisation_take_plain_objects() {
         .err()
         .expect("refused");
     assert!(message(e).contains("pionts"));
+    // Under node there is no document to measure text with: an error, not a panic.
+    let e = figure_svg("3", js(paper()), JsValue::UNDEFINED, 800, 500).unwrap_err();
+    assert!(message(e).contains("browser"));
     let objective = serde_json::json!({
         "input": { "kind": "sine" }, "criterion": "peak",
         "location": { "kind": "end" }, "band": { "lo_hz": 0.0, "hi_hz": 15.0 }
