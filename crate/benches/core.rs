@@ -1,11 +1,13 @@
 //! Native medians of the core's hot paths (`./build.sh bench` collects them with the wasm ones).
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use railcar::figures::all_plots;
 use railcar::model::CarParameters;
 use railcar::reproduce::reproduce_paper;
 use railcar::response::Response;
 use railcar::spectra::Band;
-use railcar::sweeps::{all_figures, transfer_curves, FigureSettings};
+use railcar::sweeps::{transfer_curves, FigureSettings};
+use railcar::units::Units;
 use std::hint::black_box;
 
 fn benches(c: &mut Criterion) {
@@ -24,7 +26,7 @@ fn benches(c: &mut Criterion) {
     let mut slow = c.benchmark_group("slow");
     slow.sample_size(20);
     slow.bench_function("all_figures", |b| {
-        b.iter(|| black_box(all_figures(&p, &FigureSettings::default()).expect("valid")))
+        b.iter(|| black_box(all_plots(&p, &FigureSettings::default(), Units::Us).expect("valid")))
     });
     slow.bench_function("reproduce", |b| b.iter(|| black_box(reproduce_paper())));
     slow.finish();

@@ -1,6 +1,7 @@
 //! The thin JavaScript layer (wasm32 only): plain objects in and out through
 //! serde-wasm-bindgen, every error a JavaScript exception with its message.
 
+use crate::figures::{self, Frame, Plot};
 use crate::metrics::{peaks, rms_acceleration};
 use crate::model::{CarParameters, InputError, Location};
 use crate::optimise::{cyclic_optimise, Bounds, Objective};
@@ -8,9 +9,13 @@ use crate::reproduce;
 use crate::response::Response;
 use crate::spectra::{Band, Input};
 use crate::sweeps::{self, check_points, FigureSettings};
+use crate::units::Units;
+use plotters::prelude::IntoDrawingArea;
+use plotters_canvas::CanvasBackend;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
 
 /// Installs the panic hook once, so that a bug (never user input) still reports its message.
 #[wasm_bindgen(start)]
@@ -130,15 +135,6 @@ impl Car {
     }
 }
 
-/// The data of every figure (3–11) for a car: `settings` may set `points`, `peak_band`,
-/// `rms_band` and `spectrum`; missing keys take the paper's values.
-#[wasm_bindgen]
-pub fn all_figures(params: JsValue, settings: JsValue) -> Result<JsValue, JsValue> {
-    let p = car(params)?;
-    let s = figure_settings(settings)?;
-    to_js(&sweeps::all_figures(&p, &s).map_err(js_error)?)
-}
-
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct PartialSettings {
@@ -146,20 +142,69 @@ struct PartialSettings {
     peak_band: Option<Band>,
     rms_band: Option<Band>,
     spectrum: Option<crate::spectra::PowerLawSpectrum>,
+    units: Option<Units>,
 }
 
-fn figure_settings(settings: JsValue) -> Result<FigureSettings, JsValue> {
+/// Figure settings from a plain object: `points`, `peak_band`, `rms_band`, `spectrum` and
+/// `units` (`"us"` or `"si"`); missing keys take the paper's values.
+fn figure_settings(settings: JsValue) -> Result<(FigureSettings, Units), JsValue> {
     let d = FigureSettings::default();
     if settings.is_undefined() || settings.is_null() {
-        return Ok(d);
+        return Ok((d, Units::Us));
     }
     let s: PartialSettings = from_js("figure settings", settings)?;
-    Ok(FigureSettings {
+    let out = FigureSettings {
         points: s.points.unwrap_or(d.points),
         peak_band: s.peak_band.unwrap_or(d.peak_band),
         rms_band: s.rms_band.unwrap_or(d.rms_band),
         spectrum: s.spectrum.unwrap_or(d.spectrum),
-    })
+    };
+    out.validate().map_err(js_error)?;
+    Ok((out, s.units.unwrap_or_default()))
+}
+
+fn plot(id: &str, params: JsValue, settings: JsValue) -> Result<Plot, JsValue> {
+    let p = car(params)?;
+    let (s, units) = figure_settings(settings)?;
+    figures::figure_plot(id, &p, &s, units).map_err(js_error)
+}
+
+/// Figure `id` ("3" … "11", "10a", "10b") computed and laid out: title, axes, named series,
+/// markers and a text description.
+#[wasm_bindgen]
+pub fn figure(id: &str, params: JsValue, settings: JsValue) -> Result<JsValue, JsValue> {
+    to_js(&plot(id, params, settings)?)
+}
+
+/// Every figure of the study, computed and laid out (what the page shows).
+#[wasm_bindgen]
+pub fn all_figures(params: JsValue, settings: JsValue) -> Result<JsValue, JsValue> {
+    let p = car(params)?;
+    let (s, units) = figure_settings(settings)?;
+    to_js(&figures::all_plots(&p, &s, units).map_err(js_error)?)
+}
+
+/// Computes figure `id` and draws it on `canvas` at the canvas's own pixel size (the page sets
+/// that from its CSS size and the device pixel ratio). Returns {plot, frame}: the plot's data
+/// and where its plotting area landed, for the pointer readout.
+#[wasm_bindgen]
+pub fn draw_figure(
+    canvas: HtmlCanvasElement,
+    id: &str,
+    params: JsValue,
+    settings: JsValue,
+) -> Result<JsValue, JsValue> {
+    let plot = plot(id, params, settings)?;
+    let backend = CanvasBackend::with_canvas_object(canvas)
+        .ok_or_else(|| message_error("canvas: no 2D context"))?;
+    let frame =
+        figures::draw_plot(&backend.into_drawing_area(), &plot).map_err(|e| message_error(&e))?;
+    #[derive(Serialize)]
+    struct Drawn<'a> {
+        plot: &'a Plot,
+        frame: Frame,
+    }
+    to_js(&Drawn { plot: &plot, frame })
 }
 
 /// Figure `id` as an SVG document, drawn by the same code as the canvas figures.
@@ -171,8 +216,6 @@ pub fn figure_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsValue> {
-    let p = car(params)?;
-    let s = figure_settings(settings)?;
     if !(100..=8000).contains(&width) || !(100..=8000).contains(&height) {
         return Err(message_error(
             "size: width and height must be 100–8000 pixels",
@@ -185,8 +228,14 @@ pub fn figure_svg(
             "figure_svg needs a browser page (plotters measures text with its canvas)",
         ));
     }
-    let figs = sweeps::all_figures(&p, &s).map_err(js_error)?;
-    crate::figures::figure_svg(id, &figs, &p, (width, height)).map_err(|e| message_error(&e))
+    let plot = plot(id, params, settings)?;
+    figures::plot_svg(&plot, (width, height)).map_err(|e| message_error(&e))
+}
+
+/// Figure `id`'s series as CSV, in the chosen units.
+#[wasm_bindgen]
+pub fn figure_csv(id: &str, params: JsValue, settings: JsValue) -> Result<String, JsValue> {
+    Ok(figures::plot_csv(&plot(id, params, settings)?))
 }
 
 /// The paper's cyclic optimisation. `objective` is {input, criterion, location, band};

@@ -1,32 +1,86 @@
-//! The paper's Figures 3–11 drawn with plotters, generic over the backend: the same code draws
-//! on a canvas in the page and to SVG natively or in wasm.
+//! The paper's Figures 3–11: each figure's data turned into a [`Plot`] (named series, markers,
+//! axes with units), and one drawing routine for every plot, generic over plotters' backends,
+//! so that the same code draws on a canvas in the page and to SVG natively or in wasm. The
+//! plot's series are also what the page reads out on hover and exports as CSV.
 
-use crate::model::{CarParameters, Location};
+use crate::model::{CarParameters, InputError, Location, Parameter};
 use crate::optimise::Minimum1d;
-use crate::sweeps::{Figures, PeakSweep, RmsSweep};
+use crate::spectra::Input;
+use crate::sweeps::{
+    figure_sweep, input_spectra, peak_sweep, rms_sweep, roughness_curves, transfer_curves,
+    FigureSettings, PeakSweep, RmsSweep,
+};
+use crate::units::{Quantity, Units};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use serde::{Deserialize, Serialize};
 use std::ops::Range;
 
-/// The figures this module draws, by the paper's numbers.
+/// The figures of the paper, by number.
 pub const FIGURE_IDS: [&str; 10] = ["3", "4", "5", "6", "7", "8", "9", "10a", "10b", "11"];
 
 /// Line colours of the paper's three locations: end, centre, transformer.
-const LOCATION_COLOURS: [RGBColor; 3] = [
-    RGBColor(200, 60, 30),
-    RGBColor(30, 90, 200),
-    RGBColor(40, 140, 60),
-];
-/// Colours of the other curves (spectra, peak curves).
-const PALETTE: [RGBColor; 6] = [
-    RGBColor(90, 90, 90),
-    RGBColor(200, 60, 30),
-    RGBColor(30, 90, 200),
-    RGBColor(40, 140, 60),
-    RGBColor(150, 60, 170),
-    RGBColor(190, 130, 20),
+const LOCATION_COLOURS: [[u8; 3]; 3] = [[200, 60, 30], [30, 90, 200], [40, 140, 60]];
+/// Colours of the spectra families.
+const PALETTE: [[u8; 3]; 6] = [
+    [90, 90, 90],
+    [200, 60, 30],
+    [30, 90, 200],
+    [40, 140, 60],
+    [150, 60, 170],
+    [190, 130, 20],
 ];
 const FONT: &str = "sans-serif";
+
+/// One named curve; `None` leaves a gap (a peak that does not exist there, or is unbounded).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Series {
+    pub name: String,
+    pub colour: [u8; 3],
+    /// Line width in pixels at a 640-pixel-wide figure.
+    pub width: f64,
+    /// A thin peak curve drawn under its maximum function.
+    pub faint: bool,
+    pub x: Vec<f64>,
+    pub y: Vec<Option<f64>>,
+}
+
+/// A point marked on a plot (a minimiser).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Marker {
+    pub label: String,
+    pub colour: [u8; 3],
+    pub x: f64,
+    pub y: f64,
+}
+
+/// Everything one figure shows, in display units.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Plot {
+    pub id: String,
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub x_log: bool,
+    pub y_log: bool,
+    pub series: Vec<Series>,
+    pub markers: Vec<Marker>,
+    /// The current value of the swept parameter, drawn as a dashed line.
+    pub current_x: Option<f64>,
+    /// A text alternative: what the figure shows and its main values.
+    pub description: String,
+}
+
+/// Where a plot landed on its drawing area, for mapping the pointer to data coordinates.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Frame {
+    /// Plotting area in pixels: left, top, right, bottom.
+    pub area_px: [i32; 4],
+    pub x_range: [f64; 2],
+    pub y_range: [f64; 2],
+    pub x_log: bool,
+    pub y_log: bool,
+}
 
 /// A drawing failure, as text.
 pub type FigureError = String;
@@ -39,223 +93,17 @@ fn err<E: std::fmt::Display>(e: E) -> FigureError {
 pub fn figure_title(id: &str) -> Option<&'static str> {
     Some(match id {
         "3" => "Fig. 3  Acceleration transfer functions",
-        "4" => "Fig. 4  Peaks vs transformer frequency (sine)",
-        "5" => "Fig. 5  Peaks vs transformer damping (sine)",
-        "6" => "Fig. 6  Peaks vs car damping (sine)",
-        "7" => "Fig. 7  Roughness spectra K·ν^−n",
+        "4" => "Fig. 4  Peaks vs transformer frequency (sine input)",
+        "5" => "Fig. 5  Peaks vs transformer damping (sine input)",
+        "6" => "Fig. 6  Peaks vs car damping (sine input)",
+        "7" => "Fig. 7  Track roughness spectra K·ν^−n",
         "8" => "Fig. 8  Input spectra",
-        "9" => "Fig. 9  Peak output spectral density vs car damping",
+        "9" => "Fig. 9  Peak output spectral density vs car damping (random input)",
         "10a" => "Fig. 10a  rms acceleration vs transformer frequency",
         "10b" => "Fig. 10b  rms acceleration vs transformer damping",
         "11" => "Fig. 11  rms acceleration vs car damping",
         _ => return None,
     })
-}
-
-/// Draws figure `id` of `figs` on `root`; `current` is the car whose values are marked on the
-/// sweep figures.
-pub fn draw_figure<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    id: &str,
-    figs: &Figures,
-    current: &CarParameters,
-) -> Result<(), FigureError> {
-    let title = figure_title(id).ok_or_else(|| format!("no figure {id:?}"))?;
-    root.fill(&WHITE).map_err(err)?;
-    let (w, _) = root.dim_in_pixel();
-    let scale = (w as f64 / 640.0).clamp(0.6, 3.0);
-    let title_font = (FONT, (17.0 * scale) as u32);
-    let area = root.titled(title, title_font).map_err(err)?;
-    match id {
-        "3" => draw_transfer(&area, figs, scale),
-        "4" | "5" | "6" | "9" => {
-            let s = match id {
-                "4" => &figs.fig4,
-                "5" => &figs.fig5,
-                "6" => &figs.fig6,
-                _ => &figs.fig9,
-            };
-            draw_peak_sweep(&area, s, current, scale)
-        }
-        "7" => draw_roughness(&area, figs, scale),
-        "8" => draw_inputs(&area, figs, scale),
-        _ => {
-            let s = match id {
-                "10a" => &figs.fig10a,
-                "10b" => &figs.fig10b,
-                _ => &figs.fig11,
-            };
-            draw_rms_sweep(&area, s, current, scale)
-        }
-    }?;
-    root.present().map_err(err)
-}
-
-/// Draws every figure to an SVG string of the given size in pixels.
-pub fn figure_svg(
-    id: &str,
-    figs: &Figures,
-    current: &CarParameters,
-    size: (u32, u32),
-) -> Result<String, FigureError> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
-        draw_figure(&root, id, figs, current)?;
-    }
-    Ok(svg)
-}
-
-fn y_range(values: impl Iterator<Item = f64>) -> Range<f64> {
-    let hi = values.filter(|v| v.is_finite()).fold(0.0, f64::max);
-    0.0..if hi > 0.0 { hi * 1.08 } else { 1.0 }
-}
-
-fn log_range(values: impl Iterator<Item = f64>) -> Range<f64> {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite() && *v > 0.0)
-        .fold((f64::INFINITY, 0.0f64), |(l, h), v| (l.min(v), h.max(v)));
-    if lo.is_finite() && hi > lo {
-        lo..hi
-    } else {
-        1e-3..1.0
-    }
-}
-
-/// Contiguous runs of defined points, each drawn as its own line.
-fn segments(xs: &[f64], ys: &[Option<f64>]) -> Vec<Vec<(f64, f64)>> {
-    let mut out = vec![Vec::new()];
-    for (&x, y) in xs.iter().zip(ys) {
-        match y {
-            Some(v) if v.is_finite() => out.last_mut().expect("non-empty").push((x, *v)),
-            _ if out.last().is_some_and(|s| !s.is_empty()) => out.push(Vec::new()),
-            _ => {}
-        }
-    }
-    out.retain(|s| !s.is_empty());
-    out
-}
-
-fn draw_transfer<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    figs: &Figures,
-    scale: f64,
-) -> Result<(), FigureError> {
-    let d = &figs.fig3;
-    let x = d.f_hz[0]..*d.f_hz.last().unwrap_or(&1.0);
-    let all = d.end.iter().chain(&d.centre).chain(&d.transformer).copied();
-    let mut chart = chart(area, x, y_range(all), scale)?;
-    mesh(
-        &mut chart,
-        "frequency (Hz)",
-        "acceleration / displacement (g per ft)",
-        scale,
-    )?;
-    for (k, (name, ys)) in [
-        ("car end", &d.end),
-        ("car centre", &d.centre),
-        ("transformer", &d.transformer),
-    ]
-    .into_iter()
-    .enumerate()
-    {
-        let c = LOCATION_COLOURS[k];
-        let pts = d
-            .f_hz
-            .iter()
-            .zip(ys)
-            .filter(|(_, y)| y.is_finite())
-            .map(|(&f, &y)| (f, y));
-        chart
-            .draw_series(LineSeries::new(pts, c.stroke_width(stroke(2.0, scale))))
-            .map_err(err)?
-            .label(name)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
-    }
-    legend(&mut chart, scale)
-}
-
-type Chart<'a, DB> = ChartContext<
-    'a,
-    DB,
-    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
->;
-
-fn chart<'a, DB: DrawingBackend>(
-    area: &'a DrawingArea<DB, Shift>,
-    x: Range<f64>,
-    y: Range<f64>,
-    scale: f64,
-) -> Result<Chart<'a, DB>, FigureError> {
-    ChartBuilder::on(area)
-        .margin((10.0 * scale) as u32)
-        .x_label_area_size((38.0 * scale) as u32)
-        .y_label_area_size((56.0 * scale) as u32)
-        .build_cartesian_2d(x, y)
-        .map_err(err)
-}
-
-fn mesh<'a, DB: DrawingBackend + 'a>(
-    chart: &mut Chart<'a, DB>,
-    x: &str,
-    y: &str,
-    scale: f64,
-) -> Result<(), FigureError> {
-    chart
-        .configure_mesh()
-        .x_desc(x)
-        .y_desc(y)
-        .label_style((FONT, (12.0 * scale) as u32))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(err)
-}
-
-fn legend<'a, DB: DrawingBackend + 'a>(
-    chart: &mut Chart<'a, DB>,
-    scale: f64,
-) -> Result<(), FigureError> {
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font((FONT, (12.0 * scale) as u32))
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(180, 180, 180))
-        .draw()
-        .map_err(err)
-}
-
-fn stroke(px: f64, scale: f64) -> u32 {
-    (px * scale).round().max(1.0) as u32
-}
-
-/// Marks the current value of the swept parameter (dashed vertical line) and each location's
-/// minimiser (a filled circle on its curve).
-fn draw_markers<'a, DB: DrawingBackend + 'a>(
-    chart: &mut Chart<'a, DB>,
-    current_x: f64,
-    minima: &[(usize, Minimum1d)],
-    y_top: f64,
-    scale: f64,
-) -> Result<(), FigureError> {
-    let steps = 40;
-    let dashes = (0..steps).step_by(2).map(|i| {
-        let (a, b) = (i as f64 / steps as f64, (i + 1) as f64 / steps as f64);
-        PathElement::new(
-            vec![(current_x, a * y_top), (current_x, b * y_top)],
-            BLACK.stroke_width(1),
-        )
-    });
-    chart.draw_series(dashes).map_err(err)?;
-    for &(k, m) in minima {
-        if let Some(v) = m.value {
-            let c = LOCATION_COLOURS[k % 3];
-            chart
-                .draw_series([Circle::new((m.x, v), stroke(5.0, scale), c.filled())])
-                .map_err(err)?;
-        }
-    }
-    Ok(())
 }
 
 fn location_name(l: Location) -> String {
@@ -267,197 +115,534 @@ fn location_name(l: Location) -> String {
     }
 }
 
-fn draw_peak_sweep<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    s: &PeakSweep,
-    current: &CarParameters,
-    scale: f64,
-) -> Result<(), FigureError> {
-    let xs = &s.values;
-    let x = xs[0]..*xs.last().unwrap_or(&1.0);
-    let all = s.locations.iter().flat_map(|l| {
-        l.curves
-            .iter()
-            .flat_map(|c| c.value.iter().flatten().copied())
-    });
-    let y = y_range(all);
-    let y_top = y.end;
-    let mut chart = chart(area, x, y, scale)?;
-    let y_desc = match s.input {
-        crate::spectra::Input::Sine => "peak acceleration / displacement (g per ft)",
-        crate::spectra::Input::Random(_) => "peak output spectral density (g²/Hz per unit K)",
+fn axis(label: &str, units: Units, q: Quantity) -> String {
+    match units.symbol(q) {
+        "" => label.to_string(),
+        s => format!("{label} ({s})"),
+    }
+}
+
+fn parameter_axis(p: Parameter, units: Units) -> String {
+    match p {
+        Parameter::Fg => axis("transformer frequency f_g", units, Quantity::Frequency),
+        Parameter::Ng => "transformer damping n_g".into(),
+        Parameter::Ns => "car damping n_s".into(),
+        other => other.label().into(),
+    }
+}
+
+fn scaled(v: &[f64], k: f64) -> Vec<Option<f64>> {
+    v.iter().map(|&y| y.is_finite().then_some(y * k)).collect()
+}
+
+fn fmt(v: Option<f64>) -> String {
+    v.map_or("unbounded".into(), |v| format!("{v:.4}"))
+}
+
+/// Computes figure `id` for the car `p` and lays it out in `units`.
+pub fn figure_plot(
+    id: &str,
+    p: &CarParameters,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    p.validate()?;
+    s.validate()?;
+    let title = figure_title(id)
+        .ok_or_else(|| {
+            InputError::new(
+                "figure",
+                format!(
+                    "no figure {id:?}; the figures are {}",
+                    FIGURE_IDS.join(", ")
+                ),
+            )
+        })?
+        .to_string();
+    let locs = &Location::PAPER;
+    let sweep = |fig: &str| figure_sweep(fig, s.points).expect("a sweep figure");
+    let plot = match id {
+        "3" => {
+            let d = transfer_curves(p, s.peak_band, s.points.max(1501));
+            let k = units.factor(Quantity::TransferFunction);
+            let series = [
+                ("car end", &d.end),
+                ("car centre", &d.centre),
+                ("transformer", &d.transformer),
+            ]
+            .into_iter()
+            .enumerate()
+            .map(|(i, (name, y))| Series {
+                name: name.into(),
+                colour: LOCATION_COLOURS[i],
+                width: 2.0,
+                faint: false,
+                x: d.f_hz.clone(),
+                y: scaled(y, k),
+            })
+            .collect();
+            let description = format!(
+                "Acceleration per unit track displacement against frequency, {}–{} Hz, at the car end, car centre and transformer.",
+                s.peak_band.lo_hz, s.peak_band.hi_hz
+            );
+            Plot {
+                id: id.into(),
+                title,
+                x_label: axis("frequency", units, Quantity::Frequency),
+                y_label: axis(
+                    "acceleration / track displacement",
+                    units,
+                    Quantity::TransferFunction,
+                ),
+                x_log: false,
+                y_log: false,
+                series,
+                markers: vec![],
+                current_x: None,
+                description,
+            }
+        }
+        "4" | "5" | "6" | "9" => {
+            let input = if id == "9" {
+                Input::Random(s.spectrum)
+            } else {
+                Input::Sine
+            };
+            let d = peak_sweep(p, &input, s.peak_band, &sweep(id), locs);
+            peak_plot(id, title, &d, p, units)
+        }
+        "7" => {
+            let d = roughness_curves(s.points);
+            let (kx, ky) = (
+                units.factor(Quantity::SpatialFrequency),
+                units.factor(Quantity::RoughnessPsd),
+            );
+            let x: Vec<f64> = d.nu_cycles_per_ft.iter().map(|v| v * kx).collect();
+            let series = d
+                .slopes
+                .iter()
+                .zip(&d.psd_ft2_per_cycle_per_ft)
+                .enumerate()
+                .map(|(i, (n, c))| Series {
+                    name: format!("n = {n}"),
+                    colour: PALETTE[i % PALETTE.len()],
+                    width: 2.0,
+                    faint: false,
+                    x: x.clone(),
+                    y: scaled(c, ky),
+                })
+                .collect();
+            let wl = units.symbol(Quantity::Length);
+            Plot {
+                id: id.into(),
+                title,
+                x_label: format!(
+                    "spatial frequency ν ({}); wavelength 1/ν ({wl})",
+                    units.symbol(Quantity::SpatialFrequency)
+                ),
+                y_label: axis("roughness PSD, relative", units, Quantity::RoughnessPsd),
+                x_log: true,
+                y_log: true,
+                series,
+                markers: vec![],
+                current_x: None,
+                description: "Roughness spectral density against spatial frequency for slopes n from 2.0 to 4.1 (the range of measured surfaces) and the paper's two inputs, 2.07 and 2.64, all through one point.".into(),
+            }
+        }
+        "8" => {
+            let d = input_spectra(s.peak_band, s.points);
+            let k = units.factor(Quantity::DisplacementPsd);
+            let series = [
+                ("high estimate, n = 2.07", &d.high),
+                ("middle estimate, n = 2.64", &d.middle),
+            ]
+            .into_iter()
+            .enumerate()
+            .map(|(i, (name, y))| Series {
+                name: name.into(),
+                colour: PALETTE[i + 1],
+                width: 2.0,
+                faint: false,
+                x: d.f_hz.clone(),
+                y: scaled(y, k),
+            })
+            .collect();
+            Plot {
+                id: id.into(),
+                title,
+                x_label: axis("frequency", units, Quantity::Frequency),
+                y_label: axis("displacement PSD φ, K = 1", units, Quantity::DisplacementPsd),
+                x_log: true,
+                y_log: true,
+                series,
+                markers: vec![],
+                current_x: None,
+                description: "The paper's two random inputs φ(f) = K f^−n against frequency: the high estimate n = 2.07 and the middle estimate n = 2.64.".into(),
+            }
+        }
+        _ => {
+            let d = rms_sweep(p, &s.spectrum, s.rms_band, &sweep(id), locs);
+            rms_plot(id, title, &d, p, units)
+        }
     };
-    mesh(&mut chart, s.sweep.parameter.label(), y_desc, scale)?;
-    let mut minima = Vec::new();
-    for (k, l) in s.locations.iter().enumerate() {
-        let c = LOCATION_COLOURS[k % 3];
-        for curve in l.curves.iter().filter(|c| !c.at_band_edge) {
-            for seg in segments(xs, &curve.value) {
+    Ok(plot)
+}
+
+fn minimiser_marker(loc: Location, m: &Minimum1d, k: f64, colour: [u8; 3]) -> Option<Marker> {
+    m.value.map(|v| Marker {
+        label: format!("{} minimum", location_name(loc)),
+        colour,
+        x: m.x,
+        y: v * k,
+    })
+}
+
+fn peak_plot(id: &str, title: String, d: &PeakSweep, p: &CarParameters, units: Units) -> Plot {
+    let (q, what) = match d.input {
+        Input::Sine => (
+            Quantity::TransferFunction,
+            "peak acceleration / track displacement",
+        ),
+        Input::Random(_) => (Quantity::OutputPsdPerK, "peak output spectral density"),
+    };
+    let k = units.factor(q);
+    let mut series = Vec::new();
+    let mut markers = Vec::new();
+    let mut summary = Vec::new();
+    for (i, l) in d.locations.iter().enumerate() {
+        let colour = LOCATION_COLOURS[i % 3];
+        for c in l.curves.iter().filter(|c| !c.at_band_edge) {
+            series.push(Series {
+                name: format!(
+                    "{} peak near {:.1} Hz",
+                    location_name(l.location),
+                    c.near_hz
+                ),
+                colour,
+                width: 1.0,
+                faint: true,
+                x: d.values.clone(),
+                y: c.value.iter().map(|v| v.map(|v| v * k)).collect(),
+            });
+        }
+        series.push(Series {
+            name: format!("{} maximum function", location_name(l.location)),
+            colour,
+            width: 3.0,
+            faint: false,
+            x: d.values.clone(),
+            y: l.maximum.iter().map(|v| v.map(|v| v * k)).collect(),
+        });
+        markers.extend(minimiser_marker(l.location, &l.minimum, k, colour));
+        summary.push(format!(
+            "{}: minimum {} at {} = {:.4}",
+            location_name(l.location),
+            fmt(l.minimum.value.map(|v| v * k)),
+            d.sweep.parameter.key(),
+            l.minimum.x
+        ));
+    }
+    Plot {
+        id: id.into(),
+        title,
+        x_label: parameter_axis(d.sweep.parameter, units),
+        y_label: axis(what, units, q),
+        x_log: false,
+        y_log: false,
+        series,
+        markers,
+        current_x: Some(d.sweep.parameter.get(p)),
+        description: format!(
+            "Every peak of the response (thin) and the maximum function (thick) at the car end, centre and transformer against {}. {}.",
+            d.sweep.parameter.label(),
+            summary.join("; ")
+        ),
+    }
+}
+
+fn rms_plot(id: &str, title: String, d: &RmsSweep, p: &CarParameters, units: Units) -> Plot {
+    let k = units.factor(Quantity::RmsPerRootK);
+    let mut series = Vec::new();
+    let mut markers = Vec::new();
+    let mut summary = Vec::new();
+    for (i, l) in d.locations.iter().enumerate() {
+        let colour = LOCATION_COLOURS[i % 3];
+        series.push(Series {
+            name: location_name(l.location),
+            colour,
+            width: 2.5,
+            faint: false,
+            x: d.values.clone(),
+            y: l.rms_g.iter().map(|v| v.map(|v| v * k)).collect(),
+        });
+        markers.extend(minimiser_marker(l.location, &l.minimum, k, colour));
+        summary.push(format!(
+            "{}: minimum {} at {} = {:.4}",
+            location_name(l.location),
+            fmt(l.minimum.value.map(|v| v * k)),
+            d.sweep.parameter.key(),
+            l.minimum.x
+        ));
+    }
+    Plot {
+        id: id.into(),
+        title,
+        x_label: parameter_axis(d.sweep.parameter, units),
+        y_label: axis("rms acceleration", units, Quantity::RmsPerRootK),
+        x_log: false,
+        y_log: false,
+        series,
+        markers,
+        current_x: Some(d.sweep.parameter.get(p)),
+        description: format!(
+            "rms acceleration over {}–{} Hz for random input n = {} at the car end, centre and transformer against {}. {}.",
+            d.band.lo_hz,
+            d.band.hi_hz,
+            d.spectrum.n,
+            d.sweep.parameter.label(),
+            summary.join("; ")
+        ),
+    }
+}
+
+fn data_range(values: impl Iterator<Item = f64>, log: bool) -> Range<f64> {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite() && (!log || *v > 0.0))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+            (l.min(v), h.max(v))
+        });
+    match (lo.is_finite() && hi > lo, log) {
+        (true, true) => lo..hi,
+        (true, false) => lo..hi,
+        (false, true) => 1e-3..1.0,
+        (false, false) => 0.0..1.0,
+    }
+}
+
+fn rgb(c: [u8; 3]) -> RGBColor {
+    RGBColor(c[0], c[1], c[2])
+}
+
+/// Contiguous runs of defined points, each drawn as its own line.
+fn segments(xs: &[f64], ys: &[Option<f64>], log_y: bool) -> Vec<Vec<(f64, f64)>> {
+    let mut out = vec![Vec::new()];
+    for (&x, y) in xs.iter().zip(ys) {
+        match y {
+            Some(v) if v.is_finite() && (!log_y || *v > 0.0) => {
+                out.last_mut().expect("non-empty").push((x, *v))
+            }
+            _ if out.last().is_some_and(|s| !s.is_empty()) => out.push(Vec::new()),
+            _ => {}
+        }
+    }
+    out.retain(|s| !s.is_empty());
+    out
+}
+
+/// Draws `plot` on `root` and tells where its plotting area landed.
+pub fn draw_plot<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    plot: &Plot,
+) -> Result<Frame, FigureError> {
+    root.fill(&WHITE).map_err(err)?;
+    let (w, _) = root.dim_in_pixel();
+    let scale = (w as f64 / 640.0).clamp(0.5, 4.0);
+    let px = |v: f64| (v * scale).round().max(1.0) as u32;
+    let area = root.titled(&plot.title, (FONT, px(16.0))).map_err(err)?;
+    let x = data_range(
+        plot.series.iter().flat_map(|s| s.x.iter().copied()),
+        plot.x_log,
+    );
+    let y_values = plot
+        .series
+        .iter()
+        .flat_map(|s| s.y.iter().flatten().copied());
+    let mut y = data_range(y_values.chain(plot.markers.iter().map(|m| m.y)), plot.y_log);
+    if !plot.y_log {
+        // Near zero damping a peak grows without bound: keep the minima readable by showing up
+        // to three times the highest marked minimum (curves above are clipped).
+        let marked = plot.markers.iter().map(|m| m.y).fold(0.0, f64::max);
+        let top = if marked > 0.0 {
+            y.end.min(3.0 * marked)
+        } else {
+            y.end
+        };
+        let bottom = y.start.min(0.0);
+        y = bottom..top + 0.06 * (top - bottom);
+    }
+    let frame = Frame {
+        area_px: [0; 4],
+        x_range: [x.start, x.end],
+        y_range: [y.start, y.end],
+        x_log: plot.x_log,
+        y_log: plot.y_log,
+    };
+    let mut builder = ChartBuilder::on(&area);
+    builder
+        .margin(px(10.0))
+        .x_label_area_size(px(40.0))
+        .y_label_area_size(px(if plot.y_log { 66.0 } else { 58.0 }));
+    let label_style = (FONT, px(12.0));
+    macro_rules! draw_on {
+        ($chart:expr) => {{
+            let mut chart = $chart;
+            let mut mesh = chart.configure_mesh();
+            mesh.x_desc(plot.x_label.as_str())
+                .y_desc(plot.y_label.as_str())
+                .label_style(label_style)
+                .axis_desc_style((FONT, px(13.0)))
+                .light_line_style(RGBColor(236, 236, 236));
+            if plot.y_log {
+                mesh.y_label_formatter(&|v| format!("{v:.0e}"));
+            }
+            if plot.x_log {
+                mesh.x_label_formatter(&|v| format!("{v}"));
+            }
+            mesh.draw().map_err(err)?;
+            for s in &plot.series {
+                let c = rgb(s.colour);
+                let style = if s.faint {
+                    c.mix(0.55).stroke_width(px(s.width))
+                } else {
+                    c.stroke_width(px(s.width))
+                };
+                let mut labelled = s.faint;
+                for seg in segments(&s.x, &s.y, plot.y_log) {
+                    let drawn = chart
+                        .draw_series(LineSeries::new(seg, style))
+                        .map_err(err)?;
+                    if !labelled {
+                        let legend_style = c.stroke_width(px(s.width));
+                        drawn.label(s.name.clone()).legend(move |(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 18, y)], legend_style)
+                        });
+                        labelled = true;
+                    }
+                }
+            }
+            if let Some(cx) = plot.current_x {
+                let (y0, y1) = (frame.y_range[0], frame.y_range[1]);
+                let dashes = (0..40).step_by(2).map(|i| {
+                    let (a, b) = (i as f64 / 40.0, (i + 1) as f64 / 40.0);
+                    PathElement::new(
+                        vec![(cx, y0 + a * (y1 - y0)), (cx, y0 + b * (y1 - y0))],
+                        BLACK.stroke_width(px(1.0)),
+                    )
+                });
+                chart.draw_series(dashes).map_err(err)?;
+            }
+            for m in &plot.markers {
                 chart
-                    .draw_series(LineSeries::new(
-                        seg,
-                        c.mix(0.45).stroke_width(stroke(1.0, scale)),
-                    ))
+                    .draw_series([Circle::new((m.x, m.y), px(5.0), rgb(m.colour).filled())])
                     .map_err(err)?;
             }
-        }
-        let mut first = true;
-        for seg in segments(xs, &l.maximum) {
-            let series = chart
-                .draw_series(LineSeries::new(seg, c.stroke_width(stroke(3.0, scale))))
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .label_font((FONT, px(12.0)))
+                .background_style(WHITE.mix(0.85))
+                .border_style(RGBColor(180, 180, 180))
+                .draw()
                 .map_err(err)?;
-            if first {
-                series
-                    .label(format!("{} maximum function", location_name(l.location)))
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(3))
-                    });
-                first = false;
+            let (xr, yr) = chart.plotting_area().get_pixel_range();
+            Frame {
+                area_px: [xr.start, yr.start, xr.end, yr.end],
+                ..frame
+            }
+        }};
+    }
+    let frame = match (plot.x_log, plot.y_log) {
+        (false, false) => draw_on!(builder.build_cartesian_2d(x, y).map_err(err)?),
+        (true, true) => draw_on!(builder
+            .build_cartesian_2d(x.log_scale(), y.log_scale())
+            .map_err(err)?),
+        (false, true) => draw_on!(builder.build_cartesian_2d(x, y.log_scale()).map_err(err)?),
+        (true, false) => draw_on!(builder.build_cartesian_2d(x.log_scale(), y).map_err(err)?),
+    };
+    root.present().map_err(err)?;
+    Ok(frame)
+}
+
+/// A plot as an SVG document of the given size in pixels.
+pub fn plot_svg(plot: &Plot, size: (u32, u32)) -> Result<String, FigureError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        draw_plot(&root, plot)?;
+    }
+    Ok(svg)
+}
+
+/// A plot's series as CSV: the x column, then one column per series (empty where undefined).
+/// Every series of a plot shares its x values.
+pub fn plot_csv(plot: &Plot) -> String {
+    let quote = |s: &str| format!("\"{}\"", s.replace('"', "\"\""));
+    let mut out = quote(&plot.x_label);
+    for s in &plot.series {
+        out.push(',');
+        out += &quote(&format!("{} [{}]", s.name, plot.y_label));
+    }
+    out.push('\n');
+    let n = plot.series.first().map_or(0, |s| s.x.len());
+    for i in 0..n {
+        out += &format!("{}", plot.series[0].x[i]);
+        for s in &plot.series {
+            out.push(',');
+            if let Some(v) = s.y.get(i).copied().flatten() {
+                out += &format!("{v}");
             }
         }
-        minima.push((k, l.minimum));
+        out.push('\n');
     }
-    let current_x = s.sweep.parameter.get(current);
-    draw_markers(&mut chart, current_x, &minima, y_top, scale)?;
-    legend(&mut chart, scale)
+    out
 }
 
-fn draw_rms_sweep<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    s: &RmsSweep,
-    current: &CarParameters,
-    scale: f64,
-) -> Result<(), FigureError> {
-    let xs = &s.values;
-    let x = xs[0]..*xs.last().unwrap_or(&1.0);
-    let y = y_range(
-        s.locations
-            .iter()
-            .flat_map(|l| l.rms_g.iter().flatten().copied()),
-    );
-    let y_top = y.end;
-    let mut chart = chart(area, x, y, scale)?;
-    mesh(
-        &mut chart,
-        s.sweep.parameter.label(),
-        "rms acceleration (g per unit K^½)",
-        scale,
-    )?;
-    let mut minima = Vec::new();
-    for (k, l) in s.locations.iter().enumerate() {
-        let c = LOCATION_COLOURS[k % 3];
-        let mut first = true;
-        for seg in segments(xs, &l.rms_g) {
-            let series = chart
-                .draw_series(LineSeries::new(seg, c.stroke_width(stroke(2.5, scale))))
-                .map_err(err)?;
-            if first {
-                series
-                    .label(location_name(l.location))
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(3))
-                    });
-                first = false;
-            }
-        }
-        minima.push((k, l.minimum));
-    }
-    draw_markers(
-        &mut chart,
-        s.sweep.parameter.get(current),
-        &minima,
-        y_top,
-        scale,
-    )?;
-    legend(&mut chart, scale)
-}
-
-fn draw_log_curves<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    xs: &[f64],
-    curves: &[(String, &[f64])],
-    x_desc: &str,
-    y_desc: &str,
-    scale: f64,
-) -> Result<(), FigureError> {
-    let x = log_range(xs.iter().copied());
-    let y = log_range(curves.iter().flat_map(|(_, c)| c.iter().copied()));
-    let mut chart = ChartBuilder::on(area)
-        .margin((10.0 * scale) as u32)
-        .x_label_area_size((38.0 * scale) as u32)
-        .y_label_area_size((64.0 * scale) as u32)
-        .build_cartesian_2d(x.log_scale(), y.log_scale())
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc(x_desc)
-        .y_desc(y_desc)
-        .label_style((FONT, (12.0 * scale) as u32))
-        .y_label_formatter(&|v| format!("{v:.0e}"))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(err)?;
-    for (k, (name, ys)) in curves.iter().enumerate() {
-        let c = PALETTE[k % PALETTE.len()];
-        let pts = xs
-            .iter()
-            .zip(ys.iter())
-            .filter(|(_, y)| y.is_finite() && **y > 0.0)
-            .map(|(&a, &b)| (a, b));
-        chart
-            .draw_series(LineSeries::new(pts, c.stroke_width(stroke(2.0, scale))))
-            .map_err(err)?
-            .label(name.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font((FONT, (12.0 * scale) as u32))
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(180, 180, 180))
-        .draw()
-        .map_err(err)
-}
-
-fn draw_roughness<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    figs: &Figures,
-    scale: f64,
-) -> Result<(), FigureError> {
-    let d = &figs.fig7;
-    let curves: Vec<(String, &[f64])> = d
-        .slopes
+/// Every figure of the study for one car, laid out in `units`.
+pub fn all_plots(
+    p: &CarParameters,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Vec<Plot>, InputError> {
+    FIGURE_IDS
         .iter()
-        .zip(&d.psd_ft2_per_cycle_per_ft)
-        .map(|(n, c)| (format!("n = {n}"), c.as_slice()))
-        .collect();
-    draw_log_curves(
-        area,
-        &d.nu_cycles_per_ft,
-        &curves,
-        "spatial frequency ν (cycles/ft); wavelength = 1/ν ft",
-        "roughness PSD (ft² per cycle/ft, relative)",
-        scale,
-    )
+        .map(|id| figure_plot(id, p, s, units))
+        .collect()
 }
 
-fn draw_inputs<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    figs: &Figures,
-    scale: f64,
-) -> Result<(), FigureError> {
-    let d = &figs.fig8;
-    let curves = vec![
-        ("high estimate, n = 2.07".to_string(), d.high.as_slice()),
-        ("middle estimate, n = 2.64".to_string(), d.middle.as_slice()),
-    ];
-    draw_log_curves(
-        area,
-        &d.f_hz,
-        &curves,
-        "frequency (Hz)",
-        "displacement PSD φ (ft²/Hz, K = 1)",
-        scale,
-    )
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_and_units_follow_the_plot() {
+        let s = FigureSettings {
+            points: 21,
+            ..FigureSettings::default()
+        };
+        let us = figure_plot("3", &CarParameters::PAPER, &s, Units::Us).unwrap();
+        let si = figure_plot("3", &CarParameters::PAPER, &s, Units::Si).unwrap();
+        assert!(us.y_label.contains("g per ft") && si.y_label.contains("g per m"));
+        let (a, b) = (us.series[0].y[500].unwrap(), si.series[0].y[500].unwrap());
+        assert!((b * crate::units::M_PER_FT - a).abs() < 1e-12);
+        let csv = plot_csv(&us);
+        assert_eq!(csv.lines().count(), 1 + us.series[0].x.len());
+        assert!(csv.starts_with("\"frequency (Hz)\",\"car end [acceleration"));
+        assert!(figure_plot("12", &CarParameters::PAPER, &s, Units::Us).is_err());
+    }
+
+    #[test]
+    fn svg_draws_every_figure() {
+        let s = FigureSettings {
+            points: 21,
+            ..FigureSettings::default()
+        };
+        for plot in all_plots(&CarParameters::PAPER, &s, Units::Us).unwrap() {
+            let svg = plot_svg(&plot, (640, 400)).unwrap();
+            assert!(
+                svg.contains(&plot.title.replace('&', "&amp;")[..8]) && svg.contains("<polyline"),
+                "{}",
+                plot.id
+            );
+        }
+    }
 }

@@ -12,3 +12,4 @@ pub mod reproduce;
 pub mod response;
 pub mod spectra;
 pub mod sweeps;
+pub mod units;

@@ -2,14 +2,15 @@
 //! Car flags are in the paper's US units; left out, they take the paper's values.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use railcar::figures::{figure_svg, FIGURE_IDS};
+use railcar::figures::{figure_plot, plot_csv, plot_svg};
 use railcar::metrics::{peaks, rms_acceleration, Peak};
 use railcar::model::{CarParameters, InputError, Location, Parameter};
 use railcar::optimise::{cyclic_optimise, Bounds, Criterion, Objective};
 use railcar::reproduce::reproduce_paper;
 use railcar::response::Response;
 use railcar::spectra::{Band, Input, PowerLawSpectrum};
-use railcar::sweeps::{all_figures, check_points, transfer_curves, FigureSettings};
+use railcar::sweeps::{check_points, transfer_curves, FigureSettings};
+use railcar::units::Units;
 use serde_json::json;
 use std::process::ExitCode;
 
@@ -81,6 +82,12 @@ impl CarFlags {
 enum InputKind {
     Sine,
     Random,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum UnitsArg {
+    Us,
+    Si,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -170,6 +177,15 @@ enum Command {
         width: u32,
         #[arg(long, default_value_t = 500)]
         height: u32,
+        /// Values per sweep
+        #[arg(long, default_value_t = 201)]
+        points: usize,
+        /// Display units
+        #[arg(long, value_enum, default_value = "us")]
+        units: UnitsArg,
+        /// Write the figure's data as CSV instead of SVG
+        #[arg(long)]
+        csv: bool,
     },
 }
 
@@ -313,18 +329,30 @@ fn run(cli: &Cli) -> Result<String, String> {
             }
             Ok(out)
         }
-        Command::Figure { id, width, height } => {
-            if !FIGURE_IDS.contains(&id.as_str()) {
-                return Err(format!(
-                    "figure: {id:?} is not one of {}",
-                    FIGURE_IDS.join(", ")
-                ));
-            }
+        Command::Figure {
+            id,
+            width,
+            height,
+            points,
+            units,
+            csv,
+        } => {
             if !(200..=4000).contains(width) || !(150..=4000).contains(height) {
                 return Err("figure: --width must be 200–4000 and --height 150–4000 pixels".into());
             }
-            let figs = all_figures(&p, &FigureSettings::default()).map_err(|e| e.to_string())?;
-            figure_svg(id, &figs, &p, (*width, *height))
+            let units = match units {
+                UnitsArg::Us => Units::Us,
+                UnitsArg::Si => Units::Si,
+            };
+            let settings = FigureSettings {
+                points: *points,
+                ..FigureSettings::default()
+            };
+            let plot = figure_plot(id, &p, &settings, units).map_err(|e| e.to_string())?;
+            if *csv {
+                return Ok(plot_csv(&plot));
+            }
+            plot_svg(&plot, (*width, *height))
         }
     }
 }

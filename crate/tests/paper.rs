@@ -7,8 +7,9 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 use railcar::model::{CarParameters, Location, Parameter};
 use railcar::optimise::{cyclic_optimise, Bounds, Criterion, Objective};
 use railcar::reproduce::reproduce_paper;
+use railcar::spectra::Band;
 use railcar::spectra::{Input, PowerLawSpectrum};
-use railcar::sweeps::{all_figures, FigureSettings};
+use railcar::sweeps::{figure_sweep, peak_sweep, rms_sweep};
 
 #[test]
 fn every_published_value_is_reproduced_within_its_tolerance() {
@@ -128,11 +129,14 @@ fn cyclic_procedure_never_worsens_and_reports_its_history() {
 
 #[test]
 fn figure_sweeps_agree_with_the_optimiser_and_the_paper() {
-    let s = FigureSettings {
-        points: 61,
-        ..FigureSettings::default()
-    };
-    let f = all_figures(&CarParameters::PAPER, &s).unwrap();
+    let p = CarParameters::PAPER;
+    let (locs, high) = (&Location::PAPER, PowerLawSpectrum::HIGH);
+    let sweep = |id: &str| figure_sweep(id, 61).unwrap();
+    let fig4 = peak_sweep(&p, &Input::Sine, Band::PEAKS, &sweep("4"), locs);
+    let fig5 = peak_sweep(&p, &Input::Sine, Band::PEAKS, &sweep("5"), locs);
+    let fig6 = peak_sweep(&p, &Input::Sine, Band::PEAKS, &sweep("6"), locs);
+    let fig9 = peak_sweep(&p, &Input::Random(high), Band::PEAKS, &sweep("9"), locs);
+    let fig11 = rms_sweep(&p, &high, Band::RMS, &sweep("11"), locs);
     // Fig. 6 marks Table I's sine minimisers; Fig. 9 the high-estimate ones; Fig. 11 Table II's.
     let mins = |l: &[f64], got: Vec<f64>, tol: f64| {
         for (a, b) in l.iter().zip(got) {
@@ -141,22 +145,22 @@ fn figure_sweeps_agree_with_the_optimiser_and_the_paper() {
     };
     mins(
         &[0.057, 0.114, 0.047],
-        f.fig6.locations.iter().map(|l| l.minimum.x).collect(),
+        fig6.locations.iter().map(|l| l.minimum.x).collect(),
         0.005,
     );
     mins(
         &[0.20, 0.35, 0.17],
-        f.fig9.locations.iter().map(|l| l.minimum.x).collect(),
+        fig9.locations.iter().map(|l| l.minimum.x).collect(),
         0.01,
     );
     mins(
         &[0.09, 0.175, 0.10],
-        f.fig11.locations.iter().map(|l| l.minimum.x).collect(),
+        fig11.locations.iter().map(|l| l.minimum.x).collect(),
         0.01,
     );
     // The maximum function is the upper envelope of the peak curves, and near 1, 4.5 and 5.5 Hz
     // there are peak curves at both car locations (Fig. 4).
-    for sweep in [&f.fig4, &f.fig5, &f.fig6, &f.fig9] {
+    for sweep in [&fig4, &fig5, &fig6, &fig9] {
         for l in &sweep.locations {
             for i in 0..sweep.values.len() {
                 let top = l
@@ -168,7 +172,7 @@ fn figure_sweeps_agree_with_the_optimiser_and_the_paper() {
             }
         }
     }
-    for l in &f.fig4.locations[..2] {
+    for l in &fig4.locations[..2] {
         for near in [1.0, 4.5, 5.5] {
             assert!(
                 l.curves.iter().any(|c| (c.near_hz - near).abs() < 0.35),
@@ -179,6 +183,6 @@ fn figure_sweeps_agree_with_the_optimiser_and_the_paper() {
     }
     // The centre's maximum function is nearly flat in f_g (the 1 Hz peak dominates).
     assert!(
-        f.fig4.locations[1].minimum.flat_range[1] - f.fig4.locations[1].minimum.flat_range[0] > 0.2
+        fig4.locations[1].minimum.flat_range[1] - fig4.locations[1].minimum.flat_range[0] > 0.2
     );
 }

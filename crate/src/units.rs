@@ -1,0 +1,107 @@
+//! Display units: the paper's US customary units or SI. The core computes in lb, ft and Hz;
+//! these factors convert a quantity for display and export only.
+
+use serde::{Deserialize, Serialize};
+
+/// Metres per foot.
+pub const M_PER_FT: f64 = 0.3048;
+/// Kilograms per pound (mass).
+pub const KG_PER_LB: f64 = 0.453_592_37;
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Units {
+    /// lb, ft, g per ft: the paper's.
+    #[default]
+    Us,
+    /// kg, m, g per m.
+    Si,
+}
+
+/// The kinds of quantity the figures and fields show.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Quantity {
+    /// Frequency, Hz (the same in both).
+    Frequency,
+    /// A damping ratio (dimensionless).
+    Ratio,
+    /// Weight: lb or kg.
+    Weight,
+    /// Length: ft or m.
+    Length,
+    /// Acceleration per unit track displacement: g/ft or g/m.
+    TransferFunction,
+    /// Output spectral density per unit roughness level K: g²/Hz per ft²·Hz^(n−1), or per m².
+    OutputPsdPerK,
+    /// rms acceleration per unit K^½.
+    RmsPerRootK,
+    /// Displacement spectral density in time: ft²/Hz or m²/Hz.
+    DisplacementPsd,
+    /// Spatial frequency: cycles/ft or cycles/m.
+    SpatialFrequency,
+    /// Roughness spectral density over spatial frequency: ft²/(cycle/ft) or m²/(cycle/m).
+    RoughnessPsd,
+}
+
+impl Units {
+    /// Multiplies a value in the paper's units into these units.
+    pub fn factor(self, q: Quantity) -> f64 {
+        if self == Units::Us {
+            return 1.0;
+        }
+        match q {
+            Quantity::Frequency | Quantity::Ratio => 1.0,
+            Quantity::Weight => KG_PER_LB,
+            Quantity::Length => M_PER_FT,
+            Quantity::TransferFunction => 1.0 / M_PER_FT,
+            // The same physical level is K_SI = K_US · 0.3048², so a value per unit K scales
+            // by 1/0.3048² (and per unit K^½ by 1/0.3048).
+            Quantity::OutputPsdPerK => 1.0 / (M_PER_FT * M_PER_FT),
+            Quantity::RmsPerRootK => 1.0 / M_PER_FT,
+            Quantity::DisplacementPsd => M_PER_FT * M_PER_FT,
+            Quantity::SpatialFrequency => 1.0 / M_PER_FT,
+            Quantity::RoughnessPsd => M_PER_FT.powi(3),
+        }
+    }
+
+    /// The unit's symbol.
+    pub fn symbol(self, q: Quantity) -> &'static str {
+        let si = self == Units::Si;
+        match q {
+            Quantity::Frequency => "Hz",
+            Quantity::Ratio => "",
+            Quantity::Weight if si => "kg",
+            Quantity::Weight => "lb",
+            Quantity::Length if si => "m",
+            Quantity::Length => "ft",
+            Quantity::TransferFunction if si => "g per m",
+            Quantity::TransferFunction => "g per ft",
+            Quantity::OutputPsdPerK if si => "g²/Hz per unit K in m²·Hz^(n−1)",
+            Quantity::OutputPsdPerK => "g²/Hz per unit K in ft²·Hz^(n−1)",
+            Quantity::RmsPerRootK if si => "g per unit K^½, K in m²·Hz^(n−1)",
+            Quantity::RmsPerRootK => "g per unit K^½, K in ft²·Hz^(n−1)",
+            Quantity::DisplacementPsd if si => "m²/Hz",
+            Quantity::DisplacementPsd => "ft²/Hz",
+            Quantity::SpatialFrequency if si => "cycles/m",
+            Quantity::SpatialFrequency => "cycles/ft",
+            Quantity::RoughnessPsd if si => "m² per cycle/m",
+            Quantity::RoughnessPsd => "ft² per cycle/ft",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn si_factors_are_consistent() {
+        // 1 g per ft of displacement is 1/0.3048 g per m; 13,000 lb is 5,896.7 kg.
+        assert!((Units::Si.factor(Quantity::TransferFunction) - 3.280_839_895).abs() < 1e-9);
+        assert!((13_000.0 * Units::Si.factor(Quantity::Weight) - 5_896.701).abs() < 1e-3);
+        // rms per K^½ squared is the PSD per K factor.
+        let r = Units::Si.factor(Quantity::RmsPerRootK);
+        assert!((r * r - Units::Si.factor(Quantity::OutputPsdPerK)).abs() < 1e-12);
+        assert_eq!(Units::Us.factor(Quantity::RoughnessPsd), 1.0);
+    }
+}
