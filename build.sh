@@ -12,7 +12,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 ROOT="$PWD"
 
 WASM_TARGET=wasm32-unknown-unknown
-WASM_ARTIFACT="target/$WASM_TARGET/release/railcar.wasm"
+WASM_ARTIFACT="target/$WASM_TARGET/wasm-release/railcar.wasm"
 DIST=dist
 PORT="${PORT:-8000}"
 # Features rustc (>= 1.82) enables by default for wasm32-unknown-unknown; wasm-opt must be told about
@@ -166,20 +166,54 @@ console.log('    ' + 'total'.padEnd(36) + kib(raw) + kib(gz));
 EOF
 }
 
+# dist/railcar.html: esbuild bundles www/standalone.js (app + wasm-bindgen glue) with the wasm as
+# base64; the CSS and the script are inlined and allowed by their hashes in the page's CSP.
+build_standalone() {
+    node --input-type=module - "$DIST" <<'JS'
+import { readFileSync, unlinkSync, writeFileSync } from 'node:fs';
+import { createHash } from 'node:crypto';
+import { build } from 'esbuild';
+const dist = process.argv[2];
+const wasm = readFileSync(`${dist}/railcar_bg.wasm`).toString('base64');
+const out = await build({
+  // From dist/, where ../railcar.js (the wasm-bindgen glue) sits beside the copied app.
+  entryPoints: [`${dist}/www/standalone.js`], bundle: true, format: 'iife', minify: true, write: false,
+  define: { RAILCAR_WASM_BASE64: JSON.stringify(wasm) }, logLevel: 'error',
+});
+const js = out.outputFiles[0].text.replaceAll('</script', '<\\/script');
+const css = readFileSync('www/style.css', 'utf8');
+const hash = (s) => `'sha256-${createHash('sha256').update(s).digest('base64')}'`;
+const csp = `default-src 'none'; script-src ${hash(js)} 'wasm-unsafe-eval'; style-src ${hash(css)}; style-src-attr 'unsafe-inline'; ` +
+  `img-src data: blob:; object-src 'none'; base-uri 'none'; form-action 'none'`;
+let html = readFileSync('index.html', 'utf8');
+const swap = (from, to) => {
+  if (!html.includes(from)) throw new Error(`index.html lacks ${from}`);
+  html = html.replace(from, () => to);
+};
+swap(/<meta http-equiv="Content-Security-Policy" content="[^"]*">/.exec(html)[0],
+  `<meta http-equiv="Content-Security-Policy" content="${csp}">`);
+swap('<link rel="stylesheet" href="www/style.css">', `<style>${css}</style>`);
+swap('<script type="module" src="www/main.js"></script>', '');
+swap('</body>', `<script>${js}</script>\n</body>`);
+writeFileSync(`${dist}/railcar.html`, html);
+unlinkSync(`${dist}/www/standalone.js`);
+JS
+}
+
 cmd_build() {
     ensure_wasm_target
     ensure_wasm_bindgen
     ensure_npm_deps
 
     log "cargo build (wasm, release)"
-    cargo build -p railcar --lib --release --target "$WASM_TARGET" --no-default-features
+    cargo build -p railcar --lib --profile wasm-release --target "$WASM_TARGET" --no-default-features
 
     log "wasm-bindgen $("$WASM_BINDGEN" --version | cut -d' ' -f2) → $DIST/"
     rm -rf "$DIST"
     "$WASM_BINDGEN" --target web --no-typescript --out-dir "$DIST" --out-name railcar "$WASM_ARTIFACT"
 
-    log "wasm-opt -O3"
-    node_modules/.bin/wasm-opt -O3 "${WASM_OPT_FEATURES[@]}" --strip-debug --strip-producers \
+    log "wasm-opt -Oz"
+    node_modules/.bin/wasm-opt -Oz "${WASM_OPT_FEATURES[@]}" --strip-debug --strip-producers \
         "$DIST/railcar_bg.wasm" -o "$DIST/railcar_bg.opt.wasm"
     mv "$DIST/railcar_bg.opt.wasm" "$DIST/railcar_bg.wasm"
 
@@ -191,8 +225,13 @@ cmd_build() {
     " || die "optimised $DIST/railcar_bg.wasm does not instantiate in node"
 
     log "copying static files"
-    if [ -f index.html ]; then cp index.html "$DIST/"; fi
-    if [ -d www ]; then cp -r www "$DIST/"; fi
+    cp index.html "$DIST/"
+    mkdir -p "$DIST/www"
+    cp www/main.js www/app.js www/style.css www/standalone.js "$DIST/www/"
+    cp www/sw.js "$DIST/sw.js"   # at the root, so that its scope is the whole app
+
+    log "self-contained $DIST/railcar.html (wasm, JavaScript and CSS inlined, opens from file://)"
+    build_standalone
 
     log "sizes ($DIST/)"
     print_sizes

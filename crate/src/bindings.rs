@@ -15,6 +15,7 @@ use plotters_canvas::CanvasBackend;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 /// Installs the panic hook once, so that a bug (never user input) still reports its message.
@@ -31,12 +32,32 @@ fn message_error(message: &str) -> JsValue {
     JsError::new(message).into()
 }
 
-/// A plain object to `T`, through a JSON value so that unknown keys are refused (serde-wasm-bindgen
-/// reads only the fields it knows).
-fn from_js<T: DeserializeOwned>(what: &str, v: JsValue) -> Result<T, JsValue> {
-    let fail = |e: &dyn std::fmt::Display| message_error(&format!("{what}: {e}"));
-    let json: serde_json::Value = serde_wasm_bindgen::from_value(v).map_err(|e| fail(&e))?;
-    serde_json::from_value(json).map_err(|e| fail(&e))
+/// A plain object to `T`, refusing unknown keys at any depth (serde-wasm-bindgen reads only the
+/// fields it knows, so the keys are compared with those of the value read, written back).
+fn from_js<T: DeserializeOwned + Serialize>(what: &str, v: JsValue) -> Result<T, JsValue> {
+    let t: T = serde_wasm_bindgen::from_value(v.clone()).map_err(|e| message_error(&format!("{what}: {e}")))?;
+    if let Some(key) = unknown_key(&v, &to_js(&t)?) {
+        return Err(message_error(&format!("{what}: unknown field `{key}`")));
+    }
+    Ok(t)
+}
+
+/// The first key of `input` (an object, searched depth first) that `known` lacks.
+fn unknown_key(input: &JsValue, known: &JsValue) -> Option<String> {
+    if !input.is_object() || js_sys::Array::is_array(input) || !known.is_object() {
+        return None;
+    }
+    for key in js_sys::Object::keys(input.unchecked_ref::<js_sys::Object>()).iter() {
+        let name = key.as_string().unwrap_or_default();
+        if !js_sys::Reflect::has(known, &key).unwrap_or(false) {
+            return Some(name);
+        }
+        let (a, b) = (js_sys::Reflect::get(input, &key).ok()?, js_sys::Reflect::get(known, &key).ok()?);
+        if let Some(inner) = unknown_key(&a, &b) {
+            return Some(format!("{name}.{inner}"));
+        }
+    }
+    None
 }
 
 fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
@@ -54,6 +75,48 @@ fn car(params: JsValue) -> Result<CarParameters, JsValue> {
 #[wasm_bindgen]
 pub fn paper_parameters() -> Result<JsValue, JsValue> {
     to_js(&CarParameters::PAPER)
+}
+
+/// Checks figure settings (`points`, bands, `spectrum`, `units`); throws naming the field.
+#[wasm_bindgen]
+pub fn validate_settings(settings: JsValue) -> Result<(), JsValue> {
+    figure_settings(settings).map(|_| ())
+}
+
+/// Display factors and symbols of each quantity in `units` ("us" or "si"): a value in the
+/// paper's units times `factor` is the value shown.
+#[wasm_bindgen]
+pub fn units_table(units: JsValue) -> Result<JsValue, JsValue> {
+    use crate::units::Quantity as Q;
+    #[derive(Serialize)]
+    struct Entry {
+        factor: f64,
+        symbol: &'static str,
+    }
+    let units: Units = from_js("units", units)?;
+    let entry = |q: Q| Entry {
+        factor: units.factor(q),
+        symbol: units.symbol(q),
+    };
+    #[derive(Serialize)]
+    struct Table {
+        frequency: Entry,
+        ratio: Entry,
+        weight: Entry,
+        length: Entry,
+        transfer_function: Entry,
+        output_psd: Entry,
+        rms: Entry,
+    }
+    to_js(&Table {
+        frequency: entry(Q::Frequency),
+        ratio: entry(Q::Ratio),
+        weight: entry(Q::Weight),
+        length: entry(Q::Length),
+        transfer_function: entry(Q::TransferFunction),
+        output_psd: entry(Q::OutputPsdPerK),
+        rms: entry(Q::RmsPerRootK),
+    })
 }
 
 /// Checks car parameters; throws with the field and its allowed range.
@@ -135,8 +198,7 @@ impl Car {
     }
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Deserialize, Serialize)]
 struct PartialSettings {
     points: Option<usize>,
     peak_band: Option<Band>,

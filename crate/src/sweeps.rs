@@ -423,9 +423,20 @@ impl Default for FigureSettings {
     }
 }
 
+/// Most values accepted for one figure sweep: each costs a full peak search or rms integral.
+pub const MAX_SWEEP_POINTS: usize = 2001;
+
 impl FigureSettings {
     pub fn validate(&self) -> Result<(), InputError> {
-        check_points("points", self.points)?;
+        if !(11..=MAX_SWEEP_POINTS).contains(&self.points) {
+            return Err(InputError::new(
+                "points",
+                format!(
+                    "values per sweep must be between 11 and {MAX_SWEEP_POINTS}, got {}",
+                    self.points
+                ),
+            ));
+        }
         self.peak_band.validate()?;
         self.rms_band.validate()?;
         self.spectrum.validate()

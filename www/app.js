@@ -1,0 +1,640 @@
+// The page: wires the DOM to the Rust core. All numerics and all drawing happen in wasm
+// (plotters on each canvas); this file owns events, the device pixel ratio, the URL hash and
+// the text of the page. Nothing that comes from the URL or a field is ever set as markup.
+
+const FIGURES = ['3', '4', '5', '6', '7', '8', '9', '10a', '10b', '11'];
+const FIGURE_POINTS = 201; // values per sweep when idle
+const DRAFT_POINTS = 41; // values per sweep while a control moves
+const SETTLE_MS = 250; // idle time before the full-resolution redraw
+const HASH_MS = 300; // the hash follows the controls after this pause (replaceState, no history)
+
+// Car parameters: share-link key, field of the core's CarParameters, quantity, slider range
+// in the paper's units.
+const PARAMS = [
+  { key: 'car_lb', field: 'car_weight_lb', label: 'Car weight W', q: 'weight', min: 50000, max: 300000, step: 100 },
+  { key: 'tr_lb', field: 'transformer_weight_lb', label: 'Transformer weight W_g', q: 'weight', min: 100, max: 40000, step: 50 },
+  { key: 'length_ft', field: 'length_ft', label: 'Car length L', q: 'length', min: 40, max: 120, step: 0.5 },
+  { key: 'truck_ft', field: 'truck_ft', label: 'Suspension point x_t', q: 'length', min: 1, max: 30, step: 0.1 },
+  { key: 'fs', field: 'fs_hz', label: 'Car bounce frequency f_s', q: 'frequency', min: 0.3, max: 3, step: 0.01 },
+  { key: 'fb', field: 'fb_hz', label: 'Car bending frequency f_B', q: 'frequency', min: 2, max: 15, step: 0.05 },
+  { key: 'fg', field: 'fg_hz', label: 'Transformer frequency f_g', q: 'frequency', min: 2, max: 8, step: 0.01 },
+  { key: 'ng', field: 'ng', label: 'Transformer damping n_g', q: 'ratio', min: 0, max: 1, step: 0.005 },
+  { key: 'ns', field: 'ns', label: 'Car damping n_s', q: 'ratio', min: 0, max: 1, step: 0.005 },
+];
+const BAND_KEYS = ['fmin', 'fmax', 'rms_fmin', 'rms_fmax'];
+const SLOPES = { high: 2.07, middle: 2.64 };
+
+let rc; // the wasm module
+let paper; // the paper's CarParameters
+let defaults; // the whole default state
+let state; // the current state: every share-link key
+let unitTable = {}; // quantity -> {factor, symbol} for the current units
+const figures = new Map(); // id -> {canvas, readout, caption, plot, frame, dirty}
+const visible = new Set();
+let settleTimer = 0;
+let hashTimer = 0;
+let lastOptimum = null;
+
+export const metricsLog = []; // redraw times (ms) after input events, read by the benchmark
+
+const $ = (sel) => document.querySelector(sel);
+
+function el(tag, attrs = {}, text) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+function fmtNum(v, digits = 4) {
+  if (v === null || v === undefined) return 'unbounded';
+  if (!Number.isFinite(v)) return String(v);
+  const a = Math.abs(v);
+  if (a !== 0 && (a < 1e-3 || a >= 1e6)) return v.toExponential(digits - 1);
+  return String(Number(v.toPrecision(digits)));
+}
+
+// --- state and units -------------------------------------------------------------------------
+
+function carParameters(s = state) {
+  const out = {};
+  for (const p of PARAMS) out[p.field] = s[p.key];
+  return out;
+}
+
+function settings(draft, s = state) {
+  return {
+    points: draft ? Math.min(DRAFT_POINTS, s.points) : s.points,
+    peak_band: { lo_hz: s.fmin, hi_hz: s.fmax },
+    rms_band: { lo_hz: s.rms_fmin, hi_hz: s.rms_fmax },
+    spectrum: { k: 1, n: s.n },
+    units: s.units,
+  };
+}
+
+function toDisplay(q, v) {
+  return v * (unitTable[q]?.factor ?? 1);
+}
+
+function fromDisplay(q, v) {
+  return v / (unitTable[q]?.factor ?? 1);
+}
+
+function symbol(q) {
+  return unitTable[q]?.symbol ?? '';
+}
+
+// Checks one changed value against the rest of the state; returns an error message or null.
+function check(key, value, s = state) {
+  if (key === 'input') return ['sine', 'random'].includes(value) ? null : 'input must be sine or random';
+  if (key === 'units') return ['us', 'si'].includes(value) ? null : 'units must be us or si';
+  if (key === 'view') return FIGURES.includes(value) || value === 'reproduce' ? null : `view must be one of ${FIGURES.join(', ')} or reproduce`;
+  if (typeof value !== 'number' || Number.isNaN(value)) return `${key}: not a number`;
+  const next = { ...s, [key]: value };
+  try {
+    if (PARAMS.some((p) => p.key === key)) {
+      rc.validate_parameters(carParameters(next));
+    } else {
+      if (key === 'points' && !Number.isInteger(value)) return 'points: values per sweep must be a whole number';
+      rc.validate_settings(settings(false, next));
+    }
+  } catch (e) {
+    return String(e.message || e);
+  }
+  return null;
+}
+
+// --- share links ------------------------------------------------------------------------------
+
+const LINK_KEYS = () => [...PARAMS.map((p) => p.key), 'input', 'n', ...BAND_KEYS, 'points', 'units', 'view'];
+
+function hashOf(s) {
+  const q = new URLSearchParams();
+  for (const key of LINK_KEYS()) {
+    if (s[key] !== defaults[key]) q.set(key, typeof s[key] === 'number' ? String(Number(s[key].toPrecision(10))) : s[key]);
+  }
+  return q.toString();
+}
+
+function scheduleHash() {
+  clearTimeout(hashTimer);
+  hashTimer = setTimeout(writeHash, HASH_MS);
+}
+
+function writeHash() {
+  clearTimeout(hashTimer);
+  const h = hashOf(state);
+  const url = `${location.pathname}${location.search}${h ? '#' + h : ''}`;
+  if (url !== `${location.pathname}${location.search}${location.hash}`) history.replaceState(null, '', url);
+}
+
+// Reads a share link into a state: unknown keys and bad values are listed and ignored, the rest
+// applied. Values are checked in an order where each check sees the values it depends on.
+function stateFromHash(hash) {
+  const s = { ...defaults };
+  const problems = [];
+  const q = new URLSearchParams(hash.replace(/^#/, ''));
+  const known = new Set(LINK_KEYS());
+  const order = ['length_ft', ...LINK_KEYS().filter((k) => k !== 'length_ft')];
+  for (const key of q.keys()) {
+    if (!known.has(key)) problems.push(`unknown key “${key.slice(0, 40)}” ignored`);
+  }
+  for (const key of order) {
+    if (!q.has(key)) continue;
+    const raw = q.get(key);
+    const isText = ['input', 'units', 'view'].includes(key);
+    const value = isText ? raw : raw.trim() === '' ? NaN : Number(raw);
+    const problem = check(key, value, s);
+    if (problem) problems.push(`${key}=${raw.slice(0, 40)} ignored: ${problem}`);
+    else s[key] = value;
+  }
+  return { s, problems };
+}
+
+// --- messages ---------------------------------------------------------------------------------
+
+function showMessages(lines) {
+  const box = $('#messages');
+  box.replaceChildren();
+  if (!lines.length) return;
+  box.append(el('p', {}, 'Some values in the link were not used:'));
+  const ul = el('ul');
+  for (const line of lines) ul.append(el('li', {}, line));
+  box.append(ul);
+}
+
+function fatal(message) {
+  const b = $('#banner');
+  b.hidden = false;
+  b.textContent = `Something failed: ${message}. Reload the page; if it persists, the browser may lack WebAssembly.`;
+}
+
+function fieldError(key, message) {
+  const box = document.querySelector(`.field[data-key="${key}"] .field-error`);
+  if (box) box.textContent = message || '';
+  const input = document.querySelector(`[name="${key}"]`);
+  if (input) input.setAttribute('aria-invalid', message ? 'true' : 'false');
+}
+
+// --- controls ---------------------------------------------------------------------------------
+
+function buildParameterFields() {
+  const box = $('#parameter-fields');
+  for (const p of PARAMS) {
+    const f = el('div', { class: 'field', 'data-key': p.key });
+    const label = el('label', { for: `field-${p.key}` });
+    label.append(document.createTextNode(p.label + ' '), el('span', { class: 'unit', 'data-q': p.q }));
+    const slider = el('input', { type: 'range', 'data-key': p.key, 'aria-label': `${p.label} slider` });
+    const number = el('input', { type: 'number', id: `field-${p.key}`, name: p.key, inputmode: 'decimal' });
+    const reset = el('button', { type: 'button', class: 'reset', 'data-key': p.key, title: `paper value of ${p.label}` }, 'paper');
+    f.append(label, slider, number, reset, el('span', { class: 'field-error', role: 'alert' }));
+    box.append(f);
+  }
+}
+
+function sliderRange(p) {
+  const k = unitTable[p.q]?.factor ?? 1;
+  const max = p.key === 'truck_ft' ? Math.min(p.max, state.length_ft / 2 - 0.1) : p.max;
+  return { min: p.min * k, max: max * k, step: p.step * k };
+}
+
+function renderControls() {
+  for (const span of document.querySelectorAll('.unit')) {
+    const s = symbol(span.dataset.q);
+    span.textContent = s ? `(${s})` : '';
+  }
+  for (const p of PARAMS) {
+    const slider = document.querySelector(`input[type=range][data-key="${p.key}"]`);
+    const number = document.querySelector(`input[name="${p.key}"]`);
+    const r = sliderRange(p);
+    Object.assign(slider, { min: r.min, max: r.max, step: r.step });
+    number.step = r.step;
+    const v = toDisplay(p.q, state[p.key]);
+    slider.value = v;
+    number.value = String(Number(v.toPrecision(8)));
+    fieldError(p.key, '');
+  }
+  $('#input').value = state.input;
+  $('#field-n').value = state.n;
+  for (const k of BAND_KEYS) $(`#field-${k}`).value = state[k];
+  $('#units').value = state.units;
+  $('#criterion').value = state.input === 'sine' ? 'peak' : $('#criterion').value;
+}
+
+// A new value for `key` from a control (in display units for car parameters).
+function setValue(key, displayValue, event) {
+  const p = PARAMS.find((x) => x.key === key);
+  const value = p ? fromDisplay(p.q, displayValue) : displayValue;
+  const problem = check(key, value);
+  fieldError(key, problem);
+  if (problem) return false;
+  state[key] = value;
+  if (p) {
+    const slider = document.querySelector(`input[type=range][data-key="${key}"]`);
+    const number = document.querySelector(`input[name="${key}"]`);
+    if (event?.target !== slider) slider.value = displayValue;
+    if (event?.target !== number) number.value = String(Number(displayValue.toPrecision(8)));
+    if (key === 'length_ft') {
+      const t = PARAMS.find((x) => x.key === 'truck_ft');
+      const r = sliderRange(t);
+      const s = document.querySelector('input[type=range][data-key="truck_ft"]');
+      s.max = r.max;
+    }
+  }
+  changed(event);
+  return true;
+}
+
+function parseField(input) {
+  const t = input.value.trim();
+  return t === '' ? NaN : Number(t);
+}
+
+function wireControls() {
+  const form = $('#controls');
+  form.addEventListener('submit', (e) => e.preventDefault());
+  form.addEventListener('input', (e) => {
+    const t = e.target;
+    if (t.type === 'range') setValue(t.dataset.key, Number(t.value), e);
+    else if (t.type === 'number') setValue(t.name, parseField(t), e);
+  });
+  form.addEventListener('change', (e) => {
+    const t = e.target;
+    if (t.id === 'input') setValue('input', t.value, e);
+  });
+  form.addEventListener('click', (e) => {
+    const t = e.target.closest('button');
+    if (!t) return;
+    if (t.classList.contains('reset')) {
+      const p = PARAMS.find((x) => x.key === t.dataset.key);
+      setValue(p.key, toDisplay(p.q, defaults[p.key]), e);
+    } else if (t.dataset.slope) {
+      $('#field-n').value = t.dataset.slope;
+      if (setValue('n', Number(t.dataset.slope), e) && state.input !== 'random') {
+        $('#input').value = 'random';
+        setValue('input', 'random', e);
+      }
+    }
+  });
+  $('#reset-all').addEventListener('click', (e) => {
+    for (const p of PARAMS) state[p.key] = defaults[p.key];
+    renderControls();
+    changed(e);
+  });
+  $('#units').addEventListener('change', (e) => {
+    state.units = e.target.value;
+    unitTable = rc.units_table(state.units);
+    renderControls();
+    changed(e);
+  });
+  $('#copy-link').addEventListener('click', copyLink);
+  $('#run-optimise').addEventListener('click', runOptimise);
+  $('#apply-optimum').addEventListener('click', applyOptimum);
+  $('#run-reproduce').addEventListener('click', runReproduce);
+  $('#goto-reproduce').addEventListener('click', () => {
+    state.view = 'reproduce';
+    scheduleHash();
+  });
+}
+
+async function copyLink() {
+  writeHash();
+  const status = $('#messages');
+  try {
+    await navigator.clipboard.writeText(location.href);
+    status.replaceChildren(el('p', {}, 'Link copied.'));
+  } catch {
+    status.replaceChildren(el('p', {}, 'Copy this link: '), el('input', { value: location.href, readonly: '', 'aria-label': 'share link', class: 'link-copy' }));
+  }
+}
+
+// --- figures ----------------------------------------------------------------------------------
+
+function buildFigures() {
+  const list = $('#figure-list');
+  const observer = new IntersectionObserver(onVisibility, { threshold: [0, 0.5] });
+  for (const id of FIGURES) {
+    const fig = el('figure', { id: `fig-${id}`, class: 'figure' });
+    const canvas = el('canvas', { 'data-figure': id, role: 'img', tabindex: '0', 'aria-label': `Figure ${id}` });
+    const readout = el('output', { class: 'readout', 'aria-live': 'off' }, ' ');
+    const caption = el('figcaption');
+    const desc = el('p', { class: 'desc' });
+    const tools = el('div', { class: 'tools', role: 'group', 'aria-label': `export figure ${id}` });
+    for (const [kind, label] of [['svg', 'SVG'], ['png', 'PNG'], ['csv', 'CSV data']]) {
+      tools.append(el('button', { type: 'button', 'data-export': kind, 'data-figure-id': id }, label));
+    }
+    caption.append(desc, tools);
+    fig.append(canvas, readout, caption);
+    list.append(fig);
+    figures.set(id, { id, canvas, readout, desc, plot: null, frame: null, dirty: true, cursor: null });
+    observer.observe(fig);
+    canvas.addEventListener('pointermove', (e) => hover(id, e));
+    canvas.addEventListener('pointerleave', () => (figures.get(id).readout.textContent = ' '));
+    canvas.addEventListener('keydown', (e) => keyCursor(id, e));
+  }
+  list.addEventListener('click', (e) => {
+    const b = e.target.closest('button[data-export]');
+    if (b) exportFigure(b.dataset.figureId, b.dataset.export);
+  });
+  new ResizeObserver(() => {
+    for (const f of figures.values()) f.dirty = true;
+    scheduleDraw(false);
+  }).observe(list);
+}
+
+function onVisibility(entries) {
+  let best = null;
+  for (const e of entries) {
+    const id = e.target.id.replace('fig-', '');
+    if (e.isIntersecting) visible.add(id);
+    else visible.delete(id);
+    if (e.intersectionRatio >= 0.5 && (!best || e.intersectionRatio > best.ratio)) best = { id, ratio: e.intersectionRatio };
+  }
+  if (best && document.body.dataset.ready === 'true' && state.view !== best.id) {
+    state.view = best.id;
+    scheduleHash();
+  }
+  scheduleDraw(false);
+}
+
+function sizeCanvas(canvas) {
+  const dpr = window.devicePixelRatio || 1;
+  const w = Math.max(200, Math.round(canvas.clientWidth * dpr));
+  const h = Math.round(w * 0.62);
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+  }
+}
+
+function drawFigure(id, draft) {
+  const f = figures.get(id);
+  sizeCanvas(f.canvas);
+  const res = rc.draw_figure(f.canvas, id, carParameters(), settings(draft));
+  f.plot = res.plot;
+  f.frame = res.frame;
+  f.dirty = draft;
+  f.canvas.setAttribute('aria-label', `${res.plot.title}. ${res.plot.description}`);
+  f.desc.textContent = res.plot.description;
+}
+
+let drawQueued = false;
+let pendingEvent = null;
+
+function scheduleDraw(draft, event) {
+  if (event) pendingEvent = event;
+  if (drawQueued) return;
+  drawQueued = true;
+  requestAnimationFrame(() => {
+    drawQueued = false;
+    const t0 = pendingEvent?.timeStamp;
+    pendingEvent = null;
+    for (const id of FIGURES) {
+      const f = figures.get(id);
+      if (visible.has(id) && (f.dirty || draft)) drawFigure(id, draft);
+    }
+    if (t0 !== undefined) metricsLog.push(performance.now() - t0);
+  });
+}
+
+function changed(event) {
+  for (const f of figures.values()) f.dirty = true;
+  scheduleDraw(true, event);
+  clearTimeout(settleTimer);
+  settleTimer = setTimeout(() => {
+    for (const f of figures.values()) f.dirty = true;
+    scheduleDraw(false);
+    renderSummary();
+  }, SETTLE_MS);
+  scheduleHash();
+}
+
+// Pointer position in data coordinates, and the nearest point of any series.
+function nearestPoint(f, px, py) {
+  const { area_px: [l, t, r, b], x_range: [x0, x1], y_range: [y0, y1], x_log, y_log } = f.frame;
+  const tx = (v) => (x_log ? Math.log(v) : v);
+  const ty = (v) => (y_log ? Math.log(v) : v);
+  const sx = (v) => l + ((tx(v) - tx(x0)) / (tx(x1) - tx(x0))) * (r - l);
+  const sy = (v) => b - ((ty(v) - ty(y0)) / (ty(y1) - ty(y0))) * (b - t);
+  let best = null;
+  for (const s of f.plot.series) {
+    for (let i = 0; i < s.x.length; i++) {
+      const y = s.y[i];
+      if (y === null || (y_log && y <= 0) || y < y0 || y > y1) continue;
+      const d = Math.hypot(sx(s.x[i]) - px, sy(y) - py);
+      if (!best || d < best.d) best = { d, s, i };
+    }
+  }
+  return best;
+}
+
+function describePoint(f, s, i) {
+  return `${s.name}: ${f.plot.x_label} ${fmtNum(s.x[i])}, ${fmtNum(s.y[i])} ${f.plot.y_label.replace(/^.*\(/, '(')}`;
+}
+
+function hover(id, e) {
+  const f = figures.get(id);
+  if (!f.frame) return;
+  const dpr = f.canvas.width / f.canvas.clientWidth;
+  const rect = f.canvas.getBoundingClientRect();
+  const hit = nearestPoint(f, (e.clientX - rect.left) * dpr, (e.clientY - rect.top) * dpr);
+  f.readout.textContent = hit && hit.d < 40 * dpr ? describePoint(f, hit.s, hit.i) : ' ';
+}
+
+// Arrow keys walk along the figure's first drawn series, for keyboard users.
+function keyCursor(id, e) {
+  const f = figures.get(id);
+  if (!f.plot || !['ArrowLeft', 'ArrowRight', 'Home', 'End'].includes(e.key)) return;
+  e.preventDefault();
+  const s = f.plot.series.find((x) => !x.faint) || f.plot.series[0];
+  const n = s.x.length;
+  const step = Math.max(1, Math.round(n / 100));
+  let i = f.cursor ?? 0;
+  if (e.key === 'ArrowLeft') i = Math.max(0, i - step);
+  if (e.key === 'ArrowRight') i = Math.min(n - 1, i + step);
+  if (e.key === 'Home') i = 0;
+  if (e.key === 'End') i = n - 1;
+  f.cursor = i;
+  f.readout.textContent = describePoint(f, s, i);
+}
+
+function download(name, blob) {
+  const url = URL.createObjectURL(blob);
+  const a = el('a', { href: url, download: name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+function exportFigure(id, kind) {
+  const name = `railcar-fig${id}`;
+  if (kind === 'svg') {
+    const svg = rc.figure_svg(id, carParameters(), settings(false), 1280, 794);
+    download(`${name}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
+  } else if (kind === 'csv') {
+    download(`${name}.csv`, new Blob([rc.figure_csv(id, carParameters(), settings(false))], { type: 'text/csv' }));
+  } else {
+    const f = figures.get(id);
+    if (f.dirty) drawFigure(id, false);
+    f.canvas.toBlob((b) => download(`${name}.png`, b), 'image/png');
+  }
+}
+
+// --- summary, optimisation, reproduction ------------------------------------------------------
+
+function renderSummary() {
+  const input = state.input === 'sine' ? { kind: 'sine' } : { kind: 'random', k: 1, n: state.n };
+  let text;
+  try {
+    const car = new rc.Car(carParameters());
+    const m = car.metrics(input, { lo_hz: state.fmin, hi_hz: state.fmax });
+    const rms = state.input === 'random' ? car.metrics(input, { lo_hz: state.rms_fmin, hi_hz: state.rms_fmax }).rms : null;
+    car.free();
+    const q = state.input === 'sine' ? 'transfer_function' : 'output_psd';
+    const names = ['car end', 'car centre', 'transformer'];
+    const parts = m.peaks.map((peaks, i) => {
+      const top = peaks.reduce((a, p) => (a && (a.value === null || (p.value !== null && a.value >= p.value)) ? a : p), null);
+      const v = top ? (top.value === null ? 'unbounded' : `${fmtNum(toDisplay(q, top.value))} at ${fmtNum(top.f_hz, 3)} Hz`) : 'none';
+      const r = rms ? `, rms ${fmtNum(rms[i].rms_g === null ? null : toDisplay('rms', rms[i].rms_g))}` : '';
+      return `${names[i]} ${v}${r}`;
+    });
+    const what = state.input === 'sine' ? `Sine input: largest peak (${symbol(q)})` : `Random input n = ${state.n}: largest peak of output PSD (${symbol(q)})`;
+    text = `${what} over ${state.fmin}–${state.fmax} Hz — ${parts.join('; ')}.${rms ? ` rms over ${state.rms_fmin}–${state.rms_fmax} Hz in ${symbol('rms')}.` : ''}`;
+  } catch (e) {
+    text = String(e.message || e);
+  }
+  $('#summary').textContent = text;
+}
+
+function runOptimise() {
+  const criterion = $('#criterion').value;
+  const order = [...document.querySelectorAll('input[name=vary]:checked')].map((c) => c.value);
+  const out = $('#optimise-result');
+  if (!order.length) {
+    out.textContent = 'Choose at least one parameter to vary.';
+    return;
+  }
+  const input = state.input === 'sine' ? { kind: 'sine' } : { kind: 'random', k: 1, n: state.n };
+  const band = criterion === 'rms' ? { lo_hz: state.rms_fmin, hi_hz: state.rms_fmax } : { lo_hz: state.fmin, hi_hz: state.fmax };
+  const objective = { input, criterion, location: { kind: $('#location').value }, band };
+  let r;
+  try {
+    r = rc.optimise(carParameters(), objective, order, null, 10);
+  } catch (e) {
+    out.textContent = String(e.message || e);
+    return;
+  }
+  lastOptimum = r.optimum;
+  $('#apply-optimum').disabled = false;
+  const q = criterion === 'rms' ? 'rms' : state.input === 'sine' ? 'transfer_function' : 'output_psd';
+  const o = r.optimum;
+  out.textContent = `Optimum after ${r.history.at(-1)?.cycle ?? 0} cycle(s)${r.converged ? '' : ' (not yet converged)'}: f_g = ${fmtNum(o.fg_hz)} Hz, n_g = ${fmtNum(o.ng)}, n_s = ${fmtNum(o.ns)}; ${criterion} = ${fmtNum(r.value === null ? null : toDisplay(q, r.value))} ${symbol(q)}.`;
+  const table = $('#optimise-history');
+  const body = table.tBodies[0];
+  body.replaceChildren();
+  for (const s of r.history) {
+    const tr = el('tr');
+    for (const v of [s.cycle, s.parameter, fmtNum(s.from), fmtNum(s.to), fmtNum(s.objective === null ? null : toDisplay(q, s.objective))]) tr.append(el('td', {}, String(v)));
+    body.append(tr);
+  }
+  table.hidden = false;
+}
+
+function applyOptimum() {
+  if (!lastOptimum) return;
+  state.fg = lastOptimum.fg_hz;
+  state.ng = lastOptimum.ng;
+  state.ns = lastOptimum.ns;
+  renderControls();
+  changed();
+}
+
+const LOCATION_NAMES = { centre: 'Middle of car', end: 'End of car', transformer: 'Transformer' };
+
+function table(caption, head, rows) {
+  const t = el('table');
+  t.append(el('caption', {}, caption));
+  const thead = el('thead');
+  const tr = el('tr');
+  for (const h of head) tr.append(el('th', { scope: 'col' }, h));
+  thead.append(tr);
+  const tbody = el('tbody');
+  for (const row of rows) {
+    const r = el('tr');
+    row.forEach((c, i) => r.append(el(i === 0 ? 'th' : 'td', i === 0 ? { scope: 'row' } : {}, c)));
+    tbody.append(r);
+  }
+  t.append(thead, tbody);
+  return el('div', { class: 'table-wrap' }).appendChild(t).parentNode;
+}
+
+function cell(c) {
+  if (!c) return '—';
+  const d = c.computed - c.paper;
+  return `${fmtNum(c.computed, 4)} (paper ${c.paper}, ${d >= 0 ? '+' : '−'}${fmtNum(Math.abs(d), 2)})`;
+}
+
+function runReproduce() {
+  const status = $('#reproduce-status');
+  const t0 = performance.now();
+  const r = rc.reproduce_paper();
+  const find = (input, criterion, location, parameter) => r.cases.find((c) => c.input === input && c.criterion === criterion && c.location === location && c.parameter === parameter);
+  const locs = ['centre', 'end', 'transformer'];
+  const box = $('#reproduce-tables');
+  box.replaceChildren(
+    table('Table I. Optimum car damping n_s, peak minimisation (0–15 Hz)', ['Location', 'Sine', 'High random (n = 2.07)', 'Middle random (n = 2.64)'],
+      locs.map((l) => [LOCATION_NAMES[l], cell(find('sine', 'peak', l, 'ns')), cell(find('high_random', 'peak', l, 'ns')), cell(find('middle_random', 'peak', l, 'ns'))])),
+    table('Table II. Optimum car damping n_s from two methods', ['Location', 'High random, peak-min', 'High random, rms (0–10 Hz)', 'Middle random, peak-min', 'Middle random, rms (0–10 Hz)'],
+      locs.map((l) => [LOCATION_NAMES[l], cell(find('high_random', 'peak', l, 'ns')), cell(find('high_random', 'rms', l, 'ns')), cell(find('middle_random', 'peak', l, 'ns')), cell(find('middle_random', 'rms', l, 'ns'))])),
+    table('Other published values', ['Value', 'Computed (paper, difference)', 'How'],
+      r.cases.filter((c) => c.parameter !== 'ns').map((c) => [`${c.input} ${c.criterion}, ${c.location}: ${c.parameter}`, cell(c), c.source])),
+  );
+  const all = r.cases.every((c) => Math.abs(c.computed - c.paper) <= c.tolerance);
+  status.textContent = `${r.cases.length} published values computed in ${fmtNum(performance.now() - t0, 3)} ms; ${all ? 'all agree within their tolerances' : 'some differ beyond their tolerances'}.`;
+}
+
+// --- start ------------------------------------------------------------------------------------
+
+function applyState(s) {
+  state = s;
+  unitTable = rc.units_table(state.units);
+  renderControls();
+}
+
+export async function start(loadWasm, { serviceWorker = true } = {}) {
+  window.addEventListener('error', (e) => fatal(e.message || 'script error'));
+  window.addEventListener('unhandledrejection', (e) => fatal(String(e.reason?.message || e.reason)));
+  try {
+    rc = await loadWasm();
+    paper = rc.paper_parameters();
+    defaults = { input: 'sine', n: SLOPES.high, fmin: 0, fmax: 15, rms_fmin: 0, rms_fmax: 10, points: FIGURE_POINTS, units: 'us', view: '3' };
+    for (const p of PARAMS) defaults[p.key] = paper[p.field];
+    state = { ...defaults };
+    unitTable = rc.units_table('us');
+    buildParameterFields();
+    buildFigures();
+    wireControls();
+    const { s, problems } = stateFromHash(location.hash);
+    applyState(s);
+    showMessages(problems);
+    for (const id of FIGURES) drawFigure(id, false);
+    renderSummary();
+    document.body.dataset.ready = 'true';
+    const target = state.view === 'reproduce' ? $('#reproduce') : $(`#fig-${state.view}`);
+    if (state.view !== '3') target?.scrollIntoView();
+    window.addEventListener('hashchange', () => {
+      if (location.hash.replace(/^#/, '') === hashOf(state)) return;
+      const r = stateFromHash(location.hash);
+      applyState(r.s);
+      showMessages(r.problems);
+      changed();
+    });
+    if (serviceWorker && 'serviceWorker' in navigator && location.protocol.startsWith('http')) {
+      navigator.serviceWorker.register('sw.js').catch((e) => console.warn('offline cache unavailable:', e.message));
+    }
+  } catch (e) {
+    fatal(String(e.message || e));
+    throw e;
+  }
+}
