@@ -332,6 +332,7 @@ function buildFigures() {
     canvas.addEventListener('pointerleave', () => (figures.get(id).readout.textContent = ' '));
     canvas.addEventListener('keydown', (e) => keyCursor(id, e));
   }
+  observer.observe($('#reproduce'));
   list.addEventListener('click', (e) => {
     const b = e.target.closest('button[data-export]');
     if (b) exportFigure(b.dataset.figureId, b.dataset.export);
@@ -346,8 +347,10 @@ function onVisibility(entries) {
   let best = null;
   for (const e of entries) {
     const id = e.target.id.replace('fig-', '');
-    if (e.isIntersecting) visible.add(id);
-    else visible.delete(id);
+    if (figures.has(id)) {
+      if (e.isIntersecting) visible.add(id);
+      else visible.delete(id);
+    }
     if (e.intersectionRatio >= 0.5 && (!best || e.intersectionRatio > best.ratio)) best = { id, ratio: e.intersectionRatio };
   }
   if (best && document.body.dataset.ready === 'true' && state.view !== best.id) {
@@ -529,7 +532,13 @@ function runOptimise() {
   $('#apply-optimum').disabled = false;
   const q = criterion === 'rms' ? 'rms' : state.input === 'sine' ? 'transfer_function' : 'output_psd';
   const o = r.optimum;
-  out.textContent = `Optimum after ${r.history.at(-1)?.cycle ?? 0} cycle(s)${r.converged ? '' : ' (not yet converged)'}: f_g = ${fmtNum(o.fg_hz)} Hz, n_g = ${fmtNum(o.ng)}, n_s = ${fmtNum(o.ns)}; ${criterion} = ${fmtNum(r.value === null ? null : toDisplay(q, r.value))} ${symbol(q)}.`;
+  // The search ranges of the core's Bounds::PAPER: a result on one may lie beyond it.
+  const bounds = { fg: [3, 7, o.fg_hz], ng: [0, 0.6, o.ng], ns: [0, 1, o.ns] };
+  const onBound = order.filter((k) => bounds[k][2] <= bounds[k][0] + 1e-6 || bounds[k][2] >= bounds[k][1] - 1e-6);
+  const note = onBound.length
+    ? ` ${onBound.join(', ')} stopped at the end of its search range (f_g 3–7 Hz, n_g 0–0.6, n_s 0–1): a local optimum of the one-at-a-time procedure; try varying n_s alone first.`
+    : '';
+  out.textContent = `Optimum after ${r.history.at(-1)?.cycle ?? 0} cycle(s)${r.converged ? '' : ' (not yet converged)'}: f_g = ${fmtNum(o.fg_hz)} Hz, n_g = ${fmtNum(o.ng)}, n_s = ${fmtNum(o.ns)}; ${criterion} = ${fmtNum(r.value === null ? null : toDisplay(q, r.value))} ${symbol(q)}.${note}`;
   const table = $('#optimise-history');
   const body = table.tBodies[0];
   body.replaceChildren();
@@ -607,6 +616,7 @@ export async function start(loadWasm, { serviceWorker = true } = {}) {
   window.addEventListener('unhandledrejection', (e) => fatal(String(e.reason?.message || e.reason)));
   try {
     rc = await loadWasm();
+    performance.mark('railcar:wasm-ready');
     paper = rc.paper_parameters();
     defaults = { input: 'sine', n: SLOPES.high, fmin: 0, fmax: 15, rms_fmin: 0, rms_fmax: 10, points: FIGURE_POINTS, units: 'us', view: '3' };
     for (const p of PARAMS) defaults[p.key] = paper[p.field];
@@ -618,11 +628,18 @@ export async function start(loadWasm, { serviceWorker = true } = {}) {
     const { s, problems } = stateFromHash(location.hash);
     applyState(s);
     showMessages(problems);
-    for (const id of FIGURES) drawFigure(id, false);
-    renderSummary();
-    document.body.dataset.ready = 'true';
+    // The figures in view at full resolution first, the rest as drafts, refined when they
+    // scroll into view: the page is ready (every figure drawn) sooner.
+    const inView = (id) => {
+      const r = figures.get(id).canvas.getBoundingClientRect();
+      return r.bottom > 0 && r.top < innerHeight;
+    };
     const target = state.view === 'reproduce' ? $('#reproduce') : $(`#fig-${state.view}`);
     if (state.view !== '3') target?.scrollIntoView();
+    for (const id of FIGURES) drawFigure(id, !inView(id));
+    renderSummary();
+    performance.mark('railcar:ready');
+    document.body.dataset.ready = 'true';
     window.addEventListener('hashchange', () => {
       if (location.hash.replace(/^#/, '') === hashOf(state)) return;
       const r = stateFromHash(location.hash);

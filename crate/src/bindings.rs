@@ -35,7 +35,8 @@ fn message_error(message: &str) -> JsValue {
 /// A plain object to `T`, refusing unknown keys at any depth (serde-wasm-bindgen reads only the
 /// fields it knows, so the keys are compared with those of the value read, written back).
 fn from_js<T: DeserializeOwned + Serialize>(what: &str, v: JsValue) -> Result<T, JsValue> {
-    let t: T = serde_wasm_bindgen::from_value(v.clone()).map_err(|e| message_error(&format!("{what}: {e}")))?;
+    let t: T = serde_wasm_bindgen::from_value(v.clone())
+        .map_err(|e| message_error(&format!("{what}: {e}")))?;
     if let Some(key) = unknown_key(&v, &to_js(&t)?) {
         return Err(message_error(&format!("{what}: unknown field `{key}`")));
     }
@@ -52,7 +53,10 @@ fn unknown_key(input: &JsValue, known: &JsValue) -> Option<String> {
         if !js_sys::Reflect::has(known, &key).unwrap_or(false) {
             return Some(name);
         }
-        let (a, b) = (js_sys::Reflect::get(input, &key).ok()?, js_sys::Reflect::get(known, &key).ok()?);
+        let (a, b) = (
+            js_sys::Reflect::get(input, &key).ok()?,
+            js_sys::Reflect::get(known, &key).ok()?,
+        );
         if let Some(inner) = unknown_key(&a, &b) {
             return Some(format!("{name}.{inner}"));
         }

@@ -5,7 +5,7 @@
 
 use crate::model::{CarParameters, InputError, Location, Parameter};
 use crate::optimise::Minimum1d;
-use crate::spectra::Input;
+use crate::spectra::{Input, PowerLawSpectrum};
 use crate::sweeps::{
     figure_sweep, input_spectra, peak_sweep, rms_sweep, roughness_curves, transfer_curves,
     FigureSettings, PeakSweep, RmsSweep,
@@ -163,7 +163,8 @@ pub fn figure_plot(
     let sweep = |fig: &str| figure_sweep(fig, s.points).expect("a sweep figure");
     let plot = match id {
         "3" => {
-            let d = transfer_curves(p, s.peak_band, s.points.max(1501));
+            // 1,501 frequencies at the default 201 sweep values, fewer for a draft.
+            let d = transfer_curves(p, s.peak_band, (s.points * 15 / 2).clamp(301, 1501));
             let k = units.factor(Quantity::TransferFunction);
             let series = [
                 ("car end", &d.end),
@@ -252,21 +253,30 @@ pub fn figure_plot(
         "8" => {
             let d = input_spectra(s.peak_band, s.points);
             let k = units.factor(Quantity::DisplacementPsd);
-            let series = [
-                ("high estimate, n = 2.07", &d.high),
-                ("middle estimate, n = 2.64", &d.middle),
-            ]
-            .into_iter()
-            .enumerate()
-            .map(|(i, (name, y))| Series {
-                name: name.into(),
-                colour: PALETTE[i + 1],
-                width: 2.0,
-                faint: false,
-                x: d.f_hz.clone(),
-                y: scaled(y, k),
-            })
-            .collect();
+            let mut curves = vec![
+                ("high estimate, n = 2.07".to_string(), d.high.clone()),
+                ("middle estimate, n = 2.64".to_string(), d.middle.clone()),
+            ];
+            if ![PowerLawSpectrum::HIGH.n, PowerLawSpectrum::MIDDLE.n].contains(&s.spectrum.n) {
+                let chosen = d
+                    .f_hz
+                    .iter()
+                    .map(|&f| s.spectrum.psd_ft2_per_hz(f))
+                    .collect();
+                curves.push((format!("chosen input, n = {}", s.spectrum.n), chosen));
+            }
+            let series = curves
+                .into_iter()
+                .enumerate()
+                .map(|(i, (name, y))| Series {
+                    name,
+                    colour: PALETTE[i + 1],
+                    width: 2.0,
+                    faint: false,
+                    x: d.f_hz.clone(),
+                    y: scaled(&y, k),
+                })
+                .collect();
             Plot {
                 id: id.into(),
                 title,
@@ -277,7 +287,7 @@ pub fn figure_plot(
                 series,
                 markers: vec![],
                 current_x: None,
-                description: "The paper's two random inputs φ(f) = K f^−n against frequency: the high estimate n = 2.07 and the middle estimate n = 2.64.".into(),
+                description: "Random inputs φ(f) = K f^−n against frequency: the paper's high estimate n = 2.07 and middle estimate n = 2.64, and the chosen slope when it differs.".into(),
             }
         }
         _ => {
@@ -622,7 +632,7 @@ mod tests {
         let us = figure_plot("3", &CarParameters::PAPER, &s, Units::Us).unwrap();
         let si = figure_plot("3", &CarParameters::PAPER, &s, Units::Si).unwrap();
         assert!(us.y_label.contains("g per ft") && si.y_label.contains("g per m"));
-        let (a, b) = (us.series[0].y[500].unwrap(), si.series[0].y[500].unwrap());
+        let (a, b) = (us.series[0].y[100].unwrap(), si.series[0].y[100].unwrap());
         assert!((b * crate::units::M_PER_FT - a).abs() < 1e-12);
         let csv = plot_csv(&us);
         assert_eq!(csv.lines().count(), 1 + us.series[0].x.len());

@@ -1,0 +1,545 @@
+// Browser tests of the built page (dist/) in headless Chromium, driven by playwright-core.
+//   node --test tests/page.test.mjs      (./build.sh test runs it after building dist/)
+// Needs dist/ built (./build.sh build) and /usr/bin/chromium. Serves dist/ with python3's
+// http.server on a free port for the duration of the file; screenshots go to tests/output/.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import { existsSync, mkdirSync, readFileSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { dirname, join } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
+const DIST = join(ROOT, 'dist');
+const OUT = join(ROOT, 'tests', 'output');
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const DESKTOP = { width: 1280, height: 800 };
+const PHONE = { width: 390, height: 844 };
+const FIGURE_IDS = ['3', '4', '5', '6', '7', '8', '9', '10a', '10b', '11'];
+const KG_PER_LB = 0.45359237;
+const M_PER_FT = 0.3048;
+const PAPER = { car_lb: 153600, tr_lb: 13000, length_ft: 85, truck_ft: 12.5, fs: 1, fb: 5, fg: 4.65, ng: 0.18, ns: 0.085 };
+// Time for the settle redraw (250 ms) and the hash (300 ms) to have happened, with margin.
+const SETTLE_WAIT_MS = 1000;
+
+let browser;
+const servers = new Set(); // child processes we started, killed by PID in after()
+let base; // http://127.0.0.1:PORT/
+
+// --- helpers ------------------------------------------------------------------------------------
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = createServer();
+    s.unref();
+    s.on('error', reject);
+    s.listen(0, '127.0.0.1', () => {
+      const { port } = s.address();
+      s.close(() => resolve(port));
+    });
+  });
+}
+
+async function startServer() {
+  const port = await freePort();
+  const child = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', DIST],
+    { stdio: ['ignore', 'ignore', 'pipe'] });
+  child.stderr.resume(); // the request log; drained so the pipe never fills
+  servers.add(child);
+  const url = `http://127.0.0.1:${port}/`;
+  const deadline = Date.now() + 15000;
+  for (;;) {
+    if (child.exitCode !== null) throw new Error(`http.server exited with ${child.exitCode}`);
+    try {
+      const res = await fetch(url);
+      if (res.ok) break;
+    } catch {
+      /* not listening yet */
+    }
+    if (Date.now() > deadline) throw new Error(`http.server on ${port} did not answer`);
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  return { url, child };
+}
+
+function stopServer(child) {
+  if (child && child.exitCode === null && child.signalCode === null) process.kill(child.pid, 'SIGTERM');
+  servers.delete(child);
+}
+
+// A page in a new context, with its console errors, page errors and dialogs recorded.
+async function openPage({ viewport = DESKTOP, context: ctxOptions = {} } = {}) {
+  const context = await browser.newContext({ viewport, ...ctxOptions });
+  const page = await context.newPage();
+  const errors = [];
+  const dialogs = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(`console: ${m.text()} (${m.location()?.url ?? ''})`);
+  });
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  page.on('dialog', (d) => {
+    dialogs.push(`${d.type()}: ${d.message()}`);
+    d.dismiss().catch(() => {});
+  });
+  return { context, page, errors, dialogs };
+}
+
+async function waitReady(page, timeout = 20000) {
+  await page.waitForFunction(() => document.body?.dataset.ready === 'true', null, { timeout });
+}
+
+// Per canvas: size, pixels that are not (near-)white background, distinct colours (capped) and a
+// hash of the whole bitmap, for "drawn" and "changed / unchanged" checks.
+async function canvasStats(page, ids = FIGURE_IDS) {
+  return page.evaluate((ids) => {
+    const out = {};
+    for (const id of ids) {
+      const c = document.querySelector(`canvas[data-figure="${id}"]`);
+      if (!c) {
+        out[id] = null;
+        continue;
+      }
+      const { data } = c.getContext('2d').getImageData(0, 0, c.width, c.height);
+      const px = new Uint32Array(data.buffer);
+      const colours = new Set();
+      let ink = 0;
+      let h = 0x811c9dc5;
+      for (let i = 0; i < px.length; i++) {
+        const v = px[i];
+        h = Math.imul(h ^ v, 16777619);
+        const r = v & 255, g = (v >>> 8) & 255, b = (v >>> 16) & 255, a = v >>> 24;
+        if (a > 0 && (r < 235 || g < 235 || b < 235)) ink++;
+        if (colours.size < 4096) colours.add(v);
+      }
+      out[id] = { width: c.width, height: c.height, pixels: px.length, ink, colours: colours.size, hash: h >>> 0 };
+    }
+    return out;
+  }, ids);
+}
+
+function assertDrawn(stats, ids = FIGURE_IDS) {
+  for (const id of ids) {
+    const s = stats[id];
+    assert.ok(s, `canvas for Fig. ${id} missing`);
+    assert.ok(s.width >= 200 && s.height >= 100, `Fig. ${id} canvas is ${s.width}×${s.height}`);
+    // Axes, tick labels, grid and three curves: well over 1 % of the bitmap is ink.
+    assert.ok(s.ink > s.pixels * 0.01, `Fig. ${id}: only ${s.ink} of ${s.pixels} pixels drawn`);
+    assert.ok(s.colours > 8, `Fig. ${id}: only ${s.colours} distinct colours`);
+  }
+}
+
+const hashParams = (page) => page.evaluate(() => Object.fromEntries(new URLSearchParams(location.hash.slice(1))));
+const fieldValue = (page, name) => page.locator(`[name="${name}"]`).first().inputValue();
+
+async function alertsText(page) {
+  return page.evaluate(() => ({
+    messages: document.querySelector('#messages').textContent.trim(),
+    fieldErrors: [...document.querySelectorAll('.field-error[role=alert]')].map((e) => e.textContent.trim()).filter(Boolean),
+    bannerHidden: document.querySelector('#banner').hidden,
+    banner: document.querySelector('#banner').textContent.trim(),
+  }));
+}
+
+function near(actual, expected, tol, what) {
+  assert.ok(Math.abs(Number(actual) - expected) <= tol, `${what}: got ${actual}, expected ≈ ${expected} (±${tol})`);
+}
+
+// --- setup --------------------------------------------------------------------------------------
+
+before(async () => {
+  for (const f of ['index.html', 'www/main.js', 'www/app.js', 'railcar.js', 'railcar_bg.wasm', 'sw.js', 'railcar.html']) {
+    if (!existsSync(join(DIST, f))) throw new Error(`dist/${f} missing: run ./build.sh build first`);
+  }
+  mkdirSync(OUT, { recursive: true });
+  browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS });
+  ({ url: base } = await startServer());
+});
+
+after(async () => {
+  await browser?.close();
+  for (const child of [...servers]) stopServer(child);
+});
+
+// --- tests --------------------------------------------------------------------------------------
+
+test('1. loads with no console error, no banner, every figure drawn (desktop and phone)', { timeout: 40000 }, async () => {
+  const { context, page, errors, dialogs } = await openPage();
+  await page.goto(base);
+  await waitReady(page);
+  const canvases = await page.$$eval('canvas[data-figure]', (cs) => cs.map((c) => c.dataset.figure));
+  assert.deepEqual(canvases, FIGURE_IDS);
+  assertDrawn(await canvasStats(page));
+  const a = await alertsText(page);
+  assert.equal(a.bannerHidden, true, `banner shown: ${a.banner}`);
+  assert.equal(a.messages, '');
+  assert.deepEqual(a.fieldErrors, []);
+  // Every control shows the paper's value (US units).
+  for (const [k, v] of Object.entries(PAPER)) near(await fieldValue(page, k), v, 1e-9, k);
+  await page.screenshot({ path: join(OUT, 'desktop-1280x800.png'), fullPage: true });
+  // Nothing to put in the hash at the paper's values.
+  await page.waitForTimeout(400);
+  assert.equal(await page.evaluate(() => location.hash), '');
+  assert.deepEqual(errors, []);
+  assert.deepEqual(dialogs, []);
+  await context.close();
+
+  const phone = await openPage({ viewport: PHONE, context: { isMobile: true, hasTouch: true } });
+  await phone.page.goto(base);
+  await waitReady(phone.page);
+  assertDrawn(await canvasStats(phone.page));
+  const overflow = await phone.page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  await phone.page.screenshot({ path: join(OUT, 'phone-390.png'), fullPage: true });
+  assert.ok(overflow <= 1, `page is ${overflow}px wider than the 390-px phone viewport (horizontal scroll)`);
+  assert.deepEqual(phone.errors, []);
+  await phone.context.close();
+});
+
+test('2. moving a control redraws the figure and updates the hash without new history', { timeout: 30000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(base);
+  await waitReady(page);
+  await page.waitForTimeout(300);
+  const before3 = (await canvasStats(page, ['3']))['3'];
+  const historyBefore = await page.evaluate(() => history.length);
+  const logBefore = await page.evaluate(async () => (await import('/www/app.js')).metricsLog.length);
+
+  await page.fill('input[name=ns]', '0.2'); // dispatches 'input'
+  // The draft redraw comes in the next frame: the pixels change well before the settle.
+  await page.waitForFunction(async () => (await import('/www/app.js')).metricsLog.length > 0, null, { timeout: 2000 })
+    .catch(() => {});
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const after3 = (await canvasStats(page, ['3']))['3'];
+  assert.notEqual(after3.hash, before3.hash, 'Fig. 3 pixels did not change after n_s = 0.2');
+  assertDrawn({ 3: after3 }, ['3']);
+  const h = await hashParams(page);
+  assert.equal(h.ns, '0.2', `hash is ${JSON.stringify(h)}`);
+  assert.deepEqual(Object.keys(h), ['ns'], 'only the changed key is in the hash');
+  assert.equal(await page.evaluate(() => history.length), historyBefore, 'history grew');
+  // The slider followed the number field.
+  near(await page.locator('input[type=range][data-key=ns]').inputValue(), 0.2, 1e-9, 'n_s slider');
+  // The page logged the input → draft-redraw time for the benchmark.
+  const log = await page.evaluate(async () => (await import('/www/app.js')).metricsLog);
+  assert.ok(log.length > logBefore, 'metricsLog did not grow after an input event');
+  assert.ok(log.every((x) => Number.isFinite(x) && x >= 0), `metricsLog: ${log}`);
+
+  // The slider, too: f_g via the range input.
+  const beforeSlider = (await canvasStats(page, ['3']))['3'].hash;
+  await page.locator('input[type=range][data-key=fg]').fill('5.2');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.notEqual((await canvasStats(page, ['3']))['3'].hash, beforeSlider, 'Fig. 3 unchanged after the f_g slider moved');
+  assert.equal(await fieldValue(page, 'fg'), '5.2');
+  const h2 = await hashParams(page);
+  assert.equal(h2.fg, '5.2');
+  assert.equal(h2.ns, '0.2');
+  assert.equal(await page.evaluate(() => history.length), historyBefore, 'history grew');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('3. a share link restores every control, with no alert', { timeout: 30000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(`${base}#fg=4.3&ng=0.25&ns=0.12&input=random&n=2.64&fmax=12&units=si&car_lb=160000`);
+  await waitReady(page);
+  near(await fieldValue(page, 'car_lb'), 160000 * KG_PER_LB, 0.01, 'car weight (kg)'); // 72574.779
+  near(await fieldValue(page, 'tr_lb'), PAPER.tr_lb * KG_PER_LB, 0.01, 'transformer weight (kg)');
+  near(await fieldValue(page, 'length_ft'), PAPER.length_ft * M_PER_FT, 1e-6, 'length (m)');
+  near(await fieldValue(page, 'truck_ft'), PAPER.truck_ft * M_PER_FT, 1e-6, 'suspension point (m)');
+  near(await fieldValue(page, 'fs'), 1, 1e-12, 'f_s');
+  near(await fieldValue(page, 'fb'), 5, 1e-12, 'f_B');
+  near(await fieldValue(page, 'fg'), 4.3, 1e-12, 'f_g');
+  near(await fieldValue(page, 'ng'), 0.25, 1e-12, 'n_g');
+  near(await fieldValue(page, 'ns'), 0.12, 1e-12, 'n_s');
+  near(await page.locator('input[type=range][data-key=fg]').inputValue(), 4.3, 1e-9, 'f_g slider');
+  assert.equal(await page.locator('select[name=input]').inputValue(), 'random');
+  near(await fieldValue(page, 'n'), 2.64, 1e-12, 'n');
+  near(await fieldValue(page, 'fmin'), 0, 0, 'fmin');
+  near(await fieldValue(page, 'fmax'), 12, 0, 'fmax');
+  near(await fieldValue(page, 'rms_fmin'), 0, 0, 'rms_fmin');
+  near(await fieldValue(page, 'rms_fmax'), 10, 0, 'rms_fmax');
+  assert.equal(await page.locator('select[name=units]').inputValue(), 'si');
+  const a = await alertsText(page);
+  assert.equal(a.messages, '', `#messages: ${a.messages}`);
+  assert.deepEqual(a.fieldErrors, []);
+  assert.equal(a.bannerHidden, true);
+  assertDrawn(await canvasStats(page));
+  // Random input: the summary speaks of the output PSD with this slope.
+  assert.match(await page.locator('#summary').textContent(), /Random input n = 2\.64/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('3b. view= in a link brings that figure into view', { timeout: 30000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(`${base}#view=6`);
+  await waitReady(page);
+  await page.waitForTimeout(300);
+  const r = await page.evaluate(() => {
+    const b = document.querySelector('#fig-6').getBoundingClientRect();
+    return { top: b.top, bottom: b.bottom, h: innerHeight, y: scrollY };
+  });
+  assert.ok(r.y > 0, 'page did not scroll');
+  assert.ok(r.top < r.h && r.bottom > 0, `Fig. 6 not in view: ${JSON.stringify(r)}`);
+  assert.equal((await alertsText(page)).messages, '');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('4. a hostile link is listed as text, the good value applied, nothing injected', { timeout: 30000 }, async () => {
+  const { context, page, errors, dialogs } = await openPage();
+  await page.goto(`${base}#fg=<img src=x onerror=alert(1)>&ng=-1&points=100000000&bogus=1&ns=0.1`);
+  await waitReady(page);
+  await page.waitForTimeout(300);
+  const items = await page.$$eval('#messages li', (lis) => lis.map((li) => li.textContent));
+  const listed = (re) => items.some((t) => re.test(t));
+  assert.ok(listed(/^fg=/), `fg not listed: ${JSON.stringify(items)}`);
+  assert.ok(listed(/^ng=-1\b/), `ng not listed: ${JSON.stringify(items)}`);
+  assert.ok(listed(/^points=100000000\b/), `points not listed: ${JSON.stringify(items)}`);
+  assert.ok(listed(/bogus/), `bogus not listed: ${JSON.stringify(items)}`);
+  assert.equal(items.length, 4, `expected exactly the 4 bad keys: ${JSON.stringify(items)}`);
+  assert.ok(!listed(/^ns=/), 'ns=0.1 listed as bad');
+  // The markup is shown as text, not parsed.
+  assert.ok(items.some((t) => t.includes('<img src=x onerror=alert(1)>')), 'the fg value is not shown verbatim');
+  assert.equal(await page.evaluate(() => document.querySelectorAll('img, [onerror]').length), 0, 'an element was injected');
+  assert.equal(await page.getAttribute('#messages', 'role'), 'alert');
+  // ns applied, the rejected ones kept at the paper's values.
+  near(await fieldValue(page, 'ns'), 0.1, 1e-12, 'n_s');
+  near(await fieldValue(page, 'fg'), PAPER.fg, 1e-12, 'f_g');
+  near(await fieldValue(page, 'ng'), PAPER.ng, 1e-12, 'n_g');
+  assert.equal((await alertsText(page)).bannerHidden, true);
+  assertDrawn(await canvasStats(page));
+  await page.screenshot({ path: join(OUT, 'hostile-link.png') });
+  // Still working: a control moves the hash.
+  await page.fill('input[name=ns]', '0.15');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const h = await hashParams(page);
+  assert.equal(h.ns, '0.15', `hash: ${JSON.stringify(h)}`);
+  assert.ok(!('bogus' in h) && !('points' in h) && !('fg' in h), `bad keys kept in the hash: ${JSON.stringify(h)}`);
+  await page.waitForTimeout(200); // any late onerror would have fired by now
+  assert.deepEqual(dialogs, [], 'a dialog was opened');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('5. a typed bad value shows a field error and changes nothing', { timeout: 30000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(`${base}#ns=0.1`);
+  await waitReady(page);
+  await page.waitForTimeout(400);
+  const before = await canvasStats(page);
+  const hashBefore = await page.evaluate(() => location.hash);
+  await page.fill('input[name=fg]', '-3');
+  const err = page.locator('.field[data-key=fg] .field-error[role=alert]');
+  await err.filter({ hasText: /\S/ }).waitFor({ timeout: 2000 });
+  const msg = (await err.textContent()).trim();
+  // Names the field and its allowed range (the core says "0 < value ≤ 1000").
+  assert.match(msg, /f_g|fg/, msg);
+  assert.match(msg, /\d+(\.\d+)?\s*<\s*value\s*≤\s*\d+/, `no range in: ${msg}`);
+  assert.equal(await page.getAttribute('input[name=fg]', 'aria-invalid'), 'true');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const afterStats = await canvasStats(page);
+  for (const id of FIGURE_IDS) {
+    if (before[id].width === afterStats[id].width) assert.equal(afterStats[id].hash, before[id].hash, `Fig. ${id} changed`);
+  }
+  assert.equal(await page.evaluate(() => location.hash), hashBefore, 'hash changed');
+  // The slider stays at the last good value; other fields show no error.
+  near(await page.locator('input[type=range][data-key=fg]').inputValue(), PAPER.fg, 1e-9, 'f_g slider');
+  assert.deepEqual((await alertsText(page)).fieldErrors, [msg]);
+  // A good value clears it.
+  await page.fill('input[name=fg]', '4.5');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.equal((await err.textContent()).trim(), '');
+  assert.equal(await page.getAttribute('input[name=fg]', 'aria-invalid'), 'false');
+  assert.equal((await hashParams(page)).fg, '4.5');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('6. the standalone dist/railcar.html works from file://', { timeout: 30000 }, async () => {
+  const { context, page, errors } = await openPage();
+  const requests = [];
+  page.on('request', (r) => requests.push(r.url()));
+  await page.goto(pathToFileURL(join(DIST, 'railcar.html')).href);
+  await waitReady(page);
+  assertDrawn(await canvasStats(page));
+  assert.equal((await alertsText(page)).bannerHidden, true);
+  // Self-contained: nothing fetched but the page itself (and data: URLs).
+  const others = requests.filter((u) => !u.endsWith('/railcar.html') && !u.startsWith('data:'));
+  assert.deepEqual(others, []);
+  // And it still responds to a control.
+  const before3 = (await canvasStats(page, ['3']))['3'].hash;
+  await page.fill('input[name=ns]', '0.2');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.notEqual((await canvasStats(page, ['3']))['3'].hash, before3);
+  await page.screenshot({ path: join(OUT, 'standalone-file.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('7. after one visit the app works offline (service worker)', { timeout: 45000 }, async () => {
+  // A server of its own, stopped before the offline reload, so nothing can reach the network.
+  const own = await startServer();
+  const { context, page, errors } = await openPage({ context: { serviceWorkers: 'allow' } });
+  try {
+    await page.goto(own.url);
+    await waitReady(page);
+    await page.evaluate(() => navigator.serviceWorker.ready.then(() => true));
+    if (!(await page.evaluate(() => !!navigator.serviceWorker.controller))) {
+      await page.reload();
+      await waitReady(page);
+    }
+    await page.waitForFunction(() => !!navigator.serviceWorker.controller, null, { timeout: 10000 });
+    stopServer(own.child);
+    await context.setOffline(true);
+    let docFromSW = null;
+    page.on('response', (r) => {
+      if (r.request().isNavigationRequest()) docFromSW = r.fromServiceWorker();
+    });
+    await page.reload();
+    await waitReady(page);
+    assert.equal(docFromSW, true, 'the page did not come from the service worker');
+    assertDrawn(await canvasStats(page));
+    assert.equal((await alertsText(page)).bannerHidden, true);
+    await page.screenshot({ path: join(OUT, 'offline.png') });
+    // Offline, a fetch that is not cached fails, so the figures really came from the cache.
+    const online = await page.evaluate(() => fetch('/nothing-here').then(() => true, () => false));
+    assert.equal(online, false);
+    assert.deepEqual(errors, []);
+  } finally {
+    stopServer(own.child);
+    await context.close();
+  }
+});
+
+test('8. switching units converts the fields, labels and figures, and back', { timeout: 30000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(base);
+  await waitReady(page);
+  const units = () => page.$$eval('#parameter-fields .unit', (s) => s.map((x) => x.textContent));
+  // The y unit of Fig. 3 as its keyboard readout tells it (Home on the focused canvas).
+  const fig3Readout = async () => {
+    await page.focus('canvas[data-figure="3"]');
+    await page.keyboard.press('End');
+    await page.keyboard.press('Home');
+    return page.locator('#fig-3 .readout').textContent();
+  };
+  const usUnits = await units();
+  assert.deepEqual(usUnits.slice(0, 4), ['(lb)', '(lb)', '(ft)', '(ft)']);
+  const usReadout = await fig3Readout();
+  assert.match(usReadout, /per ft/, usReadout);
+  const us3 = (await canvasStats(page, ['3']))['3'].hash;
+  assert.match(await page.locator('#summary').textContent(), /g per ft/);
+
+  await page.selectOption('#units', 'si');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  near(await fieldValue(page, 'car_lb'), PAPER.car_lb * KG_PER_LB, 0.01, 'car weight (kg)'); // 69671.788
+  near(await fieldValue(page, 'tr_lb'), PAPER.tr_lb * KG_PER_LB, 0.01, 'transformer weight (kg)');
+  near(await fieldValue(page, 'length_ft'), 25.908, 1e-6, 'length (m)');
+  near(await fieldValue(page, 'truck_ft'), PAPER.truck_ft * M_PER_FT, 1e-6, 'suspension point (m)');
+  near(await fieldValue(page, 'fg'), PAPER.fg, 1e-12, 'f_g (Hz either way)');
+  assert.deepEqual((await units()).slice(0, 4), ['(kg)', '(kg)', '(m)', '(m)']);
+  const siReadout = await fig3Readout();
+  assert.match(siReadout, /per m\b/, siReadout);
+  assert.notEqual(siReadout, usReadout);
+  assert.match(await page.locator('#summary').textContent(), /g per m\b/);
+  assert.notEqual((await canvasStats(page, ['3']))['3'].hash, us3, 'Fig. 3 was not redrawn in SI');
+  assert.equal((await hashParams(page)).units, 'si');
+  // The link keeps the paper's US values: change the SI car weight, read the hash in lb.
+  await page.fill('input[name=car_lb]', '70000');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  near((await hashParams(page)).car_lb, 70000 / KG_PER_LB, 1e-3, 'car_lb in the link (lb)');
+  await page.screenshot({ path: join(OUT, 'units-si.png') });
+
+  await page.selectOption('#units', 'us');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  near(await fieldValue(page, 'car_lb'), 70000 / KG_PER_LB, 1e-3, 'car weight back in lb');
+  near(await fieldValue(page, 'length_ft'), PAPER.length_ft, 1e-9, 'length back in ft');
+  assert.deepEqual(await units(), usUnits);
+  assert.equal(await fig3Readout(), usReadout);
+  const h = await hashParams(page);
+  assert.ok(!('units' in h), `units still in the hash: ${JSON.stringify(h)}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('9. reproduce the paper and optimise', { timeout: 40000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(base);
+  await waitReady(page);
+  await page.click('#run-reproduce');
+  await page.locator('#reproduce-status').filter({ hasText: /\S/ }).waitFor({ timeout: 20000 });
+  const tables = await page.$$eval('#reproduce-tables table', (ts) => ts.map((t) => ({
+    caption: t.caption?.textContent ?? '',
+    rows: t.tBodies[0].rows.length,
+    cols: t.tHead.rows[0].cells.length,
+  })));
+  assert.equal(tables.length, 3, JSON.stringify(tables));
+  assert.match(tables[0].caption, /^Table I\b/);
+  assert.match(tables[1].caption, /^Table II\b/);
+  assert.deepEqual([tables[0].rows, tables[0].cols, tables[1].rows, tables[1].cols], [3, 4, 3, 5]);
+  assert.ok(tables[2].rows > 0);
+  const status = await page.locator('#reproduce-status').textContent();
+  assert.match(status, /all agree/, status);
+  assert.doesNotMatch(await page.locator('#reproduce-tables').textContent(), /—|NaN|undefined/);
+  await page.locator('#reproduce').screenshot({ path: join(OUT, 'reproduce.png') });
+
+  await page.selectOption('#criterion', 'peak');
+  await page.selectOption('#location', 'end');
+  assert.equal(await page.locator('#apply-optimum').isDisabled(), true);
+  await page.click('#run-optimise');
+  await page.locator('#optimise-result').filter({ hasText: /\S/ }).waitFor({ timeout: 20000 });
+  const result = await page.locator('#optimise-result').textContent();
+  assert.match(result, /n_s = /, result);
+  assert.equal(await page.locator('#optimise-history').isHidden(), false);
+  assert.ok((await page.locator('#optimise-history tbody tr').count()) > 0);
+  const nsBefore = await fieldValue(page, 'ns');
+  assert.equal(await page.locator('#apply-optimum').isDisabled(), false);
+  await page.click('#apply-optimum');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const nsAfter = await fieldValue(page, 'ns');
+  assert.notEqual(nsAfter, nsBefore);
+  const shown = Number(/n_s = ([\d.]+)/.exec(result)[1]);
+  near(nsAfter, shown, 1e-3, 'n_s applied vs the result text');
+  assert.ok('ns' in (await hashParams(page)), 'the applied optimum is not in the hash');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('10. exports: SVG, PNG and CSV downloads of a figure; copy link', { timeout: 30000 }, async () => {
+  const { context, page, errors } = await openPage({ context: { acceptDownloads: true } });
+  await page.goto(`${base}#ns=0.1`);
+  await waitReady(page);
+  const get = async (kind) => {
+    const [dl] = await Promise.all([
+      page.waitForEvent('download', { timeout: 10000 }),
+      page.click(`button[data-export=${kind}][data-figure-id="3"]`),
+    ]);
+    return { name: dl.suggestedFilename(), body: readFileSync(await dl.path()) };
+  };
+  const svg = await get('svg');
+  assert.equal(svg.name, 'railcar-fig3.svg');
+  assert.match(svg.body.toString('utf8'), /<svg[\s\S]*<\/svg>\s*$/);
+  const png = await get('png');
+  assert.equal(png.name, 'railcar-fig3.png');
+  assert.deepEqual([...png.body.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+  assert.ok(png.body.length > 5000, `PNG only ${png.body.length} bytes`);
+  const csv = await get('csv');
+  assert.equal(csv.name, 'railcar-fig3.csv');
+  const lines = csv.body.toString('utf8').trim().split(/\r?\n/);
+  assert.ok(lines.length > 100, `CSV has ${lines.length} lines`);
+  assert.ok(lines[0].split(',').length >= 2, `CSV header: ${lines[0]}`);
+
+  // Copy link: either copied, or shown in a field for copying by hand; either way the URL is current.
+  await page.click('#copy-link');
+  await page.locator('#messages').filter({ hasText: /\S/ }).waitFor({ timeout: 3000 });
+  const href = await page.evaluate(() => location.href);
+  assert.match(href, /#ns=0\.1$/);
+  const copyField = page.locator('#messages input.link-copy');
+  if (await copyField.count()) assert.equal(await copyField.inputValue(), href);
+  else assert.match(await page.locator('#messages').textContent(), /Link copied/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
