@@ -298,13 +298,27 @@ pub fn figure_plot(
     Ok(plot)
 }
 
-fn minimiser_marker(loc: Location, m: &Minimum1d, k: f64, colour: [u8; 3]) -> Option<Marker> {
-    m.value.map(|v| Marker {
-        label: format!("{} minimum", location_name(loc)),
+/// A location's minimiser: its marker (unless unbounded) and a sentence for the description.
+fn minimiser(
+    l: Location,
+    m: &Minimum1d,
+    k: f64,
+    colour: [u8; 3],
+    key: &str,
+) -> (Option<Marker>, String) {
+    let marker = m.value.map(|v| Marker {
+        label: format!("{} minimum", location_name(l)),
         colour,
         x: m.x,
         y: v * k,
-    })
+    });
+    let text = format!(
+        "{}: minimum {} at {key} = {:.4}",
+        location_name(l),
+        fmt(m.value.map(|v| v * k)),
+        m.x
+    );
+    (marker, text)
 }
 
 fn peak_plot(id: &str, title: String, d: &PeakSweep, p: &CarParameters, units: Units) -> Plot {
@@ -343,14 +357,9 @@ fn peak_plot(id: &str, title: String, d: &PeakSweep, p: &CarParameters, units: U
             x: d.values.clone(),
             y: l.maximum.iter().map(|v| v.map(|v| v * k)).collect(),
         });
-        markers.extend(minimiser_marker(l.location, &l.minimum, k, colour));
-        summary.push(format!(
-            "{}: minimum {} at {} = {:.4}",
-            location_name(l.location),
-            fmt(l.minimum.value.map(|v| v * k)),
-            d.sweep.parameter.key(),
-            l.minimum.x
-        ));
+        let (marker, text) = minimiser(l.location, &l.minimum, k, colour, d.sweep.parameter.key());
+        markers.extend(marker);
+        summary.push(text);
     }
     Plot {
         id: id.into(),
@@ -385,14 +394,9 @@ fn rms_plot(id: &str, title: String, d: &RmsSweep, p: &CarParameters, units: Uni
             x: d.values.clone(),
             y: l.rms_g.iter().map(|v| v.map(|v| v * k)).collect(),
         });
-        markers.extend(minimiser_marker(l.location, &l.minimum, k, colour));
-        summary.push(format!(
-            "{}: minimum {} at {} = {:.4}",
-            location_name(l.location),
-            fmt(l.minimum.value.map(|v| v * k)),
-            d.sweep.parameter.key(),
-            l.minimum.x
-        ));
+        let (marker, text) = minimiser(l.location, &l.minimum, k, colour, d.sweep.parameter.key());
+        markers.extend(marker);
+        summary.push(text);
     }
     Plot {
         id: id.into(),
