@@ -294,8 +294,12 @@ cmd_bench() {
     mkdir -p target
     node tests/bench_wasm.mjs | tee target/bench_wasm.json
 
+    log "browser bench (headless chromium: ready, redraw, transfer size)"
+    ensure_chromium
+    node tests/bench_browser.mjs | tee target/bench_browser.json
+
     log "summary"
-    node tests/bench_summary.mjs target/bench_wasm.json | tee target/bench_summary.json
+    node tests/bench_summary.mjs target/bench_wasm.json --browser target/bench_browser.json | tee target/bench_summary.json
 }
 
 cmd_clean() {

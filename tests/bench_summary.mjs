@@ -1,14 +1,35 @@
 // Combines criterion's native results (target/criterion/<id>/new/estimates.json, medians in ns)
-// with the wasm medians printed by tests/bench_wasm.mjs into ONE JSON object on stdout:
-//   {"machine": "...", "native": {tf_eval_ns, figure3_ms, all_figures_ms, reproduce_ms}, "wasm": {...}}
-// usage: node tests/bench_summary.mjs <bench_wasm.json> [criterion dir]
+// with the wasm medians printed by tests/bench_wasm.mjs (and, when given, the browser numbers
+// printed by tests/bench_browser.mjs) into ONE JSON object on stdout:
+//   {"machine": "...", "native": {tf_eval_ns, figure3_ms, all_figures_ms, reproduce_ms}, "wasm": {...},
+//    "browser": {ready_ms, redraw_median_ms, redraw_p95_ms, full_redraw_median_ms, settled_median_ms,
+//                transfer_gzip_kb}}
+// usage: node tests/bench_summary.mjs <bench_wasm.json> [criterion dir] [--browser <bench_browser.json>]
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { availableParallelism, cpus } from 'node:os';
 import { join } from 'node:path';
 
-const [wasmFile, criterionDir = 'target/criterion'] = process.argv.slice(2);
+const USAGE = 'usage: node tests/bench_summary.mjs <bench_wasm.json> [criterion dir] [--browser <bench_browser.json>]';
+const args = process.argv.slice(2);
+let browserFile = null;
+for (let i = 0; i < args.length; i++) {
+  if (args[i] === '--browser') {
+    browserFile = args[i + 1];
+    if (!browserFile) {
+      console.error(USAGE);
+      process.exit(2);
+    }
+    args.splice(i, 2);
+    i--;
+  } else if (args[i].startsWith('--browser=')) {
+    browserFile = args[i].slice('--browser='.length);
+    args.splice(i, 1);
+    i--;
+  }
+}
+const [wasmFile, criterionDir = 'target/criterion'] = args;
 if (!wasmFile) {
-  console.error('usage: node tests/bench_summary.mjs <bench_wasm.json> [criterion dir]');
+  console.error(USAGE);
   process.exit(2);
 }
 
@@ -71,8 +92,26 @@ const native = shape({
   reproduce_ms: ms(ns.reproduce),
 });
 
-// The wasm file holds one JSON line (the last non-empty line is used).
-const lines = readFileSync(wasmFile, 'utf8').split('\n').filter((l) => l.trim());
-const wasm = shape(JSON.parse(lines[lines.length - 1]));
+// Each bench file holds one JSON line (the last non-empty line is used).
+function lastJsonLine(file) {
+  const lines = readFileSync(file, 'utf8').split('\n').filter((l) => l.trim());
+  return JSON.parse(lines[lines.length - 1]);
+}
+const wasm = shape(lastJsonLine(wasmFile));
 
-console.log(JSON.stringify({ machine: machine(), native, wasm }));
+// The page in headless Chromium (tests/bench_browser.mjs): milliseconds and gzipped KiB.
+function browserNumbers(file) {
+  let b;
+  try {
+    b = lastJsonLine(file);
+  } catch (e) {
+    console.error(`warning: no browser numbers in ${file}: ${e.message}`);
+    return null;
+  }
+  const keys = ['ready_ms', 'redraw_median_ms', 'redraw_p95_ms', 'full_redraw_median_ms', 'settled_median_ms', 'transfer_gzip_kb'];
+  return Object.fromEntries(keys.map((k) => [k, typeof b[k] === 'number' ? dec1(b[k]) : null]));
+}
+
+const summary = { machine: machine(), native, wasm };
+if (browserFile) summary.browser = browserNumbers(browserFile);
+console.log(JSON.stringify(summary));

@@ -12,7 +12,7 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
-const DIST = join(ROOT, 'dist');
+const DIST = process.env.RAILCAR_DIST || join(ROOT, 'dist'); // RAILCAR_DIST: test another build
 const OUT = join(ROOT, 'tests', 'output');
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
@@ -89,7 +89,13 @@ async function openPage({ viewport = DESKTOP, context: ctxOptions = {} } = {}) {
 }
 
 async function waitReady(page, timeout = 20000) {
-  await page.waitForFunction(() => document.body?.dataset.ready === 'true', null, { timeout });
+  try {
+    await page.waitForFunction(() => document.body?.dataset.ready === 'true', null, { timeout });
+  } catch (e) {
+    const banner = await page.evaluate(() => document.querySelector('#banner')?.textContent).catch(() => '?');
+    e.message += ` (url ${page.url()}, banner: ${JSON.stringify(banner)})`;
+    throw e;
+  }
 }
 
 // Per canvas: size, pixels that are not (near-)white background, distinct colours (capped) and a
@@ -404,9 +410,10 @@ test('7. after one visit the app works offline (service worker)', { timeout: 450
     assertDrawn(await canvasStats(page));
     assert.equal((await alertsText(page)).bannerHidden, true);
     await page.screenshot({ path: join(OUT, 'offline.png') });
-    // Offline, a fetch that is not cached fails, so the figures really came from the cache.
-    const online = await page.evaluate(() => fetch('/nothing-here').then(() => true, () => false));
-    assert.equal(online, false);
+    // The server is gone and the context offline: an uncached URL gets the worker's fallback
+    // (the cached index.html) instead of the server's 404.
+    const miss = await page.evaluate(() => fetch('/nothing-here').then(async (r) => ({ status: r.status, railcar: (await r.text()).includes('<title>railcar') }), (e) => String(e)));
+    assert.deepEqual(miss, { status: 200, railcar: true });
     assert.deepEqual(errors, []);
   } finally {
     stopServer(own.child);
@@ -455,7 +462,7 @@ test('8. switching units converts the fields, labels and figures, and back', { t
 
   await page.selectOption('#units', 'us');
   await page.waitForTimeout(SETTLE_WAIT_MS);
-  near(await fieldValue(page, 'car_lb'), 70000 / KG_PER_LB, 1e-3, 'car weight back in lb');
+  near(await fieldValue(page, 'car_lb'), 70000 / KG_PER_LB, 0.01, 'car weight back in lb'); // shown to 8 digits
   near(await fieldValue(page, 'length_ft'), PAPER.length_ft, 1e-9, 'length back in ft');
   assert.deepEqual(await units(), usUnits);
   assert.equal(await fig3Readout(), usReadout);

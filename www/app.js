@@ -225,7 +225,11 @@ function renderControls() {
 function setValue(key, displayValue, event) {
   const p = PARAMS.find((x) => x.key === key);
   const value = p ? fromDisplay(p.q, displayValue) : displayValue;
-  const problem = check(key, value);
+  let problem = check(key, value);
+  if (problem && p && state.units === 'si' && ['weight', 'length'].includes(p.q)) {
+    const us = p.q === 'weight' ? 'lb' : 'ft';
+    problem += ` (the core checks ${us}; 1 ${us} = ${fmtNum(unitTable[p.q].factor, 6)} ${symbol(p.q)})`;
+  }
   fieldError(key, problem);
   if (problem) return false;
   state[key] = value;

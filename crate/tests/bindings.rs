@@ -66,7 +66,18 @@ fn car_gives_model_md_values_and_rejects_bad_input() {
 #[wasm_bindgen_test]
 fn figures_and_optimisation_take_plain_objects() {
     let f = value(all_figures(js(paper()), js(serde_json::json!({ "points": 21 }))).unwrap());
-    assert_eq!(f["fig6"]["values"].as_array().unwrap().len(), 21);
+    let plots = f.as_array().unwrap();
+    assert_eq!(plots.len(), 10);
+    assert_eq!(plots[3]["id"], "6");
+    assert_eq!(plots[3]["series"][0]["x"].as_array().unwrap().len(), 21);
+    let si = value(
+        all_figures(
+            js(paper()),
+            js(serde_json::json!({ "points": 21, "units": "si" })),
+        )
+        .unwrap(),
+    );
+    assert!(si[0]["y_label"].as_str().unwrap().contains("g per m"));
     let e = all_figures(js(paper()), js(serde_json::json!({ "pionts": 21 })))
         .err()
         .expect("refused");

@@ -1,0 +1,232 @@
+// Browser benchmark of the built page (dist/) in headless Chromium at 1280×800.
+//   node tests/bench_browser.mjs        (./build.sh bench builds dist/ first and runs it)
+// Prints ONE JSON line:
+//   ready_ms               navigation start → body[data-ready=true], median of fresh loads
+//                          (each in a new browser context: cold HTTP cache, no service worker)
+//   redraw_median_ms,      input event → the visible figures redrawn at draft resolution
+//   redraw_p95_ms          (the page's own metricsLog), over a sweep of the f_g slider
+//   full_redraw_median_ms  time spent drawing the visible figures at full resolution in the
+//                          frame after the settle pause (one rAF callback, timed in the page)
+//   settled_median_ms      input event → that full-resolution redraw finished (includes the
+//                          page's 250 ms settle pause)
+//   transfer_gzip_kb       the served app gzipped at level 9 (HTML, JS, CSS, wasm in dist/,
+//                          without the standalone railcar.html), in KiB
+// plus the sample counts and the figures that were in view.
+import { spawn } from 'node:child_process';
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { dirname, join, relative } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
+import { chromium } from 'playwright-core';
+
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
+const DIST = join(ROOT, 'dist');
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const VIEWPORT = { width: 1280, height: 800 };
+const LOADS = 5;
+const SWEEP = 100; // slider values, f_g 4.0 → 5.3
+const SWEEP_GAP_MS = 60;
+const FULL_RUNS = 8; // single input events, each followed by the settle redraw
+
+const median = (xs) => quantile(xs, 0.5);
+function quantile(xs, q) {
+  if (!xs.length) return null;
+  const s = [...xs].sort((a, b) => a - b);
+  const i = (s.length - 1) * q;
+  const lo = Math.floor(i);
+  const hi = Math.ceil(i);
+  return s[lo] + (s[hi] - s[lo]) * (i - lo);
+}
+const r1 = (x) => (x == null ? null : Math.round(x * 10) / 10);
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = createServer();
+    s.unref();
+    s.on('error', reject);
+    s.listen(0, '127.0.0.1', () => {
+      const { port } = s.address();
+      s.close(() => resolve(port));
+    });
+  });
+}
+
+async function startServer() {
+  const port = await freePort();
+  const child = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', DIST],
+    { stdio: ['ignore', 'ignore', 'pipe'] });
+  child.stderr.resume();
+  const url = `http://127.0.0.1:${port}/`;
+  const deadline = Date.now() + 15000;
+  for (;;) {
+    if (child.exitCode !== null) throw new Error(`http.server exited with ${child.exitCode}`);
+    try {
+      if ((await fetch(url)).ok) return { url, child };
+    } catch {
+      /* not up yet */
+    }
+    if (Date.now() > deadline) {
+      process.kill(child.pid, 'SIGTERM');
+      throw new Error(`http.server on ${port} did not answer`);
+    }
+    await new Promise((r) => setTimeout(r, 100));
+  }
+}
+
+// The served app (what a first visit downloads), gzipped at level 9.
+function transferGzipKiB() {
+  let total = 0;
+  const files = [];
+  (function walk(dir) {
+    for (const name of readdirSync(dir).sort()) {
+      const p = join(dir, name);
+      if (statSync(p).isDirectory()) walk(p);
+      else if (/\.(html|js|mjs|css|wasm)$/.test(name) && relative(DIST, p) !== 'railcar.html') files.push(p);
+    }
+  })(DIST);
+  for (const f of files) total += gzipSync(readFileSync(f), { level: 9 }).length;
+  return { kib: total / 1024, files: files.map((f) => relative(DIST, f)) };
+}
+
+// In every page, before its scripts: the time body[data-ready] turns "true", and the duration of
+// every requestAnimationFrame callback (the page draws its figures in rAF callbacks).
+function instrument() {
+  window.__bench = { readyAt: null, frames: [] };
+  new MutationObserver((_, obs) => {
+    if (document.body?.dataset.ready === 'true') {
+      window.__bench.readyAt = performance.now();
+      obs.disconnect();
+    }
+  }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
+  const raf = window.requestAnimationFrame.bind(window);
+  window.requestAnimationFrame = (cb) => raf((ts) => {
+    const t0 = performance.now();
+    try {
+      cb(ts);
+    } finally {
+      window.__bench.frames.push({ start: t0, end: performance.now() });
+    }
+  });
+}
+
+async function waitReady(page) {
+  await page.waitForFunction(() => document.body?.dataset.ready === 'true', null, { timeout: 30000 });
+}
+
+async function newPage(browser) {
+  const context = await browser.newContext({ viewport: VIEWPORT, serviceWorkers: 'block' });
+  await context.addInitScript(instrument);
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  return { context, page, errors };
+}
+
+async function measureReady(browser, url) {
+  const times = [];
+  for (let i = 0; i < LOADS; i++) {
+    const { context, page, errors } = await newPage(browser);
+    await page.goto(url);
+    await waitReady(page);
+    // The page's own mark if it sets one, else the observer's time (both from navigation start).
+    const t = await page.evaluate(() => performance.getEntriesByName('railcar:ready')[0]?.startTime ?? window.__bench.readyAt);
+    if (errors.length) throw new Error(`page errors: ${errors.join('; ')}`);
+    times.push(t);
+    await context.close();
+  }
+  return times;
+}
+
+async function measureRedraw(browser, url) {
+  const { context, page, errors } = await newPage(browser);
+  await page.goto(url);
+  await waitReady(page);
+  await page.waitForTimeout(800); // the first settle / visibility redraws are done
+  const visible = await page.evaluate(() => [...document.querySelectorAll('canvas[data-figure]')]
+    .filter((c) => {
+      const r = c.getBoundingClientRect();
+      return r.bottom > 0 && r.top < innerHeight && r.right > 0 && r.left < innerWidth;
+    })
+    .map((c) => c.dataset.figure));
+
+  // (b) draft: sweep the f_g slider, one input event every 60 ms.
+  const draft = await page.evaluate(async ({ n, gap }) => {
+    const { metricsLog } = await import('/www/app.js');
+    const slider = document.querySelector('input[type=range][data-key=fg]');
+    const start = metricsLog.length;
+    for (let i = 0; i < n; i++) {
+      slider.value = String(4.0 + (1.3 * i) / (n - 1));
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      await new Promise((r) => setTimeout(r, gap));
+    }
+    await new Promise((r) => setTimeout(r, 100));
+    return metricsLog.slice(start);
+  }, { n: SWEEP, gap: SWEEP_GAP_MS });
+  await page.waitForTimeout(800);
+
+  // Full resolution: one input event, then wait past the settle; the last frame that ran
+  // after the settle pause is the full-resolution redraw.
+  const full = [];
+  const settled = [];
+  for (let i = 0; i < FULL_RUNS; i++) {
+    const r = await page.evaluate(async (v) => {
+      const slider = document.querySelector('input[type=range][data-key=fg]');
+      const before = window.__bench.frames.length;
+      slider.value = String(v);
+      const ev = new Event('input', { bubbles: true });
+      slider.dispatchEvent(ev);
+      await new Promise((res) => setTimeout(res, 900));
+      const frames = window.__bench.frames.slice(before);
+      // Frames that did work (draws take milliseconds; idle rAFs from elsewhere take ~0).
+      const busy = frames.filter((f) => f.end - f.start > 0.5);
+      const settle = busy.filter((f) => f.start - ev.timeStamp >= 240).at(-1);
+      return settle ? { full: settle.end - settle.start, settled: settle.end - ev.timeStamp, frames: busy.length } : null;
+    }, 4.2 + 0.1 * i);
+    if (r) {
+      full.push(r.full);
+      settled.push(r.settled);
+    }
+  }
+  if (errors.length) throw new Error(`page errors: ${errors.join('; ')}`);
+  await context.close();
+  return { visible, draft, full, settled };
+}
+
+async function main() {
+  for (const f of ['index.html', 'www/app.js', 'railcar_bg.wasm']) {
+    if (!existsSync(join(DIST, f))) throw new Error(`dist/${f} missing: run ./build.sh build first`);
+  }
+  const { url, child } = await startServer();
+  let browser;
+  try {
+    browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS });
+    const ready = await measureReady(browser, url);
+    const { visible, draft, full, settled } = await measureRedraw(browser, url);
+    const transfer = transferGzipKiB();
+    console.log(JSON.stringify({
+      ready_ms: r1(median(ready)),
+      redraw_median_ms: r1(median(draft)),
+      redraw_p95_ms: r1(quantile(draft, 0.95)),
+      full_redraw_median_ms: r1(median(full)),
+      settled_median_ms: r1(median(settled)),
+      transfer_gzip_kb: r1(transfer.kib),
+      ready_samples: ready.length,
+      redraw_samples: draft.length,
+      full_redraw_samples: full.length,
+      visible_figures: visible,
+      viewport: `${VIEWPORT.width}x${VIEWPORT.height}`,
+    }));
+  } finally {
+    await browser?.close();
+    if (child.exitCode === null) process.kill(child.pid, 'SIGTERM');
+  }
+}
+
+main().catch((e) => {
+  console.error(e?.stack || String(e));
+  process.exit(1);
+});
