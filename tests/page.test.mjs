@@ -410,11 +410,12 @@ test('7. after one visit the app works offline (service worker)', { timeout: 450
     assertDrawn(await canvasStats(page));
     assert.equal((await alertsText(page)).bannerHidden, true);
     await page.screenshot({ path: join(OUT, 'offline.png') });
-    // The server is gone and the context offline: an uncached URL gets the worker's fallback
-    // (the cached index.html) instead of the server's 404.
-    const miss = await page.evaluate(() => fetch('/nothing-here').then(async (r) => ({ status: r.status, railcar: (await r.text()).includes('<title>railcar') }), (e) => String(e)));
-    assert.deepEqual(miss, { status: 200, railcar: true });
     assert.deepEqual(errors, []);
+    // The server is gone and the context offline: an uncached resource fails as a network
+    // error (the cached page stands in for navigations only, never for a script or data).
+    const miss = await page.evaluate(() => fetch('/nothing-here').then((r) => `status ${r.status}`, (e) => String(e)));
+    assert.match(miss, /^TypeError/);
+    assert.ok(errors.every((e) => e.includes('/nothing-here')), errors.join('\n'));
   } finally {
     stopServer(own.child);
     await context.close();
