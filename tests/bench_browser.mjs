@@ -206,12 +206,18 @@ async function main() {
     browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS });
     const ready = await measureReady(browser, url);
     const { visible, draft, full, settled } = await measureRedraw(browser, url);
+    // The heaviest figure in view instead: Fig. 11, an rms sweep (201 rms integrals when full).
+    const heavy = await measureRedraw(browser, `${url}#view=11`);
     const transfer = transferGzipKiB();
     console.log(JSON.stringify({
       ready_ms: r1(median(ready)),
       redraw_median_ms: r1(median(draft)),
       redraw_p95_ms: r1(quantile(draft, 0.95)),
       full_redraw_median_ms: r1(median(full)),
+      fig11_view: heavy.visible.join(' '),
+      fig11_redraw_median_ms: r1(median(heavy.draft)),
+      fig11_redraw_p95_ms: r1(quantile(heavy.draft, 0.95)),
+      fig11_full_redraw_median_ms: r1(median(heavy.full)),
       settled_median_ms: r1(median(settled)),
       transfer_gzip_kb: r1(transfer.kib),
       ready_samples: ready.length,

@@ -4,7 +4,7 @@
 
 const FIGURES = ['3', '4', '5', '6', '7', '8', '9', '10a', '10b', '11'];
 const FIGURE_POINTS = 201; // values per sweep when idle
-const DRAFT_POINTS = 41; // values per sweep while a control moves
+const DRAFT_POINTS = 21; // values per sweep while a control moves (minimisers unrefined)
 const SETTLE_MS = 250; // idle time before the full-resolution redraw
 const HASH_MS = 300; // the hash follows the controls after this pause (replaceState, no history)
 
@@ -31,6 +31,8 @@ let state; // the current state: every share-link key
 let unitTable = {}; // quantity -> {factor, symbol} for the current units
 const figures = new Map(); // id -> {canvas, readout, caption, plot, frame, dirty}
 const visible = new Set();
+const visibleRatio = new Map(); // id -> fraction of the figure in view
+const DRAFT_MIN_RATIO = 0.25; // a figure less in view than this waits for the settled redraw
 let settleTimer = 0;
 let hashTimer = 0;
 let lastOptimum = null;
@@ -69,6 +71,7 @@ function settings(draft, s = state) {
     rms_band: { lo_hz: s.rms_fmin, hi_hz: s.rms_fmax },
     spectrum: { k: 1, n: s.n },
     units: s.units,
+    draft,
   };
 }
 
@@ -316,7 +319,7 @@ async function copyLink() {
 
 function buildFigures() {
   const list = $('#figure-list');
-  const observer = new IntersectionObserver(onVisibility, { threshold: [0, 0.5] });
+  const observer = new IntersectionObserver(onVisibility, { threshold: [0, 0.1, 0.25, 0.5, 0.75, 1] });
   for (const id of FIGURES) {
     const fig = el('figure', { id: `fig-${id}`, class: 'figure' });
     const canvas = el('canvas', { 'data-figure': id, role: 'img', tabindex: '0', 'aria-label': `Figure ${id}` });
@@ -352,8 +355,10 @@ function onVisibility(entries) {
   for (const e of entries) {
     const id = e.target.id.replace('fig-', '');
     if (figures.has(id)) {
-      if (e.isIntersecting) visible.add(id);
+      // An edge-adjacent figure "intersects" with ratio 0: it shows nothing and is not drawn.
+      if (e.isIntersecting && e.intersectionRatio > 0) visible.add(id);
       else visible.delete(id);
+      visibleRatio.set(id, e.intersectionRatio);
     }
     if (e.intersectionRatio >= 0.5 && (!best || e.intersectionRatio > best.ratio)) best = { id, ratio: e.intersectionRatio };
   }
@@ -398,7 +403,8 @@ function scheduleDraw(draft, event) {
     pendingEvent = null;
     for (const id of FIGURES) {
       const f = figures.get(id);
-      if (visible.has(id) && (f.dirty || draft)) drawFigure(id, draft);
+      const inView = visible.has(id) && (!draft || (visibleRatio.get(id) ?? 0) >= DRAFT_MIN_RATIO);
+      if (inView && (f.dirty || draft)) drawFigure(id, draft);
     }
     if (t0 !== undefined) metricsLog.push(performance.now() - t0);
   });

@@ -209,6 +209,7 @@ struct PartialSettings {
     rms_band: Option<Band>,
     spectrum: Option<crate::spectra::PowerLawSpectrum>,
     units: Option<Units>,
+    draft: Option<bool>,
 }
 
 /// Figure settings from a plain object: `points`, `peak_band`, `rms_band`, `spectrum` and
@@ -224,6 +225,7 @@ fn figure_settings(settings: JsValue) -> Result<(FigureSettings, Units), JsValue
         peak_band: s.peak_band.unwrap_or(d.peak_band),
         rms_band: s.rms_band.unwrap_or(d.rms_band),
         spectrum: s.spectrum.unwrap_or(d.spectrum),
+        draft: s.draft.unwrap_or(d.draft),
     };
     out.validate().map_err(js_error)?;
     Ok((out, s.units.unwrap_or_default()))

@@ -8,7 +8,7 @@ use crate::optimise::Minimum1d;
 use crate::spectra::{Input, PowerLawSpectrum};
 use crate::sweeps::{
     figure_sweep, input_spectra, peak_sweep, rms_sweep, roughness_curves, transfer_curves,
-    FigureSettings, PeakSweep, RmsSweep,
+    FigureSettings, PeakSweep, RmsSweep, Sweep,
 };
 use crate::units::{Quantity, Units};
 use plotters::coord::Shift;
@@ -160,7 +160,10 @@ pub fn figure_plot(
         })?
         .to_string();
     let locs = &Location::PAPER;
-    let sweep = |fig: &str| figure_sweep(fig, s.points).expect("a sweep figure");
+    let sweep = |fig: &str| Sweep {
+        refine_minimum: !s.draft,
+        ..figure_sweep(fig, s.points).expect("a sweep figure")
+    };
     let plot = match id {
         "3" => {
             // 1,501 frequencies at the default 201 sweep values, fewer for a draft.

@@ -60,6 +60,8 @@ pub struct Sweep {
     pub from: f64,
     pub to: f64,
     pub points: usize,
+    /// Refine each minimiser by Brent's method (else the best sweep value, for a quick draft).
+    pub refine_minimum: bool,
 }
 
 impl Sweep {
@@ -159,7 +161,7 @@ pub fn peak_sweep(
                     .map(Peak::magnitude)
                     .fold(0.0, f64::max)
             };
-            let minimum = refine_minimum(objective, &values, &maximum);
+            let minimum = refine_minimum(objective, &values, &maximum, sweep.refine_minimum);
             LocationPeaks {
                 location,
                 curves,
@@ -254,14 +256,23 @@ fn maximum_function(
 /// The minimum of a swept objective: the best sweep value, refined by Brent's method between
 /// its neighbours to a hundredth of the sweep step (at least [`X_TOL`]); the flat range is read
 /// off the sweep.
-fn refine_minimum(objective: impl FnMut(f64) -> f64, xs: &[f64], ys: &[Option<f64>]) -> Minimum1d {
+fn refine_minimum(
+    objective: impl FnMut(f64) -> f64,
+    xs: &[f64],
+    ys: &[Option<f64>],
+    refine: bool,
+) -> Minimum1d {
     let y = |i: usize| ys[i].unwrap_or(f64::INFINITY);
     let best = (0..xs.len())
         .min_by(|&a, &b| y(a).total_cmp(&y(b)))
         .unwrap_or(0);
     let (a, b) = (xs[best.saturating_sub(1)], xs[(best + 1).min(xs.len() - 1)]);
     let step = (xs[xs.len() - 1] - xs[0]).abs() / (xs.len() - 1).max(1) as f64;
-    let (mut x, mut v) = brent_minimise(objective, a, b, X_TOL.max(0.01 * step));
+    let (mut x, mut v) = if refine {
+        brent_minimise(objective, a, b, X_TOL.max(0.01 * step))
+    } else {
+        (xs[best], y(best))
+    };
     if y(best) < v {
         (x, v) = (xs[best], y(best));
     }
@@ -326,7 +337,7 @@ pub fn rms_sweep(
                     .rms_g
                     .unwrap_or(f64::INFINITY)
             };
-            let minimum = refine_minimum(objective, &values, &rms_g);
+            let minimum = refine_minimum(objective, &values, &rms_g, sweep.refine_minimum);
             LocationRms {
                 location,
                 rms_g,
@@ -410,6 +421,8 @@ pub struct FigureSettings {
     pub rms_band: Band,
     /// Random input of Figs. 9–11 (the paper's high estimate by default).
     pub spectrum: PowerLawSpectrum,
+    /// A quick draft while a control moves: minimisers are the best sweep values, unrefined.
+    pub draft: bool,
 }
 
 impl Default for FigureSettings {
@@ -419,6 +432,7 @@ impl Default for FigureSettings {
             peak_band: Band::PEAKS,
             rms_band: Band::RMS,
             spectrum: PowerLawSpectrum::HIGH,
+            draft: false,
         }
     }
 }
@@ -458,5 +472,6 @@ pub fn figure_sweep(figure: &str, points: usize) -> Option<Sweep> {
         from,
         to,
         points,
+        refine_minimum: true,
     })
 }
