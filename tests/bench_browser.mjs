@@ -12,19 +12,15 @@
 //   transfer_gzip_kb       the served app gzipped at level 9 (HTML, JS, CSS, wasm in dist/,
 //                          without the standalone railcar.html), in KiB
 // plus the sample counts and the figures that were in view.
-import { spawn } from 'node:child_process';
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { dirname, join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { chromium } from 'playwright-core';
+import { CHROMIUM, CHROMIUM_ARGS as ARGS, startServer, stopServer } from './serve.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const DIST = join(ROOT, 'dist');
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 const VIEWPORT = { width: 1280, height: 800 };
 const LOADS = 5;
 const SWEEP = 100; // slider values, f_g 4.0 → 5.3
@@ -42,39 +38,6 @@ function quantile(xs, q) {
 }
 const r1 = (x) => (x == null ? null : Math.round(x * 10) / 10);
 
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.unref();
-    s.on('error', reject);
-    s.listen(0, '127.0.0.1', () => {
-      const { port } = s.address();
-      s.close(() => resolve(port));
-    });
-  });
-}
-
-async function startServer() {
-  const port = await freePort();
-  const child = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', DIST],
-    { stdio: ['ignore', 'ignore', 'pipe'] });
-  child.stderr.resume();
-  const url = `http://127.0.0.1:${port}/`;
-  const deadline = Date.now() + 15000;
-  for (;;) {
-    if (child.exitCode !== null) throw new Error(`http.server exited with ${child.exitCode}`);
-    try {
-      if ((await fetch(url)).ok) return { url, child };
-    } catch {
-      /* not up yet */
-    }
-    if (Date.now() > deadline) {
-      process.kill(child.pid, 'SIGTERM');
-      throw new Error(`http.server on ${port} did not answer`);
-    }
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
 
 // The served app (what a first visit downloads), gzipped at level 9.
 function transferGzipKiB() {
@@ -200,7 +163,7 @@ async function main() {
   for (const f of ['index.html', 'www/app.js', 'railcar_bg.wasm']) {
     if (!existsSync(join(DIST, f))) throw new Error(`dist/${f} missing: run ./build.sh build first`);
   }
-  const { url, child } = await startServer();
+  const { url, child } = await startServer(DIST);
   let browser;
   try {
     browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS });
@@ -228,7 +191,7 @@ async function main() {
     }));
   } finally {
     await browser?.close();
-    if (child.exitCode === null) process.kill(child.pid, 'SIGTERM');
+    stopServer(child);
   }
 }
 

@@ -4,19 +4,15 @@
 // http.server on a free port for the duration of the file; screenshots go to tests/output/.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
+import { CHROMIUM, CHROMIUM_ARGS as ARGS, startServer, stopServer } from './serve.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const DIST = process.env.RAILCAR_DIST || join(ROOT, 'dist'); // RAILCAR_DIST: test another build
 const OUT = join(ROOT, 'tests', 'output');
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 const DESKTOP = { width: 1280, height: 800 };
 const PHONE = { width: 390, height: 844 };
 const FIGURE_IDS = ['3', '4', '5', '6', '7', '8', '9', '10a', '10b', '11'];
@@ -32,42 +28,14 @@ let base; // http://127.0.0.1:PORT/
 
 // --- helpers ------------------------------------------------------------------------------------
 
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.unref();
-    s.on('error', reject);
-    s.listen(0, '127.0.0.1', () => {
-      const { port } = s.address();
-      s.close(() => resolve(port));
-    });
-  });
+async function serve() {
+  const s = await startServer(DIST);
+  servers.add(s.child);
+  return s;
 }
 
-async function startServer() {
-  const port = await freePort();
-  const child = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', DIST],
-    { stdio: ['ignore', 'ignore', 'pipe'] });
-  child.stderr.resume(); // the request log; drained so the pipe never fills
-  servers.add(child);
-  const url = `http://127.0.0.1:${port}/`;
-  const deadline = Date.now() + 15000;
-  for (;;) {
-    if (child.exitCode !== null) throw new Error(`http.server exited with ${child.exitCode}`);
-    try {
-      const res = await fetch(url);
-      if (res.ok) break;
-    } catch {
-      /* not listening yet */
-    }
-    if (Date.now() > deadline) throw new Error(`http.server on ${port} did not answer`);
-    await new Promise((r) => setTimeout(r, 100));
-  }
-  return { url, child };
-}
-
-function stopServer(child) {
-  if (child && child.exitCode === null && child.signalCode === null) process.kill(child.pid, 'SIGTERM');
+function stop(child) {
+  stopServer(child);
   servers.delete(child);
 }
 
@@ -162,12 +130,12 @@ before(async () => {
   }
   mkdirSync(OUT, { recursive: true });
   browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS });
-  ({ url: base } = await startServer());
+  ({ url: base } = await serve());
 });
 
 after(async () => {
   await browser?.close();
-  for (const child of [...servers]) stopServer(child);
+  for (const child of [...servers]) stop(child);
 });
 
 // --- tests --------------------------------------------------------------------------------------
@@ -387,7 +355,7 @@ test('6. the standalone dist/railcar.html works from file://', { timeout: 30000 
 
 test('7. after one visit the app works offline (service worker)', { timeout: 45000 }, async () => {
   // A server of its own, stopped before the offline reload, so nothing can reach the network.
-  const own = await startServer();
+  const own = await serve();
   const { context, page, errors } = await openPage({ context: { serviceWorkers: 'allow' } });
   try {
     await page.goto(own.url);
@@ -398,7 +366,7 @@ test('7. after one visit the app works offline (service worker)', { timeout: 450
       await waitReady(page);
     }
     await page.waitForFunction(() => !!navigator.serviceWorker.controller, null, { timeout: 10000 });
-    stopServer(own.child);
+    stop(own.child);
     await context.setOffline(true);
     let docFromSW = null;
     page.on('response', (r) => {
@@ -417,7 +385,7 @@ test('7. after one visit the app works offline (service worker)', { timeout: 450
     assert.match(miss, /^TypeError/);
     assert.ok(errors.every((e) => e.includes('/nothing-here')), errors.join('\n'));
   } finally {
-    stopServer(own.child);
+    stop(own.child);
     await context.close();
   }
 });
