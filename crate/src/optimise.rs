@@ -6,7 +6,7 @@
 //! Brent's method (golden section with parabolic steps).
 
 use crate::metrics::{largest_peak, rms_acceleration};
-use crate::model::{CarParameters, InputError, Location, Parameter};
+use crate::model::{CarParameters, InputError, Location, Parameter, MAX_DAMPING, MAX_FREQUENCY_HZ};
 use crate::response::Response;
 use crate::spectra::{Band, Input};
 use serde::{Deserialize, Serialize};
@@ -259,20 +259,17 @@ impl Bounds {
     }
 
     pub fn validate(&self) -> Result<(), InputError> {
-        for (key, [lo, hi], min) in [
-            ("fg", self.fg_hz, 1e-3),
-            ("ng", self.ng, 0.0),
-            ("ns", self.ns, 0.0),
+        for (key, [lo, hi], min, max) in [
+            ("fg", self.fg_hz, 1e-3, MAX_FREQUENCY_HZ),
+            ("ng", self.ng, 0.0, MAX_DAMPING),
+            ("ns", self.ns, 0.0, MAX_DAMPING),
         ] {
-            if !(lo.is_finite()
-                && hi.is_finite()
-                && lo >= min
-                && hi > lo
-                && hi <= 10.0 * (1.0 + lo))
-            {
+            if !(lo.is_finite() && hi.is_finite() && lo >= min && hi > lo && hi <= max) {
                 return Err(InputError::new(
                     key,
-                    format!("bounds of {key} must satisfy {min} ≤ low < high, got [{lo}, {hi}]"),
+                    format!(
+                        "bounds of {key} must satisfy {min} ≤ low < high ≤ {max}, got [{lo}, {hi}]"
+                    ),
                 ));
             }
         }

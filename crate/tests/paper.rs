@@ -125,6 +125,12 @@ fn cyclic_procedure_never_worsens_and_reports_its_history() {
     )
     .unwrap_err();
     assert_eq!(e.field, "length_ft");
+    let reversed = Bounds {
+        ng: [0.5, 0.1],
+        ..Bounds::PAPER
+    };
+    let e = cyclic_optimise(&obj, &CarParameters::PAPER, &order, &reversed, 3).unwrap_err();
+    assert_eq!(e.field, "ng");
 }
 
 #[test]
