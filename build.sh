@@ -228,6 +228,9 @@ cmd_build() {
     cp index.html "$DIST/"
     mkdir -p "$DIST/www"
     cp www/main.js www/app.js www/style.css www/standalone.js "$DIST/www/"
+    # The served scripts minified in place (same modules and exports, a smaller transfer).
+    node_modules/.bin/esbuild "$DIST/www/app.js" "$DIST/www/main.js" --minify --format=esm \
+        --outdir="$DIST/www" --allow-overwrite --log-level=warning
     cp www/sw.js "$DIST/sw.js"   # at the root, so that its scope is the whole app
 
     log "self-contained $DIST/railcar.html (wasm, JavaScript and CSS inlined, opens from file://)"

@@ -69,6 +69,9 @@ pub struct Plot {
     pub current_x: Option<f64>,
     /// A text alternative: what the figure shows and its main values.
     pub description: String,
+    /// When set, a top axis labelled with 1/x under this title (wavelength over spatial
+    /// frequency, Fig. 7).
+    pub reciprocal_x_label: Option<String>,
 }
 
 /// Where a plot landed on its drawing area, for mapping the pointer to data coordinates.
@@ -204,6 +207,7 @@ pub fn figure_plot(
                 markers: vec![],
                 current_x: None,
                 description,
+                reciprocal_x_label: None,
             }
         }
         "4" | "5" | "6" | "9" => {
@@ -240,10 +244,7 @@ pub fn figure_plot(
             Plot {
                 id: id.into(),
                 title,
-                x_label: format!(
-                    "spatial frequency ν ({}); wavelength 1/ν ({wl})",
-                    units.symbol(Quantity::SpatialFrequency)
-                ),
+                x_label: format!("spatial frequency ν ({})", units.symbol(Quantity::SpatialFrequency)),
                 y_label: axis("roughness PSD, relative", units, Quantity::RoughnessPsd),
                 x_log: true,
                 y_log: true,
@@ -251,6 +252,7 @@ pub fn figure_plot(
                 markers: vec![],
                 current_x: None,
                 description: "Roughness spectral density against spatial frequency for slopes n from 2.0 to 4.1 (the range of measured surfaces) and the paper's two inputs, 2.07 and 2.64, all through one point.".into(),
+                reciprocal_x_label: Some(format!("wavelength 1/ν ({wl})")),
             }
         }
         "8" => {
@@ -291,6 +293,7 @@ pub fn figure_plot(
                 markers: vec![],
                 current_x: None,
                 description: "Random inputs φ(f) = K f^−n against frequency: the paper's high estimate n = 2.07 and middle estimate n = 2.64, and the chosen slope when it differs.".into(),
+                reciprocal_x_label: None,
             }
         }
         _ => {
@@ -379,6 +382,7 @@ fn peak_plot(id: &str, title: String, d: &PeakSweep, p: &CarParameters, units: U
             d.sweep.parameter.label(),
             summary.join("; ")
         ),
+        reciprocal_x_label: None,
     }
 }
 
@@ -419,6 +423,7 @@ fn rms_plot(id: &str, title: String, d: &RmsSweep, p: &CarParameters, units: Uni
             d.sweep.parameter.label(),
             summary.join("; ")
         ),
+        reciprocal_x_label: None,
     }
 }
 
@@ -434,6 +439,13 @@ fn data_range(values: impl Iterator<Item = f64>, log: bool) -> Range<f64> {
         (false, true) => 1e-3..1.0,
         (false, false) => 0.0..1.0,
     }
+}
+
+/// A tick value with at most three significant digits.
+fn fmt_tick(v: f64) -> String {
+    format!("{}", (v * 1e3).round() / 1e3)
+        .trim_end_matches(".0")
+        .to_string()
 }
 
 fn rgb(c: [u8; 3]) -> RGBColor {
@@ -495,6 +507,9 @@ pub fn draw_plot<DB: DrawingBackend>(
         y_log: plot.y_log,
     };
     let mut builder = ChartBuilder::on(&area);
+    if plot.reciprocal_x_label.is_some() {
+        builder.top_x_label_area_size(px(40.0));
+    }
     builder
         .margin(px(10.0))
         .x_label_area_size(px(40.0))
@@ -570,9 +585,22 @@ pub fn draw_plot<DB: DrawingBackend>(
     }
     let frame = match (plot.x_log, plot.y_log) {
         (false, false) => draw_on!(builder.build_cartesian_2d(x, y).map_err(err)?),
-        (true, true) => draw_on!(builder
-            .build_cartesian_2d(x.log_scale(), y.log_scale())
-            .map_err(err)?),
+        (true, true) => {
+            let chart = builder
+                .build_cartesian_2d(x.clone().log_scale(), y.clone().log_scale())
+                .map_err(err)?;
+            let mut dual = chart.set_secondary_coord(x.log_scale(), y.log_scale());
+            if let Some(label) = &plot.reciprocal_x_label {
+                dual.configure_secondary_axes()
+                    .x_desc(label.as_str())
+                    .label_style(label_style)
+                    .axis_desc_style((FONT, px(13.0)))
+                    .x_label_formatter(&|v| format!("{}", fmt_tick(1.0 / v)))
+                    .draw()
+                    .map_err(err)?;
+            }
+            draw_on!(dual)
+        }
         (false, true) => draw_on!(builder.build_cartesian_2d(x, y.log_scale()).map_err(err)?),
         (true, false) => draw_on!(builder.build_cartesian_2d(x.log_scale(), y).map_err(err)?),
     };
