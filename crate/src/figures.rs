@@ -595,7 +595,7 @@ pub fn draw_plot<DB: DrawingBackend>(
                     .x_desc(label.as_str())
                     .label_style(label_style)
                     .axis_desc_style((FONT, px(13.0)))
-                    .x_label_formatter(&|v| format!("{}", fmt_tick(1.0 / v)))
+                    .x_label_formatter(&|v| fmt_tick(1.0 / v))
                     .draw()
                     .map_err(err)?;
             }
