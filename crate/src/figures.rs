@@ -441,7 +441,7 @@ fn data_range(values: impl Iterator<Item = f64>, log: bool) -> Range<f64> {
     }
 }
 
-/// A tick value with at most three significant digits.
+/// A tick value rounded to a thousandth (wavelengths of 1 ft and up on Fig. 7).
 fn fmt_tick(v: f64) -> String {
     format!("{}", (v * 1e3).round() / 1e3)
         .trim_end_matches(".0")
