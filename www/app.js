@@ -424,16 +424,16 @@ function changed(event) {
 
 // Pointer position in data coordinates, and the nearest point of any series.
 function nearestPoint(f, px, py) {
-  const { area_px: [l, t, r, b], x_range: [x0, x1], y_range: [y0, y1], x_log, y_log } = f.frame;
-  const tx = (v) => (x_log ? Math.log(v) : v);
-  const ty = (v) => (y_log ? Math.log(v) : v);
+  const { area_px: [l, t, r, b], x_range: [x0, x1], y_range: [y0, y1], log_axes: log } = f.frame;
+  const tx = (v) => (log ? Math.log(v) : v);
+  const ty = tx;
   const sx = (v) => l + ((tx(v) - tx(x0)) / (tx(x1) - tx(x0))) * (r - l);
   const sy = (v) => b - ((ty(v) - ty(y0)) / (ty(y1) - ty(y0))) * (b - t);
   let best = null;
   for (const s of f.plot.series) {
     for (let i = 0; i < s.x.length; i++) {
       const y = s.y[i];
-      if (y === null || (y_log && y <= 0) || y < y0 || y > y1) continue;
+      if (y === null || (log && y <= 0) || y < y0 || y > y1) continue;
       const d = Math.hypot(sx(s.x[i]) - px, sy(y) - py);
       if (!best || d < best.d) best = { d, s, i };
     }

@@ -61,8 +61,8 @@ pub struct Plot {
     pub title: String,
     pub x_label: String,
     pub y_label: String,
-    pub x_log: bool,
-    pub y_log: bool,
+    /// Both axes logarithmic (the spectra of Figs. 7–8); otherwise both linear.
+    pub log_axes: bool,
     pub series: Vec<Series>,
     pub markers: Vec<Marker>,
     /// The current value of the swept parameter, drawn as a dashed line.
@@ -81,8 +81,7 @@ pub struct Frame {
     pub area_px: [i32; 4],
     pub x_range: [f64; 2],
     pub y_range: [f64; 2],
-    pub x_log: bool,
-    pub y_log: bool,
+    pub log_axes: bool,
 }
 
 /// A drawing failure, as text.
@@ -201,8 +200,7 @@ pub fn figure_plot(
                     units,
                     Quantity::TransferFunction,
                 ),
-                x_log: false,
-                y_log: false,
+                log_axes: false,
                 series,
                 markers: vec![],
                 current_x: None,
@@ -246,8 +244,7 @@ pub fn figure_plot(
                 title,
                 x_label: format!("spatial frequency ν ({})", units.symbol(Quantity::SpatialFrequency)),
                 y_label: axis("roughness PSD, relative", units, Quantity::RoughnessPsd),
-                x_log: true,
-                y_log: true,
+                log_axes: true,
                 series,
                 markers: vec![],
                 current_x: None,
@@ -287,8 +284,7 @@ pub fn figure_plot(
                 title,
                 x_label: axis("frequency", units, Quantity::Frequency),
                 y_label: axis("displacement PSD φ, K = 1", units, Quantity::DisplacementPsd),
-                x_log: true,
-                y_log: true,
+                log_axes: true,
                 series,
                 markers: vec![],
                 current_x: None,
@@ -372,8 +368,7 @@ fn peak_plot(id: &str, title: String, d: &PeakSweep, p: &CarParameters, units: U
         title,
         x_label: parameter_axis(d.sweep.parameter, units),
         y_label: axis(what, units, q),
-        x_log: false,
-        y_log: false,
+        log_axes: false,
         series,
         markers,
         current_x: Some(d.sweep.parameter.get(p)),
@@ -410,8 +405,7 @@ fn rms_plot(id: &str, title: String, d: &RmsSweep, p: &CarParameters, units: Uni
         title,
         x_label: parameter_axis(d.sweep.parameter, units),
         y_label: axis("rms acceleration", units, Quantity::RmsPerRootK),
-        x_log: false,
-        y_log: false,
+        log_axes: false,
         series,
         markers,
         current_x: Some(d.sweep.parameter.get(p)),
@@ -480,14 +474,17 @@ pub fn draw_plot<DB: DrawingBackend>(
     let area = root.titled(&plot.title, (FONT, px(16.0))).map_err(err)?;
     let x = data_range(
         plot.series.iter().flat_map(|s| s.x.iter().copied()),
-        plot.x_log,
+        plot.log_axes,
     );
     let y_values = plot
         .series
         .iter()
         .flat_map(|s| s.y.iter().flatten().copied());
-    let mut y = data_range(y_values.chain(plot.markers.iter().map(|m| m.y)), plot.y_log);
-    if !plot.y_log {
+    let mut y = data_range(
+        y_values.chain(plot.markers.iter().map(|m| m.y)),
+        plot.log_axes,
+    );
+    if !plot.log_axes {
         // Near zero damping a peak grows without bound: keep the minima readable by showing up
         // to three times the highest marked minimum (curves above are clipped).
         let marked = plot.markers.iter().map(|m| m.y).fold(0.0, f64::max);
@@ -503,8 +500,7 @@ pub fn draw_plot<DB: DrawingBackend>(
         area_px: [0; 4],
         x_range: [x.start, x.end],
         y_range: [y.start, y.end],
-        x_log: plot.x_log,
-        y_log: plot.y_log,
+        log_axes: plot.log_axes,
     };
     let mut builder = ChartBuilder::on(&area);
     if plot.reciprocal_x_label.is_some() {
@@ -513,7 +509,7 @@ pub fn draw_plot<DB: DrawingBackend>(
     builder
         .margin(px(10.0))
         .x_label_area_size(px(40.0))
-        .y_label_area_size(px(if plot.y_log { 66.0 } else { 58.0 }));
+        .y_label_area_size(px(if plot.log_axes { 66.0 } else { 58.0 }));
     let label_style = (FONT, px(12.0));
     macro_rules! draw_on {
         ($chart:expr) => {{
@@ -524,10 +520,10 @@ pub fn draw_plot<DB: DrawingBackend>(
                 .label_style(label_style)
                 .axis_desc_style((FONT, px(13.0)))
                 .light_line_style(RGBColor(236, 236, 236));
-            if plot.y_log {
+            if plot.log_axes {
                 mesh.y_label_formatter(&|v| format!("{v:.0e}"));
             }
-            if plot.x_log {
+            if plot.log_axes {
                 mesh.x_label_formatter(&|v| format!("{v}"));
             }
             mesh.draw().map_err(err)?;
@@ -539,7 +535,7 @@ pub fn draw_plot<DB: DrawingBackend>(
                     c.stroke_width(px(s.width))
                 };
                 let mut labelled = s.faint;
-                for seg in segments(&s.x, &s.y, plot.y_log) {
+                for seg in segments(&s.x, &s.y, plot.log_axes) {
                     let drawn = chart
                         .draw_series(LineSeries::new(seg, style))
                         .map_err(err)?;
@@ -583,26 +579,23 @@ pub fn draw_plot<DB: DrawingBackend>(
             }
         }};
     }
-    let frame = match (plot.x_log, plot.y_log) {
-        (false, false) => draw_on!(builder.build_cartesian_2d(x, y).map_err(err)?),
-        (true, true) => {
-            let chart = builder
-                .build_cartesian_2d(x.clone().log_scale(), y.clone().log_scale())
+    let frame = if plot.log_axes {
+        let chart = builder
+            .build_cartesian_2d(x.clone().log_scale(), y.clone().log_scale())
+            .map_err(err)?;
+        let mut dual = chart.set_secondary_coord(x.log_scale(), y.log_scale());
+        if let Some(label) = &plot.reciprocal_x_label {
+            dual.configure_secondary_axes()
+                .x_desc(label.as_str())
+                .label_style(label_style)
+                .axis_desc_style((FONT, px(13.0)))
+                .x_label_formatter(&|v| fmt_tick(1.0 / v))
+                .draw()
                 .map_err(err)?;
-            let mut dual = chart.set_secondary_coord(x.log_scale(), y.log_scale());
-            if let Some(label) = &plot.reciprocal_x_label {
-                dual.configure_secondary_axes()
-                    .x_desc(label.as_str())
-                    .label_style(label_style)
-                    .axis_desc_style((FONT, px(13.0)))
-                    .x_label_formatter(&|v| fmt_tick(1.0 / v))
-                    .draw()
-                    .map_err(err)?;
-            }
-            draw_on!(dual)
         }
-        (false, true) => draw_on!(builder.build_cartesian_2d(x, y.log_scale()).map_err(err)?),
-        (true, false) => draw_on!(builder.build_cartesian_2d(x.log_scale(), y).map_err(err)?),
+        draw_on!(dual)
+    } else {
+        draw_on!(builder.build_cartesian_2d(x, y).map_err(err)?)
     };
     root.present().map_err(err)?;
     Ok(frame)
