@@ -142,15 +142,30 @@ function stateFromHash(hash) {
   for (const key of q.keys()) {
     if (!known.has(key)) problems.push(`unknown key “${key.slice(0, 40)}” ignored`);
   }
-  for (const key of order) {
-    if (!q.has(key)) continue;
-    const raw = q.get(key);
-    const isText = ['input', 'units', 'view'].includes(key);
-    const value = isText ? raw : raw.trim() === '' ? NaN : Number(raw);
-    const problem = check(key, value, s);
-    if (problem) problems.push(`${key}=${raw.slice(0, 40)} ignored: ${problem}`);
-    else s[key] = value;
+  // A value checked against a default may pass once its partner (fmax for fmin, the length
+  // for x_t) is read: retry the rejected ones until a pass applies nothing new.
+  let pending = order.filter((key) => q.has(key));
+  const rejected = new Map();
+  for (let applied = true; applied && pending.length; ) {
+    applied = false;
+    const next = [];
+    for (const key of pending) {
+      const raw = q.get(key);
+      const isText = ['input', 'units', 'view'].includes(key);
+      const value = isText ? raw : raw.trim() === '' ? NaN : Number(raw);
+      const problem = check(key, value, s);
+      if (problem) {
+        rejected.set(key, `${key}=${raw.slice(0, 40)} ignored: ${problem}`);
+        next.push(key);
+      } else {
+        s[key] = value;
+        rejected.delete(key);
+        applied = true;
+      }
+    }
+    pending = next;
   }
+  problems.push(...rejected.values());
   return { s, problems };
 }
 
@@ -189,7 +204,7 @@ function buildParameterFields() {
     label.append(document.createTextNode(p.label + ' '), el('span', { class: 'unit', 'data-q': p.q }));
     const slider = el('input', { type: 'range', 'data-key': p.key, 'aria-label': `${p.label} slider` });
     const number = el('input', { type: 'number', id: `field-${p.key}`, name: p.key, inputmode: 'decimal' });
-    const reset = el('button', { type: 'button', class: 'reset', 'data-key': p.key, title: `paper value of ${p.label}` }, 'paper');
+    const reset = el('button', { type: 'button', class: 'reset', 'data-key': p.key, title: `paper value of ${p.label}`, 'aria-label': `reset ${p.label} to the paper value` }, 'paper');
     f.append(label, slider, number, reset, el('span', { class: 'field-error', role: 'alert' }));
     box.append(f);
   }
@@ -220,6 +235,7 @@ function renderControls() {
   $('#input').value = state.input;
   $('#field-n').value = state.n;
   for (const k of BAND_KEYS) $(`#field-${k}`).value = state[k];
+  for (const k of ['n', ...BAND_KEYS]) fieldError(k, '');
   $('#units').value = state.units;
   $('#criterion').value = state.input === 'sine' ? 'peak' : $('#criterion').value;
 }
@@ -248,9 +264,15 @@ function setValue(key, displayValue, event) {
       s.max = r.max;
     }
   }
+  // A field refused because of its partner may be valid now: take its shown value again.
+  const partner = PARTNERS[key];
+  const other = partner && document.querySelector(`[name="${partner}"]`);
+  if (other?.getAttribute('aria-invalid') === 'true') setValue(partner, parseField(other), { target: other });
   changed(event);
   return true;
 }
+
+const PARTNERS = { fmin: 'fmax', fmax: 'fmin', rms_fmin: 'rms_fmax', rms_fmax: 'rms_fmin', length_ft: 'truck_ft', truck_ft: 'length_ft' };
 
 function parseField(input) {
   const t = input.value.trim();
@@ -298,9 +320,12 @@ function wireControls() {
   $('#run-optimise').addEventListener('click', runOptimise);
   $('#apply-optimum').addEventListener('click', applyOptimum);
   $('#run-reproduce').addEventListener('click', runReproduce);
-  $('#goto-reproduce').addEventListener('click', () => {
+  $('#goto-reproduce').addEventListener('click', (e) => {
+    // The hash carries the state, not an anchor: scroll instead of following #reproduce.
+    e.preventDefault();
+    $('#reproduce').scrollIntoView();
     state.view = 'reproduce';
-    scheduleHash();
+    writeHash();
   });
 }
 
@@ -335,7 +360,10 @@ function buildFigures() {
     list.append(fig);
     figures.set(id, { id, canvas, readout, desc, plot: null, frame: null, dirty: true, cursor: null });
     observer.observe(fig);
-    canvas.addEventListener('pointermove', (e) => hover(id, e));
+    canvas.addEventListener('pointermove', (e) => {
+      figures.get(id).readout.setAttribute('aria-live', 'off');
+      hover(id, e);
+    });
     canvas.addEventListener('pointerleave', () => (figures.get(id).readout.textContent = ' '));
     canvas.addEventListener('keydown', (e) => keyCursor(id, e));
   }
@@ -351,20 +379,23 @@ function buildFigures() {
 }
 
 function onVisibility(entries) {
-  let best = null;
   for (const e of entries) {
     const id = e.target.id.replace('fig-', '');
+    visibleRatio.set(id, e.intersectionRatio);
     if (figures.has(id)) {
       // An edge-adjacent figure "intersects" with ratio 0: it shows nothing and is not drawn.
       if (e.isIntersecting && e.intersectionRatio > 0) visible.add(id);
       else visible.delete(id);
-      visibleRatio.set(id, e.intersectionRatio);
     }
-    if (e.intersectionRatio >= 0.5 && (!best || e.intersectionRatio > best.ratio)) best = { id, ratio: e.intersectionRatio };
   }
-  if (best && document.body.dataset.ready === 'true' && state.view !== best.id) {
-    state.view = best.id;
-    scheduleHash();
+  // The view follows the scroll only once the current one is mostly out of sight.
+  if (document.body.dataset.ready === 'true' && (visibleRatio.get(state.view) ?? 0) < 0.5) {
+    let best = null;
+    for (const [id, ratio] of visibleRatio) if (ratio >= 0.5 && (!best || ratio > best.ratio)) best = { id, ratio };
+    if (best && best.id !== state.view) {
+      state.view = best.id;
+      scheduleHash();
+    }
   }
   scheduleDraw(false);
 }
@@ -411,6 +442,11 @@ function scheduleDraw(draft, event) {
 }
 
 function changed(event) {
+  if (event) {
+    // The car or the objective changed by hand: an earlier optimum no longer applies.
+    lastOptimum = null;
+    $('#apply-optimum').disabled = true;
+  }
   for (const f of figures.values()) f.dirty = true;
   scheduleDraw(true, event);
   clearTimeout(settleTimer);
@@ -462,12 +498,13 @@ function keyCursor(id, e) {
   const s = f.plot.series.find((x) => !x.faint) || f.plot.series[0];
   const n = s.x.length;
   const step = Math.max(1, Math.round(n / 100));
-  let i = f.cursor ?? 0;
+  let i = Math.min(f.cursor ?? 0, n - 1);
   if (e.key === 'ArrowLeft') i = Math.max(0, i - step);
   if (e.key === 'ArrowRight') i = Math.min(n - 1, i + step);
   if (e.key === 'Home') i = 0;
   if (e.key === 'End') i = n - 1;
   f.cursor = i;
+  f.readout.setAttribute('aria-live', 'polite');
   f.readout.textContent = describePoint(f, s, i);
 }
 
@@ -648,6 +685,7 @@ export async function start(loadWasm, { serviceWorker = true } = {}) {
     if (state.view !== '3') target?.scrollIntoView();
     for (const id of FIGURES) drawFigure(id, !inView(id));
     renderSummary();
+    if (state.view !== '3') target?.scrollIntoView(); // again, now that the text above is laid out
     performance.mark('railcar:ready');
     document.body.dataset.ready = 'true';
     window.addEventListener('hashchange', () => {
@@ -655,6 +693,7 @@ export async function start(loadWasm, { serviceWorker = true } = {}) {
       const r = stateFromHash(location.hash);
       applyState(r.s);
       showMessages(r.problems);
+      (state.view === 'reproduce' ? $('#reproduce') : $(`#fig-${state.view}`))?.scrollIntoView();
       changed();
     });
     if (serviceWorker && 'serviceWorker' in navigator && location.protocol.startsWith('http')) {
