@@ -262,6 +262,24 @@ test('3b. view= in a link brings that figure into view', { timeout: 30000 }, asy
   await context.close();
 });
 
+test('3c. link values that depend on each other, and the reproduce button, keep the state', { timeout: 30000 }, async () => {
+  const { context, page, errors } = await openPage();
+  // fmin=20 is only valid once fmax=30 is read, length 20 ft only once x_t = 5 ft is.
+  const hash = 'fmin=20&fmax=30&truck_ft=5&length_ft=20&car_lb=200000';
+  await page.goto(`${base}#${hash}`);
+  await waitReady(page);
+  const values = () => page.evaluate(() => ['fmin', 'fmax', 'truck_ft', 'length_ft', 'car_lb'].map((k) => Number(document.querySelector(`[name="${k}"]`).value)));
+  assert.deepEqual(await values(), [20, 30, 5, 20, 200000]);
+  assert.equal((await alertsText(page)).messages, '');
+  await page.click('#goto-reproduce');
+  await page.waitForTimeout(600);
+  assert.deepEqual(await values(), [20, 30, 5, 20, 200000], 'the reproduce button reset the state');
+  assert.equal(await page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('view')), 'reproduce');
+  assert.equal((await alertsText(page)).messages, '');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('4. a hostile link is listed as text, the good value applied, nothing injected', { timeout: 30000 }, async () => {
   const { context, page, errors, dialogs } = await openPage();
   await page.goto(`${base}#fg=<img src=x onerror=alert(1)>&ng=-1&points=100000000&bogus=1&ns=0.1`);
