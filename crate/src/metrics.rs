@@ -247,11 +247,7 @@ fn response_quantities(
 ) {
     let q = r.amplitudes(f_hz);
     let w2 = (2.0 * std::f64::consts::PI * f_hz).powi(2) / GRAVITY_FT_S2;
-    let phi = match input {
-        Input::Sine => None,
-        Input::Random(_) if f_hz <= 0.0 => Some(0.0),
-        Input::Random(s) => Some(s.psd_ft2_per_hz(f_hz)),
-    };
+    let phi = input.spectral_weight(f_hz);
     for (o, &loc) in out.iter_mut().zip(locations) {
         let gain2 = r.displacement(&q, loc).norm_sqr() * w2 * w2;
         *o = match phi {

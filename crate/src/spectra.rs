@@ -78,15 +78,21 @@ impl Input {
         }
     }
 
+    /// The input displacement spectral density φ(f) (ft²/Hz) that weights |TF|², or `None` for
+    /// sine input (the transfer function itself is the response). At 0 Hz the random weight is
+    /// taken as 0, the limit of |TF|² φ (n < 4 and TF ∝ f²).
+    pub fn spectral_weight(&self, f_hz: f64) -> Option<f64> {
+        match self {
+            Input::Sine => None,
+            Input::Random(_) if f_hz <= 0.0 => Some(0.0),
+            Input::Random(s) => Some(s.psd_ft2_per_hz(f_hz)),
+        }
+    }
+
     /// The quantity whose peaks the paper minimises, from the transfer function `tf` (g/ft) at
     /// `f_hz`: `tf` itself for sine input, the output spectral density |TF|² φ(f) for random.
-    /// At 0 Hz the random value is its limit, 0 (n < 4 and TF ∝ f²).
     pub fn response_quantity(&self, f_hz: f64, tf: f64) -> f64 {
-        match self {
-            Input::Sine => tf,
-            Input::Random(_) if f_hz <= 0.0 => 0.0,
-            Input::Random(s) => tf * tf * s.psd_ft2_per_hz(f_hz),
-        }
+        self.spectral_weight(f_hz).map_or(tf, |phi| tf * tf * phi)
     }
 
     /// A short name: `sine`, `high_random`, `middle_random` or `random_n=<n>`.

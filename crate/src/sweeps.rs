@@ -4,7 +4,7 @@
 
 use crate::metrics::{peaks, rms_acceleration, Peak};
 use crate::model::{CarParameters, InputError, Location, Parameter};
-use crate::optimise::{brent_minimise, Minimum1d, FLAT_TOLERANCE, X_TOL};
+use crate::optimise::{brent_minimise, Criterion, Minimum1d, Objective, FLAT_TOLERANCE, X_TOL};
 use crate::response::Response;
 use crate::spectra::{lin_space, log_space, roughness_family, Band, Input, PowerLawSpectrum};
 use serde::{Deserialize, Serialize};
@@ -154,13 +154,13 @@ pub fn peak_sweep(
             let per_value: Vec<&[Peak]> = all.iter().map(|v| v[li].as_slice()).collect();
             let curves = trace_curves(&per_value);
             let (maximum, maximum_curve) = maximum_function(&curves, &per_value);
-            let objective = |x: f64| {
-                let r = Response::new(&sweep.parameter.with(base, x));
-                peaks(&r, input, band, &[location])[0]
-                    .iter()
-                    .map(Peak::magnitude)
-                    .fold(0.0, f64::max)
+            let obj = Objective {
+                input: *input,
+                criterion: Criterion::Peak,
+                location,
+                band,
             };
+            let objective = |x: f64| obj.evaluate(&sweep.parameter.with(base, x));
             let minimum = refine_minimum(objective, &values, &maximum, sweep.refine_minimum);
             LocationPeaks {
                 location,
@@ -331,12 +331,13 @@ pub fn rms_sweep(
         .enumerate()
         .map(|(li, &location)| {
             let rms_g: Vec<Option<f64>> = all.iter().map(|v| v[li]).collect();
-            let objective = |x: f64| {
-                let r = Response::new(&sweep.parameter.with(base, x));
-                rms_acceleration(&r, spectrum, band, &[location])[0]
-                    .rms_g
-                    .unwrap_or(f64::INFINITY)
+            let obj = Objective {
+                input: Input::Random(*spectrum),
+                criterion: Criterion::Rms,
+                location,
+                band,
             };
+            let objective = |x: f64| obj.evaluate(&sweep.parameter.with(base, x));
             let minimum = refine_minimum(objective, &values, &rms_g, sweep.refine_minimum);
             LocationRms {
                 location,
