@@ -1,16 +1,16 @@
 //! Native medians of the core's hot paths (`./build.sh bench` collects them with the wasm ones).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use railcar::design::{joint_optimise, pareto_front};
 use railcar::figures::all_plots;
-use railcar::model::{CarParameters, Location, Parameter};
-use railcar::optimise::{Bounds, Criterion as Objectives, Objective};
 use railcar::profile::{analyse_profile, synthesize_profile, ProfileOptions};
-use railcar::reproduce::reproduce_paper;
-use railcar::response::Response;
-use railcar::spectra::{Band, Input, PowerLawSpectrum};
-use railcar::sweeps::{transfer_curves, FigureSettings};
-use railcar::units::Units;
+use railcar::reproduce_paper;
+use railcar::Response;
+use railcar::Units;
+use railcar::{joint_optimise, pareto_front};
+use railcar::{transfer_curves, FigureSettings};
+use railcar::{Band, Input, PowerLawSpectrum};
+use railcar::{Bounds, Criterion as Objectives, Objective};
+use railcar::{CarParameters, Location, Parameter};
 use std::hint::black_box;
 use std::time::Duration;
 

@@ -3,23 +3,25 @@
 //! so that the same code draws on a canvas in the page and to SVG natively or in wasm. The
 //! plot's series are also what the page reads out on hover and exports as CSV.
 
-use crate::comfort::{
+use crate::analysis::rms_acceleration;
+use crate::analysis::{
     comfort_reaction, sperling_from_weighted_ms, sperling_scale, sperling_weighting,
     weighted_rms_m_s2, wk_weighting,
 };
+use crate::car::Response;
+use crate::car::{CarParameters, Location, Parameter};
+use crate::design::Criterion;
 use crate::design::{FrontPoint, ParetoFront};
-use crate::metrics::rms_acceleration;
-use crate::model::{CarParameters, InputError, Location, Parameter};
-use crate::optimise::Criterion;
-use crate::optimise::Minimum1d;
-use crate::response::Response;
-use crate::spectra::{lin_space, Input, RandomInput};
-use crate::sweeps::{
+use crate::error::InputError;
+use crate::excitation::{Input, RandomInput};
+use crate::excitation::{MeasuredSpectrum, TrackInput, TrackSpectrum};
+use crate::numeric::lin_space;
+use crate::numeric::Minimum1d;
+use crate::study::{
     comfort_speed_sweep, figure_sweep, input_spectra, peak_sweep, rms_sweep, roughness_curves,
     seat_curve, speed_sweep, transfer_curves, FigureSettings, PeakSweep, RmsSweep, SeatCurve,
     Sweep, PAPER_SPEEDS_MPH, SPEED_RANGE_MPH,
 };
-use crate::track::{MeasuredSpectrum, TrackInput, TrackSpectrum};
 use crate::units::{Quantity, Units, M_PER_FT, M_S2_PER_G};
 use plotters::coord::Shift;
 use plotters::prelude::*;

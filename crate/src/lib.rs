@@ -1,25 +1,59 @@
 //! railcar: the vertical suspension of a railroad car, after Mixson & Steiner (NASA Langley,
 //! 1969). A plain numerical core (no web dependency) and, on wasm32, thin binding layers: one
 //! for the page, one for what it loads on demand (profile analysis, SVG export).
+//!
+//! The modules are layered, each importing only from those before it (checked by
+//! `tools/layers.mjs`): [`units`] and `error` → `numeric` → `car` → `excitation` → [`profile`]
+//! → `analysis` → `design` → `study` → [`figures`] → `web`. The core's types and functions are
+//! re-exported here; the profile pipeline, the figures and the bindings keep their namespaces.
 
-pub mod absorber;
-#[cfg(all(target_arch = "wasm32", feature = "page"))]
-pub mod bindings;
-pub mod comfort;
-pub mod design;
-#[cfg(all(target_arch = "wasm32", feature = "extra"))]
-pub mod extra;
+mod analysis;
+mod car;
+mod design;
+mod error;
+mod excitation;
 pub mod figures;
-#[cfg(all(target_arch = "wasm32", any(feature = "page", feature = "extra")))]
-pub mod js;
-pub mod metrics;
-pub mod model;
-pub mod optimise;
+mod numeric;
 pub mod profile;
-pub mod quadrature;
-pub mod reproduce;
-pub mod response;
-pub mod spectra;
-pub mod sweeps;
-pub mod track;
-pub mod units;
+mod study;
+mod units;
+#[cfg(all(target_arch = "wasm32", any(feature = "page", feature = "extra")))]
+pub mod web;
+
+pub use analysis::{
+    comfort_reaction, largest_peak, largest_peaks, output_psd, peaks, rms_acceleration,
+    sperling_from_weighted_ms, sperling_scale, sperling_weighting, sperling_wz, weighted_rms,
+    weighted_rms_m_s2, wk_weighting, Peak, Rms, PEAK_F_TOL, RMS_REL_TOL,
+};
+pub use car::{
+    acceleration_gain, den_hartog, mode_shape, Amplitudes, CarParameters, Location, Mode,
+    Parameter, Response, SystemMatrices, TunedAbsorber, CENTRE_SHAPE, MAX_DAMPING,
+    MAX_FREQUENCY_HZ, MAX_LENGTH_FT, MAX_WEIGHT_LB,
+};
+pub use design::validate_request;
+pub use design::{
+    cyclic_optimise, joint_optimise, pareto_front, sensitivity, Bands, Bounds, Criterion,
+    CyclicResult, FrontPoint, JointResult, JointStart, Objective, ParetoFront, Progress, Seat,
+    Sensitivity, SensitivityRow, Step, CYCLES, CYCLE_TOL, DOMINANCE_TOL, MAX_SEATS,
+    PAPER_CHOICES_NS, SCAN_POINTS, SENSITIVITY_STEP, X_TOL,
+};
+pub use error::{InputError, ProfileError};
+pub use excitation::{
+    roughness_family, standard_spectra, Band, Disturbance, Input, MeasuredSpectrum,
+    PowerLawSpectrum, RandomInput, RandomWire, SpectrumWire, TrackInput, TrackSpectrum,
+    ERRI_AV_HIGH_M2_RAD_PER_M, ERRI_AV_LOW_M2_RAD_PER_M, ERRI_OMEGA_C, ERRI_OMEGA_R,
+    FRA_AV_CM2_RAD_PER_M, FRA_K, FRA_OMEGA_C, MAX_BAND_HZ, MAX_MEASURED_POINTS, MAX_RANDOM_SLOPE,
+    MAX_SPEED_MPH, SMOOTHING_PER_DECADE,
+};
+pub use numeric::{lin_space, log_space, Minimum1d, FLAT_TOLERANCE};
+pub use study::{
+    check_points, comfort_speed_sweep, figure_sweep, input_spectra, peak_sweep, reproduce_paper,
+    rms_sweep, roughness_curves, seat_curve, speed_sweep, transfer_curves, Case, FigureSettings,
+    InputSpectra, LocationPeaks, LocationRms, PeakCurve, PeakSweep, Reproduction, RmsSweep,
+    RoughnessCurves, SeatCurve, SpeedSweep, Sweep, TransferCurves, ABOVE_BOUNCE, COMFORT_FALLBACK,
+    FIGURE7_NU_REF, FIGURE7_PSD_REF, FIGURE7_SLOPES, MAX_POINTS, MAX_SWEEP_POINTS,
+    PAPER_SPEEDS_MPH, SPEED_RANGE_MPH,
+};
+pub use units::{
+    Quantity, Units, FT_S_PER_MPH, GRAVITY_FT_S2, KG_PER_LB, KMH_PER_MPH, M_PER_FT, M_S2_PER_G,
+};

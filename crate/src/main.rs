@@ -2,25 +2,25 @@
 //! Car flags are in the paper's US units; left out, they take the paper's values.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use railcar::absorber::den_hartog;
-use railcar::comfort::{comfort_reaction, sperling_scale, sperling_wz, weighted_rms_m_s2};
-use railcar::design::{joint_optimise, pareto_front, sensitivity, SENSITIVITY_STEP};
+use railcar::den_hartog;
 use railcar::figures::{figure_plot, plot_csv, plot_svg};
-use railcar::metrics::{peaks, rms_acceleration, Peak};
-use railcar::model::{CarParameters, InputError, Location, Parameter};
-use railcar::optimise::{cyclic_optimise, Bands, Bounds, Criterion, Objective, Seat};
+use railcar::log_space;
 use railcar::profile::{
     analyse_profile, chord_measure, synthesize_profile, ChordCorrection, ImportOptions, LengthUnit,
     ProfileAnalysis, ProfileOptions, WelchOptions, Window,
 };
-use railcar::reproduce::reproduce_paper;
-use railcar::response::Response;
-use railcar::spectra::log_space;
-use railcar::spectra::{Band, Input, PowerLawSpectrum, RandomInput};
-use railcar::sweeps::{check_points, transfer_curves, FigureSettings};
-use railcar::track::{Disturbance, MeasuredSpectrum, TrackInput, TrackSpectrum};
-use railcar::units::Units;
-use railcar::units::M_PER_FT;
+use railcar::reproduce_paper;
+use railcar::Response;
+use railcar::Units;
+use railcar::M_PER_FT;
+use railcar::{check_points, transfer_curves, FigureSettings};
+use railcar::{comfort_reaction, sperling_scale, sperling_wz, weighted_rms_m_s2};
+use railcar::{cyclic_optimise, Bands, Bounds, Criterion, Objective, Seat};
+use railcar::{joint_optimise, pareto_front, sensitivity, SENSITIVITY_STEP};
+use railcar::{peaks, rms_acceleration, Peak};
+use railcar::{Band, Input, PowerLawSpectrum, RandomInput};
+use railcar::{CarParameters, InputError, Location, Parameter};
+use railcar::{Disturbance, MeasuredSpectrum, TrackInput, TrackSpectrum};
 use serde_json::json;
 use std::path::PathBuf;
 use std::process::ExitCode;

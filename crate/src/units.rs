@@ -3,12 +3,18 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Acceleration of gravity used by the paper, ft/s² (the model's g).
+pub const GRAVITY_FT_S2: f64 = 32.2;
 /// Metres per foot.
 pub const M_PER_FT: f64 = 0.3048;
 /// Kilograms per pound (mass).
 pub const KG_PER_LB: f64 = 0.453_592_37;
 /// Standard gravity, m/s² per g.
 pub const M_S2_PER_G: f64 = 9.806_65;
+/// Feet per second in one mile per hour.
+pub const FT_S_PER_MPH: f64 = 5280.0 / 3600.0;
+/// Kilometres per hour in one mile per hour.
+pub const KMH_PER_MPH: f64 = 1.609_344;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -69,7 +75,7 @@ impl Units {
             Quantity::DisplacementPsd => M_PER_FT * M_PER_FT,
             Quantity::SpatialFrequency => 1.0 / M_PER_FT,
             Quantity::RoughnessPsd => M_PER_FT.powi(3),
-            Quantity::Speed => crate::track::KMH_PER_MPH,
+            Quantity::Speed => KMH_PER_MPH,
             Quantity::OutputPsd => M_S2_PER_G * M_S2_PER_G,
             Quantity::Rms => M_S2_PER_G,
         }

@@ -2,8 +2,8 @@
 //! input a thrown Error naming the field, never a panic.
 #![cfg(all(target_arch = "wasm32", feature = "page", feature = "extra"))]
 
-use railcar::bindings::{all_figures, paper_parameters, validate_parameters, Car};
-use railcar::extra::{analyse_profile_csv, figure_svg, optimise, reproduce_paper};
+use railcar::web::bindings::{all_figures, paper_parameters, validate_parameters, Car};
+use railcar::web::extra::{analyse_profile_csv, figure_svg, optimise, reproduce_paper};
 use serde_json::Value;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -145,7 +145,7 @@ fn profile_analysis_reports_the_line_of_bad_input() {
 
 #[wasm_bindgen_test]
 fn joint_optimisation_beats_the_cyclic_one_and_reports_progress() {
-    use railcar::extra::design_optimise;
+    use railcar::web::extra::design_optimise;
     let objective = serde_json::json!({
         "input": {"kind": "sine"}, "criterion": "peak", "location": {"kind": "end"},
         "band": {"lo_hz": 0.0, "hi_hz": 15.0}, "seats": []
@@ -230,8 +230,8 @@ fn joint_optimisation_beats_the_cyclic_one_and_reports_progress() {
 
 #[wasm_bindgen_test]
 fn pareto_front_through_the_bindings_is_non_dominated() {
-    use railcar::bindings::validate_design;
-    use railcar::extra::design_front;
+    use railcar::web::bindings::validate_design;
+    use railcar::web::extra::design_front;
     let objective = serde_json::json!({
         "input": {"kind": "sine"}, "criterion": "peak", "location": {"kind": "end"},
         "band": {"lo_hz": 0.0, "hi_hz": 15.0}, "seats": []

@@ -3,13 +3,13 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use railcar::comfort::{sperling_weighting, sperling_wz};
-use railcar::metrics::output_psd;
-use railcar::model::{CarParameters, Location};
-use railcar::response::Response;
-use railcar::spectra::{Band, RandomInput};
-use railcar::track::{TrackInput, TrackSpectrum};
-use railcar::units::M_S2_PER_G;
+use railcar::output_psd;
+use railcar::Response;
+use railcar::M_S2_PER_G;
+use railcar::{sperling_weighting, sperling_wz};
+use railcar::{Band, RandomInput};
+use railcar::{CarParameters, Location};
+use railcar::{TrackInput, TrackSpectrum};
 
 fn fra(class: u8, speed_mph: f64) -> RandomInput {
     RandomInput::Track(TrackInput {

@@ -2,14 +2,14 @@
 //! starts reaching one optimum, the Pareto front's dominance and ends, the sensitivity at an
 //! optimum, combined seats, and the comfort indices along the car by a second method.
 
-use railcar::design::{joint_optimise, pareto_front, sensitivity, FrontPoint, SENSITIVITY_STEP};
-use railcar::metrics::weighted_rms;
-use railcar::model::{CarParameters, Location, Parameter};
-use railcar::optimise::{Bands, Bounds, Criterion, Objective, Seat};
-use railcar::response::Response;
-use railcar::spectra::{Input, PowerLawSpectrum, RandomInput};
-use railcar::sweeps::seat_curve;
-use railcar::track::{TrackInput, TrackSpectrum};
+use railcar::seat_curve;
+use railcar::weighted_rms;
+use railcar::Response;
+use railcar::{joint_optimise, pareto_front, sensitivity, FrontPoint, SENSITIVITY_STEP};
+use railcar::{Bands, Bounds, Criterion, Objective, Seat};
+use railcar::{CarParameters, Location, Parameter};
+use railcar::{Input, PowerLawSpectrum, RandomInput};
+use railcar::{TrackInput, TrackSpectrum};
 
 const FREE: [Parameter; 3] = [Parameter::Fg, Parameter::Ng, Parameter::Ns];
 
@@ -231,10 +231,10 @@ fn comfort_needs_a_track_and_names_the_field() {
 
 #[test]
 fn seat_curves_match_a_direct_integral_at_every_seat() {
-    use railcar::comfort::{sperling_weighting, wk_weighting};
+    use railcar::{sperling_weighting, wk_weighting};
     let p = CarParameters::PAPER;
     let input = fra4(110.0);
-    let band = railcar::spectra::Band::RMS;
+    let band = railcar::Band::RMS;
     let r = Response::new(&p);
     let weightings: [&dyn Fn(f64) -> f64; 3] = [&|_| 1.0, &wk_weighting, &sperling_weighting];
     for w in weightings {

@@ -5,11 +5,11 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use railcar::metrics::{largest_peak, output_psd, peaks, rms_acceleration};
-use railcar::model::{CarParameters, Location, Parameter, GRAVITY_FT_S2};
-use railcar::optimise::{Criterion, Objective};
-use railcar::response::Response;
-use railcar::spectra::{Band, Input, PowerLawSpectrum};
+use railcar::Response;
+use railcar::{largest_peak, output_psd, peaks, rms_acceleration};
+use railcar::{Band, Input, PowerLawSpectrum};
+use railcar::{CarParameters, Location, Parameter, GRAVITY_FT_S2};
+use railcar::{Criterion, Objective};
 use std::f64::consts::PI;
 
 fn rel(a: f64, b: f64) -> f64 {

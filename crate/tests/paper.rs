@@ -4,12 +4,12 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use railcar::model::{CarParameters, Location, Parameter};
-use railcar::optimise::{cyclic_optimise, Bounds, Criterion, Objective};
-use railcar::reproduce::reproduce_paper;
-use railcar::spectra::Band;
-use railcar::spectra::{Input, PowerLawSpectrum};
-use railcar::sweeps::{figure_sweep, peak_sweep, rms_sweep};
+use railcar::reproduce_paper;
+use railcar::Band;
+use railcar::{cyclic_optimise, Bounds, Criterion, Objective};
+use railcar::{figure_sweep, peak_sweep, rms_sweep};
+use railcar::{CarParameters, Location, Parameter};
+use railcar::{Input, PowerLawSpectrum};
 
 #[test]
 fn every_published_value_is_reproduced_within_its_tolerance() {
@@ -61,7 +61,7 @@ fn rms_band_matters_as_model_md_says() {
         (PowerLawSpectrum::MIDDLE, 0.121),
     ] {
         let mut obj = Objective::paper(Input::paper(spectrum), Criterion::Rms, Location::End);
-        obj.band = railcar::spectra::Band::PEAKS;
+        obj.band = railcar::Band::PEAKS;
         let m = obj.minimise_over(&CarParameters::PAPER, Parameter::Ns, [0.0, 1.0]);
         assert!((m.x - want).abs() < 0.005, "{}: {}", spectrum.n, m.x);
     }

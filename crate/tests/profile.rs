@@ -8,8 +8,9 @@ use railcar::profile::{
     analyse_profile, averaged_dof, chi_square_quantile, chord_gain, chord_measure, correct_chord,
     detrend_linear, fit_power_law, parse_profile_csv, resample_uniform, spectral_peaks,
     synthesize_profile, welch_psd, ChordCorrection, ImportOptions, LengthUnit, Profile,
-    ProfileError, ProfileOptions, SpatialPsd, WelchOptions, Window, MIN_PROFILE_POINTS,
+    ProfileOptions, SpatialPsd, WelchOptions, Window, MIN_PROFILE_POINTS,
 };
+use railcar::ProfileError;
 use std::f64::consts::PI;
 
 /// A Gaussian profile of one-sided PSD `truth`: the sum of 8 independent random-phase profiles

@@ -3,12 +3,12 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use railcar::metrics::rms_acceleration;
-use railcar::model::{CarParameters, Location};
 use railcar::profile::{analyse_profile, synthesize_profile, ProfileOptions};
-use railcar::response::Response;
-use railcar::spectra::{Band, RandomInput};
-use railcar::track::{
+use railcar::rms_acceleration;
+use railcar::Response;
+use railcar::{Band, RandomInput};
+use railcar::{CarParameters, Location};
+use railcar::{
     Disturbance, MeasuredSpectrum, TrackInput, TrackSpectrum, FRA_AV_CM2_RAD_PER_M, FRA_K,
     FRA_OMEGA_C, FT_S_PER_MPH,
 };

@@ -1,9 +1,9 @@
 //! The paper's whole study in one call: every published optimum computed beside the paper's
 //! number (Tables I and II, the f_g and n_g optima, the transformer's penalty).
 
-use crate::model::{CarParameters, Location, Parameter};
-use crate::optimise::{Bounds, Criterion, Objective};
-use crate::spectra::{Band, Input, PowerLawSpectrum};
+use crate::car::{CarParameters, Location, Parameter};
+use crate::design::{Bounds, Criterion, Objective};
+use crate::excitation::{Band, Input, PowerLawSpectrum};
 use serde::{Deserialize, Serialize};
 
 /// One published value and what this model computes for it.

@@ -4,19 +4,19 @@
 //! a figure (a second drawing backend). Keeping them out of railcar.wasm keeps the page's first
 //! load small.
 
-use crate::absorber::{den_hartog, TunedAbsorber};
+use crate::car::Parameter;
+use crate::car::{den_hartog, TunedAbsorber};
+use crate::design::{cyclic_optimise, Bands, Bounds, Objective};
 use crate::design::{
     joint_optimise, pareto_front, sensitivity, JointResult, ParetoFront, Sensitivity, CYCLES,
     SENSITIVITY_STEP,
 };
+use crate::excitation::{MeasuredSpectrum, TrackSpectrum};
 use crate::figures::{self, Plot};
-use crate::js::{car, draw_on_canvas, from_js, js_error, message_error, plot, to_js};
-use crate::model::Parameter;
-use crate::optimise::{cyclic_optimise, Bands, Bounds, Objective};
 use crate::profile::{analyse_profile, ProfileAnalysis, ProfileOptions};
-use crate::reproduce;
-use crate::track::{MeasuredSpectrum, TrackSpectrum};
+use crate::study;
 use crate::units::Units;
+use crate::web::js::{car, draw_on_canvas, from_js, js_error, message_error, plot, to_js};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -119,15 +119,7 @@ fn design_request(
     objective: JsValue,
     free: JsValue,
     bounds: JsValue,
-) -> Result<
-    (
-        crate::model::CarParameters,
-        Objective,
-        Vec<Parameter>,
-        Bounds,
-    ),
-    JsValue,
-> {
+) -> Result<(crate::car::CarParameters, Objective, Vec<Parameter>, Bounds), JsValue> {
     let p = car(params)?;
     let objective: Objective = from_js("objective", objective)?;
     let free: Vec<Parameter> = from_js("free", free)?;
@@ -242,5 +234,5 @@ pub fn optimise(
 /// The paper's whole study: every published value beside the computed one.
 #[wasm_bindgen]
 pub fn reproduce_paper() -> Result<JsValue, JsValue> {
-    to_js(&reproduce::reproduce_paper())
+    to_js(&study::reproduce_paper())
 }

@@ -1,12 +1,12 @@
 //! What the paper minimises: the peaks of a response over a band (every local maximum, located
 //! by refinement), and the rms acceleration A_rms = [∫ |TF|² φ df]^½ (eq. B7).
 
-use crate::model::Location;
-use crate::model::GRAVITY_FT_S2;
-use crate::optimise::brent_minimise;
-use crate::quadrature::{integrate, Integral};
-use crate::response::{Mode, Response};
-use crate::spectra::{Band, Input, RandomInput};
+use crate::car::Location;
+use crate::car::{Mode, Response};
+use crate::excitation::{Band, Input, RandomInput};
+use crate::numeric::brent_minimise;
+use crate::numeric::{integrate, Integral};
+use crate::units::GRAVITY_FT_S2;
 use serde::{Deserialize, Serialize};
 
 /// A local maximum of a response over a band.

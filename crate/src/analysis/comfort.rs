@@ -3,10 +3,10 @@
 //! density, and the standard's comfort scale; Sperling's ride index W_z (vertical) in its
 //! spectral form, and its verbal scale.
 
-use crate::metrics::weighted_rms;
-use crate::model::Location;
-use crate::response::Response;
-use crate::spectra::{Band, RandomInput};
+use crate::analysis::weighted_rms;
+use crate::car::Location;
+use crate::car::Response;
+use crate::excitation::{Band, RandomInput};
 use crate::units::M_S2_PER_G;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -222,9 +222,9 @@ mod tests {
 
     #[test]
     fn weighted_rms_matches_a_fine_composite_rule() {
-        use crate::metrics::output_psd;
-        use crate::model::CarParameters;
-        use crate::track::{TrackInput, TrackSpectrum};
+        use crate::analysis::output_psd;
+        use crate::car::CarParameters;
+        use crate::excitation::{TrackInput, TrackSpectrum};
         let r = Response::new(&CarParameters::PAPER);
         let input = RandomInput::Track(TrackInput {
             spectrum: TrackSpectrum::Fra { class: 4 },

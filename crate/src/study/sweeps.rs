@@ -3,15 +3,16 @@
 //! curves (Figs. 10–11), the roughness spectra (Figs. 7–8), and the new comfort figures: rms,
 //! a_w and W_z along the car (Fig. 13) and comfort against speed (Fig. 14).
 
-use crate::comfort::weighted_rms_m_s2;
-use crate::metrics::{peaks, rms_acceleration, weighted_rms, Peak};
-use crate::model::{mode_shape, CarParameters, InputError, Location, Parameter, CENTRE_SHAPE};
-use crate::optimise::{brent_minimise, Criterion, Minimum1d, Objective, FLAT_TOLERANCE, X_TOL};
-use crate::response::Response;
-use crate::spectra::{
-    lin_space, log_space, roughness_family, Band, Input, PowerLawSpectrum, RandomInput,
-};
-use crate::track::{standard_spectra, TrackInput, TrackSpectrum};
+use crate::analysis::weighted_rms_m_s2;
+use crate::analysis::{peaks, rms_acceleration, weighted_rms, Peak};
+use crate::car::Response;
+use crate::car::{mode_shape, CarParameters, Location, Parameter, CENTRE_SHAPE};
+use crate::design::{Criterion, Objective, X_TOL};
+use crate::error::InputError;
+use crate::excitation::{roughness_family, Band, Input, PowerLawSpectrum, RandomInput};
+use crate::excitation::{standard_spectra, TrackInput, TrackSpectrum};
+use crate::numeric::{brent_minimise, Minimum1d, FLAT_TOLERANCE};
+use crate::numeric::{lin_space, log_space};
 use serde::{Deserialize, Serialize};
 
 /// Most points accepted for one curve or sweep.

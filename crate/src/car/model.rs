@@ -4,13 +4,10 @@
 //! bending mode `B` with shape φ(x) = 1 − (π/2)·sin(πx/L), and a transformer `g` hung on a
 //! spring and damper under the midpoint. Units are the paper's: lb, ft, Hz, and g = 32.2 ft/s².
 
+use crate::error::{check_range, InputError};
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-use std::fmt;
-
-/// Acceleration of gravity used by the paper, ft/s².
-pub const GRAVITY_FT_S2: f64 = 32.2;
 
 /// Bending-mode shape at the car centre (and so at the transformer), p = 1 − π/2.
 pub const CENTRE_SHAPE: f64 = 1.0 - PI / 2.0;
@@ -141,57 +138,6 @@ impl Parameter {
         };
         *slot = value;
         q
-    }
-}
-
-/// A value outside its allowed range, with the field named.
-#[derive(Clone, Debug, PartialEq)]
-pub struct InputError {
-    /// The share-link / command-line key of the offending field.
-    pub field: String,
-    /// What is wrong and what is allowed.
-    pub message: String,
-}
-
-impl InputError {
-    pub fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
-        InputError {
-            field: field.into(),
-            message: message.into(),
-        }
-    }
-}
-
-impl fmt::Display for InputError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.field, self.message)
-    }
-}
-
-impl std::error::Error for InputError {}
-
-/// Checks that `value` is a finite number in `lo < value < hi` (or `lo ≤` when `lo_inclusive`).
-pub fn check_range(
-    field: &str,
-    label: &str,
-    value: f64,
-    lo: f64,
-    lo_inclusive: bool,
-    hi: f64,
-) -> Result<(), InputError> {
-    let above = if lo_inclusive {
-        value >= lo
-    } else {
-        value > lo
-    };
-    if value.is_finite() && above && value <= hi {
-        Ok(())
-    } else {
-        let op = if lo_inclusive { "≤" } else { "<" };
-        Err(InputError::new(
-            field,
-            format!("{label} must be a number with {lo} {op} value ≤ {hi}, got {value}"),
-        ))
     }
 }
 

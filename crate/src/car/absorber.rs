@@ -21,8 +21,8 @@
 //! primary: its suspension is damped (n_s), its bounce mode moves the centre too, and the track
 //! drives bounce and bending together. So the result is a reference, not this model's optimum.
 
-use crate::model::{CarParameters, CENTRE_SHAPE};
-use crate::response::{Mode, Response};
+use crate::car::{CarParameters, CENTRE_SHAPE};
+use crate::car::{Mode, Response};
 use serde::{Deserialize, Serialize};
 
 /// Den Hartog's tuned absorber for a car's transformer.
@@ -90,7 +90,7 @@ pub fn den_hartog(p: &CarParameters) -> TunedAbsorber {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::Location;
+    use crate::car::Location;
     use nalgebra::Matrix3;
     use num_complex::Complex64;
     use std::f64::consts::PI;

@@ -4,9 +4,9 @@
 //! transfer function at a point x is |Q_A + φ(x) Q_B| ω² / G, in g per ft of track displacement
 //! (eqs. B3–B5).
 
-use crate::model::{
-    mode_shape, CarParameters, Location, SystemMatrices, CENTRE_SHAPE, GRAVITY_FT_S2,
-};
+use crate::car::{mode_shape, CarParameters, Location, SystemMatrices, CENTRE_SHAPE};
+
+use crate::units::GRAVITY_FT_S2;
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use num_complex::Complex64;
 use std::f64::consts::PI;

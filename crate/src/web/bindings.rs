@@ -1,18 +1,18 @@
 //! The thin JavaScript layer (wasm32 only): plain objects in and out through
 //! serde-wasm-bindgen, every error a JavaScript exception with its message.
 
+use crate::analysis::{peaks, rms_acceleration};
+use crate::car::Response;
+use crate::car::{CarParameters, Location};
 use crate::design::validate_request;
+use crate::design::{Bounds, Objective};
+use crate::excitation::{Band, Input};
 use crate::figures::{self, Frame, Plot};
-use crate::js::{
+use crate::study::{self, check_points};
+use crate::units::Units;
+use crate::web::js::{
     car, draw_on_canvas, figure_settings, from_js, js_error, message_error, plot, to_js,
 };
-use crate::metrics::{peaks, rms_acceleration};
-use crate::model::{CarParameters, Location};
-use crate::optimise::{Bounds, Objective};
-use crate::response::Response;
-use crate::spectra::{Band, Input};
-use crate::sweeps::{self, check_points};
-use crate::units::Units;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -115,7 +115,7 @@ impl Car {
 
     /// Transfer functions at many frequencies, flattened: (end, centre, transformer) for each.
     pub fn transfer_functions_at(&self, f_hz: &[f64]) -> Result<Vec<f64>, JsValue> {
-        if f_hz.len() > 10 * sweeps::MAX_POINTS {
+        if f_hz.len() > 10 * study::MAX_POINTS {
             return Err(message_error("f_hz: at most 200000 frequencies at once"));
         }
         let mut out = Vec::with_capacity(3 * f_hz.len());
@@ -137,7 +137,7 @@ impl Car {
     ) -> Result<JsValue, JsValue> {
         let band = Band::new(fmin_hz, fmax_hz).map_err(js_error)?;
         check_points("points", points).map_err(js_error)?;
-        to_js(&sweeps::transfer_curves(&self.params, band, points))
+        to_js(&study::transfer_curves(&self.params, band, points))
     }
 
     /// Peaks of the input's response over a band at the three locations (and rms for random).
@@ -213,7 +213,7 @@ pub fn validate_design(
 ) -> Result<(), JsValue> {
     let p = car(params)?;
     let objective: Objective = from_js("objective", objective)?;
-    let free: Vec<crate::model::Parameter> = from_js("free", free)?;
+    let free: Vec<crate::car::Parameter> = from_js("free", free)?;
     let bounds: Bounds = from_js("bounds", bounds)?;
     validate_request(&objective, &p, &free, &bounds).map_err(js_error)
 }

@@ -1,10 +1,10 @@
 //! Plumbing shared by the page's bindings and the on-demand module: plain objects to the core's
 //! types and back through serde-wasm-bindgen, every error a JavaScript exception.
 
+use crate::car::CarParameters;
+use crate::excitation::{Band, RandomInput};
 use crate::figures::{self, Frame, Plot};
-use crate::model::CarParameters;
-use crate::spectra::{Band, RandomInput};
-use crate::sweeps::FigureSettings;
+use crate::study::FigureSettings;
 use crate::units::Units;
 use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;

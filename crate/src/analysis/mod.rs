@@ -1,0 +1,8 @@
+//! What the response means: peaks and rms of the acceleration (the paper's criteria), and the
+//! ISO 2631 and Sperling comfort measures.
+
+mod comfort;
+mod metrics;
+
+pub use comfort::*;
+pub use metrics::*;

@@ -1,0 +1,14 @@
+//! Numerical methods with no knowledge of cars or track: grids, quadrature, one-dimensional
+//! and simplex minimisation, and the special functions of statistics.
+
+mod brent;
+mod grid;
+mod nelder_mead;
+mod quadrature;
+mod special;
+
+pub use brent::*;
+pub use grid::*;
+pub use nelder_mead::*;
+pub use quadrature::*;
+pub use special::*;
