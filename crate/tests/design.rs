@@ -2,6 +2,9 @@
 //! starts reaching one optimum, the Pareto front's dominance and ends, the sensitivity at an
 //! optimum, combined seats, and the comfort indices along the car by a second method.
 
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
 use railcar::seat_curve;
 use railcar::weighted_rms;
 use railcar::Response;

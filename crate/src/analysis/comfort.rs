@@ -153,6 +153,8 @@ pub fn sperling_scale(wz: f64) -> &'static str {
 
 #[cfg(test)]
 mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
     use super::*;
 
     /// ISO 2631-1:1997 Table 3, W_k (printed there ×1000) at the one-third-octave bands

@@ -89,6 +89,8 @@ pub fn den_hartog(p: &CarParameters) -> TunedAbsorber {
 
 #[cfg(test)]
 mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
     use super::*;
     use crate::car::Location;
     use nalgebra::Matrix3;

@@ -199,6 +199,8 @@ pub fn acceleration_gain(f_hz: f64, displacement: Complex64) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
     use super::*;
 
     #[test]

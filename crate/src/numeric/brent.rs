@@ -133,6 +133,8 @@ pub fn minimise_1d(
 #[cfg(test)]
 #[cfg(test)]
 mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
     use super::*;
 
     #[test]

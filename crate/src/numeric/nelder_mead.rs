@@ -119,6 +119,8 @@ pub fn nelder_mead(
 #[cfg(test)]
 #[cfg(test)]
 mod tests {
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
     use super::*;
 
     #[test]
