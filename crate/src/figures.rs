@@ -1253,9 +1253,9 @@ fn random_label(r: &RandomInput, units: Units) -> String {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
-    use super::*;
 
     #[test]
     fn csv_and_units_follow_the_plot() {

@@ -153,9 +153,9 @@ pub fn sperling_scale(wz: f64) -> &'static str {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
-    use super::*;
 
     /// ISO 2631-1:1997 Table 3, W_k (printed there ×1000) at the one-third-octave bands
     /// 0.5–80 Hz, as (nominal centre frequency, factor). Annex A, evaluated at these nominal

@@ -89,13 +89,13 @@ pub fn den_hartog(p: &CarParameters) -> TunedAbsorber {
 
 #[cfg(test)]
 mod tests {
-    #[cfg(target_arch = "wasm32")]
-    use wasm_bindgen_test::wasm_bindgen_test as test;
     use super::*;
     use crate::car::Location;
     use nalgebra::Matrix3;
     use num_complex::Complex64;
     use std::f64::consts::PI;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     /// |x₁/x_st| of an undamped primary (mass 1, stiffness 1) under a harmonic force, with an
     /// absorber of mass μ, frequency ratio f and own damping ratio n, at frequency ratio g.

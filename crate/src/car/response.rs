@@ -199,9 +199,9 @@ pub fn acceleration_gain(f_hz: f64, displacement: Complex64) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
-    use super::*;
 
     #[test]
     fn natural_frequencies_are_ordered_and_near_the_paper_peaks() {

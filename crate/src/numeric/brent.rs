@@ -133,9 +133,9 @@ pub fn minimise_1d(
 #[cfg(test)]
 #[cfg(test)]
 mod tests {
+    use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
-    use super::*;
 
     #[test]
     fn brent_finds_smooth_and_kinked_minima() {

@@ -119,9 +119,9 @@ pub fn nelder_mead(
 #[cfg(test)]
 #[cfg(test)]
 mod tests {
+    use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
-    use super::*;
 
     #[test]
     fn nelder_mead_finds_the_minimum_of_a_quadratic_and_of_rosenbrock() {

@@ -197,9 +197,9 @@ pub fn digamma(x: f64) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
-    use super::*;
 
     #[test]
     fn normal_quantile_matches_tables() {

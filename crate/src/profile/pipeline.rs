@@ -1071,9 +1071,9 @@ pub fn analyse_profile(
 
 #[cfg(test)]
 mod tests {
+    use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
-    use super::*;
 
     #[test]
     fn median_of_odd_and_even_counts() {
