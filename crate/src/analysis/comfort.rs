@@ -3,10 +3,10 @@
 //! density, and the standard's comfort scale; Sperling's ride index W_z (vertical) in its
 //! spectral form, and its verbal scale.
 
-use crate::metrics::weighted_rms;
-use crate::model::Location;
-use crate::response::Response;
-use crate::spectra::{Band, RandomInput};
+use crate::analysis::weighted_rms;
+use crate::car::Location;
+use crate::car::Response;
+use crate::excitation::{Band, RandomInput};
 use crate::units::M_S2_PER_G;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -154,6 +154,8 @@ pub fn sperling_scale(wz: f64) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     /// ISO 2631-1:1997 Table 3, W_k (printed there ×1000) at the one-third-octave bands
     /// 0.5–80 Hz, as (nominal centre frequency, factor). Annex A, evaluated at these nominal
@@ -222,9 +224,9 @@ mod tests {
 
     #[test]
     fn weighted_rms_matches_a_fine_composite_rule() {
-        use crate::metrics::output_psd;
-        use crate::model::CarParameters;
-        use crate::track::{TrackInput, TrackSpectrum};
+        use crate::analysis::output_psd;
+        use crate::car::CarParameters;
+        use crate::excitation::{TrackInput, TrackSpectrum};
         let r = Response::new(&CarParameters::PAPER);
         let input = RandomInput::Track(TrackInput {
             spectrum: TrackSpectrum::Fra { class: 4 },

@@ -4,9 +4,9 @@
 //! transfer function at a point x is |Q_A + φ(x) Q_B| ω² / G, in g per ft of track displacement
 //! (eqs. B3–B5).
 
-use crate::model::{
-    mode_shape, CarParameters, Location, SystemMatrices, CENTRE_SHAPE, GRAVITY_FT_S2,
-};
+use crate::car::{mode_shape, CarParameters, Location, SystemMatrices, CENTRE_SHAPE};
+
+use crate::units::GRAVITY_FT_S2;
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -200,6 +200,8 @@ pub fn acceleration_gain(f_hz: f64, displacement: Complex64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn natural_frequencies_are_ordered_and_near_the_paper_peaks() {
