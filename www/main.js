@@ -1,3 +1,4 @@
+// @ts-check
 // Entry of the served page: load the wasm next to the page, then start the app. What the page
 // needs only sometimes (profile analysis in a module worker, SVG export) is railcar_extra.wasm,
 // fetched on first use.

@@ -1,3 +1,4 @@
+// @ts-check
 import { WorkerJobs } from './jobs.js';
 
 // Measured profiles on the page's side: the worker that analyses them, and the browser's
@@ -7,14 +8,17 @@ import { WorkerJobs } from './jobs.js';
 // The core's limit (profile::MAX_PROFILE_BYTES), checked before the file is read at all.
 export const MAX_FILE_BYTES = 256 * 1024 * 1024;
 
+/** @param {number} n */
 const fmtMiB = (n) => `${(n / 1048576).toFixed(1)} MiB`;
 
 // Analyses one profile at a time in the worker; a new import supersedes an unfinished one.
 export class ProfileImporter {
+  /** @param {() => Worker} makeWorker @param {Uint8Array | null} [wasm] */
   constructor(makeWorker, wasm = null) {
     this.jobs = new WorkerJobs(makeWorker, wasm);
   }
 
+  /** @param {Blob} file @param {object} options */
   async analyse(file, options) {
     if (!file || file.size === 0) throw new Error('the file is empty');
     if (file.size > MAX_FILE_BYTES) {

@@ -1,3 +1,4 @@
+// @ts-check
 // Entry of the self-contained dist/railcar.html: both wasm modules come inlined as base64 (the
 // build replaces RAILCAR_WASM_BASE64 and RAILCAR_EXTRA_WASM_BASE64), so the page opens from
 // file:// with no server. The profile worker comes inlined too (RAILCAR_WORKER_SOURCE), starts
@@ -6,6 +7,7 @@ import * as rc from '../railcar.js';
 import * as extra from '../railcar_extra.js';
 import { start } from './app.js';
 
+/** @param {string} base64 */
 function bytes(base64) {
   const s = atob(base64);
   const out = new Uint8Array(s.length);
@@ -13,18 +15,15 @@ function bytes(base64) {
   return out;
 }
 
-// eslint-disable-next-line no-undef
 const extraWasm = () => bytes(RAILCAR_EXTRA_WASM_BASE64);
 
 start(
   async () => {
-    // eslint-disable-next-line no-undef
     rc.initSync({ module: bytes(RAILCAR_WASM_BASE64) });
     return rc;
   },
   {
     serviceWorker: false,
-    // eslint-disable-next-line no-undef
     makeWorker: () => new Worker(URL.createObjectURL(new Blob([RAILCAR_WORKER_SOURCE], { type: 'text/javascript' }))),
     workerWasm: extraWasm,
     loadExtra: async () => {

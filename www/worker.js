@@ -1,3 +1,4 @@
+// @ts-check
 // The page's worker: runs what takes longer than a frame in railcar_extra.wasm, off the page's
 // thread: the analysis of a measured profile, the optimisations (the paper's cyclic one, the joint
 // one, the Pareto front) and the reproduction of the paper's study.
@@ -32,6 +33,6 @@ self.onmessage = async ({ data }) => {
     const result = await JOBS[job](args, (progress) => self.postMessage({ id, progress }));
     self.postMessage({ id, result, ms: performance.now() - t0 });
   } catch (e) {
-    self.postMessage({ id, error: String(e?.message || e) });
+    self.postMessage({ id, error: String(/** @type {any} */ (e)?.message || e) });
   }
 };

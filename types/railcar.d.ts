@@ -1,0 +1,16 @@
+// The wasm-bindgen glue of the page's module (dist/railcar.js, made by ./build.sh build): the
+// functions the page calls, loosely typed (their arguments are the core's serde structs).
+export default function init(options?: { module_or_path: URL | string | BufferSource }): Promise<unknown>;
+export function initSync(options: { module: BufferSource }): unknown;
+export function paper_parameters(): Record<string, number>;
+export function units_table(units: string): Record<string, { factor: number, symbol: string }>;
+export function validate_parameters(car: object): void;
+export function validate_settings(settings: object): void;
+export function validate_design(car: object, objective: object, free: string[], bounds: object): void;
+export function draw_figure(canvas: HTMLCanvasElement, id: string, car: object, settings: object): any;
+export function figure_csv(id: string, car: object, settings: object): string;
+export class Car {
+  constructor(car: object);
+  metrics(input: object, band: object): any;
+  free(): void;
+}

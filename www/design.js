@@ -1,0 +1,313 @@
+// @ts-check
+// The design search: its fields, the cyclic and joint searches and the Pareto front in the
+// worker (progress, cancel, only the latest run touches the page), their results, "Apply".
+
+import { dom, el, fieldError } from './dom.js';
+import { BOUND_KEYS, FRONT, VARIED, absolute, bandsOf, bounds, carParameters, check, getState, objective, setState } from './state.js';
+import { checkContext, errorText, extraModule, session, shown, unitOf } from './session.js';
+import { fmtCar, fmtNum, parseNumber } from './units.js';
+import { drawFigure, markDirty, scheduleDraw, showFront } from './figures.js';
+import { update } from './update.js';
+import { writeHash } from './links.js';
+
+const FRONT_POINTS = 21;
+/** @type {Record<string, string>} */
+const CRITERION_NAMES = { peak: 'largest peak', rms: 'rms', aw: 'a_w', wz: 'W_z' };
+
+// Only the latest run touches the page: a run remembers runSeq when it starts.
+let runSeq = 0;
+
+export function wireDesign() {
+  const d = dom.design;
+  /** @param {string} key @param {any} value */
+  const set = (key, value) => {
+    const problem = check(key, value, getState(), checkContext());
+    fieldError(key, problem);
+    if (problem) return false;
+    setState({ [key]: value });
+    clearDesign();
+    return true;
+  };
+  d.panel.addEventListener('change', (e) => {
+    const t = /** @type {HTMLInputElement} */ (e.target);
+    if (t.id === 'criterion' && !set('crit', t.value)) t.value = getState().crit;
+    if (t.id === 'location') {
+      if (set('loc', t.value)) d.seatsField.hidden = getState().loc !== 'seats';
+      else t.value = getState().loc;
+    }
+    if (t.name === 'vary') {
+      const keys = VARIED.filter((k) => d.vary.find((c) => c.value === k)?.checked);
+      if (!keys.length || !set('vary', keys.join(','))) {
+        t.checked = true;
+        d.result.textContent = 'Choose at least one parameter to vary.';
+      }
+    }
+  });
+  d.panel.addEventListener('input', (e) => {
+    const t = /** @type {HTMLInputElement} */ (e.target);
+    if (t.name === 'seats') set('seats', t.value);
+    else if (BOUND_KEYS.includes(t.name)) {
+      set(t.name, parseNumber(t.value));
+      // The partner bound may be valid now.
+      const partner = t.name.endsWith('_lo') ? t.name.replace('_lo', '_hi') : t.name.replace('_hi', '_lo');
+      const other = d.bounds[partner];
+      if (other.getAttribute('aria-invalid') === 'true') set(partner, parseNumber(other.value));
+    }
+  });
+  d.runCyclic.addEventListener('click', runCyclic);
+  d.runJoint.addEventListener('click', () => runDesign('joint'));
+  d.runFront.addEventListener('click', () => runDesign('front'));
+  d.cancel.addEventListener('click', () => session.designJobs?.cancel());
+  d.apply.addEventListener('click', applyOptimum);
+}
+
+/**
+ * The unit of the objective's values, and a function giving them in display units (a_w stays
+ * in the standard's m/s², W_z has none).
+ * @param {string} [crit]
+ * @returns {{ unit: string, show: (v: number | null) => string }}
+ */
+function objectiveUnits(crit = getState().crit) {
+  if (crit === 'wz') return { unit: '', show: (v) => fmtNum(v) };
+  if (crit === 'aw') return { unit: 'm/s²', show: (v) => fmtNum(v) };
+  const state = getState();
+  const q = state.input === 'sine' ? 'transfer_function' : (crit === 'rms' ? 'rms' : 'output_psd') + (absolute(state) ? '_abs' : '');
+  return { unit: unitOf(q), show: (v) => fmtNum(v === null ? null : shown(q, v)) };
+}
+
+function request() {
+  const s = getState();
+  return { car: carParameters(s), objective: objective(s, session.profile), free: s.vary.split(','), bounds: bounds(s) };
+}
+
+// Checks the request in the page's module first: a bad field is named before any worker starts.
+function checkedRequest() {
+  const r = request();
+  session.rc.validate_design(r.car, r.objective, r.free, r.bounds);
+  return r;
+}
+
+/**
+ * Drops the open result and stops a running search (its promise then ends as superseded, and
+ * only the latest run touches the page: runSeq).
+ */
+export function dropResult() {
+  runSeq++;
+  session.lastOptimum = null;
+  const d = dom.design;
+  d.apply.disabled = true;
+  const had = session.design !== null;
+  session.design = null;
+  if (session.designJobs?.busy) session.designJobs.cancel();
+  for (const e of [d.jointTable, d.absorberNote, d.sensitivityTable, d.history]) e.hidden = true;
+  /** @type {HTMLElement} */ (document.getElementById('fig-front')).hidden = true;
+  d.busy.hidden = true;
+  d.result.textContent = '';
+  delete document.body.dataset.design;
+  if (had) {
+    markDirty('14');
+    scheduleDraw(false);
+  }
+}
+
+/** The same, and the link no longer names a result. */
+export function clearDesign() {
+  dropResult();
+  if (getState().run) setState({ run: '', run_from: '' });
+}
+
+/** @param {string[]} keys the varied parameters that ended at a bound */
+function onBoundNote(keys) {
+  if (!keys.length) return '';
+  const b = bounds(getState());
+  /** @type {Record<string, string>} */
+  const range = { fg: `${b.fg_hz[0]}–${b.fg_hz[1]} Hz`, ng: `${b.ng[0]}–${b.ng[1]}`, ns: `${b.ns[0]}–${b.ns[1]}` };
+  return ` ${keys.join(', ')} stopped at a bound (${keys.map((k) => `${k} ${range[k]}`).join(', ')}): the optimum may lie beyond it.`;
+}
+
+/** The paper's one-at-a-time procedure, in the worker like the other searches. */
+async function runCyclic() {
+  const out = dom.design.result;
+  let q;
+  try {
+    q = checkedRequest();
+  } catch (e) {
+    out.textContent = errorText(e);
+    return;
+  }
+  clearDesign();
+  const seq = runSeq;
+  let r;
+  try {
+    r = (await /** @type {WorkerJobs} */ (session.designJobs).run('cyclic', q)).result;
+  } catch (e) {
+    if (seq === runSeq && /** @type {Error} */ (e).name !== 'Cancelled') out.textContent = errorText(e);
+    return;
+  }
+  if (seq !== runSeq) return;
+  session.lastOptimum = r.optimum;
+  dom.design.apply.disabled = false;
+  const u = objectiveUnits();
+  const note = r.at_bound.length ? `${onBoundNote(r.at_bound)} A local optimum of the one-at-a-time procedure is likely: try the joint optimum.` : '';
+  out.textContent = `Cyclic optimum after ${r.history.at(-1)?.cycle ?? 0} cycle(s)${r.converged ? '' : ' (not yet converged)'}: ${fmtCar(r.optimum)}; ${CRITERION_NAMES[getState().crit]} = ${u.show(r.value)} ${u.unit}.${note}`;
+  renderHistory(r.history, u);
+}
+
+/** @typedef {import('./jobs.js').WorkerJobs} WorkerJobs */
+
+/** @param {any[]} history @param {{ show: (v: number | null) => string }} u */
+function renderHistory(history, u) {
+  const t = dom.design.history;
+  t.tBodies[0].replaceChildren(...history.map((s) => row([s.cycle, s.parameter, fmtNum(s.from), fmtNum(s.to), u.show(s.objective)])));
+  t.hidden = false;
+}
+
+/** @param {unknown[]} cells @param {boolean} [header] */
+function row(cells, header = false) {
+  const tr = el('tr');
+  cells.forEach((c, i) => tr.append(el(header || i === 0 ? 'th' : 'td', header ? { scope: 'col' } : i === 0 ? { scope: 'row' } : {}, String(c))));
+  return tr;
+}
+
+/**
+ * The joint search or the Pareto front, in the worker, with progress and cancel. `from`, when
+ * given, is the f_g, n_g, n_s the run starts from (a share link's run_from).
+ * @param {'joint' | 'front'} kind @param {number[] | null} [from]
+ */
+async function runDesign(kind, from = null) {
+  const d = dom.design;
+  const out = d.result;
+  let q;
+  try {
+    q = checkedRequest();
+    if (from) q.car = { ...q.car, fg_hz: from[0], ng: from[1], ns: from[2] };
+  } catch (e) {
+    out.textContent = errorText(e);
+    return;
+  }
+  clearDesign();
+  const seq = runSeq;
+  const bar = d.progress;
+  bar.value = 0;
+  d.busy.hidden = false;
+  document.body.dataset.design = 'running';
+  out.textContent = kind === 'joint' ? 'Searching f_g, n_g and n_s jointly…' : `Computing the ${FRONT_POINTS}-point Pareto front…`;
+  const args = kind === 'joint' ? { ...q, bands: bandsOf(getState()) } : { ...q, points: FRONT_POINTS };
+  try {
+    // The front is drawn by the on-demand module: loaded while the worker searches.
+    if (kind === 'front') extraModule();
+    const { result, ms } = await /** @type {WorkerJobs} */ (session.designJobs).run(kind, args, (p) => (bar.value = p));
+    const drawer = kind === 'front' ? await extraModule() : null;
+    if (seq !== runSeq) return; // a newer run, or a change of the inputs, took over
+    session.design = { kind, result, ms, drawer };
+    setState({ run: kind, run_from: [q.car.fg_hz, q.car.ng, q.car.ns].map((v) => Number(v.toPrecision(10))).join(',') });
+    writeHash();
+    if (kind === 'joint') renderJoint(result, ms);
+    else renderFront(result, ms);
+    document.body.dataset.design = 'done';
+  } catch (e) {
+    if (seq !== runSeq) return; // superseded: the newer run owns the page
+    const cancelled = /** @type {Error} */ (e).name === 'Cancelled';
+    out.textContent = cancelled ? 'Cancelled; nothing changed.' : errorText(e);
+    document.body.dataset.design = cancelled ? 'cancelled' : 'failed';
+  } finally {
+    if (seq === runSeq) d.busy.hidden = true;
+  }
+}
+
+/** @param {any} r @param {number} ms */
+function renderJoint(r, ms) {
+  const d = dom.design;
+  const j = r.joint;
+  const u = objectiveUnits(j.objective.criterion);
+  session.lastOptimum = j.optimum;
+  d.apply.disabled = false;
+  const better = j.improvement > 5e-5
+    ? `${fmtNum(100 * j.improvement, 3)} % lower than the cyclic procedure’s ${u.show(j.cyclic.value)}`
+    : `the same as the cyclic procedure’s (it found this optimum too)`;
+  d.result.textContent = `Joint optimum: ${fmtCar(j.optimum)}; ${CRITERION_NAMES[j.objective.criterion]} = ${u.show(j.value)} ${u.unit}, ${better}. ${j.starts.length} starts, ${j.evaluations} evaluations, ${fmtNum(ms, 3)} ms.${onBoundNote(j.at_bound)}`;
+  const a = r.absorber;
+  const t = d.jointTable;
+  t.tBodies[0].replaceChildren(
+    row(['cyclic (paper)', fmtNum(j.cyclic.optimum.fg_hz), fmtNum(j.cyclic.optimum.ng), fmtNum(j.cyclic.optimum.ns), u.show(j.cyclic.value)]),
+    row(['joint', fmtNum(j.optimum.fg_hz), fmtNum(j.optimum.ng), fmtNum(j.optimum.ns), u.show(j.value)]),
+    row([`Den Hartog (μ = ${fmtNum(a.mass_ratio, 3)})`, fmtNum(a.fg_hz), fmtNum(a.ng), '—', '—']),
+  );
+  const note = d.absorberNote;
+  note.hidden = false;
+  note.textContent = `Den Hartog’s classical absorber: the transformer (m_g = ${fmtNum(massRatio(), 3)} M) against the bending mode at ${fmtNum(a.primary_f_hz, 3)} Hz, whose effective mass at the centre is ${fmtNum(a.effective_mass_ratio, 3)} M, so μ = m_g/m_eff; f_g = f_B/(1+μ), and Den Hartog’s damping √(3μ/(8(1+μ)³)) on the bending frequency is n_g = √(3μ/(8(1+μ))) on the absorber’s own. The classical result is for an undamped car and one mode: a reference, not this model’s optimum.`;
+  t.hidden = false;
+  const sens = r.sensitivity;
+  const st = d.sensitivityTable;
+  /** @type {HTMLTableSectionElement} */ (st.tHead).rows[0].replaceChildren(...['change', ...sens.criteria.map((/** @type {string} */ c) => CRITERION_NAMES[c])].map((h) => el('th', { scope: 'col' }, h)));
+  st.tBodies[0].replaceChildren(...sens.rows.map((/** @type {{ parameter: string, change: number, relative: (number | null)[] }} */ x) => row([
+    `${x.parameter} ${x.change > 0 ? '+' : '−'}${Math.round(Math.abs(x.change) * 100)} %`,
+    // null: unbounded there, or the parameter is 0 (10 % of 0 changes nothing).
+    ...x.relative.map((v) => (v === null ? '—' : `${v >= 0 ? '+' : '−'}${fmtNum(Math.abs(100 * v), 3)} %`)),
+  ])));
+  st.hidden = false;
+  renderHistory(j.cyclic.history, u);
+  markDirty('14');
+  scheduleDraw(false);
+}
+
+function massRatio() {
+  return getState().tr_lb / getState().car_lb;
+}
+
+function showPicked() {
+  const design = /** @type {import('./session.js').Design} */ (session.design);
+  const p = design.picked;
+  const u = objectiveUnits(design.result.front.objective.criterion);
+  dom.design.result.textContent = `Picked on the front: ${fmtCar(p.car)}; centre ${u.show(p.centre)}, end ${u.show(p.end)} ${u.unit}. “Apply result” makes it the current car.`;
+}
+
+/** A design picked on the front (its i-th point) becomes the result to apply. @param {number} i */
+export function pickOnFront(i) {
+  const design = session.design;
+  if (design?.kind !== 'front') return;
+  design.picked = design.result.front.points[i];
+  session.lastOptimum = design.picked.car;
+  dom.design.apply.disabled = false;
+  showPicked();
+}
+
+/** @param {any} r @param {number} ms @param {boolean} [scroll] */
+function renderFront(r, ms, scroll = true) {
+  const f = r.front;
+  const u = objectiveUnits(f.objective.criterion);
+  const [first, last] = [f.points[0], f.points.at(-1)];
+  dom.design.result.textContent = `Pareto front of ${CRITERION_NAMES[f.objective.criterion]}, car centre against car end: ${f.points.length} designs, from the centre’s optimum (${fmtCar(first.car)}: centre ${u.show(first.centre)}, end ${u.show(first.end)}) to the end’s (${fmtCar(last.car)}: centre ${u.show(last.centre)}, end ${u.show(last.end)}) ${u.unit}; ${fmtNum(ms, 3)} ms. Pick a compromise on the figure.`;
+  const fig = /** @type {HTMLElement} */ (document.getElementById(`fig-${FRONT}`));
+  fig.hidden = false;
+  markDirty(FRONT);
+  showFront();
+  drawFigure(FRONT, false);
+  if (scroll) fig.scrollIntoView({ block: 'nearest' });
+}
+
+/** The open result shown again (in new units). */
+export function rerenderDesign() {
+  const design = session.design;
+  if (design?.kind === 'joint') renderJoint(design.result, design.ms);
+  if (design?.kind === 'front') {
+    renderFront(design.result, design.ms, false);
+    if (design.picked) showPicked();
+  }
+}
+
+function applyOptimum() {
+  const o = session.lastOptimum;
+  if (!o) return;
+  update({ fg: o.fg_hz, ng: o.ng, ns: o.ns }, { controls: true });
+}
+
+/**
+ * A link with a result open (run=joint or front) runs it again from the car it started from:
+ * the search is deterministic, so the page shows what the link's author saw.
+ */
+export function reopenRun() {
+  const { run, run_from: from } = getState();
+  if (!run) return;
+  runDesign(run, from ? from.split(',').map(Number) : null);
+}

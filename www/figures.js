@@ -1,0 +1,293 @@
+// @ts-check
+// The figures: their canvases (built here), drawing in wasm at the device pixel ratio, drafts
+// while a control moves, the hover and keyboard readout, and the SVG / PNG / CSV exports.
+
+import { dom, el } from './dom.js';
+import { FIGURES, FRONT, carParameters, getState, setState, settings } from './state.js';
+import { errorText, extraModule, session } from './session.js';
+import { fmtNum } from './units.js';
+import { pickOnFront } from './design.js';
+import { scheduleHash } from './links.js';
+
+const DRAFT_MIN_RATIO = 0.25; // a figure less in view than this waits for the settled redraw
+
+/**
+ * @typedef {{ name: string, x: number[], y: (number | null)[], faint?: boolean }} Series
+ * @typedef {{ title: string, description: string, x_label: string, y_label: string, series: Series[] }} Plot
+ * @typedef {{ area_px: number[], x_range: number[], y_range: number[], log_axes: boolean }} Frame
+ * @typedef {{ id: string, canvas: HTMLCanvasElement, readout: HTMLOutputElement, desc: HTMLElement,
+ *   plot: Plot | null, frame: Frame | null, dirty: boolean, cursor: number | null }} Figure
+ */
+
+/** @type {Map<string, Figure>} id → its canvas, readout and what was drawn last */
+export const figures = new Map();
+const visible = new Set();
+/** @type {Map<string, number>} id → fraction of the figure in view */
+const visibleRatio = new Map();
+let drawQueued = false;
+/** @type {Event | null} */
+let pendingEvent = null;
+
+/** Redraw times (ms) after input events, read by the benchmark and the tests. @type {number[]} */
+export const metricsLog = [];
+
+/** @param {string} id */
+const figure = (id) => /** @type {Figure} */ (figures.get(id));
+
+export function buildFigures() {
+  const list = dom.figureList;
+  const observer = new IntersectionObserver(onVisibility, { threshold: [0, 0.1, 0.25, 0.5, 0.75, 1] });
+  for (const id of [...FIGURES, FRONT]) {
+    const fig = el('figure', { id: `fig-${id}`, class: 'figure' });
+    if (id === FRONT) fig.hidden = true;
+    const canvas = el('canvas', { 'data-figure': id, role: 'img', tabindex: '0', 'aria-label': `Figure ${id}` });
+    const readout = el('output', { class: 'readout', 'aria-live': 'off' }, ' ');
+    const caption = el('figcaption');
+    const desc = el('p', { class: 'desc' });
+    const tools = el('div', { class: 'tools', role: 'group', 'aria-label': `export figure ${id}` });
+    for (const [kind, label] of [['svg', 'SVG'], ['png', 'PNG'], ['csv', 'CSV data']]) {
+      tools.append(el('button', { type: 'button', 'data-export': kind, 'data-figure-id': id }, label));
+    }
+    caption.append(desc, tools);
+    fig.append(canvas, readout, caption);
+    list.append(fig);
+    figures.set(id, { id, canvas, readout, desc, plot: null, frame: null, dirty: true, cursor: null });
+    observer.observe(fig);
+    canvas.addEventListener('pointermove', (e) => {
+      readout.setAttribute('aria-live', 'off');
+      hover(id, e);
+    });
+    canvas.addEventListener('pointerleave', () => (readout.textContent = ' '));
+    canvas.addEventListener('keydown', (e) => keyCursor(id, e));
+  }
+  // A design picked on the front becomes the result to apply.
+  figure(FRONT).canvas.addEventListener('click', (e) => {
+    const f = figure(FRONT);
+    const hit = f.frame && nearestAt(f, e);
+    if (hit && hit.s.name === 'Pareto front') pickOnFront(hit.i);
+  });
+  observer.observe(dom.reproduce.section);
+  list.addEventListener('click', (e) => {
+    const b = /** @type {HTMLElement} */ (e.target).closest('button[data-export]');
+    if (b instanceof HTMLElement) {
+      exportFigure(b.dataset.figureId ?? '', b.dataset.export ?? '')
+        .catch((err) => dom.messages.replaceChildren(el('p', {}, `Export failed: ${errorText(err)}`)));
+    }
+  });
+  new ResizeObserver(() => {
+    markAllDirty();
+    scheduleDraw(false);
+  }).observe(list);
+}
+
+/** @param {IntersectionObserverEntry[]} entries */
+function onVisibility(entries) {
+  for (const e of entries) {
+    const id = e.target.id.replace('fig-', '');
+    visibleRatio.set(id, e.intersectionRatio);
+    if (figures.has(id)) {
+      // An edge-adjacent figure "intersects" with ratio 0: it shows nothing and is not drawn.
+      if (e.isIntersecting && e.intersectionRatio > 0) visible.add(id);
+      else visible.delete(id);
+    }
+  }
+  // The view follows the scroll only once the current one is mostly out of sight.
+  const view = getState().view;
+  if (document.body.dataset.ready === 'true' && (visibleRatio.get(view) ?? 0) < 0.5) {
+    /** @type {{ id: string, ratio: number } | null} */
+    let best = null;
+    for (const [id, ratio] of visibleRatio) if (ratio >= 0.5 && (!best || ratio > best.ratio)) best = { id, ratio };
+    if (best && best.id !== view) {
+      setState({ view: best.id });
+      scheduleHash();
+    }
+  }
+  scheduleDraw(false);
+}
+
+/** @param {HTMLCanvasElement} canvas */
+function sizeCanvas(canvas) {
+  const dpr = window.devicePixelRatio || 1;
+  const w = Math.max(200, Math.round(canvas.clientWidth * dpr));
+  const h = Math.round(w * 0.62);
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+  }
+}
+
+/** The settings of the figures for the current state. @param {boolean} draft */
+export function currentSettings(draft) {
+  const d = session.design;
+  return settings(draft, getState(), session.profile, d?.kind === 'joint' ? d.result.joint.optimum : null);
+}
+
+/** @param {string} id @param {boolean} draft */
+export function drawFigure(id, draft) {
+  const f = figure(id);
+  sizeCanvas(f.canvas);
+  const res = id === FRONT ? drawFront(f) : session.rc.draw_figure(f.canvas, id, carParameters(getState()), currentSettings(draft));
+  if (!res) return;
+  f.plot = res.plot;
+  f.frame = res.frame;
+  f.dirty = draft;
+  f.canvas.setAttribute('aria-label', `${res.plot.title}. ${res.plot.description}`);
+  f.desc.textContent = res.plot.description;
+}
+
+/**
+ * The front as the worker laid it out in the current units (null when there is none), drawn by
+ * the on-demand module (loaded before the front is shown).
+ * @param {Figure} f
+ */
+function drawFront(f) {
+  const d = session.design;
+  if (d?.kind !== 'front' || !d.drawer) return null;
+  const plot = d.result[getState().units].plot;
+  return { plot, frame: d.drawer.draw_plot(f.canvas, plot) };
+}
+
+export function markAllDirty() {
+  for (const f of figures.values()) f.dirty = true;
+}
+
+/** @param {string} id */
+export function markDirty(id) {
+  figure(id).dirty = true;
+}
+
+/** The front is shown (and counts as in view). */
+export function showFront() {
+  visible.add(FRONT);
+}
+
+/**
+ * Redraws the dirty figures in view at the next frame (drafts: every figure in view enough).
+ * @param {boolean} draft @param {Event} [event] the input event, for the redraw time
+ */
+export function scheduleDraw(draft, event) {
+  if (event) pendingEvent = event;
+  if (drawQueued) return;
+  drawQueued = true;
+  requestAnimationFrame(() => {
+    drawQueued = false;
+    const t0 = pendingEvent?.timeStamp;
+    pendingEvent = null;
+    for (const id of [...FIGURES, FRONT]) {
+      const f = figure(id);
+      const inView = visible.has(id) && (!draft || (visibleRatio.get(id) ?? 0) >= DRAFT_MIN_RATIO);
+      if (inView && (f.dirty || draft)) drawFigure(id, draft);
+    }
+    if (t0 !== undefined) metricsLog.push(performance.now() - t0);
+  });
+}
+
+/**
+ * Pointer position in data coordinates, and the nearest point of any series.
+ * @param {Figure} f @param {number} px @param {number} py
+ * @returns {{ d: number, s: Series, i: number } | null}
+ */
+export function nearestPoint(f, px, py) {
+  const { area_px: [l, t, r, b], x_range: [x0, x1], y_range: [y0, y1], log_axes: log } = /** @type {Frame} */ (f.frame);
+  const tx = (/** @type {number} */ v) => (log ? Math.log(v) : v);
+  const ty = tx;
+  const sx = (/** @type {number} */ v) => l + ((tx(v) - tx(x0)) / (tx(x1) - tx(x0))) * (r - l);
+  const sy = (/** @type {number} */ v) => b - ((ty(v) - ty(y0)) / (ty(y1) - ty(y0))) * (b - t);
+  /** @type {{ d: number, s: Series, i: number } | null} */
+  let best = null;
+  for (const s of /** @type {Plot} */ (f.plot).series) {
+    for (let i = 0; i < s.x.length; i++) {
+      const y = s.y[i];
+      if (y === null || (log && y <= 0) || y < y0 || y > y1) continue;
+      const d = Math.hypot(sx(s.x[i]) - px, sy(y) - py);
+      if (!best || d < best.d) best = { d, s, i };
+    }
+  }
+  return best;
+}
+
+/** @param {Plot} plot @param {Series} s @param {number} i */
+export function describePoint(plot, s, i) {
+  return `${s.name}: ${plot.x_label} ${fmtNum(s.x[i])}, ${fmtNum(s.y[i])} ${plot.y_label.replace(/^.*\(/, '(')}`;
+}
+
+/**
+ * The point of any series nearest the pointer, if within 40 CSS pixels.
+ * @param {Figure} f @param {MouseEvent} e
+ */
+function nearestAt(f, e) {
+  const dpr = f.canvas.width / f.canvas.clientWidth;
+  const rect = f.canvas.getBoundingClientRect();
+  const hit = nearestPoint(f, (e.clientX - rect.left) * dpr, (e.clientY - rect.top) * dpr);
+  return hit && hit.d < 40 * dpr ? hit : null;
+}
+
+/** @param {string} id @param {MouseEvent} e */
+function hover(id, e) {
+  const f = figure(id);
+  if (!f.frame || !f.plot) return;
+  const hit = nearestAt(f, e);
+  f.readout.textContent = hit ? describePoint(f.plot, hit.s, hit.i) : ' ';
+}
+
+/** Arrow keys walk along the figure's first drawn series, for keyboard users. @param {string} id @param {KeyboardEvent} e */
+function keyCursor(id, e) {
+  const f = figure(id);
+  if (!f.plot || !['ArrowLeft', 'ArrowRight', 'Home', 'End'].includes(e.key)) return;
+  e.preventDefault();
+  const s = f.plot.series.find((x) => !x.faint) || f.plot.series[0];
+  const n = s.x.length;
+  const step = Math.max(1, Math.round(n / 100));
+  let i = Math.min(f.cursor ?? 0, n - 1);
+  if (e.key === 'ArrowLeft') i = Math.max(0, i - step);
+  if (e.key === 'ArrowRight') i = Math.min(n - 1, i + step);
+  if (e.key === 'Home') i = 0;
+  if (e.key === 'End') i = n - 1;
+  f.cursor = i;
+  f.readout.setAttribute('aria-live', 'polite');
+  f.readout.textContent = describePoint(f.plot, s, i);
+}
+
+/** @param {string} name @param {Blob | null} blob */
+function download(name, blob) {
+  const url = URL.createObjectURL(/** @type {Blob} */ (blob));
+  const a = el('a', { href: url, download: name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+/** @param {string} id @param {string} kind svg, png or csv */
+async function exportFigure(id, kind) {
+  const name = `railcar-fig${id}`;
+  if (id === FRONT) return exportFront(name, kind);
+  if (kind === 'svg') {
+    // The SVG backend lives in the on-demand module, loaded on the first export.
+    const svg = (await extraModule()).figure_svg(id, carParameters(getState()), currentSettings(false), 1280, 794);
+    download(`${name}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
+  } else if (kind === 'csv') {
+    download(`${name}.csv`, new Blob([session.rc.figure_csv(id, carParameters(getState()), currentSettings(false))], { type: 'text/csv' }));
+  } else {
+    const f = figure(id);
+    if (f.dirty) drawFigure(id, false);
+    f.canvas.toBlob((b) => download(`${name}.png`, b), 'image/png');
+  }
+}
+
+/** @param {string} name @param {string} kind */
+async function exportFront(name, kind) {
+  const d = session.design;
+  if (d?.kind !== 'front') return;
+  const { plot, csv } = d.result[getState().units];
+  if (kind === 'svg') {
+    download(`${name}.svg`, new Blob([(await extraModule()).plot_svg(plot, 1280, 794)], { type: 'image/svg+xml' }));
+  } else if (kind === 'csv') download(`${name}.csv`, new Blob([csv], { type: 'text/csv' }));
+  else figure(FRONT).canvas.toBlob((b) => download(`${name}.png`, b), 'image/png');
+}
+
+/** Whether a figure's canvas is on screen now. @param {string} id */
+export function onScreen(id) {
+  const r = figure(id).canvas.getBoundingClientRect();
+  return r.bottom > 0 && r.top < innerHeight;
+}

@@ -1,0 +1,131 @@
+// @ts-check
+// The measured-profile panel: its options, the import (file picker or drop) analysed in the
+// worker, what the analysis found, and the profile kept in this browser.
+
+import { dom, el } from './dom.js';
+import { MEASURED, getState } from './state.js';
+import { session } from './session.js';
+import { fmtNum, parseNumber } from './units.js';
+import { update } from './update.js';
+import { forgetProfile, saveProfile } from './profile.js';
+
+let importSeq = 0; // the latest import: an earlier one that ends late leaves the progress bar
+
+/** The analysis options from the panel's fields. */
+export function profileOptions() {
+  const p = dom.profile;
+  const segment = p.segment.value.trim();
+  return {
+    import: { distance_unit: p.distanceUnit.value, elevation_unit: p.elevationUnit.value },
+    welch: { segment_points: segment === '' ? null : Number(segment), overlap: parseNumber(p.overlap.value), window: p.window.value },
+    chord: p.chord.checked ? { chord_m: parseNumber(p.chordFt.value) * 0.3048, min_gain: 0.25 } : null,
+    fit_band_m: [parseNumber(p.fitLo.value), parseNumber(p.fitHi.value)],
+  };
+}
+
+/** The panel's fields from analysis options. @param {any} o */
+export function showProfileOptions(o) {
+  const p = dom.profile;
+  p.distanceUnit.value = o.import.distance_unit;
+  p.elevationUnit.value = o.import.elevation_unit;
+  p.window.value = o.welch.window;
+  p.segment.value = o.welch.segment_points ?? '';
+  p.overlap.value = o.welch.overlap;
+  p.chord.checked = !!o.chord;
+  if (o.chord) p.chordFt.value = String(Number((o.chord.chord_m / 0.3048).toPrecision(6)));
+  [p.fitLo.value, p.fitHi.value] = o.fit_band_m;
+}
+
+/** @param {string} text @param {boolean} [error] */
+function profileStatus(text, error = false) {
+  const out = dom.profile.status;
+  out.textContent = text;
+  out.classList.toggle('error', error);
+}
+
+/** What the analysis found, in words: the record, the estimate and its band, the fit, the peaks. */
+export function renderProfile() {
+  const p = dom.profile;
+  const profile = session.profile;
+  const list = p.peaks;
+  list.replaceChildren();
+  p.forget.hidden = !profile;
+  p.reanalyse.disabled = !profile;
+  if (!profile) return;
+  const a = profile.result.analysis;
+  const psd = a.psd;
+  const chord = a.corrected ? ` Mid-chord offsets of a ${fmtNum(a.corrected.chord.chord_m / 0.3048, 3)} ft chord undone where the chord passes at least ${a.corrected.chord.min_gain} of the wave (${a.corrected.trusted_bands_cycles_per_m.map((/** @type {number[]} */ [lo, hi]) => `${fmtNum(1 / hi, 3)}–${fmtNum(1 / lo, 3)} m`).join(', ')}).` : '';
+  profileStatus(`${profile.name}: ${a.points} points over ${fmtNum(a.length_m, 4)} m, every ${fmtNum(a.spacing_m, 3)} m${a.resampled ? ' (resampled from uneven spacing)' : ''}. ` +
+    `Welch: ${psd.segments} segments of ${psd.segment_points} points, ${fmtNum(psd.dof, 3)} degrees of freedom, 95 % band ×${fmtNum(psd.lower_factor, 3)} to ×${fmtNum(psd.upper_factor, 3)}.${chord} ` +
+    `Fit over ${fmtNum(1 / a.fit.nu_band_cycles_per_m[1], 3)}–${fmtNum(1 / a.fit.nu_band_cycles_per_m[0], 3)} m: K = ${fmtNum(a.fit.k, 4)} m²·(cycle/m)^(n−1), n = ${fmtNum(a.fit.n, 4)} (r² ${fmtNum(a.fit.r_squared, 3)}, ${a.fit.points} values).`);
+  for (const peak of a.peaks) {
+    list.append(el('li', {}, `peak at λ = ${fmtNum(peak.wavelength_m, 4)} m (${fmtNum(peak.wavelength_m / 0.3048, 4)} ft), ${fmtNum(peak.ratio_to_background, 3)} × the background`));
+  }
+}
+
+/**
+ * A finished analysis becomes the input: the measured spectrum, its fit's K and n for links.
+ * @param {import('./session.js').Profile} record @param {Event} [event]
+ */
+function applyProfile(record, event) {
+  session.profile = record;
+  const fit = record.result.fit_us;
+  const track = MEASURED.includes(getState().track) ? getState().track : 'measured';
+  update({ k: fit.k, n: fit.n, track, input: 'random' }, { event, controls: true, render: renderProfile });
+}
+
+/**
+ * @param {(Blob & { name?: string }) | undefined} file @param {any} options @param {Event} [event]
+ */
+async function importFile(file, options, event) {
+  if (!file) return;
+  const name = file.name;
+  const seq = ++importSeq;
+  const progress = dom.profile.progress;
+  progress.hidden = false;
+  profileStatus(`Reading ${name} (${fmtNum(file.size / 1048576, 3)} MiB)…`);
+  try {
+    const result = await /** @type {import('./profile.js').ProfileImporter} */ (session.importer).analyse(file, options);
+    const record = { name, file, options, result };
+    applyProfile(record, event);
+    saveProfile(record).catch((e) => profileStatus(`${dom.profile.status.textContent} It could not be kept in this browser (${e.message}).`));
+  } catch (e) {
+    const err = /** @type {Error} */ (e);
+    if (err.name === 'Cancelled') return;
+    // The message names the line or the limit; the input in use stays as it was.
+    profileStatus(`Not imported: ${name}: ${err.message}.${session.profile ? ` Still using ${session.profile.name}.` : ''}`, true);
+  } finally {
+    if (seq === importSeq) progress.hidden = true;
+  }
+}
+
+export function wireProfile() {
+  const p = dom.profile;
+  const zone = p.dropZone;
+  p.file.addEventListener('change', (e) => importFile(p.file.files?.[0], profileOptions(), e));
+  zone.addEventListener('dragover', (e) => {
+    e.preventDefault();
+    zone.classList.add('dragging');
+  });
+  zone.addEventListener('dragleave', () => zone.classList.remove('dragging'));
+  zone.addEventListener('drop', (e) => {
+    e.preventDefault();
+    zone.classList.remove('dragging');
+    importFile(e.dataTransfer?.files[0], profileOptions(), e);
+  });
+  p.reanalyse.addEventListener('click', (e) => session.profile && importFile(session.profile.file, profileOptions(), e));
+  p.forget.addEventListener('click', (e) => {
+    session.profile = null;
+    forgetProfile().catch(() => {});
+    // The track falls back to K·ν^−n: it keeps the fit's K and n.
+    const patch = MEASURED.includes(getState().track) ? { track: 'power_law' } : {};
+    update(patch, {
+      event: e,
+      controls: true,
+      render: () => {
+        renderProfile();
+        profileStatus('The profile is forgotten; its fitted K and n stay as K·ν^−n.');
+      },
+    });
+  });
+}
