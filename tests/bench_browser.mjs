@@ -1,3 +1,4 @@
+// @ts-check
 // Browser benchmark of the built page (dist/) in headless Chromium at 1280×800.
 //   node tests/bench_browser.mjs        (./build.sh bench builds dist/ first and runs it)
 // Prints ONE JSON line:
@@ -116,12 +117,12 @@ async function measureRedraw(browser, url) {
       const r = c.getBoundingClientRect();
       return r.bottom > 0 && r.top < innerHeight && r.right > 0 && r.left < innerWidth;
     })
-    .map((c) => c.dataset.figure));
+    .map((c) => /** @type {HTMLCanvasElement} */ (c).dataset.figure));
 
   // (b) draft: sweep the f_g slider, one input event every 60 ms.
   const draft = await page.evaluate(async ({ n, gap }) => {
     const { metricsLog } = await import('/www/app.js');
-    const slider = document.querySelector('input[type=range][data-key=fg]');
+    const slider = /** @type {HTMLInputElement} */ (document.querySelector('input[type=range][data-key=fg]'));
     const start = metricsLog.length;
     for (let i = 0; i < n; i++) {
       slider.value = String(4.0 + (1.3 * i) / (n - 1));
@@ -139,7 +140,7 @@ async function measureRedraw(browser, url) {
   const settled = [];
   for (let i = 0; i < FULL_RUNS; i++) {
     const r = await page.evaluate(async (v) => {
-      const slider = document.querySelector('input[type=range][data-key=fg]');
+      const slider = /** @type {HTMLInputElement} */ (document.querySelector('input[type=range][data-key=fg]'));
       const before = window.__bench.frames.length;
       slider.value = String(v);
       const ev = new Event('input', { bubbles: true });

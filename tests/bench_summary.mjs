@@ -1,3 +1,4 @@
+// @ts-check
 // Combines criterion's native results (target/criterion/<id>/new/estimates.json, medians in ns)
 // with the wasm medians printed by tests/bench_wasm.mjs (and, when given, the browser numbers
 // printed by tests/bench_browser.mjs) into ONE JSON object on stdout:
@@ -111,7 +112,7 @@ function browserNumbers(file) {
   try {
     b = lastJsonLine(file);
   } catch (e) {
-    console.error(`warning: no browser numbers in ${file}: ${e.message}`);
+    console.error(`warning: no browser numbers in ${file}: ${/** @type {Error} */ (e).message}`);
     return null;
   }
   const keys = ['ready_ms', 'redraw_median_ms', 'redraw_p95_ms', 'full_redraw_median_ms', 'settled_median_ms', 'transfer_gzip_kb'];

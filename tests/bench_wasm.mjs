@@ -1,3 +1,4 @@
+// @ts-check
 // Wasm benchmarks under node: loads dist/railcar.js (wasm-bindgen --target web) and times the same
 // workloads as the criterion benches in crate/benches/core.rs.  Prints ONE JSON line on stdout:
 //   {"tf_eval_ns":…, "figure3_ms":…, "all_figures_ms":…, "reproduce_ms":…, "profile_import_1m_ms":…,

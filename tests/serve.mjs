@@ -1,3 +1,4 @@
+// @ts-check
 // Shared by the browser tests and the browser benchmark: Debian's Chromium and its flags, and
 // python3's http.server on a free loopback port serving a folder (stopped by PID).
 import { spawn } from 'node:child_process';
@@ -13,7 +14,7 @@ function freePort() {
     s.unref();
     s.on('error', reject);
     s.listen(0, '127.0.0.1', () => {
-      const { port } = s.address();
+      const { port } = /** @type {import('node:net').AddressInfo} */ (s.address());
       s.close(() => resolve(port));
     });
   });

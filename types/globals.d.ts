@@ -2,3 +2,11 @@
 declare const RAILCAR_WASM_BASE64: string;
 declare const RAILCAR_EXTRA_WASM_BASE64: string;
 declare const RAILCAR_WORKER_SOURCE: string;
+
+// What the browser tests and the benchmark keep on the page's window between evaluate() calls.
+interface Window {
+  __bench: any;
+  __progress: number[];
+  __progressTimer: ReturnType<typeof setInterval> | undefined;
+}
+

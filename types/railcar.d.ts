@@ -8,9 +8,12 @@ export function validate_parameters(car: object): void;
 export function validate_settings(settings: object): void;
 export function validate_design(car: object, objective: object, free: string[], bounds: object): void;
 export function draw_figure(canvas: HTMLCanvasElement, id: string, car: object, settings: object): any;
+export function all_figures(car: object, settings: object): any;
 export function figure_csv(id: string, car: object, settings: object): string;
 export class Car {
   constructor(car: object);
   metrics(input: object, band: object): any;
   free(): void;
+  /** the rest of the core's Car (the benchmarks call more of it) */
+  [method: string]: any;
 }

@@ -1,9 +1,9 @@
 // The wasm-bindgen glue of the on-demand module (dist/railcar_extra.js, made by ./build.sh build).
 export default function init(options?: { module_or_path: URL | string | BufferSource }): Promise<unknown>;
 export function initSync(options: { module: BufferSource }): unknown;
-export function analyse_profile_csv(bytes: Uint8Array, options: object): any;
-export function design_optimise(car: object, objective: object, free: string[], bounds: object, bands: object, progress: (p: number) => void): any;
-export function design_front(car: object, objective: object, free: string[], bounds: object, points: number, progress: (p: number) => void): any;
+export function analyse_profile_csv(bytes: Uint8Array, options?: any): any;
+export function design_optimise(car: object, objective: object, free: string[], bounds: any, bands: any, progress: (p: number) => void): any;
+export function design_front(car: object, objective: object, free: string[], bounds: any, points: number, progress: (p: number) => void): any;
 export function optimise(car: object, objective: object, free: string[], bounds: object): any;
 export function reproduce_paper(): any;
 export function figure_svg(id: string, car: object, settings: object, width: number, height: number): string;
