@@ -1,4 +1,4 @@
-// @ts-nocheck
+// @ts-nocheck (page.evaluate() code and playwright nulls: not yet typed)
 // Browser tests (headless Chromium, playwright-core) of the built page: The reproduction of the paper and the design searches: cyclic, joint, the Pareto front, superseded runs.
 //   node --test tests/browser/design.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';

@@ -1,4 +1,4 @@
-// @ts-nocheck
+// @ts-nocheck (page.evaluate() code and playwright nulls: not yet typed)
 // Shared by the browser tests (tests/browser/*.test.mjs): the build check, the server on 127.0.0.1,
 // Chromium, and the helpers the tests use. Needs dist/ built (./build.sh build) and /usr/bin/chromium;
 // each test file serves dist/ with python3's http.server on a free port for its duration;

@@ -1,4 +1,4 @@
-// @ts-nocheck
+// @ts-nocheck (page.evaluate() code and playwright nulls: not yet typed)
 // Browser tests (headless Chromium, playwright-core) of the built page: Share links: restored, view=, values that depend on each other, a hostile link.
 //   node --test tests/browser/links.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';

@@ -1,4 +1,4 @@
-// @ts-nocheck
+// @ts-nocheck (page.evaluate() code and playwright nulls: not yet typed)
 // Browser tests (headless Chromium, playwright-core) of the built page: A measured profile imported through the file picker, kept over a reload.
 //   node --test tests/browser/profile.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
