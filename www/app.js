@@ -11,7 +11,7 @@ import { FIGURES, getDefaults, getState, initState, makeDefaults, onStateChange,
 import { checkContext, errorText, session } from './session.js';
 import { dom, lookupDom } from './dom.js';
 import { buildParameterFields, renderControls, wireControls } from './controls.js';
-import { buildFigures, drawFigure, onScreen } from './figures.js';
+import { buildFigures, drawFigure, figureElement, onScreen } from './figures.js';
 import { dropResult, reopenRun, wireDesign } from './design.js';
 import { renderProfile, showProfileOptions, wireProfile } from './profile-panel.js';
 import { wireReproduce } from './reproduce.js';
@@ -36,7 +36,7 @@ function applyState(s) {
 }
 
 /** The figure (or the reproduction) a state's view names. */
-const viewTarget = () => (getState().view === 'reproduce' ? dom.reproduce.section : document.getElementById(`fig-${getState().view}`));
+const viewTarget = () => (getState().view === 'reproduce' ? dom.reproduce.section : figureElement(getState().view));
 
 /**
  * `loadWasm` gives the page's module; `makeWorker` the profile worker, `workerWasm` (optional) the

@@ -2,7 +2,7 @@
 // The controls: the car's fields and sliders (built here), the input, the track and its speed,
 // the bands, the units; their rendering from the state and their events, each a setState().
 
-import { dom, el, fieldError } from './dom.js';
+import { dom, el, fieldError, fieldInput } from './dom.js';
 import { BAND_KEYS, BOUND_KEYS, MEASURED, PARAMS, check, getDefaults, getState, setState } from './state.js';
 import { checkContext, session, shown, unitOf, unshown } from './session.js';
 import { fmtNum, parseNumber } from './units.js';
@@ -178,7 +178,7 @@ function setValue(key, displayValue, event) {
   if (key === 'n' && getState().units === 'si') dom.fieldK.value = kText();
   // A field refused because of its partner may be valid now: take its shown value again.
   const partner = PARTNERS[key];
-  const other = partner ? /** @type {HTMLInputElement | null} */ (document.querySelector(`[name="${partner}"]`)) : null;
+  const other = partner ? fieldInput(partner) : null;
   if (other?.getAttribute('aria-invalid') === 'true') setValue(partner, parseNumber(other.value), { target: other });
   changed(/** @type {Event | undefined} */ (event));
   return true;

@@ -6,7 +6,7 @@ import { dom, el, fieldError } from './dom.js';
 import { BOUND_KEYS, FRONT, VARIED, absolute, bandsOf, bounds, carParameters, check, getState, objective, setState } from './state.js';
 import { checkContext, errorText, extraModule, session, shown, unitOf } from './session.js';
 import { fmtCar, fmtNum, parseNumber } from './units.js';
-import { drawFigure, markDirty, scheduleDraw, showFront } from './figures.js';
+import { drawFigure, figureElement, markDirty, scheduleDraw, showFront } from './figures.js';
 import { update } from './update.js';
 import { writeHash } from './links.js';
 
@@ -100,7 +100,7 @@ export function dropResult() {
   session.design = null;
   if (session.designJobs?.busy) session.designJobs.cancel();
   for (const e of [d.jointTable, d.absorberNote, d.sensitivityTable, d.history]) e.hidden = true;
-  /** @type {HTMLElement} */ (document.getElementById('fig-front')).hidden = true;
+  /** @type {HTMLElement} */ (figureElement(FRONT)).hidden = true;
   d.busy.hidden = true;
   d.result.textContent = '';
   delete document.body.dataset.design;
@@ -278,7 +278,7 @@ function renderFront(r, ms, scroll = true) {
   const u = objectiveUnits(f.objective.criterion);
   const [first, last] = [f.points[0], f.points.at(-1)];
   dom.design.result.textContent = `Pareto front of ${CRITERION_NAMES[f.objective.criterion]}, car centre against car end: ${f.points.length} designs, from the centre’s optimum (${fmtCar(first.car)}: centre ${u.show(first.centre)}, end ${u.show(first.end)}) to the end’s (${fmtCar(last.car)}: centre ${u.show(last.centre)}, end ${u.show(last.end)}) ${u.unit}; ${fmtNum(ms, 3)} ms. Pick a compromise on the figure.`;
-  const fig = /** @type {HTMLElement} */ (document.getElementById(`fig-${FRONT}`));
+  const fig = /** @type {HTMLElement} */ (figureElement(FRONT));
   fig.hidden = false;
   markDirty(FRONT);
   showFront();

@@ -128,13 +128,31 @@ export function el(tag, attrs = {}, text) {
   return e;
 }
 
+/** @type {Map<string, { box: Element | null, input: Element | null }>} */
+const fields = new Map();
+
+/** A keyed field's error box and input (looked up on first use: some are built by the page). @param {string} key */
+function fieldParts(key) {
+  let f = fields.get(key);
+  if (!f) {
+    f = { box: document.querySelector(`.field[data-key="${key}"] .field-error`), input: document.querySelector(`[name="${key}"]`) };
+    fields.set(key, f);
+  }
+  return f;
+}
+
+/** The input of a keyed field, if there is one (a text or number input). @param {string} key */
+export function fieldInput(key) {
+  const input = fieldParts(key).input;
+  return input instanceof HTMLInputElement ? input : null;
+}
+
 /**
  * A field's error text and its input's aria-invalid.
  * @param {string} key @param {string | null} [message]
  */
 export function fieldError(key, message) {
-  const box = document.querySelector(`.field[data-key="${key}"] .field-error`);
+  const { box, input } = fieldParts(key);
   if (box) box.textContent = message || '';
-  const input = document.querySelector(`[name="${key}"]`);
   if (input) input.setAttribute('aria-invalid', message ? 'true' : 'false');
 }

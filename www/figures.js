@@ -15,7 +15,7 @@ const DRAFT_MIN_RATIO = 0.25; // a figure less in view than this waits for the s
  * @typedef {{ name: string, x: number[], y: (number | null)[], faint?: boolean }} Series
  * @typedef {{ title: string, description: string, x_label: string, y_label: string, series: Series[] }} Plot
  * @typedef {{ area_px: number[], x_range: number[], y_range: number[], log_axes: boolean }} Frame
- * @typedef {{ id: string, canvas: HTMLCanvasElement, readout: HTMLOutputElement, desc: HTMLElement,
+ * @typedef {{ id: string, element: HTMLElement, canvas: HTMLCanvasElement, readout: HTMLOutputElement, desc: HTMLElement,
  *   plot: Plot | null, frame: Frame | null, dirty: boolean, cursor: number | null }} Figure
  */
 
@@ -34,6 +34,9 @@ export const metricsLog = [];
 /** @param {string} id */
 const figure = (id) => /** @type {Figure} */ (figures.get(id));
 
+/** A figure's <figure> element (undefined for an id that is none). @param {string} id */
+export const figureElement = (id) => figures.get(id)?.element;
+
 export function buildFigures() {
   const list = dom.figureList;
   const observer = new IntersectionObserver(onVisibility, { threshold: [0, 0.1, 0.25, 0.5, 0.75, 1] });
@@ -51,7 +54,7 @@ export function buildFigures() {
     caption.append(desc, tools);
     fig.append(canvas, readout, caption);
     list.append(fig);
-    figures.set(id, { id, canvas, readout, desc, plot: null, frame: null, dirty: true, cursor: null });
+    figures.set(id, { id, element: fig, canvas, readout, desc, plot: null, frame: null, dirty: true, cursor: null });
     observer.observe(fig);
     canvas.addEventListener('pointermove', (e) => {
       readout.setAttribute('aria-live', 'off');
