@@ -1,4 +1,4 @@
-// @ts-nocheck (page.evaluate() code and playwright nulls: not yet typed)
+// @ts-check
 // Browser tests (headless Chromium, playwright-core) of the built page: The controls: a moved control redraws and updates the hash; a bad value; units; the track library.
 //   node --test tests/browser/controls.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';

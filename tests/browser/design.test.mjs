@@ -1,4 +1,4 @@
-// @ts-nocheck (page.evaluate() code and playwright nulls: not yet typed)
+// @ts-check
 // Browser tests (headless Chromium, playwright-core) of the built page: The reproduction of the paper and the design searches: cyclic, joint, the Pareto front, superseded runs.
 //   node --test tests/browser/design.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
@@ -15,7 +15,7 @@ test('9. reproduce the paper and optimise', { timeout: 40000 }, async () => {
   await waitReady(page);
   await page.click('#run-reproduce');
   await page.locator('#reproduce-status').filter({ hasText: /published values computed/ }).waitFor({ timeout: 20000 });
-  const tables = await page.$$eval('#reproduce-tables table', (ts) => ts.map((t) => ({
+  const tables = await page.$$eval('#reproduce-tables table', (ts) => /** @type {HTMLTableElement[]} */ (ts).map((t) => ({
     caption: t.caption?.textContent ?? '',
     rows: t.tBodies[0].rows.length,
     cols: t.tHead.rows[0].cells.length,
@@ -67,7 +67,7 @@ test('13. joint optimisation in the worker: progress, cancel, apply, and its sha
   // The front takes long enough to be cancelled half way.
   await recordProgress(page);
   await page.click('#run-front');
-  await page.waitForFunction(() => document.querySelector('#design-progress').value > 0.1, null, { timeout: 20000 });
+  await page.waitForFunction(() => /** @type {HTMLProgressElement} */ (document.querySelector('#design-progress')).value > 0.1, null, { timeout: 20000 });
   assert.equal(await page.locator('#design-busy').isVisible(), true);
   await page.click('#cancel-design');
   assert.equal(await waitDesign(page, ['cancelled']), 'cancelled');
@@ -97,7 +97,7 @@ test('13. joint optimisation in the worker: progress, cancel, apply, and its sha
   const result = await page.locator('#optimise-result').textContent();
   assert.match(result, /^Joint optimum: f_g = [\d.]+ Hz, n_g = [\d.]+, n_s = [\d.]+; rms = [\d.]+ /, result);
   assert.match(result, /(lower than|the same as) the cyclic procedure/, result);
-  const rows = await page.$$eval('#joint-table tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
+  const rows = await page.$$eval('#joint-table tbody tr', (trs) => trs.map((tr) => [.../** @type {HTMLTableRowElement} */ (tr).cells].map((c) => c.textContent)));
   assert.deepEqual(rows.map((r) => r[0].split(' ')[0]), ['cyclic', 'joint', 'Den']);
   // The joint value is never above the cyclic one; the paper's rms-centre n_s is 0.175.
   assert.ok(Number(rows[1][4]) <= Number(rows[0][4]), JSON.stringify(rows));
@@ -153,7 +153,7 @@ test('14. the Pareto front: drawn with the paper\'s choices, a design picked on 
   // Clicking on the front picks that design.
   const box = await page.locator('canvas[data-figure="front"]').boundingBox();
   const point = await page.evaluate(() => {
-    const c = document.querySelector('canvas[data-figure="front"]');
+    const c = /** @type {HTMLCanvasElement} */ (document.querySelector('canvas[data-figure="front"]'));
     return { w: c.width / c.clientWidth };
   });
   assert.ok(point.w > 0);
@@ -179,7 +179,7 @@ test('15. a new search supersedes a running one; a link to another car drops the
   await waitReady(page);
   assert.equal(await page.locator('#seats-field').isVisible(), true);
   await page.click('#run-front');
-  await page.waitForFunction(() => document.querySelector('#design-progress').value > 0.05, null, { timeout: 20000 });
+  await page.waitForFunction(() => /** @type {HTMLProgressElement} */ (document.querySelector('#design-progress')).value > 0.05, null, { timeout: 20000 });
   await page.click('#run-joint');
   assert.equal(await waitDesign(page), 'done');
   const result = await page.locator('#optimise-result').textContent();
@@ -190,7 +190,7 @@ test('15. a new search supersedes a running one; a link to another car drops the
   assert.equal((await hashParams(page)).loc, 'seats');
   // A link to another car, with no result: the old result goes.
   await page.evaluate(() => { location.hash = 'ns=0.3'; });
-  await page.waitForFunction(() => document.querySelector('#joint-table').hidden, null, { timeout: 5000 });
+  await page.waitForFunction(() => /** @type {HTMLElement} */ (document.querySelector('#joint-table')).hidden, null, { timeout: 5000 });
   assert.equal(await page.locator('#apply-optimum').isDisabled(), true);
   assert.equal(await page.locator('#optimise-result').textContent(), '');
   near(await fieldValue(page, 'ns'), 0.3, 1e-9, 'n_s from the new link');

@@ -1,4 +1,4 @@
-// @ts-nocheck (page.evaluate() code and playwright nulls: not yet typed)
+// @ts-check
 // Browser tests (headless Chromium, playwright-core) of the built page: Exports of a figure (SVG, PNG, CSV) and the copy-link button.
 //   node --test tests/browser/exports.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';

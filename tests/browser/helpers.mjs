@@ -1,4 +1,4 @@
-// @ts-nocheck (page.evaluate() code and playwright nulls: not yet typed)
+// @ts-check
 // Shared by the browser tests (tests/browser/*.test.mjs): the build check, the server on 127.0.0.1,
 // Chromium, and the helpers the tests use. Needs dist/ built (./build.sh build) and /usr/bin/chromium;
 // each test file serves dist/ with python3's http.server on a free port for its duration;
@@ -63,7 +63,7 @@ export async function waitReady(page, timeout = 20000) {
     await page.waitForFunction(() => document.body?.dataset.ready === 'true', null, { timeout });
   } catch (e) {
     const banner = await page.evaluate(() => document.querySelector('#banner')?.textContent).catch(() => '?');
-    e.message += ` (url ${page.url()}, banner: ${JSON.stringify(banner)})`;
+    /** @type {Error} */ (e).message += ` (url ${page.url()}, banner: ${JSON.stringify(banner)})`;
     throw e;
   }
 }
@@ -74,7 +74,7 @@ export async function canvasStats(page, ids = FIGURE_IDS) {
   return page.evaluate((ids) => {
     const out = {};
     for (const id of ids) {
-      const c = document.querySelector(`canvas[data-figure="${id}"]`);
+      const c = /** @type {HTMLCanvasElement} */ (document.querySelector(`canvas[data-figure="${id}"]`));
       if (!c) {
         out[id] = null;
         continue;
@@ -115,7 +115,7 @@ export async function alertsText(page) {
   return page.evaluate(() => ({
     messages: document.querySelector('#messages').textContent.trim(),
     fieldErrors: [...document.querySelectorAll('.field-error[role=alert]')].map((e) => e.textContent.trim()).filter(Boolean),
-    bannerHidden: document.querySelector('#banner').hidden,
+    bannerHidden: /** @type {HTMLElement} */ (document.querySelector('#banner')).hidden,
     banner: document.querySelector('#banner').textContent.trim(),
   }));
 }
@@ -158,10 +158,10 @@ export async function waitDesign(page, states = ['done', 'failed'], timeout = 30
 export async function recordProgress(page) {
   await page.evaluate(() => {
     window.__progress = [];
-    const bar = document.querySelector('#design-progress');
+    const bar = /** @type {HTMLProgressElement} */ (document.querySelector('#design-progress'));
     clearInterval(window.__progressTimer);
     window.__progressTimer = setInterval(() => {
-      if (!document.querySelector('#design-busy').hidden) window.__progress.push(bar.value);
+      if (!/** @type {HTMLElement} */ (document.querySelector('#design-busy')).hidden) window.__progress.push(bar.value);
     }, 5);
   });
 }

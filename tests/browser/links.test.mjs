@@ -1,4 +1,4 @@
-// @ts-nocheck (page.evaluate() code and playwright nulls: not yet typed)
+// @ts-check
 // Browser tests (headless Chromium, playwright-core) of the built page: Share links: restored, view=, values that depend on each other, a hostile link.
 //   node --test tests/browser/links.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
@@ -62,7 +62,7 @@ test('3c. link values that depend on each other, and the reproduce button, keep 
   const hash = 'fmin=20&fmax=30&truck_ft=5&length_ft=20&car_lb=200000';
   await page.goto(`${base}#${hash}`);
   await waitReady(page);
-  const values = () => page.evaluate(() => ['fmin', 'fmax', 'truck_ft', 'length_ft', 'car_lb'].map((k) => Number(document.querySelector(`[name="${k}"]`).value)));
+  const values = () => page.evaluate(() => ['fmin', 'fmax', 'truck_ft', 'length_ft', 'car_lb'].map((k) => Number(/** @type {HTMLInputElement} */ (document.querySelector(`[name="${k}"]`)).value)));
   assert.deepEqual(await values(), [20, 30, 5, 20, 200000]);
   assert.equal((await alertsText(page)).messages, '');
   await page.click('#goto-reproduce');

@@ -1,4 +1,4 @@
-// @ts-nocheck (page.evaluate() code and playwright nulls: not yet typed)
+// @ts-check
 // Browser tests (headless Chromium, playwright-core) of the built page: The page loads and draws every figure; the standalone file from file://; offline after one visit.
 //   node --test tests/browser/load.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';

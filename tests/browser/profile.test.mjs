@@ -1,4 +1,4 @@
-// @ts-nocheck (page.evaluate() code and playwright nulls: not yet typed)
+// @ts-check
 // Browser tests (headless Chromium, playwright-core) of the built page: A measured profile imported through the file picker, kept over a reload.
 //   node --test tests/browser/profile.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
@@ -70,7 +70,7 @@ test('11. a measured profile imported through the file picker drives Figs. 7–1
   assert.equal(await page.locator('#profile-status img').count(), 0);
   await page.waitForTimeout(SETTLE_WAIT_MS);
   assert.equal((await canvasStats(page, ['7']))['7'].hash, fig7, 'Fig. 7 changed after a refused file');
-  for (const [name, text, words] of [['empty.csv', '', /empty/], ['short.csv', 'x,y\n0,1\n1,2\n2,3\n', /points/], ['down.csv', '0,1\n1,2\n0.5,3\n', /line 3/]]) {
+  for (const [name, text, words] of /** @type {[string, string, RegExp][]} */ ([['empty.csv', '', /empty/], ['short.csv', 'x,y\n0,1\n1,2\n2,3\n', /points/], ['down.csv', '0,1\n1,2\n0.5,3\n', /line 3/]])) {
     await page.setInputFiles('#profile-file', { name, mimeType: 'text/csv', buffer: Buffer.from(text) });
     await page.waitForFunction((n) => { const t = document.querySelector('#profile-status').textContent; return t.includes(n) && /Not imported|points over/.test(t); }, name, { timeout: 20000 });
     assert.match(await page.locator('#profile-status').textContent(), words, name);
