@@ -6,11 +6,13 @@
 // (medians).  Progress goes to stderr.  Run `./build.sh build` first.
 import { readFileSync } from 'node:fs';
 import { performance } from 'node:perf_hooks';
-import { initSync } from '../dist/railcar.js';
-import * as rc from '../dist/railcar.js';
-import * as extra from '../dist/railcar_extra.js';
+// Imported by URL, so that the type check reads the glue's declarations (types/), not the built glue.
+/** @type {typeof import('../types/railcar.js')} */
+const rc = await import(new URL('../dist/railcar.js', import.meta.url).href);
+/** @type {typeof import('../types/railcar_extra.js')} */
+const extra = await import(new URL('../dist/railcar_extra.js', import.meta.url).href);
 
-initSync({ module: readFileSync(new URL('../dist/railcar_bg.wasm', import.meta.url)) });
+rc.initSync({ module: readFileSync(new URL('../dist/railcar_bg.wasm', import.meta.url)) });
 extra.initSync({ module: readFileSync(new URL('../dist/railcar_extra_bg.wasm', import.meta.url)) });
 
 const median = (xs) => {
