@@ -20,6 +20,9 @@ pub mod quadrature;
 pub mod reproduce;
 pub mod response;
 pub mod spectra;
+pub mod state;
 pub mod sweeps;
 pub mod track;
 pub mod units;
+#[cfg(all(target_arch = "wasm32", feature = "page"))]
+pub mod web_state;

@@ -1,0 +1,828 @@
+//! The page's state, defined once: every share-link key with its paper default
+//! ([`PageState`]), the schema the page builds its controls from ([`schema`]), the check of one
+//! changed value against the rest ([`PageState::check`]), the link codec ([`decode`],
+//! [`encode`]), the seat lists ([`parse_seats`]) and the conversions to the core's types
+//! ([`PageState::car`], [`PageState::settings`], [`PageState::objective`], …).
+//!
+//! Plain Rust, no web dependency: the page reaches it through `web_state` (wasm32 only). The
+//! messages are the page's own, word for word, and the core's for the values it checks.
+
+mod codec;
+mod schema;
+mod seats;
+
+pub use codec::{
+    decode, encode, form_pairs, js_number, js_number_string, to_precision_10, Decoded,
+};
+pub use schema::{
+    schema, KeyKind, KeySchema, Param, Range, Schema, Slider, LINK_KEYS, PARAMS, SPEED_SLIDER_MPH,
+    TEXT_KEYS,
+};
+pub use seats::{parse_seats, SeatPosition};
+
+use crate::model::{CarParameters, Location, Parameter};
+use crate::optimise::{Bands, Bounds, Criterion, Objective, Seat};
+use crate::spectra::{Band, Input, PowerLawSpectrum, RandomInput};
+use crate::sweeps::{FigureSettings, COMFORT_FALLBACK};
+use crate::track::{Disturbance, MeasuredSpectrum, TrackInput, TrackSpectrum};
+use crate::units::Units;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::sync::Arc;
+
+/// A closed set of link values, each written as its string in links and in the JS state.
+macro_rules! choice {
+    ($(#[$doc:meta])* $name:ident { $($(#[$vdoc:meta])* $var:ident = $s:literal),* $(,)? }) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+        pub enum $name { $($(#[$vdoc])* #[serde(rename = $s)] $var),* }
+        impl $name {
+            pub const ALL: &'static [$name] = &[$($name::$var),*];
+            pub fn as_str(self) -> &'static str {
+                match self { $($name::$var => $s),* }
+            }
+            pub fn parse(s: &str) -> Option<$name> {
+                Self::ALL.iter().copied().find(|c| c.as_str() == s)
+            }
+            /// Every value's string, in order.
+            pub fn names() -> Vec<&'static str> {
+                Self::ALL.iter().map(|c| c.as_str()).collect()
+            }
+        }
+    };
+}
+
+choice!(
+    /// The input: a sine of unit amplitude or random roughness.
+    InputChoice { Sine = "sine", Random = "random" }
+);
+choice!(
+    /// The roughness: the paper's per-unit-K input, or a track spectrum at the train speed.
+    TrackChoice {
+        Paper = "paper", PowerLaw = "power_law", Fra1 = "fra1", Fra2 = "fra2", Fra3 = "fra3",
+        Fra4 = "fra4", Fra5 = "fra5", Fra6 = "fra6", ErriLow = "erri_low",
+        ErriHigh = "erri_high", Measured = "measured", MeasuredFit = "measured_fit",
+    }
+);
+choice!(
+    /// Display units (the link keeps the paper's US values whatever they are).
+    UnitsChoice { Us = "us", Si = "si" }
+);
+choice!(
+    /// The design search's criterion (the core's [`Criterion`]).
+    CritChoice { Peak = "peak", Rms = "rms", Aw = "aw", Wz = "wz" }
+);
+choice!(
+    /// Where the criterion is computed: one of the paper's locations, or weighted seats.
+    LocChoice { End = "end", Centre = "centre", Transformer = "transformer", Seats = "seats" }
+);
+choice!(
+    /// Which design result a link re-opens: none, the joint optimum or the Pareto front.
+    RunChoice { None = "", Joint = "joint", Front = "front" }
+);
+
+impl TrackChoice {
+    /// The two tracks that need the profile kept in the browser.
+    pub const MEASURED: [TrackChoice; 2] = [TrackChoice::Measured, TrackChoice::MeasuredFit];
+
+    pub fn is_measured(self) -> bool {
+        Self::MEASURED.contains(&self)
+    }
+
+    /// The core's spectrum of a standard track (`None` for the paper's, the power law and the
+    /// measured ones, which take values from elsewhere).
+    fn standard(self) -> Option<TrackSpectrum> {
+        use TrackChoice as T;
+        Some(match self {
+            T::Fra1 | T::Fra2 | T::Fra3 | T::Fra4 | T::Fra5 | T::Fra6 => TrackSpectrum::Fra {
+                class: self.as_str()[3..].parse().unwrap_or(4),
+            },
+            T::ErriLow => TrackSpectrum::Erri {
+                level: Disturbance::Low,
+            },
+            T::ErriHigh => TrackSpectrum::Erri {
+                level: Disturbance::High,
+            },
+            T::Paper | T::PowerLaw | T::Measured | T::MeasuredFit => return None,
+        })
+    }
+}
+
+impl UnitsChoice {
+    pub fn core(self) -> Units {
+        match self {
+            UnitsChoice::Us => Units::Us,
+            UnitsChoice::Si => Units::Si,
+        }
+    }
+}
+
+impl CritChoice {
+    pub fn core(self) -> Criterion {
+        match self {
+            CritChoice::Peak => Criterion::Peak,
+            CritChoice::Rms => Criterion::Rms,
+            CritChoice::Aw => Criterion::Aw,
+            CritChoice::Wz => Criterion::Wz,
+        }
+    }
+}
+
+/// The roughness level K of the default power law, ft²·(cycle/ft)^(n−1): about FRA class 4 at
+/// a 10 m wavelength with n = 2.07.
+pub const DEFAULT_K: f64 = 3.5e-6;
+/// The seats of the default seat list: spread over the car's middle (x/L:weight).
+pub const DEFAULT_SEATS: &str = "0.25:1, 0.5:1, 0.75:1";
+/// Values per sweep while a control moves (minimisers unrefined).
+pub const DRAFT_POINTS: usize = 21;
+/// Designs of the page's Pareto front.
+pub const FRONT_POINTS: usize = 21;
+/// The figure id of the Pareto front (shown once the worker has computed it).
+pub const FRONT: &str = "front";
+/// The view of the reproduction of the paper.
+pub const REPRODUCE: &str = "reproduce";
+
+/// Every share-link key of the page, its field named as the key (so the JavaScript object is
+/// `state.fg`, `state.length_ft`, …). Values in the paper's units: lb, ft, Hz, mph.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PageState {
+    /// Car weight W, lb.
+    pub car_lb: f64,
+    /// Transformer weight W_g, lb.
+    pub tr_lb: f64,
+    /// Car length L, ft.
+    pub length_ft: f64,
+    /// Suspension point x_t, ft from the car end.
+    pub truck_ft: f64,
+    /// Car bounce frequency f_s, Hz.
+    pub fs: f64,
+    /// Car bending frequency f_B, Hz.
+    pub fb: f64,
+    /// Transformer frequency f_g, Hz.
+    pub fg: f64,
+    /// Transformer damping n_g.
+    pub ng: f64,
+    /// Car damping n_s.
+    pub ns: f64,
+    pub input: InputChoice,
+    pub track: TrackChoice,
+    /// Slope n of K f^−n (the paper's) or K ν^−n (a track).
+    pub n: f64,
+    /// Level K of K ν^−n, ft²·(cycle/ft)^(n−1).
+    pub k: f64,
+    /// Train speed, mph.
+    pub speed: f64,
+    /// The peak band, Hz.
+    pub fmin: f64,
+    pub fmax: f64,
+    /// The rms (and comfort) band, Hz.
+    pub rms_fmin: f64,
+    pub rms_fmax: f64,
+    /// Values per sweep.
+    pub points: usize,
+    pub units: UnitsChoice,
+    /// The figure (or `front`, `reproduce`) the link scrolls to.
+    pub view: String,
+    pub crit: CritChoice,
+    pub loc: LocChoice,
+    /// Seats as `x/L:weight` pairs, comma separated.
+    pub seats: String,
+    /// The varied parameters: `fg`, `ng`, `ns`, comma separated.
+    pub vary: String,
+    pub fg_lo: f64,
+    pub fg_hi: f64,
+    pub ng_lo: f64,
+    pub ng_hi: f64,
+    pub ns_lo: f64,
+    pub ns_hi: f64,
+    pub run: RunChoice,
+    /// f_g, n_g, n_s the open result started from, comma separated.
+    pub run_from: String,
+}
+
+impl Default for PageState {
+    /// The paper's car at its sine optimum, the paper's bands and slopes, the design search
+    /// over [`Bounds::PAPER`].
+    fn default() -> Self {
+        let p = CarParameters::PAPER;
+        let b = Bounds::PAPER;
+        PageState {
+            car_lb: p.car_weight_lb,
+            tr_lb: p.transformer_weight_lb,
+            length_ft: p.length_ft,
+            truck_ft: p.truck_ft,
+            fs: p.fs_hz,
+            fb: p.fb_hz,
+            fg: p.fg_hz,
+            ng: p.ng,
+            ns: p.ns,
+            input: InputChoice::Sine,
+            track: TrackChoice::Paper,
+            n: PowerLawSpectrum::HIGH.n,
+            k: DEFAULT_K,
+            // The README's example, as the comfort figures' fallback.
+            speed: COMFORT_FALLBACK.speed_mph,
+            fmin: Band::PEAKS.lo_hz,
+            fmax: Band::PEAKS.hi_hz,
+            rms_fmin: Band::RMS.lo_hz,
+            rms_fmax: Band::RMS.hi_hz,
+            points: FigureSettings::default().points,
+            units: UnitsChoice::Us,
+            view: crate::figures::FIGURE_IDS[0].to_string(),
+            crit: CritChoice::Peak,
+            loc: LocChoice::End,
+            seats: DEFAULT_SEATS.to_string(),
+            vary: [Parameter::Fg, Parameter::Ng, Parameter::Ns]
+                .map(Parameter::key)
+                .join(","),
+            fg_lo: b.fg_hz[0],
+            fg_hi: b.fg_hz[1],
+            ng_lo: b.ng[0],
+            ng_hi: b.ng[1],
+            ns_lo: b.ns[0],
+            ns_hi: b.ns[1],
+            run: RunChoice::None,
+            run_from: String::new(),
+        }
+    }
+}
+
+/// One value of a key: a number (numeric keys) or a text (the others).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Value {
+    Number(f64),
+    Text(String),
+}
+
+/// A refused value: the key that was set and why (the message names the key, or the key it
+/// conflicts with, as the page shows it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FieldError {
+    pub key: String,
+    pub message: String,
+}
+
+impl fmt::Display for FieldError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for FieldError {}
+
+/// The fitted K ν^−n (K in ft²·(cycle/ft)^(n−1)) of the profile kept in the browser: what a
+/// link carries of it, and what the measured tracks are checked with.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ProfileFit {
+    pub k: f64,
+    pub n: f64,
+}
+
+/// The spectra of the imported profile, as its analysis gives them: `fit_us` (a power law in
+/// the core's units) and `measured` (the smoothed spectrum). Other fields are ignored, so the
+/// page can pass its analysis result as it is.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ProfileSpectra {
+    pub fit_us: TrackSpectrum,
+    pub measured: Arc<MeasuredSpectrum>,
+}
+
+impl ProfileSpectra {
+    /// The fit's K and n, if the fit is the power law it should be.
+    pub fn fit(&self) -> Option<ProfileFit> {
+        match self.fit_us {
+            TrackSpectrum::PowerLaw { k, n } => Some(ProfileFit { k, n }),
+            _ => None,
+        }
+    }
+}
+
+/// The design search as the worker takes it: the car, the objective, the varied parameters and
+/// their bounds.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DesignRequest {
+    pub car: CarParameters,
+    pub objective: Objective,
+    pub free: Vec<Parameter>,
+    pub bounds: Bounds,
+}
+
+const NEEDS_PROFILE: &str = "track: import a measured profile first";
+
+/// The keys of the car parameters, in [`Parameter::ALL`]'s order.
+fn parameter(key: &str) -> Option<Parameter> {
+    Parameter::from_key(key)
+}
+
+const BOUND_KEYS: [&str; 6] = ["fg_lo", "fg_hi", "ng_lo", "ng_hi", "ns_lo", "ns_hi"];
+const SETTINGS_KEYS: [&str; 8] = [
+    "n", "k", "speed", "fmin", "fmax", "rms_fmin", "rms_fmax", "points",
+];
+
+impl PageState {
+    /// The value of `key` (`None` for an unknown key).
+    pub fn get(&self, key: &str) -> Option<Value> {
+        if let Some(v) = self.number(key) {
+            return Some(Value::Number(v));
+        }
+        Some(Value::Text(
+            match key {
+                "input" => self.input.as_str(),
+                "track" => self.track.as_str(),
+                "units" => self.units.as_str(),
+                "view" => &self.view,
+                "crit" => self.crit.as_str(),
+                "loc" => self.loc.as_str(),
+                "seats" => &self.seats,
+                "vary" => &self.vary,
+                "run" => self.run.as_str(),
+                "run_from" => &self.run_from,
+                _ => return None,
+            }
+            .to_string(),
+        ))
+    }
+
+    fn number(&self, key: &str) -> Option<f64> {
+        Some(match key {
+            "car_lb" => self.car_lb,
+            "tr_lb" => self.tr_lb,
+            "length_ft" => self.length_ft,
+            "truck_ft" => self.truck_ft,
+            "fs" => self.fs,
+            "fb" => self.fb,
+            "fg" => self.fg,
+            "ng" => self.ng,
+            "ns" => self.ns,
+            "n" => self.n,
+            "k" => self.k,
+            "speed" => self.speed,
+            "fmin" => self.fmin,
+            "fmax" => self.fmax,
+            "rms_fmin" => self.rms_fmin,
+            "rms_fmax" => self.rms_fmax,
+            "points" => self.points as f64,
+            "fg_lo" => self.fg_lo,
+            "fg_hi" => self.fg_hi,
+            "ng_lo" => self.ng_lo,
+            "ng_hi" => self.ng_hi,
+            "ns_lo" => self.ns_lo,
+            "ns_hi" => self.ns_hi,
+            _ => return None,
+        })
+    }
+
+    fn number_slot(&mut self, key: &str) -> Option<&mut f64> {
+        Some(match key {
+            "car_lb" => &mut self.car_lb,
+            "tr_lb" => &mut self.tr_lb,
+            "length_ft" => &mut self.length_ft,
+            "truck_ft" => &mut self.truck_ft,
+            "fs" => &mut self.fs,
+            "fb" => &mut self.fb,
+            "fg" => &mut self.fg,
+            "ng" => &mut self.ng,
+            "ns" => &mut self.ns,
+            "n" => &mut self.n,
+            "k" => &mut self.k,
+            "speed" => &mut self.speed,
+            "fmin" => &mut self.fmin,
+            "fmax" => &mut self.fmax,
+            "rms_fmin" => &mut self.rms_fmin,
+            "rms_fmax" => &mut self.rms_fmax,
+            "fg_lo" => &mut self.fg_lo,
+            "fg_hi" => &mut self.fg_hi,
+            "ng_lo" => &mut self.ng_lo,
+            "ng_hi" => &mut self.ng_hi,
+            "ns_lo" => &mut self.ns_lo,
+            "ns_hi" => &mut self.ns_hi,
+            _ => return None,
+        })
+    }
+
+    /// Stores a value already checked by [`check`](Self::check).
+    fn put(&mut self, key: &str, value: Value) {
+        match value {
+            Value::Number(v) if key == "points" => self.points = v as usize,
+            Value::Number(v) => {
+                if let Some(slot) = self.number_slot(key) {
+                    *slot = v;
+                }
+            }
+            Value::Text(t) => match key {
+                "input" => self.input = InputChoice::parse(&t).unwrap_or(self.input),
+                "track" => self.track = TrackChoice::parse(&t).unwrap_or(self.track),
+                "units" => self.units = UnitsChoice::parse(&t).unwrap_or(self.units),
+                "crit" => self.crit = CritChoice::parse(&t).unwrap_or(self.crit),
+                "loc" => self.loc = LocChoice::parse(&t).unwrap_or(self.loc),
+                "run" => self.run = RunChoice::parse(&t).unwrap_or(self.run),
+                "view" => self.view = t,
+                "seats" => self.seats = t,
+                "vary" => self.vary = t,
+                "run_from" => self.run_from = t,
+                _ => {}
+            },
+        }
+    }
+
+    /// Checks `value` for `key` against the rest of the state, and stores it if it passes.
+    /// `fit` is the profile kept in the browser, if any (the measured tracks need one).
+    pub fn set(
+        &mut self,
+        key: &str,
+        value: Value,
+        fit: Option<ProfileFit>,
+    ) -> Result<(), FieldError> {
+        self.check(key, &value, fit)?;
+        self.put(key, value);
+        Ok(())
+    }
+
+    /// [`set`](Self::set) from the text of a link or a field: numeric keys read it as
+    /// JavaScript's `Number` does (empty or blank is not a number).
+    pub fn set_raw(
+        &mut self,
+        key: &str,
+        raw: &str,
+        fit: Option<ProfileFit>,
+    ) -> Result<(), FieldError> {
+        self.set(key, Self::value_of(key, raw), fit)
+    }
+
+    /// The value a link's text stands for at `key`.
+    pub fn value_of(key: &str, raw: &str) -> Value {
+        if schema::is_text_key(key) {
+            Value::Text(raw.to_string())
+        } else if codec::js_trim(raw).is_empty() {
+            Value::Number(f64::NAN)
+        } else {
+            Value::Number(js_number(raw))
+        }
+    }
+
+    /// Checks one changed value against the rest of the state; the error's message is the
+    /// page's (or the core's, for the values the core checks).
+    pub fn check(
+        &self,
+        key: &str,
+        value: &Value,
+        fit: Option<ProfileFit>,
+    ) -> Result<(), FieldError> {
+        self.problem(key, value, fit).map_err(|message| FieldError {
+            key: key.to_string(),
+            message,
+        })
+    }
+
+    fn problem(&self, key: &str, value: &Value, fit: Option<ProfileFit>) -> Result<(), String> {
+        let text = match value {
+            Value::Text(t) => Some(t.as_str()),
+            Value::Number(_) => None,
+        };
+        let one_of = |ok: bool, message: String| if ok { Ok(()) } else { Err(message) };
+        let list = |names: Vec<&str>| names.join(", ");
+        match key {
+            "input" => {
+                return one_of(
+                    text.and_then(InputChoice::parse).is_some(),
+                    "input must be sine or random".into(),
+                )
+            }
+            "track" => {
+                let Some(t) = text.and_then(TrackChoice::parse) else {
+                    return Err(format!(
+                        "track must be one of {}",
+                        list(TrackChoice::names())
+                    ));
+                };
+                return one_of(!(t.is_measured() && fit.is_none()), NEEDS_PROFILE.into());
+            }
+            "units" => {
+                return one_of(
+                    text.and_then(UnitsChoice::parse).is_some(),
+                    "units must be us or si".into(),
+                )
+            }
+            "view" => {
+                let ids = crate::figures::FIGURE_IDS;
+                let ok = text.is_some_and(|t| ids.contains(&t) || t == FRONT || t == REPRODUCE);
+                return one_of(
+                    ok,
+                    format!(
+                        "view must be one of {}, {FRONT} or {REPRODUCE}",
+                        ids.join(", ")
+                    ),
+                );
+            }
+            "crit" => {
+                return one_of(
+                    text.and_then(CritChoice::parse).is_some(),
+                    format!("crit must be one of {}", list(CritChoice::names())),
+                )
+            }
+            "loc" => {
+                return one_of(
+                    text.and_then(LocChoice::parse).is_some(),
+                    format!("loc must be one of {}", list(LocChoice::names())),
+                )
+            }
+            "run" => {
+                return one_of(
+                    text.and_then(RunChoice::parse).is_some(),
+                    "run must be joint or front".into(),
+                )
+            }
+            "seats" | "vary" | "run_from" => {
+                let Some(t) = text else {
+                    return Err(format!("{key}: not text"));
+                };
+                return match key {
+                    "seats" => {
+                        parse_seats(t, SeatPosition::FractionOfLength, self.length_ft).map(|_| ())
+                    }
+                    "vary" => parse_vary(t).map(|_| ()),
+                    _ => self.check_run_from(t),
+                };
+            }
+            _ => {}
+        }
+        let numeric =
+            parameter(key).is_some() || BOUND_KEYS.contains(&key) || SETTINGS_KEYS.contains(&key);
+        if !numeric {
+            return Err(format!("unknown key “{}”", codec::js_slice(key, 40)));
+        }
+        let v = match value {
+            Value::Number(v) if !v.is_nan() => *v,
+            _ => return Err(format!("{key}: not a number")),
+        };
+        let mut next = self.clone();
+        if let Some(p) = parameter(key) {
+            return p.with(&next.car(), v).validate().map_err(|e| e.to_string());
+        }
+        if BOUND_KEYS.contains(&key) {
+            next.put(key, Value::Number(v));
+            return next.bounds().validate().map_err(|e| e.to_string());
+        }
+        if key == "points" {
+            next.points = points_as_usize(v)?;
+        } else {
+            next.put(key, Value::Number(v));
+        }
+        // n, K and the speed are checked whatever the track (they apply once it changes).
+        if ["n", "k", "speed"].contains(&key) {
+            next.track = TrackChoice::PowerLaw;
+        }
+        let spectrum = next.checked_random_input(fit)?;
+        FigureSettings {
+            points: next.points,
+            peak_band: next.bands().peak,
+            rms_band: next.bands().rms,
+            spectrum,
+            draft: false,
+            optimum: None,
+        }
+        .validate()
+        .map_err(|e| e.to_string())
+    }
+
+    /// The random input a check sees: a measured track is checked with the profile's fitted
+    /// K ν^−n (the measured spectrum itself was checked by the profile's analysis).
+    fn checked_random_input(&self, fit: Option<ProfileFit>) -> Result<RandomInput, String> {
+        if self.track.is_measured() {
+            let fit = fit.ok_or_else(|| NEEDS_PROFILE.to_string())?;
+            return Ok(RandomInput::Track(TrackInput {
+                spectrum: TrackSpectrum::PowerLaw { k: fit.k, n: fit.n },
+                speed_mph: self.speed,
+            }));
+        }
+        self.random_input(None).map_err(|e| e.message)
+    }
+
+    fn check_run_from(&self, t: &str) -> Result<(), String> {
+        let [fg, ng, ns] = run_from_values(t)
+            .ok_or_else(|| "run_from: f_g, n_g and n_s of the run’s start".to_string())?;
+        let car = CarParameters {
+            fg_hz: fg,
+            ng,
+            ns,
+            ..self.car()
+        };
+        car.validate().map_err(|e| format!("run_from: {e}"))
+    }
+
+    // --- conversions to the core's types -------------------------------------------------
+
+    /// The car (not checked: a state built by [`set`](Self::set) and [`decode`] holds a valid
+    /// one).
+    pub fn car(&self) -> CarParameters {
+        CarParameters {
+            car_weight_lb: self.car_lb,
+            transformer_weight_lb: self.tr_lb,
+            length_ft: self.length_ft,
+            truck_ft: self.truck_ft,
+            fs_hz: self.fs,
+            fb_hz: self.fb,
+            fg_hz: self.fg,
+            ng: self.ng,
+            ns: self.ns,
+        }
+    }
+
+    /// The roughness's spectrum (`None` for the paper's per-unit-K input); the measured tracks
+    /// take the imported profile's.
+    pub fn track_spectrum(
+        &self,
+        profile: Option<&ProfileSpectra>,
+    ) -> Result<Option<TrackSpectrum>, FieldError> {
+        let need = || FieldError {
+            key: "track".into(),
+            message: NEEDS_PROFILE.into(),
+        };
+        Ok(match self.track {
+            TrackChoice::Paper => None,
+            TrackChoice::PowerLaw => Some(TrackSpectrum::PowerLaw {
+                k: self.k,
+                n: self.n,
+            }),
+            TrackChoice::MeasuredFit => Some(profile.ok_or_else(need)?.fit_us.clone()),
+            TrackChoice::Measured => Some(TrackSpectrum::Measured(
+                profile.ok_or_else(need)?.measured.clone(),
+            )),
+            t => t.standard(),
+        })
+    }
+
+    /// The random input: K f^−n with K = 1 for the paper's, the track at the speed otherwise.
+    pub fn random_input(
+        &self,
+        profile: Option<&ProfileSpectra>,
+    ) -> Result<RandomInput, FieldError> {
+        Ok(match self.track_spectrum(profile)? {
+            None => RandomInput::Paper(PowerLawSpectrum { k: 1.0, n: self.n }),
+            Some(spectrum) => RandomInput::Track(TrackInput {
+                spectrum,
+                speed_mph: self.speed,
+            }),
+        })
+    }
+
+    /// The core's input: sine, or the random input above.
+    pub fn input(&self, profile: Option<&ProfileSpectra>) -> Result<Input, FieldError> {
+        Ok(match self.input {
+            InputChoice::Sine => Input::Sine,
+            InputChoice::Random => Input::Random(self.random_input(profile)?),
+        })
+    }
+
+    /// The analysis bands: the peaks over one, rms and the comfort indices over the other.
+    pub fn bands(&self) -> Bands {
+        Bands {
+            peak: Band {
+                lo_hz: self.fmin,
+                hi_hz: self.fmax,
+            },
+            rms: Band {
+                lo_hz: self.rms_fmin,
+                hi_hz: self.rms_fmax,
+            },
+        }
+    }
+
+    /// The figure settings: a draft takes at most [`DRAFT_POINTS`] values per sweep; `optimum`
+    /// is the open joint result's car, for Fig. 14.
+    pub fn settings(
+        &self,
+        draft: bool,
+        profile: Option<&ProfileSpectra>,
+        optimum: Option<CarParameters>,
+    ) -> Result<FigureSettings, FieldError> {
+        Ok(FigureSettings {
+            points: if draft {
+                DRAFT_POINTS.min(self.points)
+            } else {
+                self.points
+            },
+            peak_band: self.bands().peak,
+            rms_band: self.bands().rms,
+            spectrum: self.random_input(profile)?,
+            draft,
+            optimum,
+        })
+    }
+
+    /// The search ranges of the design search.
+    pub fn bounds(&self) -> Bounds {
+        Bounds {
+            fg_hz: [self.fg_lo, self.fg_hi],
+            ng: [self.ng_lo, self.ng_hi],
+            ns: [self.ns_lo, self.ns_hi],
+        }
+    }
+
+    /// The varied parameters, in the link's order.
+    pub fn free(&self) -> Result<Vec<Parameter>, FieldError> {
+        parse_vary(&self.vary).map_err(|message| FieldError {
+            key: "vary".into(),
+            message,
+        })
+    }
+
+    /// The design search's objective: the criterion over its band, at the location or over
+    /// the seats (x/L turned into ft from the car end).
+    pub fn objective(&self, profile: Option<&ProfileSpectra>) -> Result<Objective, FieldError> {
+        let criterion = self.crit.core();
+        let seats: Vec<Seat> = if self.loc == LocChoice::Seats {
+            parse_seats(&self.seats, SeatPosition::FractionOfLength, self.length_ft).map_err(
+                |message| FieldError {
+                    key: "seats".into(),
+                    message,
+                },
+            )?
+        } else {
+            Vec::new()
+        };
+        Ok(Objective {
+            input: self.input(profile)?,
+            criterion,
+            location: match self.loc {
+                LocChoice::End | LocChoice::Seats => Location::End,
+                LocChoice::Centre => Location::Centre,
+                LocChoice::Transformer => Location::Transformer,
+            },
+            band: self.bands().of(criterion),
+            seats,
+        })
+    }
+
+    /// The whole design request: car, objective, varied parameters and bounds.
+    pub fn request(&self, profile: Option<&ProfileSpectra>) -> Result<DesignRequest, FieldError> {
+        Ok(DesignRequest {
+            car: self.car(),
+            objective: self.objective(profile)?,
+            free: self.free()?,
+            bounds: self.bounds(),
+        })
+    }
+
+    /// f_g, n_g and n_s the open result started from (`None` when the link names none).
+    pub fn run_from(&self) -> Option<[f64; 3]> {
+        run_from_values(&self.run_from)
+    }
+
+    /// The state once a profile's analysis becomes the input: its fit's K and n, a measured
+    /// track (unless one is chosen already), random input.
+    pub fn apply_profile(&mut self, fit: ProfileFit) {
+        self.k = fit.k;
+        self.n = fit.n;
+        if !self.track.is_measured() {
+            self.track = TrackChoice::Measured;
+        }
+        self.input = InputChoice::Random;
+    }
+}
+
+/// `fg,ng,ns` in any order, each at most once.
+fn parse_vary(t: &str) -> Result<Vec<Parameter>, String> {
+    let varied = [Parameter::Fg, Parameter::Ng, Parameter::Ns];
+    let mut out: Vec<Parameter> = Vec::new();
+    for k in t.split(',') {
+        match varied.into_iter().find(|p| p.key() == k) {
+            Some(p) if !out.contains(&p) => out.push(p),
+            _ => return Err("vary: a list of fg, ng, ns, each at most once".into()),
+        }
+    }
+    Ok(out)
+}
+
+/// Three finite numbers, comma separated, read as JavaScript's `Number` reads each.
+fn run_from_values(t: &str) -> Option<[f64; 3]> {
+    let v: Vec<f64> = t.split(',').map(js_number).collect();
+    match v[..] {
+        [a, b, c] if v.iter().all(|x| x.is_finite()) => Some([a, b, c]),
+        _ => None,
+    }
+}
+
+/// A whole number of points as the page's module reads it (serde-wasm-bindgen into a wasm32
+/// `usize`), with the same messages.
+fn points_as_usize(v: f64) -> Result<usize, String> {
+    use serde::de::{Error, Unexpected};
+    type E = serde::de::value::Error;
+    if !(v.is_finite() && v.fract() == 0.0) {
+        return Err("points: values per sweep must be a whole number".into());
+    }
+    const MAX_SAFE: f64 = 9_007_199_254_740_991.0;
+    let wrap = |e: E| format!("figure settings: {e}");
+    if v.abs() > MAX_SAFE || v < 0.0 {
+        return Err(wrap(E::invalid_type(Unexpected::Float(v), &"usize")));
+    }
+    if v > u32::MAX as f64 {
+        return Err(wrap(E::invalid_value(
+            Unexpected::Unsigned(v as u64),
+            &"usize",
+        )));
+    }
+    Ok(v as usize)
+}

@@ -1,0 +1,398 @@
+//! What the page builds its controls from: every key's kind, default, choices, slider, label and
+//! quantity, and the constants the page needs (tracks and their sources, slopes, figure ids,
+//! criteria, …), each taken from the core where the core has it.
+
+use super::{
+    CritChoice, InputChoice, LocChoice, PageState, RunChoice, TrackChoice, UnitsChoice, Value,
+    DEFAULT_K, DRAFT_POINTS, FRONT, FRONT_POINTS, REPRODUCE,
+};
+use crate::model::{CarParameters, Parameter};
+use crate::optimise::MAX_SEATS;
+use crate::spectra::{PowerLawSpectrum, MAX_BAND_HZ, MAX_RANDOM_SLOPE};
+use crate::track::{
+    ERRI_OMEGA_C, ERRI_OMEGA_R, FRA_K, FRA_OMEGA_C, MAX_SPEED_MPH, SMOOTHING_PER_DECADE,
+};
+use crate::units::M_PER_FT;
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// Every share-link key, in the link's order.
+pub const LINK_KEYS: [&str; 33] = [
+    "car_lb",
+    "tr_lb",
+    "length_ft",
+    "truck_ft",
+    "fs",
+    "fb",
+    "fg",
+    "ng",
+    "ns",
+    "input",
+    "track",
+    "n",
+    "k",
+    "speed",
+    "fmin",
+    "fmax",
+    "rms_fmin",
+    "rms_fmax",
+    "points",
+    "units",
+    "view",
+    "crit",
+    "loc",
+    "seats",
+    "vary",
+    "fg_lo",
+    "fg_hi",
+    "ng_lo",
+    "ng_hi",
+    "ns_lo",
+    "ns_hi",
+    "run",
+    "run_from",
+];
+
+/// The keys whose values are texts (the rest are numbers).
+pub const TEXT_KEYS: [&str; 10] = [
+    "input", "track", "units", "view", "crit", "loc", "seats", "vary", "run", "run_from",
+];
+
+pub fn is_text_key(key: &str) -> bool {
+    TEXT_KEYS.contains(&key)
+}
+
+/// One car parameter's control: its key, the label shown, the quantity of its unit and the
+/// slider's range in the paper's units.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Param {
+    pub parameter: Parameter,
+    pub label: &'static str,
+    pub quantity: &'static str,
+    pub slider: Slider,
+}
+
+/// A slider's range and step, in the paper's units.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Slider {
+    pub min: f64,
+    pub max: f64,
+    pub step: f64,
+}
+
+const fn param(
+    parameter: Parameter,
+    label: &'static str,
+    quantity: &'static str,
+    min: f64,
+    max: f64,
+    step: f64,
+) -> Param {
+    Param {
+        parameter,
+        label,
+        quantity,
+        slider: Slider { min, max, step },
+    }
+}
+
+/// The car parameters' controls, in [`Parameter::ALL`]'s order.
+pub const PARAMS: [Param; 9] = [
+    param(
+        Parameter::CarWeight,
+        "Car weight W",
+        "weight",
+        50000.0,
+        300000.0,
+        100.0,
+    ),
+    param(
+        Parameter::TransformerWeight,
+        "Transformer weight W_g",
+        "weight",
+        100.0,
+        40000.0,
+        50.0,
+    ),
+    param(
+        Parameter::Length,
+        "Car length L",
+        "length",
+        40.0,
+        120.0,
+        0.5,
+    ),
+    param(
+        Parameter::Truck,
+        "Suspension point x_t",
+        "length",
+        1.0,
+        30.0,
+        0.1,
+    ),
+    param(
+        Parameter::Fs,
+        "Car bounce frequency f_s",
+        "frequency",
+        0.3,
+        3.0,
+        0.01,
+    ),
+    param(
+        Parameter::Fb,
+        "Car bending frequency f_B",
+        "frequency",
+        2.0,
+        15.0,
+        0.05,
+    ),
+    param(
+        Parameter::Fg,
+        "Transformer frequency f_g",
+        "frequency",
+        2.0,
+        8.0,
+        0.01,
+    ),
+    param(
+        Parameter::Ng,
+        "Transformer damping n_g",
+        "ratio",
+        0.0,
+        1.0,
+        0.005,
+    ),
+    param(Parameter::Ns, "Car damping n_s", "ratio", 0.0, 1.0, 0.005),
+];
+
+/// The speed slider, mph (the field takes up to [`MAX_SPEED_MPH`]).
+pub const SPEED_SLIDER_MPH: Slider = Slider {
+    min: 10.0,
+    max: 250.0,
+    step: 1.0,
+};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KeyKind {
+    /// A number, in the paper's units.
+    Number,
+    /// One of `choices`.
+    Choice,
+    /// A text with its own grammar (seats, vary, run_from).
+    Text,
+}
+
+/// The allowed range of a number, as the core checks it (where it is a fixed one).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Range {
+    pub min: f64,
+    pub min_inclusive: bool,
+    pub max: f64,
+    pub max_inclusive: bool,
+}
+
+/// One key of the state.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct KeySchema {
+    pub key: &'static str,
+    pub kind: KeyKind,
+    pub default: Value,
+    /// The allowed values of a choice.
+    pub choices: Vec<&'static str>,
+    /// The allowed range of a number (`None` where it depends on other keys or the core
+    /// checks it some other way).
+    pub range: Option<Range>,
+    pub slider: Option<Slider>,
+    pub label: Option<&'static str>,
+    /// The quantity of its display unit (a key of the units table, or `k`).
+    pub quantity: Option<&'static str>,
+    /// The field of the core's CarParameters it is.
+    pub field: Option<&'static str>,
+}
+
+/// The spectral slopes of the paper's Fig. 8.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Slopes {
+    pub high: f64,
+    pub middle: f64,
+}
+
+/// Everything the page builds its controls and messages from.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Schema {
+    pub keys: Vec<KeySchema>,
+    pub link_keys: Vec<&'static str>,
+    pub text_keys: Vec<&'static str>,
+    /// The paper's figures, by id, in the page's order.
+    pub figures: Vec<&'static str>,
+    pub front: &'static str,
+    pub reproduce: &'static str,
+    pub tracks: Vec<&'static str>,
+    pub measured: Vec<&'static str>,
+    /// Where each spectrum comes from (`fra` and `erri` for every class and level).
+    pub track_sources: BTreeMap<&'static str, String>,
+    pub slopes: Slopes,
+    pub max_seats: usize,
+    pub front_points: usize,
+    pub figure_points: usize,
+    pub draft_points: usize,
+    pub criteria: Vec<&'static str>,
+    pub locations: Vec<&'static str>,
+    pub varied: Vec<&'static str>,
+    pub runs: Vec<&'static str>,
+    pub units: Vec<&'static str>,
+    pub speed_slider_mph: Slider,
+    pub default_k: f64,
+    /// Metres per foot.
+    pub m_per_ft: f64,
+    /// A field refused because of its partner may be valid once the partner changes.
+    pub partners: BTreeMap<&'static str, &'static str>,
+}
+
+/// The fields of the core's [`CarParameters`], in [`Parameter::ALL`]'s order (checked against
+/// its serde names by the tests).
+const CAR_FIELDS: [&str; 9] = [
+    "car_weight_lb",
+    "transformer_weight_lb",
+    "length_ft",
+    "truck_ft",
+    "fs_hz",
+    "fb_hz",
+    "fg_hz",
+    "ng",
+    "ns",
+];
+
+/// The texts under the roughness choice.
+fn track_sources() -> BTreeMap<&'static str, String> {
+    BTreeMap::from([
+        ("paper", "Mixson & Steiner (1969), Fig. 8: φ(f) = K f^−n with K = 1; results per unit K.".to_string()),
+        ("power_law", "The paper’s form as a spatial spectrum φ(ν) = K ν^−n at the train speed: absolute results.".to_string()),
+        ("fra", format!("US FRA track classes (one-sided, per rad/m): S(Ω) = k A_v Ω_c² / (Ω²(Ω² + Ω_c²)), k = {FRA_K}, Ω_c = {FRA_OMEGA_C} rad/m, as tabulated by Berawi (2013) and used in TTB-2D (NTNU).")),
+        ("erri", format!("ERRI B176 / ORE B176 (1989): S(Ω) = A_v Ω_c² / ((Ω² + Ω_r²)(Ω² + Ω_c²)), Ω_c = {ERRI_OMEGA_C}, Ω_r = {ERRI_OMEGA_R} rad/m; checked against GENSYS’s and SIMPACK’s tables.")),
+        ("measured", format!("The imported profile’s Welch spectrum, smoothed to {SMOOTHING_PER_DECADE} values per decade and continued beyond its ends with the fitted slope.")),
+        ("measured_fit", "The imported profile’s least-squares fit K ν^−n over the fit band; a share link carries this K and n.".to_string()),
+    ])
+}
+
+/// The range of a key the core checks against fixed limits.
+fn range(key: &str) -> Option<Range> {
+    let r = |min, min_inclusive, max, max_inclusive| {
+        Some(Range {
+            min,
+            min_inclusive,
+            max,
+            max_inclusive,
+        })
+    };
+    if let Some(p) = Parameter::from_key(key) {
+        if p == Parameter::Truck {
+            return None; // 0 < x_t < L/2
+        }
+        let (lo, inclusive, hi) = CarParameters::PAPER.range(p);
+        return r(lo, inclusive, hi, true);
+    }
+    match key {
+        "n" => r(0.0, true, MAX_RANDOM_SLOPE, false),
+        "speed" => r(0.0, false, MAX_SPEED_MPH, true),
+        "fmin" | "rms_fmin" => r(0.0, true, MAX_BAND_HZ, true),
+        "fmax" | "rms_fmax" => r(0.0, false, MAX_BAND_HZ, true),
+        _ => None,
+    }
+}
+
+/// The page's schema.
+pub fn schema() -> Schema {
+    let d = PageState::default();
+    let figures: Vec<&'static str> = crate::figures::FIGURE_IDS.to_vec();
+    let mut views = figures.clone();
+    views.extend([FRONT, REPRODUCE]);
+    let keys = LINK_KEYS
+        .iter()
+        .map(|&key| {
+            let choices: Vec<&'static str> = match key {
+                "input" => InputChoice::names(),
+                "track" => TrackChoice::names(),
+                "units" => UnitsChoice::names(),
+                "view" => views.clone(),
+                "crit" => CritChoice::names(),
+                "loc" => LocChoice::names(),
+                "run" => RunChoice::names(),
+                _ => Vec::new(),
+            };
+            let kind = if !choices.is_empty() {
+                KeyKind::Choice
+            } else if is_text_key(key) {
+                KeyKind::Text
+            } else {
+                KeyKind::Number
+            };
+            let p = PARAMS.iter().position(|p| p.parameter.key() == key);
+            KeySchema {
+                key,
+                kind,
+                default: d.get(key).unwrap_or(Value::Number(f64::NAN)),
+                choices,
+                range: range(key),
+                slider: match p {
+                    Some(i) => Some(PARAMS[i].slider),
+                    None if key == "speed" => Some(SPEED_SLIDER_MPH),
+                    None => None,
+                },
+                label: p.map(|i| PARAMS[i].label),
+                quantity: match (p, key) {
+                    (Some(i), _) => Some(PARAMS[i].quantity),
+                    (None, "speed") => Some("speed"),
+                    (None, "k") => Some("k"),
+                    _ => None,
+                },
+                field: p.map(|i| CAR_FIELDS[i]),
+            }
+        })
+        .collect();
+    Schema {
+        keys,
+        link_keys: LINK_KEYS.to_vec(),
+        text_keys: TEXT_KEYS.to_vec(),
+        figures,
+        front: FRONT,
+        reproduce: REPRODUCE,
+        tracks: TrackChoice::names(),
+        measured: TrackChoice::MEASURED.iter().map(|t| t.as_str()).collect(),
+        track_sources: track_sources(),
+        slopes: Slopes {
+            high: PowerLawSpectrum::HIGH.n,
+            middle: PowerLawSpectrum::MIDDLE.n,
+        },
+        max_seats: MAX_SEATS,
+        front_points: FRONT_POINTS,
+        figure_points: d.points,
+        draft_points: DRAFT_POINTS,
+        criteria: CritChoice::names(),
+        locations: LocChoice::names(),
+        varied: [Parameter::Fg, Parameter::Ng, Parameter::Ns]
+            .iter()
+            .map(|p| p.key())
+            .collect(),
+        runs: RunChoice::names(),
+        units: UnitsChoice::names(),
+        speed_slider_mph: SPEED_SLIDER_MPH,
+        default_k: DEFAULT_K,
+        m_per_ft: M_PER_FT,
+        partners: BTreeMap::from([
+            ("fmin", "fmax"),
+            ("fmax", "fmin"),
+            ("rms_fmin", "rms_fmax"),
+            ("rms_fmax", "rms_fmin"),
+            ("length_ft", "truck_ft"),
+            ("truck_ft", "length_ft"),
+            ("fg_lo", "fg_hi"),
+            ("fg_hi", "fg_lo"),
+            ("ng_lo", "ng_hi"),
+            ("ng_hi", "ng_lo"),
+            ("ns_lo", "ns_hi"),
+            ("ns_hi", "ns_lo"),
+        ]),
+    }
+}

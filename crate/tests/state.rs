@@ -1,0 +1,837 @@
+//! The page's state: defaults from the core, the check of each key with the page's messages,
+//! the share-link codec (URLSearchParams' reading and writing, JavaScript's numbers), the
+//! measured-profile fallbacks, the conversions to the core's types; native and wasm.
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use railcar::model::{CarParameters, Location, Parameter};
+use railcar::optimise::{Bounds, Criterion, Objective, Seat};
+use railcar::spectra::{Band, Input, PowerLawSpectrum, RandomInput};
+use railcar::state::{
+    decode, encode, form_pairs, js_number, js_number_string, parse_seats, schema, KeyKind,
+    LocChoice, PageState, ProfileFit, ProfileSpectra, SeatPosition, TrackChoice, Value, LINK_KEYS,
+    TEXT_KEYS,
+};
+use railcar::track::{MeasuredSpectrum, TrackInput, TrackSpectrum};
+use std::sync::Arc;
+
+const FIT: ProfileFit = ProfileFit { k: 2.0e-6, n: 2.5 };
+
+fn set(s: &mut PageState, key: &str, raw: &str) {
+    s.set_raw(key, raw, Some(FIT))
+        .unwrap_or_else(|e| panic!("{key}={raw}: {e}"));
+}
+
+fn refused(key: &str, raw: &str) -> String {
+    let s = PageState::default();
+    let e = s
+        .check(key, &PageState::value_of(key, raw), None)
+        .expect_err(&format!("{key}={raw} accepted"));
+    assert_eq!(e.key, key);
+    e.message
+}
+
+#[test]
+fn defaults_are_the_cores() {
+    let d = PageState::default();
+    assert_eq!(d.car(), CarParameters::PAPER);
+    assert_eq!(d.bounds(), Bounds::PAPER);
+    assert_eq!(d.n, PowerLawSpectrum::HIGH.n);
+    assert_eq!(d.bands().peak, Band::PEAKS);
+    assert_eq!(d.bands().rms, Band::RMS);
+    assert_eq!((d.points, d.speed, d.k), (201, 110.0, 3.5e-6));
+    assert_eq!(d.seats, "0.25:1, 0.5:1, 0.75:1");
+    assert_eq!(d.vary, "fg,ng,ns");
+    assert_eq!((d.view.as_str(), d.run_from.as_str()), ("3", ""));
+    // Nothing to write at the paper's values, and the defaults pass their own checks.
+    assert_eq!(encode(&d), "");
+    for key in LINK_KEYS.iter().filter(|&&k| k != "run_from") {
+        d.check(key, &d.get(key).unwrap(), None)
+            .unwrap_or_else(|e| panic!("default {key}: {e}"));
+    }
+}
+
+#[test]
+fn schema_lists_every_key_once_with_its_kind() {
+    let s = schema();
+    let keys: Vec<&str> = s.keys.iter().map(|k| k.key).collect();
+    assert_eq!(keys, LINK_KEYS);
+    for k in &s.keys {
+        let text = TEXT_KEYS.contains(&k.key);
+        assert_eq!(k.kind == KeyKind::Number, !text, "{}", k.key);
+        if k.kind == KeyKind::Choice {
+            assert!(k
+                .choices
+                .iter()
+                .any(|c| Value::Text(c.to_string()) == k.default));
+        }
+    }
+    assert_eq!(s.slopes.middle, PowerLawSpectrum::MIDDLE.n);
+    assert_eq!((s.max_seats, s.front_points, s.draft_points), (64, 21, 21));
+    assert_eq!(s.tracks.len(), 12);
+    assert!(s.track_sources["fra"].contains("k = 0.25, Ω_c = 0.8245 rad/m"));
+    assert!(s.track_sources["erri"].contains("Ω_c = 0.8246, Ω_r = 0.0206 rad/m"));
+    assert!(s.track_sources["measured"].contains("smoothed to 20 values per decade"));
+    assert_eq!(s.varied, ["fg", "ng", "ns"]);
+    // The car fields are the core's serde names, in Parameter::ALL's order.
+    let car = serde_json::to_value(CarParameters::PAPER).unwrap();
+    for (i, p) in Parameter::ALL.iter().enumerate() {
+        let k = &s.keys[i];
+        assert_eq!(k.key, p.key());
+        assert_eq!(
+            car[k.field.unwrap()].as_f64(),
+            Some(p.get(&CarParameters::PAPER))
+        );
+    }
+    // The criteria's and units' strings are the core's serde names.
+    for (c, name) in Criterion::ALL.iter().zip(&s.criteria) {
+        assert_eq!(serde_json::to_value(c).unwrap(), *name);
+    }
+    assert_eq!(
+        serde_json::to_value(railcar::units::Units::Si).unwrap(),
+        "si"
+    );
+    let fg = &s.keys[6];
+    assert_eq!(fg.range.unwrap().max, 1000.0);
+    assert_eq!(fg.slider.unwrap().step, 0.01);
+}
+
+/// A non-default value of every key, valid together.
+const EVERY_KEY: [(&str, &str); 33] = [
+    ("car_lb", "160000"),
+    ("tr_lb", "12000"),
+    ("length_ft", "90"),
+    ("truck_ft", "10"),
+    ("fs", "1.2"),
+    ("fb", "6"),
+    ("fg", "4.3"),
+    ("ng", "0.25"),
+    ("ns", "0.12"),
+    ("input", "random"),
+    ("track", "fra4"),
+    ("n", "2.64"),
+    ("k", "1e-7"),
+    ("speed", "160"),
+    ("fmin", "1"),
+    ("fmax", "12"),
+    ("rms_fmin", "0.5"),
+    ("rms_fmax", "8"),
+    ("points", "101"),
+    ("units", "si"),
+    ("view", "10a"),
+    ("crit", "rms"),
+    ("loc", "seats"),
+    ("seats", "0.3:1, 0.5:2"),
+    ("vary", "ng,fg"),
+    ("fg_lo", "3.5"),
+    ("fg_hi", "6"),
+    ("ng_lo", "0.1"),
+    ("ng_hi", "0.5"),
+    ("ns_lo", "0.05"),
+    ("ns_hi", "0.9"),
+    ("run", "joint"),
+    ("run_from", "4.65,0.18,0.085"),
+];
+
+#[test]
+fn every_key_round_trips_alone_and_together() {
+    let mut all = PageState::default();
+    for (key, raw) in EVERY_KEY {
+        let mut s = PageState::default();
+        set(&mut s, key, raw);
+        assert_ne!(s, PageState::default(), "{key}");
+        let link = encode(&s);
+        assert_eq!(
+            link,
+            format!("{key}={}", link.split_once('=').unwrap().1),
+            "{key}"
+        );
+        let d = decode(&link, None);
+        assert_eq!(d.problems, Vec::<String>::new(), "{link}");
+        assert_eq!(d.state, s, "{link}");
+        set(&mut all, key, raw);
+    }
+    let link = encode(&all);
+    assert!(
+        link.starts_with("car_lb=160000&tr_lb=12000&length_ft=90&"),
+        "{link}"
+    );
+    assert!(link.contains("&k=1e-7&"), "{link}");
+    assert!(link.contains("&seats=0.3%3A1%2C+0.5%3A2&"), "{link}");
+    assert!(
+        link.ends_with("&run=joint&run_from=4.65%2C0.18%2C0.085"),
+        "{link}"
+    );
+    let d = decode(&format!("#{link}"), None);
+    assert_eq!((d.state, d.problems), (all, vec![]));
+    // A measured track round-trips with the profile it was made with.
+    let mut m = PageState::default();
+    m.apply_profile(FIT);
+    let d = decode(&encode(&m), Some(FIT));
+    assert_eq!((d.state, d.problems), (m, vec![]));
+}
+
+#[test]
+fn every_bad_value_is_refused_with_the_pages_message() {
+    let tracks = "paper, power_law, fra1, fra2, fra3, fra4, fra5, fra6, erri_low, erri_high, \
+                  measured, measured_fit";
+    let views = "3, 4, 5, 6, 7, 8, 9, 10a, 10b, 11, 12, 13a, 13b, 14, front or reproduce";
+    let exact = [
+        ("input", "Sine", "input must be sine or random".to_string()),
+        ("track", "fra7", format!("track must be one of {tracks}")),
+        (
+            "track",
+            "measured",
+            "track: import a measured profile first".into(),
+        ),
+        ("units", "metric", "units must be us or si".into()),
+        ("view", "15", format!("view must be one of {views}")),
+        (
+            "crit",
+            "max",
+            "crit must be one of peak, rms, aw, wz".into(),
+        ),
+        (
+            "loc",
+            "roof",
+            "loc must be one of end, centre, transformer, seats".into(),
+        ),
+        ("run", "cyclic", "run must be joint or front".into()),
+        (
+            "vary",
+            "",
+            "vary: a list of fg, ng, ns, each at most once".into(),
+        ),
+        (
+            "vary",
+            "fg,fg",
+            "vary: a list of fg, ng, ns, each at most once".into(),
+        ),
+        (
+            "vary",
+            "fg,fs",
+            "vary: a list of fg, ng, ns, each at most once".into(),
+        ),
+        (
+            "run_from",
+            "4.65,0.18",
+            "run_from: f_g, n_g and n_s of the run’s start".into(),
+        ),
+        (
+            "run_from",
+            "4.65,x,0.1",
+            "run_from: f_g, n_g and n_s of the run’s start".into(),
+        ),
+        (
+            "run_from",
+            "4.65,-1,0.1",
+            "run_from: ng: transformer damping n_g must be a number with 0 ≤ value ≤ 10, got -1"
+                .into(),
+        ),
+        (
+            "seats",
+            " , ",
+            "seats: give at least one x/L:weight pair, e.g. 0.5:1".into(),
+        ),
+        (
+            "seats",
+            &"0.5:1,".repeat(65),
+            "seats: at most 64 pairs".into(),
+        ),
+        (
+            "seats",
+            "1.5:1",
+            "seats: “1.5:1”: x/L must be 0–1 (0 the car end, 0.5 the centre)".into(),
+        ),
+        (
+            "seats",
+            "0.5 : 1 : 2, 0.2:1",
+            "seats: “0.5 : 1 : 2”: x/L must be 0–1 (0 the car end, 0.5 the centre)".into(),
+        ),
+        (
+            "seats",
+            "0.5:-1",
+            "seats: “0.5:-1”: the weight must be 0–1e6".into(),
+        ),
+        (
+            "seats",
+            "0.5:0, 0.2:0",
+            "seats: at least one weight must be above 0".into(),
+        ),
+        (
+            "points",
+            "20.5",
+            "points: values per sweep must be a whole number".into(),
+        ),
+        (
+            "points",
+            "Infinity",
+            "points: values per sweep must be a whole number".into(),
+        ),
+        (
+            "points",
+            "100000000",
+            "points: values per sweep must be between 11 and 2001, got 100000000".into(),
+        ),
+        (
+            "points",
+            "-5",
+            "figure settings: invalid type: floating point `-5.0`, expected usize".into(),
+        ),
+        (
+            "points",
+            "1e20",
+            "figure settings: invalid type: floating point `100000000000000000000.0`, expected \
+             usize"
+                .into(),
+        ),
+        (
+            "points",
+            "5000000000",
+            "figure settings: invalid value: integer `5000000000`, expected usize".into(),
+        ),
+        (
+            "fg",
+            "-3",
+            "fg: transformer frequency f_g (Hz) must be a number with 0 < value ≤ 1000, got -3"
+                .into(),
+        ),
+        (
+            "length_ft",
+            "20",
+            "truck_ft: suspension point x_t (ft) must be a number with 0 < value < 10 (half the \
+             car length), got 12.5"
+                .into(),
+        ),
+        (
+            "fmin",
+            "20",
+            "fmax: band end (Hz) must be greater than the band start 20 Hz, got 15".into(),
+        ),
+        (
+            "n",
+            "4",
+            "n: spectrum slope n must be a number with 0 ≤ n < 4 (the output acceleration \
+             spectrum is unbounded at 0 Hz beyond), got 4"
+                .into(),
+        ),
+        (
+            "speed",
+            "400",
+            "speed: train speed (mph) must be a number with 0 < value ≤ 300, got 400".into(),
+        ),
+        (
+            "ns_lo",
+            "2",
+            "ns: bounds of ns must satisfy 0 ≤ low < high ≤ 10, got [2, 1]".into(),
+        ),
+    ];
+    for (key, raw, want) in exact {
+        assert_eq!(refused(key, raw), want, "{key}={raw}");
+    }
+    // Every numeric key refuses text, blanks and NaN by name; every key refuses something.
+    for key in LINK_KEYS {
+        if TEXT_KEYS.contains(&key) {
+            let m = refused(key, "<img src=x onerror=alert(1)>");
+            assert!(m.starts_with(key), "{key}: {m}");
+        } else {
+            for raw in ["abc", "", "  ", "NaN", "1,5", "inf"] {
+                assert_eq!(
+                    refused(key, raw),
+                    format!("{key}: not a number"),
+                    "{key}={raw:?}"
+                );
+            }
+            let m = refused(key, "-1e9");
+            assert!(m.contains(':') && m.contains("-1000000000"), "{key}: {m}");
+        }
+    }
+}
+
+#[test]
+fn a_link_is_read_in_the_dependent_order() {
+    // fmin=20 passes once fmax=30 is read, a 20 ft car once x_t = 5 ft is.
+    let d = decode(
+        "fmin=20&fmax=30&truck_ft=5&length_ft=20&car_lb=200000",
+        None,
+    );
+    assert_eq!(d.problems, Vec::<String>::new());
+    let s = d.state;
+    assert_eq!(
+        (s.fmin, s.fmax, s.truck_ft, s.length_ft, s.car_lb),
+        (20.0, 30.0, 5.0, 20.0, 2e5)
+    );
+    // The seats' x/L is checked whatever the length, the bounds against each other.
+    let d = decode("fg_lo=7.5&fg_hi=8", None);
+    assert_eq!(
+        (d.state.fg_lo, d.state.fg_hi, d.problems.len()),
+        (7.5, 8.0, 0)
+    );
+    // Still refused once nothing new applies: listed with the latest problem, in link order.
+    let d = decode("rms_fmin=12&ns=0.1&fmin=40", None);
+    assert_eq!(d.state.ns, 0.1);
+    assert_eq!(
+        d.problems,
+        [
+            "fmin=40 ignored: fmax: band end (Hz) must be greater than the band start 40 Hz, got 15",
+            "rms_fmin=12 ignored: fmax: band end (Hz) must be greater than the band start 12 Hz, got 10",
+        ]
+    );
+}
+
+#[test]
+fn a_hostile_link_is_listed_and_ignored() {
+    let d = decode(
+        "#fg=<img src=x onerror=alert(1)>&ng=-1&points=100000000&bogus=1&ns=0.1",
+        None,
+    );
+    assert_eq!(
+        d.problems,
+        [
+            "unknown key “bogus” ignored",
+            "fg=<img src=x onerror=alert(1)> ignored: fg: not a number",
+            "ng=-1 ignored: ng: transformer damping n_g must be a number with 0 ≤ value ≤ 10, got -1",
+            "points=100000000 ignored: points: values per sweep must be between 11 and 2001, got 100000000",
+        ]
+    );
+    assert_eq!(
+        d.state,
+        PageState {
+            ns: 0.1,
+            ..PageState::default()
+        }
+    );
+    // Keys and values are cut to 40 UTF-16 units; a cut surrogate pair shows as U+FFFD.
+    let long = "x".repeat(60);
+    let d = decode(
+        &format!("{long}=1&{long}=2&seats={}", "😀".repeat(30)),
+        None,
+    );
+    let key40 = format!("unknown key “{}” ignored", "x".repeat(40));
+    assert_eq!(d.problems[..2], [key40.clone(), key40]);
+    assert!(d.problems[2].starts_with(&format!("seats={} ignored: seats: “", "😀".repeat(20))));
+    let d = decode(&format!("seats=a{}", "😀".repeat(30)), None);
+    assert!(d.problems[0].starts_with(&format!("seats=a{}\u{fffd} ignored", "😀".repeat(19))));
+}
+
+#[test]
+fn links_are_read_as_url_search_params_reads_them() {
+    let pairs = form_pairs("?a=1+2&&b=%41%zz%4&c&d==e&a=3&%F0%9F%98%80=%ff");
+    let want = [
+        ("a", "1 2"),
+        ("b", "A%zz%4"),
+        ("c", ""),
+        ("d", "=e"),
+        ("a", "3"),
+        ("😀", "\u{fffd}"),
+    ];
+    let got: Vec<(&str, &str)> = pairs
+        .iter()
+        .map(|(k, v)| (k.as_str(), v.as_str()))
+        .collect();
+    assert_eq!(got, want);
+    // Repeated keys: the first value; '+' and %20 are spaces; numbers as Number() reads them.
+    let d = decode(
+        "ns=0.2&ns=0.3&seats=0.3%3A1,+0.6:2&fg=+4.5e0%20&ng=0x0",
+        None,
+    );
+    assert_eq!(d.problems, Vec::<String>::new());
+    assert_eq!((d.state.ns, d.state.fg, d.state.ng), (0.2, 4.5, 0.0));
+    assert_eq!(d.state.seats, "0.3:1, 0.6:2");
+    // Unknown keys are listed once per occurrence, a key without '=' too.
+    let d = decode("#?zz&zz=1&fg", None);
+    assert_eq!(d.problems.len(), 3, "{:?}", d.problems);
+    assert_eq!(d.problems[2], "fg= ignored: fg: not a number");
+}
+
+#[test]
+fn numbers_are_read_and_written_as_javascript_does() {
+    for (text, want) in [
+        ("12", 12.0),
+        ("  12\n", 12.0),
+        ("\u{a0}1.5\u{feff}", 1.5),
+        (".5", 0.5),
+        ("5.", 5.0),
+        ("+5", 5.0),
+        ("-5e-1", -0.5),
+        ("0x1F", 31.0),
+        ("0b101", 5.0),
+        ("0o17", 15.0),
+        ("Infinity", f64::INFINITY),
+        ("-Infinity", f64::NEG_INFINITY),
+        ("1e400", f64::INFINITY),
+        ("", 0.0),
+    ] {
+        assert_eq!(js_number(text), want, "{text:?}");
+    }
+    for text in [
+        "inf", "nan", "NaN", "infinity", "1_000", "1e", ".", "+-1", "-0x1", "0x", "1 2", "e5",
+        "\u{85}1",
+    ] {
+        assert!(js_number(text).is_nan(), "{text:?}");
+    }
+    let js = |v: f64| js_number_string(railcar::state::to_precision_10(v));
+    for (v, want) in [
+        (0.1 + 0.2, "0.3"),
+        (1e-7, "1e-7"),
+        (0.000001, "0.000001"),
+        (1.5e-6, "0.0000015"),
+        (123456789012.0, "123456789000"),
+        (12345678905.0, "12345678910"),
+        (-2.5, "-2.5"),
+        (1.0 / 3.0, "0.3333333333"),
+        (2f64.powi(60), "1152921505000000000"),
+        (1e21, "1e+21"),
+        (1.234e25, "1.234e+25"),
+        (-1.5e-9, "-1.5e-9"),
+        (9999999999.5, "10000000000"),
+        (0.30000000000000004, "0.3"),
+        (-0.0, "0"),
+        (4.65, "4.65"),
+        (153600.0, "153600"),
+    ] {
+        assert_eq!(js(v), want, "{v:e}");
+    }
+    assert_eq!(js_number_string(f64::NAN), "NaN");
+    assert_eq!(js_number_string(f64::NEG_INFINITY), "-Infinity");
+    // In a link: the rounded value, and what is read back is that value.
+    let s = PageState {
+        ns: 0.1 + 0.2,
+        fg: 4.123456789049,
+        ..PageState::default()
+    };
+    assert_eq!(encode(&s), "fg=4.123456789&ns=0.3");
+}
+
+#[test]
+fn measured_profile_links_fall_back_to_their_fit() {
+    // No profile here: the link's fitted K and n, as K·ν^−n.
+    let d = decode("track=measured&k=2e-6&n=2.5&input=random", None);
+    assert_eq!(d.state.track, TrackChoice::PowerLaw);
+    assert_eq!((d.state.k, d.state.n), (2e-6, 2.5));
+    assert_eq!(
+        d.problems,
+        ["track=measured: this link was made with a measured profile, which a link cannot carry; \
+          it carries the profile’s fitted K and n, used here as K·ν^−n (import the profile for \
+          its whole spectrum)"]
+    );
+    // Another profile kept here: the same.
+    let d = decode("track=measured_fit&k=3e-6&n=2.5", Some(FIT));
+    assert_eq!(d.state.track, TrackChoice::PowerLaw);
+    assert_eq!(
+        d.problems,
+        ["track=measured_fit: the profile kept in this browser is not the one this link was made \
+          with; the link’s fitted K and n are used as K·ν^−n"]
+    );
+    // The same profile (within 1e-6): the measured track is kept.
+    let d = decode("track=measured_fit&k=2.000001e-6&n=2.5", Some(FIT));
+    assert_eq!(
+        (d.state.track, d.problems.len()),
+        (TrackChoice::MeasuredFit, 0)
+    );
+}
+
+fn measured() -> ProfileSpectra {
+    ProfileSpectra {
+        fit_us: TrackSpectrum::PowerLaw { k: FIT.k, n: FIT.n },
+        measured: Arc::new(MeasuredSpectrum {
+            nu_cycles_per_m: vec![0.01, 0.1, 1.0],
+            psd_m2_per_cycle_per_m: vec![1e-2, 1e-4, 1e-6],
+            n: 2.0,
+            dof: vec![],
+            k: 0.0,
+            peaks: vec![],
+        }),
+    }
+}
+
+#[test]
+fn conversions_match_the_hand_built_core_types() {
+    let mut s = PageState::default();
+    for (key, raw) in EVERY_KEY {
+        set(&mut s, key, raw);
+    }
+    let car = CarParameters {
+        car_weight_lb: 160000.0,
+        transformer_weight_lb: 12000.0,
+        length_ft: 90.0,
+        truck_ft: 10.0,
+        fs_hz: 1.2,
+        fb_hz: 6.0,
+        fg_hz: 4.3,
+        ng: 0.25,
+        ns: 0.12,
+    };
+    assert_eq!(s.car(), car);
+    let track = RandomInput::Track(TrackInput {
+        spectrum: TrackSpectrum::Fra { class: 4 },
+        speed_mph: 160.0,
+    });
+    let objective = Objective {
+        input: Input::Random(track.clone()),
+        criterion: Criterion::Rms,
+        location: Location::End,
+        band: Band {
+            lo_hz: 0.5,
+            hi_hz: 8.0,
+        },
+        seats: vec![
+            Seat {
+                location: Location::Point(0.3 * 90.0),
+                weight: 1.0,
+            },
+            Seat {
+                location: Location::Point(0.5 * 90.0),
+                weight: 2.0,
+            },
+        ],
+    };
+    assert_eq!(s.objective(None).unwrap(), objective);
+    objective.validate(&car).unwrap();
+    let r = s.request(None).unwrap();
+    assert_eq!(r.free, [Parameter::Ng, Parameter::Fg]);
+    assert_eq!(
+        r.bounds,
+        Bounds {
+            fg_hz: [3.5, 6.0],
+            ng: [0.1, 0.5],
+            ns: [0.05, 0.9]
+        }
+    );
+    assert_eq!(s.run_from(), Some([4.65, 0.18, 0.085]));
+    let f = s.settings(true, None, Some(car)).unwrap();
+    assert_eq!(
+        (f.points, f.draft, f.optimum, f.spectrum),
+        (21, true, Some(car), track)
+    );
+    assert_eq!(s.settings(false, None, None).unwrap().points, 101);
+    assert_eq!(
+        f.peak_band,
+        Band {
+            lo_hz: 1.0,
+            hi_hz: 12.0
+        }
+    );
+    // The paper's input per unit K, a power law, the measured ones from the profile.
+    let d = PageState::default();
+    assert_eq!(d.input(None).unwrap(), Input::Sine);
+    assert_eq!(
+        d.random_input(None).unwrap(),
+        RandomInput::Paper(PowerLawSpectrum { k: 1.0, n: 2.07 })
+    );
+    let p = PageState {
+        track: TrackChoice::PowerLaw,
+        ..d.clone()
+    };
+    assert_eq!(
+        p.random_input(None).unwrap(),
+        RandomInput::Track(TrackInput {
+            spectrum: TrackSpectrum::PowerLaw { k: 3.5e-6, n: 2.07 },
+            speed_mph: 110.0
+        })
+    );
+    let m = PageState {
+        track: TrackChoice::Measured,
+        ..d.clone()
+    };
+    assert_eq!(
+        m.random_input(None).unwrap_err().message,
+        "track: import a measured profile first"
+    );
+    let prof = measured();
+    let RandomInput::Track(t) = m.random_input(Some(&prof)).unwrap() else {
+        panic!()
+    };
+    assert_eq!(t.spectrum, TrackSpectrum::Measured(prof.measured.clone()));
+    let fit = PageState {
+        track: TrackChoice::MeasuredFit,
+        ..d.clone()
+    };
+    let RandomInput::Track(t) = fit.random_input(Some(&prof)).unwrap() else {
+        panic!()
+    };
+    assert_eq!(t.spectrum, prof.fit_us);
+    assert_eq!(prof.fit(), Some(FIT));
+    // Locations other than seats carry no seats.
+    let c = PageState {
+        loc: LocChoice::Centre,
+        ..d
+    };
+    assert_eq!(
+        c.objective(None).unwrap(),
+        Objective::paper(Input::Sine, Criterion::Peak, Location::Centre)
+    );
+}
+
+#[test]
+fn seats_in_either_convention() {
+    let xl = parse_seats("0.25:1, 0.5 :2", SeatPosition::FractionOfLength, 80.0).unwrap();
+    let ft = parse_seats("20:1,40: 2", SeatPosition::Feet, 80.0).unwrap();
+    assert_eq!(xl, ft);
+    assert_eq!(
+        xl[1],
+        Seat {
+            location: Location::Point(40.0),
+            weight: 2.0
+        }
+    );
+    assert_eq!(
+        parse_seats("90:1", SeatPosition::Feet, 80.0).unwrap_err(),
+        "seats: “90:1”: x must be 0–80 ft (0 the car end, 40 the centre)"
+    );
+    assert_eq!(
+        parse_seats("", SeatPosition::Feet, 80.0).unwrap_err(),
+        "seats: give at least one x:weight pair (x in ft), e.g. 42.5:1"
+    );
+}
+
+/// Random and hostile links (native only: proptest does not run in wasm).
+#[cfg(not(target_arch = "wasm32"))]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn check_decoded(link: &str, fit: Option<ProfileFit>) {
+        let d = decode(link, fit);
+        for line in &d.problems {
+            let named = line.starts_with("unknown key “")
+                || LINK_KEYS.iter().any(|k| line.starts_with(&format!("{k}=")));
+            assert!(named, "{line}");
+        }
+        // What was applied is a state every value of which passes its check.
+        for key in LINK_KEYS
+            .iter()
+            .filter(|&&k| !(k == "run_from" && d.state.run_from.is_empty()))
+        {
+            d.state
+                .check(key, &d.state.get(key).unwrap(), fit)
+                .unwrap_or_else(|e| panic!("{link}: {key}: {e}"));
+        }
+        // And it writes a link that reads back as itself.
+        let again = decode(&encode(&d.state), fit);
+        assert_eq!(again.problems, Vec::<String>::new());
+        assert_eq!(encode(&again.state), encode(&d.state));
+    }
+
+    fn hostile_value() -> impl Strategy<Value = String> {
+        prop_oneof![
+            any::<String>(),
+            "[-+0-9.eE]{0,12}",
+            "%[0-9a-fA-F%]{0,4}[^&]{0,6}",
+            Just("NaN".to_string()),
+            Just("Infinity".to_string()),
+            Just("-Infinity".to_string()),
+            Just("1e308".to_string()),
+            Just("1e-320".to_string()),
+            Just("<script>alert(1)</script>".to_string()),
+            (-1e12f64..1e12).prop_map(|v| v.to_string()),
+            (0.0f64..1.0).prop_map(|v| format!("{v:.3}:{}", v * 3.0)),
+        ]
+    }
+
+    fn key() -> impl Strategy<Value = String> {
+        prop_oneof![
+            4 => proptest::sample::select(LINK_KEYS.to_vec()).prop_map(str::to_string),
+            1 => any::<String>(),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 400, failure_persistence: None, ..ProptestConfig::default() })]
+
+        #[test]
+        fn any_text_decodes_without_panic(link in any::<String>()) {
+            check_decoded(&link, None);
+            check_decoded(&link, Some(FIT));
+        }
+
+        #[test]
+        fn hostile_pairs_are_named(pairs in proptest::collection::vec((key(), hostile_value()), 0..12)) {
+            let link: String = pairs.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join("&");
+            check_decoded(&link, None);
+            for (k, v) in &pairs {
+                let mut s = PageState::default();
+                if let Err(e) = s.set_raw(k, v, None) {
+                    prop_assert_eq!(&e.key, k);
+                    prop_assert!(!e.message.is_empty());
+                    prop_assert_eq!(&s, &PageState::default());
+                }
+            }
+        }
+
+        #[test]
+        fn valid_states_round_trip(
+            values in proptest::collection::vec((0usize..EVERY_KEY.len(), 0u32..2_000_000, 0usize..4), 0..40)
+        ) {
+            let mut s = PageState::default();
+            for (i, m, pick) in values {
+                let (key, example) = EVERY_KEY[i];
+                let raw = if TEXT_KEYS.contains(&key) {
+                    let schema = schema();
+                    let choices = &schema.keys.iter().find(|k| k.key == key).unwrap().choices;
+                    match (choices.is_empty(), key) {
+                        (false, _) => choices[pick % choices.len()].to_string(),
+                        (true, "seats") => format!("{}:{}, 0.9:1", m as f64 / 2e6, pick),
+                        (true, "vary") => ["fg", "ng,ns", "ns,fg,ng", "fg,ns"][pick].to_string(),
+                        _ => example.to_string(),
+                    }
+                } else if key == "points" {
+                    (11 + m % 1990).to_string()
+                } else {
+                    // A few significant digits about the example, either way.
+                    let base: f64 = example.parse().unwrap();
+                    js_number_string(railcar::state::to_precision_10(base * (0.5 + m as f64 / 2e6)))
+                };
+                let _ = s.set_raw(key, &raw, Some(FIT));
+            }
+            let link = encode(&s);
+            let d = decode(&link, Some(FIT));
+            prop_assert_eq!(d.problems, Vec::<String>::new());
+            prop_assert_eq!(d.state, s);
+        }
+    }
+}
+
+/// The binding as the page calls it.
+#[cfg(all(target_arch = "wasm32", feature = "page"))]
+mod binding {
+    use super::*;
+    use railcar::web_state::{
+        state_check, state_decode, state_defaults, state_encode, state_request, state_schema,
+    };
+    use wasm_bindgen::JsValue;
+
+    #[test]
+    fn the_page_reads_and_checks_through_the_binding() {
+        let d = state_defaults().unwrap();
+        let fg = js_sys::Reflect::get(&d, &"fg".into()).unwrap();
+        assert_eq!(fg.as_f64(), Some(4.65));
+        assert_eq!(
+            state_check(d.clone(), "input", "Sine".into(), JsValue::NULL)
+                .unwrap()
+                .as_deref(),
+            Some("input must be sine or random")
+        );
+        assert_eq!(
+            state_check(d.clone(), "fg", JsValue::from_f64(4.5), JsValue::NULL).unwrap(),
+            None
+        );
+        assert_eq!(
+            state_check(d.clone(), "fg", JsValue::NULL, JsValue::NULL)
+                .unwrap()
+                .as_deref(),
+            Some("fg: not a number")
+        );
+        let r = state_decode("#ns=0.1&bogus=1", JsValue::NULL).unwrap();
+        let s = js_sys::Reflect::get(&r, &"state".into()).unwrap();
+        assert_eq!(state_encode(s.clone()).unwrap(), "ns=0.1");
+        let problems = js_sys::Reflect::get(&r, &"problems".into()).unwrap();
+        assert_eq!(js_sys::Array::from(&problems).length(), 1);
+        assert!(state_request(s, JsValue::NULL).is_ok());
+        assert!(state_schema().is_ok());
+        // A malformed state throws, naming the field.
+        let bad = js_sys::Object::new();
+        assert!(state_encode(bad.into()).is_err());
+    }
+}
