@@ -18,6 +18,7 @@ const LAYERS = [
   ["design"],
   ["study"],
   ["figures"],
+  ["state"], // the page's state and share-link codec, defined once
   ["web"],
   ["lib", "main"], // the crate root (re-exports only) and the CLI
 ];

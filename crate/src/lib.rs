@@ -4,7 +4,7 @@
 //!
 //! The modules are layered, each importing only from those before it (checked by
 //! `tools/layers.mjs`): [`units`] and `error` → `numeric` → `car` → `excitation` → [`profile`]
-//! → `analysis` → `design` → `study` → [`figures`] → `web`. The core's types and functions are
+//! → `analysis` → `design` → `study` → [`figures`] → [`state`] → `web`. The core's types and functions are
 //! re-exported here; the profile pipeline, the figures and the bindings keep their namespaces.
 
 mod analysis;
@@ -15,6 +15,7 @@ mod excitation;
 pub mod figures;
 mod numeric;
 pub mod profile;
+pub mod state;
 mod study;
 mod units;
 #[cfg(all(target_arch = "wasm32", any(feature = "page", feature = "extra")))]
