@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # railcar build / test / bench driver.  Every subcommand installs what it is missing.
 #
+#   ./build.sh check   the fast checks (CI's first stage): fmt, clippy (native + wasm), lint, typecheck, layers
 #   ./build.sh build   wasm build into dist/ (cargo → wasm-bindgen → wasm-opt), prints gzipped sizes
 #   ./build.sh serve   build, then serve dist/ on http://127.0.0.1:8000/
-#   ./build.sh test    fmt, clippy (native + wasm), native tests, wasm tests (node), node tests
-#   ./build.sh bench   criterion benches (native) + tests/bench_wasm.mjs, prints one JSON summary
+#   ./build.sh test    check, native tests, wasm tests (node), test counts, build, node tests
+#   ./build.sh bench   criterion benches (native) + tests/bench_*.mjs, prints one JSON summary
 #   ./build.sh clean   remove dist/ and cargo's target/
 #   ./build.sh help    this usage
+#
+# Each stage logs "==> name" when it starts and "==> [12.3 s] name" when it ends; check, test and
+# bench end with a table of the stages' times (printed too when a stage fails).  The node programs
+# the build runs live in tools/.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 ROOT="$PWD"
@@ -14,6 +19,12 @@ ROOT="$PWD"
 WASM_TARGET=wasm32-unknown-unknown
 DIST=dist
 PORT="${PORT:-8000}"
+# The profile of the test binaries, native and wasm (see Cargo.toml).
+TEST_PROFILE=ci
+LOGS=target/test-logs
+# enforce (default): a test binary running fewer tests in wasm than natively fails `test`;
+# warn: the table is printed and the shortfall reported, and `test` goes on.
+RAILCAR_TEST_COUNTS="${RAILCAR_TEST_COUNTS:-enforce}"
 # Features rustc (>= 1.82) enables by default for wasm32-unknown-unknown; wasm-opt must be told about
 # them or it refuses the module / lowers it badly.  All are supported by every current browser and node.
 WASM_OPT_FEATURES=(--enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext
@@ -27,15 +38,84 @@ usage() {
 usage: ./build.sh <command>
 
 commands:
+  check   the fast checks, failing fast: cargo fmt --check, clippy -D warnings (native, all targets;
+          wasm lib), then, when they exist, npm run lint, npm run typecheck, node tools/layers.mjs
   build   build the wasm app into dist/ (cargo, wasm-bindgen, wasm-opt) and print gzipped sizes
   serve   build, then serve dist/ on http://127.0.0.1:8000/ (PORT=... to change)
-  test    run every check, failing fast: fmt, clippy (native + wasm), native tests,
-          wasm tests under node, then the node tests in tests/*.test.mjs
-  bench   build, run the criterion benches and the wasm benches, print one JSON summary
+  test    check, then native tests, wasm tests under node, the test-count check (every test binary
+          but the CLI's runs at least as many tests in wasm as natively), build, and the node tests
+          (tests/*.test.mjs, tests/unit/*.test.mjs, tests/browser/*.test.mjs)
+          RAILCAR_TEST_COUNTS=warn reports a test-count shortfall without failing
+  bench   build, run the criterion benches and the wasm and browser benches, print one JSON summary
   clean   remove dist/ and target/
   help    show this message
 EOF
 }
+
+# ---------------------------------------------------------------------------------------------------
+# stages: timed, logged, summarised
+# ---------------------------------------------------------------------------------------------------
+
+STAGE_LABELS=()
+STAGE_SECONDS=()
+STAGE_RESULTS=()
+STAGE_CURRENT=""
+STAGE_T0=""
+RUN_T0="$EPOCHREALTIME"
+
+elapsed_since() { awk -v a="$1" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.1f", b - a }'; }
+
+# stage LABEL COMMAND [ARGS...]: runs the command (errexit applies inside it), then logs its time.
+stage() {
+    local label="$1"
+    shift
+    log "$label"
+    STAGE_CURRENT="$label"
+    STAGE_T0="$EPOCHREALTIME"
+    "$@"
+    local dt
+    dt="$(elapsed_since "$STAGE_T0")"
+    STAGE_LABELS+=("$label")
+    STAGE_SECONDS+=("$dt")
+    STAGE_RESULTS+=(ok)
+    STAGE_CURRENT=""
+    printf '==> [%s s] %s\n' "$dt" "$label"
+}
+
+# skip LABEL REASON: a stage whose input does not exist (yet).
+skip() {
+    log "skipped: $1 ($2)"
+    STAGE_LABELS+=("$1")
+    STAGE_SECONDS+=("-")
+    STAGE_RESULTS+=("skipped: $2")
+}
+
+SUMMARY_WANTED=0
+print_summary() {
+    [ "$SUMMARY_WANTED" = 1 ] && [ "${#STAGE_LABELS[@]}" -gt 0 ] || return 0
+    local i
+    printf '\n==> stage times (load average: %s)\n' "$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo '?')"
+    printf '    %-58s %9s  %s\n' stage seconds result
+    for i in "${!STAGE_LABELS[@]}"; do
+        printf '    %-58s %9s  %s\n' "${STAGE_LABELS[$i]}" "${STAGE_SECONDS[$i]}" "${STAGE_RESULTS[$i]}"
+    done
+    printf '    %-58s %9s\n' total "$(elapsed_since "$RUN_T0")"
+}
+
+on_exit() {
+    local rc=$?
+    if [ -n "$STAGE_CURRENT" ]; then
+        local dt
+        dt="$(elapsed_since "$STAGE_T0")"
+        printf '==> [%s s] %s FAILED (exit %s)\n' "$dt" "$STAGE_CURRENT" "$rc" >&2
+        STAGE_LABELS+=("$STAGE_CURRENT")
+        STAGE_SECONDS+=("$dt")
+        STAGE_RESULTS+=(FAILED)
+    fi
+    print_summary
+    exit "$rc"
+}
+trap on_exit EXIT
 
 # ---------------------------------------------------------------------------------------------------
 # tool installation
@@ -46,13 +126,35 @@ ensure_cargo() {
         export PATH="$HOME/.cargo/bin:$PATH"
     fi
     command -v cargo >/dev/null 2>&1 || die "cargo not found (install Rust with rustup)"
+    ensure_toolchain
+}
+
+# rust-toolchain.toml pins a release.  Nothing is downloaded for it: when that toolchain is not
+# installed under its own name but rustup's stable is the same release, stable is used (the same
+# compiler); when stable is another release, it is used with a warning (CI machines cannot reach
+# the toolchain server).  RUSTUP_TOOLCHAIN, when set, wins as usual.
+ensure_toolchain() {
+    [ -z "${RUSTUP_TOOLCHAIN:-}" ] && [ -f rust-toolchain.toml ] && command -v rustup >/dev/null 2>&1 || return 0
+    [ -z "${TOOLCHAIN_CHECKED:-}" ] || return 0
+    TOOLCHAIN_CHECKED=1
+    local pin stable
+    pin="$(sed -n 's/^channel *= *"\(.*\)"/\1/p' rust-toolchain.toml)"
+    [ -n "$pin" ] || return 0
+    if rustup toolchain list 2>/dev/null | grep -q "^$pin-"; then return 0; fi
+    stable="$(RUSTUP_TOOLCHAIN=stable rustc --version 2>/dev/null | cut -d' ' -f2 || true)"
+    [ -n "$stable" ] || die "rust-toolchain.toml pins $pin, which is not installed, and neither is stable"
+    export RUSTUP_TOOLCHAIN=stable
+    if [ "$stable" = "$pin" ]; then
+        log "toolchain $pin not installed under that name: using stable, which is rustc $pin"
+    else
+        log "warning: rust-toolchain.toml pins $pin but only stable ($stable) is installed: using stable"
+    fi
 }
 
 ensure_wasm_target() {
     ensure_cargo
     if ! rustup target list --installed 2>/dev/null | grep -qx "$WASM_TARGET"; then
-        log "installing rust target $WASM_TARGET"
-        rustup target add "$WASM_TARGET"
+        stage "install rust target $WASM_TARGET" rustup target add "$WASM_TARGET"
     fi
 }
 
@@ -61,8 +163,7 @@ ensure_components() {
     local c
     for c in rustfmt clippy; do
         if ! rustup component list --installed 2>/dev/null | grep -q "^$c"; then
-            log "installing rustup component $c"
-            rustup component add "$c"
+            stage "install rustup component $c" rustup component add "$c"
         fi
     done
 }
@@ -94,12 +195,21 @@ ensure_wasm_bindgen() {
             fi
         fi
     done
-    log "installing wasm-bindgen-cli $want into .tools/ (takes a few minutes)"
     # No --locked: the CLI's own lockfile pins a webpki-roots version the index lacks.
-    cargo install wasm-bindgen-cli --version "=$want" --root "$ROOT/.tools"
+    stage "install wasm-bindgen-cli $want into .tools/" \
+        cargo install wasm-bindgen-cli --version "=$want" --root "$ROOT/.tools"
     WASM_BINDGEN="$ROOT/.tools/bin/wasm-bindgen"
     WASM_BINDGEN_TEST_RUNNER="$ROOT/.tools/bin/wasm-bindgen-test-runner"
     [ "$("$WASM_BINDGEN" --version)" = "wasm-bindgen $want" ] || die "installed wasm-bindgen has the wrong version"
+}
+
+npm_install() {
+    if [ -f package-lock.json ]; then
+        npm ci --no-audit --no-fund
+    else
+        npm install --no-audit --no-fund
+    fi
+    touch node_modules/.package-lock.json
 }
 
 # npm ci (or npm install without a lockfile) when node_modules is missing or older than the manifests.
@@ -108,30 +218,33 @@ ensure_npm_deps() {
     local stamp=node_modules/.package-lock.json
     if [ ! -f "$stamp" ] || [ ! -x node_modules/.bin/wasm-opt ] \
         || [ package.json -nt "$stamp" ] || { [ -f package-lock.json ] && [ package-lock.json -nt "$stamp" ]; }; then
-        if [ -f package-lock.json ]; then
-            log "npm ci"
-            npm ci --no-audit --no-fund
-        else
-            log "npm install"
-            npm install --no-audit --no-fund
-        fi
-        touch "$stamp"
+        stage "npm $([ -f package-lock.json ] && echo ci || echo install)" npm_install
     fi
+}
+
+# has_npm_script NAME: package.json defines scripts.NAME.
+has_npm_script() {
+    [ -f package.json ] && node -e '
+        const s = JSON.parse(require("fs").readFileSync("package.json", "utf8")).scripts || {};
+        process.exit(s[process.argv[1]] ? 0 : 1);' "$1"
 }
 
 browser_tests_exist() {
     local f
-    for f in tests/*.test.mjs; do
+    for f in tests/*.test.mjs tests/browser/*.test.mjs; do
         [ -f "$f" ] && grep -q playwright "$f" && return 0
     done
     return 1
 }
 
+apt_install_chromium() {
+    apt-get update
+    DEBIAN_FRONTEND=noninteractive apt-get install -y chromium
+}
+
 ensure_chromium() {
     if [ ! -x /usr/bin/chromium ]; then
-        log "installing chromium (apt)"
-        apt-get update
-        DEBIAN_FRONTEND=noninteractive apt-get install -y chromium
+        stage "install chromium (apt)" apt_install_chromium
     fi
 }
 
@@ -139,77 +252,38 @@ ensure_chromium() {
 # subcommands
 # ---------------------------------------------------------------------------------------------------
 
-print_sizes() {
-    node --input-type=module - "$DIST" <<'EOF'
-import { readdirSync, readFileSync, statSync } from 'node:fs';
-import { join, relative } from 'node:path';
-import { gzipSync } from 'node:zlib';
-const root = process.argv[2];
-const files = [];
-(function walk(dir) {
-  for (const name of readdirSync(dir).sort()) {
-    const p = join(dir, name);
-    if (statSync(p).isDirectory()) walk(p); else files.push(p);
-  }
-})(root);
-const kib = (n) => (n / 1024).toFixed(1).padStart(9) + ' KiB';
-// What a visit loads, what an import loads on demand, and the self-contained file.
-const group = (f) => /railcar_extra|worker/.test(f) ? 'import' : f.endsWith('railcar.html') ? 'standalone' : 'page';
-const sums = { page: [0, 0], import: [0, 0], standalone: [0, 0] };
-console.log('    ' + 'file'.padEnd(36) + 'raw'.padStart(13) + 'gzip'.padStart(13));
-for (const f of files) {
-  const b = readFileSync(f);
-  const g = gzipSync(b, { level: 9 }).length;
-  const s = sums[group(relative(root, f))];
-  s[0] += b.length; s[1] += g;
-  console.log('    ' + relative(root, f).padEnd(36) + kib(b.length) + kib(g));
-}
-console.log('    ' + 'page (a visit loads these)'.padEnd(36) + kib(sums.page[0]) + kib(sums.page[1]));
-console.log('    ' + 'on demand (import, SVG export)'.padEnd(36) + kib(sums.import[0]) + kib(sums.import[1]));
-EOF
+# wasm_module NAME PROFILE WASM_OPT_LEVEL: wasm-bindgen and wasm-opt on the built crate, into DIST,
+# then a check that the optimised module instantiates under node.
+wasm_module() {
+    local name="$1" profile="$2" opt="$3"
+    "$WASM_BINDGEN" --target web --no-typescript --out-dir "$DIST" --out-name "$name" \
+        "target/$WASM_TARGET/$profile/railcar.wasm"
+    node_modules/.bin/wasm-opt "$opt" "${WASM_OPT_FEATURES[@]}" --strip-debug --strip-producers \
+        "$DIST/${name}_bg.wasm" -o "$DIST/${name}_bg.opt.wasm"
+    mv "$DIST/${name}_bg.opt.wasm" "$DIST/${name}_bg.wasm"
+    node tools/instantiate.mjs "$DIST/$name.js" "$DIST/${name}_bg.wasm" \
+        || die "optimised $DIST/${name}_bg.wasm does not instantiate in node"
 }
 
-# dist/railcar.html: esbuild bundles www/standalone.js (app + wasm-bindgen glue) with both wasm modules as
-# base64; the CSS and the script are inlined and allowed by their hashes in the page's CSP.
-build_standalone() {
-    node --input-type=module - "$DIST" <<'JS'
-import { readFileSync, unlinkSync, writeFileSync } from 'node:fs';
-import { createHash } from 'node:crypto';
-import { build } from 'esbuild';
-const dist = process.argv[2];
-const base64 = (f) => JSON.stringify(readFileSync(`${dist}/${f}`).toString('base64'));
-// The profile worker first: the page starts it from a blob: URL and sends it the module's bytes.
-const worker = await build({
-  entryPoints: [`${dist}/www/worker.js`], bundle: true, format: 'iife', minify: true, write: false,
-  logLevel: 'error',
-});
-const out = await build({
-  // From dist/, where ../railcar.js (the wasm-bindgen glue) sits beside the copied app.
-  entryPoints: [`${dist}/www/standalone.js`], bundle: true, format: 'iife', minify: true, write: false,
-  define: {
-    RAILCAR_WASM_BASE64: base64('railcar_bg.wasm'), RAILCAR_EXTRA_WASM_BASE64: base64('railcar_extra_bg.wasm'),
-    RAILCAR_WORKER_SOURCE: JSON.stringify(worker.outputFiles[0].text),
-  },
-  logLevel: 'error',
-});
-const js = out.outputFiles[0].text.replaceAll('</script', '<\\/script');
-const css = readFileSync('www/style.css', 'utf8');
-const hash = (s) => `'sha256-${createHash('sha256').update(s).digest('base64')}'`;
-const csp = `default-src 'none'; script-src ${hash(js)} 'wasm-unsafe-eval'; style-src ${hash(css)}; style-src-attr 'unsafe-inline'; ` +
-  `img-src data: blob:; worker-src blob:; object-src 'none'; base-uri 'none'; form-action 'none'`;
-let html = readFileSync('index.html', 'utf8');
-const swap = (from, to) => {
-  if (!html.includes(from)) throw new Error(`index.html lacks ${from}`);
-  html = html.replace(from, () => to);
-};
-swap(/<meta http-equiv="Content-Security-Policy" content="[^"]*">/.exec(html)[0],
-  `<meta http-equiv="Content-Security-Policy" content="${csp}">`);
-swap('<link rel="stylesheet" href="www/style.css">', `<style>${css}</style>`);
-swap('<script type="module" src="www/main.js"></script>', '');
-swap('</body>', `<script>${js}</script>\n</body>`);
-writeFileSync(`${dist}/railcar.html`, html);
-unlinkSync(`${dist}/www/standalone.js`);
-JS
+# index.html and every www/*.js and www/*.css into DIST (the service worker at DIST's root, so that
+# its scope is the whole app); the scripts and the wasm-bindgen glue minified in place (same
+# modules and exports, a smaller transfer).
+copy_static() {
+    cp index.html "$DIST/"
+    mkdir -p "$DIST/www"
+    local f scripts=()
+    for f in www/*.js www/*.css; do
+        [ -f "$f" ] || continue
+        [ "$f" = www/sw.js ] && continue
+        cp "$f" "$DIST/www/"
+        case "$f" in
+            # standalone.js is bundled (tools/standalone.mjs) and removed, never served.
+            www/standalone.js) ;;
+            *.js) scripts+=("$DIST/$f") ;;
+        esac
+    done
+    node_modules/.bin/esbuild "${scripts[@]}" "$DIST/railcar.js" "$DIST/railcar_extra.js" \
+        --minify --format=esm --outbase="$DIST" --outdir="$DIST" --allow-overwrite --log-level=warning
 }
 
 cmd_build() {
@@ -224,45 +298,18 @@ cmd_build() {
     for name in railcar railcar_extra; do
         feature=page profile=wasm-release opt=-Oz
         [ "$name" = railcar_extra ] && feature=extra profile=wasm-extra opt=-O3
-        log "cargo build (wasm, $profile, feature $feature)"
-        cargo build -p railcar --lib --profile "$profile" --target "$WASM_TARGET" \
-            --no-default-features --features "$feature"
-
-        log "wasm-bindgen $("$WASM_BINDGEN" --version | cut -d' ' -f2) → $DIST/$name.js"
-        "$WASM_BINDGEN" --target web --no-typescript --out-dir "$DIST" --out-name "$name" \
-            "target/$WASM_TARGET/$profile/railcar.wasm"
-
-        log "wasm-opt $opt $name"
-        node_modules/.bin/wasm-opt "$opt" "${WASM_OPT_FEATURES[@]}" --strip-debug --strip-producers \
-            "$DIST/${name}_bg.wasm" -o "$DIST/${name}_bg.opt.wasm"
-        mv "$DIST/${name}_bg.opt.wasm" "$DIST/${name}_bg.wasm"
-
-        log "checking the optimised $name wasm loads in node"
-        node --input-type=module -e "
-            import { readFileSync } from 'node:fs';
-            import { initSync } from './$DIST/$name.js';
-            initSync({ module: readFileSync('./$DIST/${name}_bg.wasm') });
-        " || die "optimised $DIST/${name}_bg.wasm does not instantiate in node"
+        stage "cargo build (wasm, $profile, feature $feature)" \
+            cargo build -p railcar --lib --profile "$profile" --target "$WASM_TARGET" \
+                --no-default-features --features "$feature"
+        stage "wasm-bindgen $("$WASM_BINDGEN" --version | cut -d' ' -f2), wasm-opt $opt, load in node: $name" \
+            wasm_module "$name" "$profile" "$opt"
     done
 
-    log "copying static files"
-    cp index.html "$DIST/"
-    mkdir -p "$DIST/www"
-    cp www/main.js www/app.js www/profile.js www/jobs.js www/worker.js www/style.css www/standalone.js "$DIST/www/"
-    # The served scripts minified in place (same modules and exports, a smaller transfer).
-    node_modules/.bin/esbuild "$DIST/www/app.js" "$DIST/www/main.js" "$DIST/www/profile.js" "$DIST/www/jobs.js" \
-        "$DIST/www/worker.js" --minify --format=esm \
-        --outdir="$DIST/www" --allow-overwrite --log-level=warning
-    # The wasm-bindgen glue too (its exports keep their names).
-    node_modules/.bin/esbuild "$DIST/railcar.js" "$DIST/railcar_extra.js" --minify --format=esm \
-        --outdir="$DIST" --allow-overwrite --log-level=warning
-    cp www/sw.js "$DIST/sw.js"   # at the root, so that its scope is the whole app
-
-    log "self-contained $DIST/railcar.html (wasm, JavaScript and CSS inlined, opens from file://)"
-    build_standalone
-
+    stage "copy and minify index.html, www/*.js, www/*.css" copy_static
+    stage "self-contained $DIST/railcar.html (tools/standalone.mjs)" node tools/standalone.mjs "$DIST"
+    stage "service worker $DIST/sw.js (tools/sw.mjs)" node tools/sw.mjs "$DIST"
     log "sizes ($DIST/)"
-    print_sizes
+    node tools/sizes.mjs "$DIST"
 }
 
 cmd_serve() {
@@ -272,60 +319,102 @@ cmd_serve() {
     exec python3 -m http.server "$PORT" --bind 127.0.0.1 --directory "$DIST"
 }
 
-cmd_test() {
+# npm_check SCRIPT: npm run SCRIPT when package.json has it.
+npm_check() {
+    if has_npm_script "$1"; then
+        ensure_npm_deps
+        stage "npm run $1" npm run -s "$1"
+    else
+        skip "npm run $1" "package.json has no \"$1\" script"
+    fi
+}
+
+cmd_check() {
     ensure_components
     ensure_wasm_target
+
+    stage "cargo fmt --check" cargo fmt --all -- --check
+    stage "cargo clippy (native, all targets)" cargo clippy --all-targets -- -D warnings
+    stage "cargo clippy (wasm lib, features page,extra)" \
+        cargo clippy -p railcar --lib --target "$WASM_TARGET" --no-default-features --features page,extra -- -D warnings
+    npm_check lint
+    npm_check typecheck
+    if [ -f tools/layers.mjs ]; then
+        stage "layering (node tools/layers.mjs)" node tools/layers.mjs
+    else
+        skip "layering (node tools/layers.mjs)" "tools/layers.mjs not there"
+    fi
+}
+
+# cargo_test LOG ARGS...: cargo test ARGS, its output (stdout and stderr) also kept in LOG for the
+# test-count check.
+cargo_test() {
+    local out="$1"
+    shift
+    mkdir -p "$LOGS"
+    cargo test "$@" 2>&1 | tee "$out"
+}
+
+cargo_test_wasm() {
+    local -x CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER="$WASM_BINDGEN_TEST_RUNNER"
+    cargo_test "$@"
+}
+
+test_counts() {
+    if [ "$RAILCAR_TEST_COUNTS" = warn ]; then
+        node tools/test-counts.mjs "$LOGS/native.log" "$LOGS/wasm.log" \
+            || log "warning: test-count shortfall (RAILCAR_TEST_COUNTS=warn: not failing)"
+    else
+        node tools/test-counts.mjs "$LOGS/native.log" "$LOGS/wasm.log"
+    fi
+}
+
+cmd_test() {
+    cmd_check
     ensure_wasm_bindgen
 
-    log "cargo fmt --check"
-    cargo fmt --all -- --check
-
-    log "cargo clippy (native, all targets)"
-    cargo clippy --all-targets -- -D warnings
-    log "cargo clippy (wasm lib)"
-    cargo clippy -p railcar --lib --target "$WASM_TARGET" --no-default-features --features page,extra -- -D warnings
-
-    log "cargo test (native, release)"
-    cargo test --workspace --release
-
-    log "cargo test (wasm, release, node via wasm-bindgen-test-runner)"
-    CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER="$WASM_BINDGEN_TEST_RUNNER" \
-        cargo test -p railcar --target "$WASM_TARGET" --no-default-features --features page,extra --release
+    stage "cargo test (native, profile $TEST_PROFILE)" \
+        cargo_test "$LOGS/native.log" --workspace --profile "$TEST_PROFILE"
+    stage "cargo test (wasm, profile $TEST_PROFILE, node via wasm-bindgen-test-runner)" \
+        cargo_test_wasm "$LOGS/wasm.log" \
+            -p railcar --target "$WASM_TARGET" --no-default-features --features page,extra --profile "$TEST_PROFILE"
+    stage "test counts, native vs wasm (tools/test-counts.mjs)" test_counts
 
     cmd_build
     run_node_tests
     log "all tests passed"
 }
 
-# node's test runner over tests/*.test.mjs (browser tests among them need chromium).
+# node's test runner over tests/*.test.mjs, tests/unit/*.test.mjs and tests/browser/*.test.mjs
+# (browser tests among them need chromium).
 run_node_tests() {
     local node_tests=() f
-    for f in tests/*.test.mjs; do
+    for f in tests/*.test.mjs tests/unit/*.test.mjs tests/browser/*.test.mjs; do
         if [ -f "$f" ]; then node_tests+=("$f"); fi
     done
     if [ "${#node_tests[@]}" -eq 0 ]; then
-        log "no tests/*.test.mjs files: skipping node tests"
+        skip "node tests" "no tests/*.test.mjs, tests/unit/*.test.mjs or tests/browser/*.test.mjs"
         return 0
     fi
     if browser_tests_exist; then ensure_chromium; fi
-    log "node --test ${node_tests[*]}"
-    node --test "${node_tests[@]}"
+    stage "node --test (${#node_tests[@]} files)" node --test "${node_tests[@]}"
+}
+
+bench_to() {
+    local out="$1"
+    shift
+    mkdir -p target
+    "$@" | tee "$out"
 }
 
 cmd_bench() {
     cmd_build
 
-    log "cargo bench (native, criterion)"
-    cargo bench -p railcar --bench core
-
-    log "wasm bench (node)"
-    mkdir -p target
-    node tests/bench_wasm.mjs | tee target/bench_wasm.json
-
-    log "browser bench (headless chromium: ready, redraw, transfer size)"
+    stage "cargo bench (native, criterion)" cargo bench -p railcar --bench core
+    stage "wasm bench (node tests/bench_wasm.mjs)" bench_to target/bench_wasm.json node tests/bench_wasm.mjs
     ensure_chromium
-    node tests/bench_browser.mjs | tee target/bench_browser.json
-
+    stage "browser bench (headless chromium: ready, redraw, transfer size)" \
+        bench_to target/bench_browser.json node tests/bench_browser.mjs
     log "summary"
     node tests/bench_summary.mjs target/bench_wasm.json --browser target/bench_browser.json | tee target/bench_summary.json
 }
@@ -342,10 +431,11 @@ cmd_clean() {
 }
 
 case "${1:-help}" in
+    check) SUMMARY_WANTED=1; cmd_check; log "all checks passed" ;;
     build) cmd_build ;;
     serve) cmd_serve ;;
-    test)  cmd_test ;;
-    bench) cmd_bench ;;
+    test)  SUMMARY_WANTED=1; cmd_test ;;
+    bench) SUMMARY_WANTED=1; cmd_bench ;;
     clean) cmd_clean ;;
     help|-h|--help) usage ;;
     *) printf 'unknown command: %s\n\n' "$1" >&2; usage >&2; exit 2 ;;

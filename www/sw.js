@@ -1,10 +1,11 @@
 // Offline cache: the first visit stores the app; later visits use the network when there is
 // one (so a new build is picked up) and the cache when there is not.
-const CACHE = 'railcar-v3';
+// Both filled in at build time by tools/sw.mjs (dist/sw.js is what is served): the cache's name
+// from a hash of the built files, and the list of every built file; these are placeholders.
+const CACHE = 'railcar-dev'; // @build cache
 // The page, and what it loads on demand (the profile worker, the module of import and SVG export),
 // fetched here after the first visit so that both work offline.
-const APP = ['./', 'index.html', 'railcar.js', 'railcar_bg.wasm', 'www/main.js', 'www/app.js', 'www/profile.js', 'www/jobs.js', 'www/style.css',
-  'www/worker.js', 'railcar_extra.js', 'railcar_extra_bg.wasm'];
+const APP = ['./']; // @build files
 
 self.addEventListener('install', (event) => {
   // Straight from the server, never the HTTP cache, so that one build's files go together.

@@ -1,0 +1,75 @@
+// The test-count check of ./build.sh test: every test binary runs in wasm (wasm-bindgen-test-runner
+// under node) at least the tests it runs natively, and none runs zero.  Reads the two `cargo test`
+// logs (stdout and stderr together), prints a table (binary, native, wasm) and exits 1 on a shortfall.
+//   node tools/test-counts.mjs target/test-logs/native.log target/test-logs/wasm.log
+// A binary is named by its source: "lib" (the library's unit tests, src/lib.rs), "bin" (src/main.rs)
+// or the file stem of tests/NAME.rs.  Exempt from the wasm side: the CLI's binaries (bin, tests/cli.rs:
+// the CLI is native only), the benches, and the doc-tests (run natively only).
+import { readFileSync } from 'node:fs';
+
+const EXEMPT = new Set(['bin', 'cli']);
+
+// Maps binary name → tests passed, from cargo's "Running <source> (<path>)" header and the
+// harness's "test result: ok. N passed; …" line (or "no tests to run!" from wasm-bindgen-test-runner).
+export function parseCounts(log) {
+  const counts = new Map();
+  let current = null;
+  for (const line of log.split('\n')) {
+    const run = /^\s*Running (?:unittests )?(\S+)/.exec(line);
+    if (run) {
+      const src = run[1];
+      current = src === 'src/lib.rs' ? 'lib' : src === 'src/main.rs' ? 'bin'
+        : src.startsWith('benches/') ? null : src.replace(/^tests\//, '').replace(/\.rs$/, '');
+      if (current) counts.set(current, 0);
+      continue;
+    }
+    if (/^\s*Doc-tests /.test(line)) {
+      current = null;
+      continue;
+    }
+    const result = /^test result: \w+\. (\d+) passed/.exec(line);
+    if (result && current) counts.set(current, counts.get(current) + Number(result[1]));
+  }
+  return counts;
+}
+
+if (import.meta.url === `file://${process.argv[1]}`) {
+  const [nativeLog, wasmLog] = process.argv.slice(2);
+  if (!nativeLog || !wasmLog) {
+    console.error('usage: node tools/test-counts.mjs NATIVE.log WASM.log');
+    process.exit(2);
+  }
+  const native = parseCounts(readFileSync(nativeLog, 'utf8'));
+  const wasm = parseCounts(readFileSync(wasmLog, 'utf8'));
+  if (native.size === 0) {
+    console.error(`test-counts: no test binary found in ${nativeLog}`);
+    process.exit(1);
+  }
+  const problems = [];
+  const rows = [];
+  for (const name of [...new Set([...native.keys(), ...wasm.keys()])].sort()) {
+    const n = native.get(name);
+    const w = wasm.get(name);
+    let note = '';
+    if (EXEMPT.has(name)) note = 'exempt (CLI)';
+    else if (n === undefined) note = 'wasm only';
+    else if (w === undefined) note = 'NOT RUN IN WASM';
+    else if (w === 0) note = 'ZERO IN WASM';
+    else if (w < n) note = `FEWER IN WASM (${n - w} missing)`;
+    if (!EXEMPT.has(name) && n === 0) note = note || 'ZERO NATIVELY';
+    if (/[A-Z]{3}/.test(note)) problems.push(`${name}: ${note.toLowerCase()}`);
+    rows.push([name, n ?? '-', w ?? '-', note]);
+  }
+  const widths = [Math.max(18, ...rows.map((r) => String(r[0]).length)), 7, 7];
+  const fmt = (r) => '    ' + String(r[0]).padEnd(widths[0]) + String(r[1]).padStart(widths[1]) +
+    String(r[2]).padStart(widths[2]) + (r[3] ? '   ' + r[3] : '');
+  console.log(fmt(['binary', 'native', 'wasm', '']));
+  for (const r of rows) console.log(fmt(r));
+  const total = (m) => [...m.entries()].filter(([k]) => !EXEMPT.has(k)).reduce((s, [, v]) => s + v, 0);
+  console.log(fmt(['total (not exempt)', total(native), total(wasm), '']));
+  if (problems.length) {
+    console.error(`test-counts: ${problems.length} test binar${problems.length === 1 ? 'y' : 'ies'} short in wasm:`);
+    for (const p of problems) console.error(`    ${p}`);
+    process.exit(1);
+  }
+}
