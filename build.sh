@@ -59,11 +59,25 @@ EOF
 STAGE_LABELS=()
 STAGE_SECONDS=()
 STAGE_RESULTS=()
+STAGE_CPU=()
 STAGE_CURRENT=""
 STAGE_T0=""
+STAGE_CPU0=""
 RUN_T0="$EPOCHREALTIME"
 
 elapsed_since() { awk -v a="$1" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.1f", b - a }'; }
+
+# CPU seconds (user + system) of every finished child of this shell so far, from the `times`
+# builtin (run in this shell, hence the file).  Beside the wall time it tells a slow stage from a
+# busy machine: on an idle machine with N cores a stage's wall time is at least CPU / N.
+TIMES_FILE="$(mktemp "${TMPDIR:-/tmp}/railcar-times.XXXXXX")"
+# cpu_now: sets CPU_NOW (not a $(...), whose subshell would count its own children only).
+CPU_NOW=0
+cpu_now() {
+    times >"$TIMES_FILE"
+    CPU_NOW="$(awk 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { split($i, p, "m"); t += p[1] * 60 + p[2] }
+                              printf "%.1f", t }' "$TIMES_FILE")"
+}
 
 # stage LABEL COMMAND [ARGS...]: runs the command (errexit applies inside it), then logs its time.
 stage() {
@@ -72,14 +86,19 @@ stage() {
     log "$label"
     STAGE_CURRENT="$label"
     STAGE_T0="$EPOCHREALTIME"
+    cpu_now
+    STAGE_CPU0="$CPU_NOW"
     "$@"
-    local dt
+    local dt cpu
     dt="$(elapsed_since "$STAGE_T0")"
+    cpu_now
+    cpu="$(awk -v a="$STAGE_CPU0" -v b="$CPU_NOW" 'BEGIN { printf "%.1f", b - a }')"
     STAGE_LABELS+=("$label")
     STAGE_SECONDS+=("$dt")
+    STAGE_CPU+=("$cpu")
     STAGE_RESULTS+=(ok)
     STAGE_CURRENT=""
-    printf '==> [%s s] %s\n' "$dt" "$label"
+    printf '==> [%s s, %s s CPU] %s\n' "$dt" "$cpu" "$label"
 }
 
 # skip LABEL REASON: a stage whose input does not exist (yet).
@@ -87,6 +106,7 @@ skip() {
     log "skipped: $1 ($2)"
     STAGE_LABELS+=("$1")
     STAGE_SECONDS+=("-")
+    STAGE_CPU+=("-")
     STAGE_RESULTS+=("skipped: $2")
 }
 
@@ -95,11 +115,13 @@ print_summary() {
     [ "$SUMMARY_WANTED" = 1 ] && [ "${#STAGE_LABELS[@]}" -gt 0 ] || return 0
     local i
     printf '\n==> stage times (load average: %s)\n' "$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo '?')"
-    printf '    %-58s %9s  %s\n' stage seconds result
+    printf '    %-66s %9s %9s  %s\n' stage "wall s" "CPU s" result
     for i in "${!STAGE_LABELS[@]}"; do
-        printf '    %-58s %9s  %s\n' "${STAGE_LABELS[$i]}" "${STAGE_SECONDS[$i]}" "${STAGE_RESULTS[$i]}"
+        printf '    %-66s %9s %9s  %s\n' "${STAGE_LABELS[$i]}" "${STAGE_SECONDS[$i]}" "${STAGE_CPU[$i]}" \
+            "${STAGE_RESULTS[$i]}"
     done
-    printf '    %-58s %9s\n' total "$(elapsed_since "$RUN_T0")"
+    cpu_now
+    printf '    %-66s %9s %9s\n' total "$(elapsed_since "$RUN_T0")" "$CPU_NOW"
 }
 
 on_exit() {
@@ -110,9 +132,12 @@ on_exit() {
         printf '==> [%s s] %s FAILED (exit %s)\n' "$dt" "$STAGE_CURRENT" "$rc" >&2
         STAGE_LABELS+=("$STAGE_CURRENT")
         STAGE_SECONDS+=("$dt")
+        cpu_now
+        STAGE_CPU+=("$(awk -v a="$STAGE_CPU0" -v b="$CPU_NOW" 'BEGIN { printf "%.1f", b - a }')")
         STAGE_RESULTS+=(FAILED)
     fi
     print_summary
+    rm -f "$TIMES_FILE"
     exit "$rc"
 }
 trap on_exit EXIT

@@ -51,13 +51,14 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     const n = native.get(name);
     const w = wasm.get(name);
     let note = '';
-    if (EXEMPT.has(name)) note = 'exempt (CLI)';
-    else if (n === undefined) note = 'wasm only';
+    let bad = true;
+    if (EXEMPT.has(name)) [note, bad] = ['exempt (CLI)', false];
     else if (w === undefined) note = 'NOT RUN IN WASM';
     else if (w === 0) note = 'ZERO IN WASM';
+    else if (!n) [note, bad] = ['wasm only', false]; // e.g. tests/bindings.rs (the JS-facing API)
     else if (w < n) note = `FEWER IN WASM (${n - w} missing)`;
-    if (!EXEMPT.has(name) && n === 0) note = note || 'ZERO NATIVELY';
-    if (/[A-Z]{3}/.test(note)) problems.push(`${name}: ${note.toLowerCase()}`);
+    else bad = false;
+    if (bad) problems.push(`${name}: ${note.toLowerCase()}`);
     rows.push([name, n ?? '-', w ?? '-', note]);
   }
   const widths = [Math.max(18, ...rows.map((r) => String(r[0]).length)), 7, 7];
