@@ -359,9 +359,12 @@ cmd_check() {
     ensure_wasm_target
 
     stage "cargo fmt --check" cargo fmt --all -- --check
-    stage "cargo clippy (native, all targets)" cargo clippy --all-targets -- -D warnings
+    # Under the test profile: the build scripts and proc macros it compiles (serde_derive,
+    # wasm-bindgen-macro, clap_derive, …) are the ones the test builds reuse, and the reverse.
+    stage "cargo clippy (native, all targets)" cargo clippy --all-targets --profile "$TEST_PROFILE" -- -D warnings
     stage "cargo clippy (wasm lib, features page,extra)" \
-        cargo clippy -p railcar --lib --target "$WASM_TARGET" --no-default-features --features page,extra -- -D warnings
+        cargo clippy -p railcar --lib --target "$WASM_TARGET" --no-default-features --features page,extra \
+            --profile "$TEST_PROFILE" -- -D warnings
     npm_check lint
     npm_check typecheck
     if [ -f tools/layers.mjs ]; then
