@@ -4,14 +4,19 @@
 //   node tools/test-counts.mjs target/test-logs/native.log target/test-logs/wasm.log
 // A binary is named by its source: "lib" (the library's unit tests, src/lib.rs), "bin" (src/main.rs)
 // or the file stem of tests/NAME.rs.  Exempt from the wasm side: the CLI's binaries (bin, tests/cli.rs:
-// the CLI is native only), the benches, and the doc-tests (run natively only).
+// the CLI is native only), the benches, and the doc-tests (run natively only); and the few tests
+// that are native only by design (NATIVE_ONLY, each with its reason) are not counted natively.
 import { readFileSync } from 'node:fs';
 
 const EXEMPT = new Set(['bin', 'cli']);
+// Tests that are native only by design, each with its reason: not counted on the native side.
+const NATIVE_ONLY = new Map([
+  ['profile', new Map([['a_file_over_the_size_limit_is_refused_before_parsing', 'allocates 256 MiB + 1 byte']])],
+]);
 
 // Maps binary name → tests passed, from cargo's "Running <source> (<path>)" header and the
 // harness's "test result: ok. N passed; …" line (or "no tests to run!" from wasm-bindgen-test-runner).
-export function parseCounts(log) {
+export function parseCounts(log, { native = false } = {}) {
   const counts = new Map();
   let current = null;
   for (const line of log.split('\n')) {
@@ -29,6 +34,8 @@ export function parseCounts(log) {
     }
     const result = /^test result: \w+\. (\d+) passed/.exec(line);
     if (result && current) counts.set(current, counts.get(current) + Number(result[1]));
+    const passed = /^test (\S+) \.\.\. ok$/.exec(line);
+    if (native && passed && current && NATIVE_ONLY.get(current)?.has(passed[1])) counts.set(current, counts.get(current) - 1);
   }
   return counts;
 }
@@ -39,7 +46,7 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     console.error('usage: node tools/test-counts.mjs NATIVE.log WASM.log');
     process.exit(2);
   }
-  const native = parseCounts(readFileSync(nativeLog, 'utf8'));
+  const native = parseCounts(readFileSync(nativeLog, 'utf8'), { native: true });
   const wasm = parseCounts(readFileSync(wasmLog, 'utf8'));
   if (native.size === 0) {
     console.error(`test-counts: no test binary found in ${nativeLog}`);
