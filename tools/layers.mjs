@@ -19,7 +19,7 @@ const LAYERS = [
   ["study"],
   ["figures"],
   ["web"],
-  ["lib", "main"], // the crate root (re-exports only) and the CLI
+  ["lib", "main", "cli"], // the crate root (re-exports only) and the CLI (main.rs and cli/)
 ];
 const rank = new Map(LAYERS.flatMap((names, i) => names.map((n) => [n, i])));
 
@@ -47,7 +47,7 @@ for (const path of files(src)) {
   const lines = readFileSync(path, "utf8").split("\n");
   lines.forEach((line, i) => {
     const code = line.replace(/\/\/.*$/, ""); // doc links and comments are not imports
-    const target = top === "main" ? /\brailcar::(\w+)/g : /\bcrate::(\w+)/g;
+    const target = top === "main" || top === "cli" ? /\brailcar::(\w+)/g : /\bcrate::(\w+)/g;
     for (const m of code.matchAll(target)) {
       const to = m[1];
       if (to === top || !rank.has(to)) continue;
