@@ -218,3 +218,57 @@ fn joint_optimise_pareto_and_comfort_metrics_on_the_command_line() {
     assert_eq!(end["a_w_reaction"], "uncomfortable");
     assert!(end["wz"].as_f64().unwrap() > 4.0);
 }
+
+#[test]
+fn seats_in_x_over_l_are_the_seats_in_ft() {
+    // L = 85 ft, the paper's car: x/L 0.5 is 42.5 ft, 0.25 is 21.25 ft, 1 the rear end at 85 ft.
+    let base = [
+        "optimise",
+        "--input",
+        "random",
+        "--criterion",
+        "rms",
+        "--order",
+        "ns",
+    ];
+    let (code, ft, err) = railcar(&[&base[..], &["--seats", "42.5:1,21.25:2,85:0.5"]].concat());
+    assert_eq!(code, 0, "{err}");
+    let (code, xl, err) = railcar(&[&base[..], &["--seats-xl", "0.5:1,0.25:2,1:0.5"]].concat());
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(xl, ft);
+    // A different car length moves the same x/L seats with it.
+    let (_, long, _) =
+        railcar(&[&["--length", "100"][..], &base, &["--seats-xl", "0.5:1"]].concat());
+    let (_, long_ft, _) =
+        railcar(&[&["--length", "100"][..], &base, &["--seats", "50:1"]].concat());
+    assert_eq!(long, long_ft);
+    assert_ne!(long, ft);
+    // Not both at once.
+    let (code, out, err) =
+        railcar(&[&base[..], &["--seats", "42.5:1", "--seats-xl", "0.5:1"]].concat());
+    assert_eq!(code, 2);
+    assert!(
+        out.is_empty() && err.contains("--seats-xl") && err.contains("--seats"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_bad_seat_is_refused_with_its_flag_and_range() {
+    let (code, out, err) = railcar(&["optimise", "--input", "sine", "--seats-xl", "1.5:1"]);
+    assert_eq!((code, out.as_str()), (2, ""));
+    assert_eq!(
+        err,
+        "error: --seats-xl: \"1.5:1\": x/L must be 0 … 1 (0 the front end, 0.5 the centre, 1 the \
+         rear end), got 1.5\n"
+    );
+    let (code, _, err) = railcar(&["optimise", "--input", "sine", "--seats", "500:1"]);
+    assert_eq!(code, 2);
+    assert_eq!(
+        err,
+        "error: seats: position along the car x (ft) must be a number with 0 ≤ value ≤ 85, got 500\n"
+    );
+    let (code, _, err) = railcar(&["optimise", "--input", "sine", "--seats-xl", "0.5"]);
+    assert_eq!(code, 2);
+    assert_eq!(err, "error: --seats-xl: \"0.5\" is not x/L:weight\n");
+}
