@@ -302,3 +302,28 @@ fn refusals_keep_todays_messages() {
     assert!(e.len() < 80 && e.contains('…'), "{e}");
     assert_eq!(quote("a\nb"), "\"a\\nb\"");
 }
+
+#[test]
+fn only_the_exact_measured_names_read_a_profile() {
+    // `measuredX` was once taken for `measured` (a prefix match); it is refused as a track name.
+    for name in ["measuredX", "measured_bogus", "measured_fit "] {
+        let cli = Cli::try_parse_from(["railcar", "metrics", "--input", "random", "--track", name])
+            .unwrap();
+        let e = run(&cli).unwrap_err();
+        assert!(
+            matches!(&e, CliError::Input(i) if i.field == "track")
+                && e.to_string().contains("is not one of"),
+            "{e}"
+        );
+    }
+    let cli = Cli::try_parse_from([
+        "railcar", "metrics", "--input", "random", "--track", "measured",
+    ])
+    .unwrap();
+    assert_eq!(
+        run(&cli).unwrap_err(),
+        CliError::NeedsProfile {
+            track: "measured".into()
+        }
+    );
+}
