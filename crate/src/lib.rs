@@ -7,6 +7,7 @@ pub mod absorber;
 pub mod bindings;
 pub mod comfort;
 pub mod design;
+pub mod extended;
 #[cfg(all(target_arch = "wasm32", feature = "extra"))]
 pub mod extra;
 pub mod figures;
