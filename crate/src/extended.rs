@@ -1105,11 +1105,11 @@ impl ExtendedResponse {
         let n = self.n;
         let mut d = [[ZERO; MAX_DOF]; MAX_DOF];
         let mut scale = 0.0f64;
-        for i in 0..n {
-            for j in 0..n {
+        for (i, row) in d.iter_mut().enumerate().take(n) {
+            for (j, x) in row.iter_mut().enumerate().take(n) {
                 let m = if i == j { self.mass[i] } else { 0.0 };
-                d[i][j] = lam * lam * m + lam * self.damping[i][j] + self.stiffness[i][j];
-                scale = scale.max(d[i][j].norm());
+                *x = lam * lam * m + lam * self.damping[i][j] + self.stiffness[i][j];
+                scale = scale.max(x.norm());
             }
         }
         let mut v = [ZERO; MAX_DOF];
@@ -1195,13 +1195,14 @@ fn factor_in_place(a: &mut [[Complex64; MAX_DOF]; MAX_DOF], n: usize, tiny: f64)
             a[col][col] = Complex64::new(tiny.max(f64::MIN_POSITIVE), 0.0);
         }
         let inv = a[col][col].inv();
-        for r in col + 1..n {
-            let factor = a[r][col] * inv;
-            a[r][col] = factor;
+        let (top, below) = a.split_at_mut(col + 1);
+        let pivot_row = &top[col];
+        for row in below.iter_mut().take(n - col - 1) {
+            let factor = row[col] * inv;
+            row[col] = factor;
             if factor != ZERO {
-                for c in col + 1..n {
-                    let v = a[col][c];
-                    a[r][c] -= factor * v;
+                for (x, &v) in row[col + 1..n].iter_mut().zip(&pivot_row[col + 1..n]) {
+                    *x -= factor * v;
                 }
             }
         }
@@ -1216,8 +1217,8 @@ fn lu_solve(
     b: &mut [Complex64; MAX_DOF],
     n: usize,
 ) {
-    for col in 0..n {
-        b.swap(col, piv[col]);
+    for (col, &p) in piv.iter().enumerate().take(n) {
+        b.swap(col, p);
     }
     for r in 0..n {
         let mut s = b[r];
