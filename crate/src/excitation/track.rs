@@ -13,8 +13,7 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::sync::Arc;
 
-/// Highest train speed accepted, mph (about 480 km/h).
-pub const MAX_SPEED_MPH: f64 = 300.0;
+pub use crate::car::MAX_SPEED_MPH;
 
 /// FRA cut-off wavenumber Ω_c, rad/m.
 pub const FRA_OMEGA_C: f64 = 0.8245;
