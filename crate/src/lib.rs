@@ -21,6 +21,8 @@ mod units;
 #[cfg(all(target_arch = "wasm32", any(feature = "page", feature = "extra")))]
 pub mod web;
 
+/// The extended car's criteria: rms, a_w, W_z and peaks at any point (issue 11).
+pub use analysis::extended as extended_analysis;
 pub use analysis::{
     comfort_reaction, largest_peak, largest_peaks, output_psd, peaks, rms_acceleration,
     sperling_from_weighted_ms, sperling_scale, sperling_weighting, sperling_wz, weighted_rms,

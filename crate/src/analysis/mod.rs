@@ -2,6 +2,7 @@
 //! ISO 2631 and Sperling comfort measures.
 
 mod comfort;
+pub mod extended;
 mod metrics;
 
 pub use comfort::*;
