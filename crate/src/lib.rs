@@ -31,6 +31,8 @@ pub use analysis::{
 /// The extended car (issue 11): pitch, axle delays, bogies, bending damping, the transformer
 /// anywhere; the paper's car is its exact special case (docs/model.md §14).
 pub use car::extended;
+/// The vehicle file: an extended car as JSON in US or SI units (issue 11).
+pub use car::vehicle;
 pub use car::{
     acceleration_gain, den_hartog, mode_shape, Amplitudes, CarParameters, Location, Mode,
     Parameter, Response, SystemMatrices, TunedAbsorber, CENTRE_SHAPE, MAX_DAMPING,

@@ -5,6 +5,7 @@ mod absorber;
 pub mod extended;
 mod model;
 mod response;
+pub mod vehicle;
 
 pub use absorber::*;
 pub use model::*;
