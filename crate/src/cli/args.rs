@@ -3,7 +3,7 @@
 
 use super::parse::{parse_band, parse_fit_band};
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use railcar::{Band, CarParameters, Criterion, PowerLawSpectrum};
+use railcar::{Band, Criterion, PowerLawSpectrum};
 use std::path::PathBuf;
 
 /// `--band` for clap, which names the flag itself: the parser's message only.
@@ -26,40 +26,112 @@ fn clap_fit_band(s: &str) -> Result<[f64; 2], String> {
 pub struct Cli {
     #[command(flatten)]
     pub car: CarFlags,
+    #[command(flatten)]
+    pub ext: ExtFlags,
     #[command(subcommand)]
     pub command: Command,
 }
 
-/// The car, in lb, ft and Hz.
+/// The car, in lb, ft and Hz; each left out takes the paper's value (Fig. 2: W = 153600 lb,
+/// W_g = 13000 lb, L = 85 ft, x_t = 12.5 ft, f_s = 1 Hz, f_B = 5 Hz, f_g = 4.65 Hz, n_g = 0.18,
+/// n_s = 0.085), or with --vehicle / --preset the file's or preset's.
 #[derive(Args)]
 pub struct CarFlags {
     /// Car weight W, lb
-    #[arg(long, global = true, default_value_t = CarParameters::PAPER.car_weight_lb)]
-    pub car_weight: f64,
+    #[arg(long, global = true)]
+    pub car_weight: Option<f64>,
     /// Transformer weight W_g, lb
-    #[arg(long, global = true, default_value_t = CarParameters::PAPER.transformer_weight_lb)]
-    pub transformer_weight: f64,
+    #[arg(long, global = true)]
+    pub transformer_weight: Option<f64>,
     /// Car length L, ft
-    #[arg(long, global = true, default_value_t = CarParameters::PAPER.length_ft)]
-    pub length: f64,
+    #[arg(long, global = true)]
+    pub length: Option<f64>,
     /// Suspension point x_t from each car end, ft
-    #[arg(long, global = true, default_value_t = CarParameters::PAPER.truck_ft)]
-    pub truck: f64,
+    #[arg(long, global = true)]
+    pub truck: Option<f64>,
     /// Car bounce frequency f_s, Hz
-    #[arg(long, global = true, default_value_t = CarParameters::PAPER.fs_hz)]
-    pub fs: f64,
+    #[arg(long, global = true)]
+    pub fs: Option<f64>,
     /// Car first bending frequency f_B, Hz
-    #[arg(long, global = true, default_value_t = CarParameters::PAPER.fb_hz)]
-    pub fb: f64,
+    #[arg(long, global = true)]
+    pub fb: Option<f64>,
     /// Transformer frequency f_g, Hz
-    #[arg(long, global = true, default_value_t = CarParameters::PAPER.fg_hz)]
-    pub fg: f64,
+    #[arg(long, global = true)]
+    pub fg: Option<f64>,
     /// Transformer damping ratio n_g
-    #[arg(long, global = true, default_value_t = CarParameters::PAPER.ng)]
-    pub ng: f64,
+    #[arg(long, global = true)]
+    pub ng: Option<f64>,
     /// Car damping ratio n_s
-    #[arg(long, global = true, default_value_t = CarParameters::PAPER.ns)]
-    pub ns: f64,
+    #[arg(long, global = true)]
+    pub ns: Option<f64>,
+}
+
+/// Which model of the car.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// The paper's 3-DOF car (bounce, bending, transformer; both trucks in phase)
+    Paper,
+    /// The extended car (issue 11): pitch, the axles' delays at --speed, bogies on a primary,
+    /// bending damping, the transformer anywhere (docs/model.md §14)
+    Extended,
+}
+
+/// A preset of the extended car.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PresetArg {
+    /// The paper's car as the paper models it
+    Paper,
+    /// The paper's car with rigid pitch (r = L/√12) and the rear truck delayed at --speed
+    #[value(alias = "paper_pitch_delay")]
+    PaperPitch,
+    /// The Manchester benchmark vehicle 1 (2-D vertical; Iwnicki 1998)
+    #[value(alias = "manchester1")]
+    Manchester,
+}
+
+/// The extended car's parameters beyond the paper's (with --model extended only), US units.
+#[derive(Args)]
+pub struct ExtFlags {
+    /// The car model
+    #[arg(long, global = true, value_enum, default_value = "paper")]
+    pub model: ModelArg,
+    /// Body pitch radius of gyration r, ft (default L/√12)
+    #[arg(long, global = true)]
+    pub pitch_radius: Option<f64>,
+    /// Body bending (structural) damping ratio n_B (default 0)
+    #[arg(long, global = true)]
+    pub nb: Option<f64>,
+    /// Transformer position x_g from the front end, ft (default L/2)
+    #[arg(long, global = true)]
+    pub transformer_x: Option<f64>,
+    /// Weight of one bogie W_t, lb (default 0 = a massless bogie on a rigid primary)
+    #[arg(long, global = true)]
+    pub bogie_weight: Option<f64>,
+    /// Bogie pitch radius of gyration r_t, ft
+    #[arg(long, global = true)]
+    pub bogie_radius: Option<f64>,
+    /// Axle spacing (wheelbase) 2a, ft (default 0 = one input per truck)
+    #[arg(long, global = true)]
+    pub axle_spacing: Option<f64>,
+    /// Primary suspension frequency f_p, Hz
+    #[arg(long, global = true)]
+    pub fp: Option<f64>,
+    /// Primary damping ratio n_p
+    #[arg(long, global = true)]
+    pub np: Option<f64>,
+    /// The body's measured free-free bending frequency, Hz (replaces --fb, which is the paper's
+    /// parameter: its free-free frequency is 1.034 f_B)
+    #[arg(long, global = true)]
+    pub fb_free_free: Option<f64>,
+    /// Delay off (V → ∞, every axle in phase: the paper's input) instead of --speed
+    #[arg(long, global = true)]
+    pub no_delay: bool,
+    /// A vehicle file (JSON, "units": "us" or "si"; see `railcar vehicle`); flags given override it
+    #[arg(long, global = true, conflicts_with = "preset")]
+    pub vehicle: Option<PathBuf>,
+    /// A preset of the extended car; flags given override it
+    #[arg(long, global = true, value_enum)]
+    pub preset: Option<PresetArg>,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -127,9 +199,10 @@ pub struct RandomFlags {
     /// Level K of --track power_law, ft²·(cycle/ft)^(n−1)
     #[arg(long, default_value_t = 1e-6)]
     pub k: f64,
-    /// Train speed for --track, mph
-    #[arg(long, default_value_t = 110.0)]
-    pub speed: f64,
+    /// Train speed for --track, mph (default 110); with --model extended also the speed of the
+    /// axles' delays
+    #[arg(long)]
+    pub speed: Option<f64>,
 }
 
 /// How a measured profile is read and its spectrum estimated.
@@ -176,7 +249,12 @@ pub enum WindowArg {
 #[derive(Subcommand)]
 pub enum Command {
     /// Acceleration transfer functions (Fig. 3) as CSV: f_hz,end,centre,transformer in g per ft
+    /// (with --model extended: f_hz,front_end,centre,rear_end,transformer at --speed)
     Tf {
+        /// Train speed, mph, for the extended car's axle delays (required with --model extended
+        /// unless --no-delay)
+        #[arg(long)]
+        speed: Option<f64>,
         #[arg(long, default_value_t = 0.0)]
         fmin: f64,
         #[arg(long, default_value_t = 15.0)]
@@ -276,6 +354,19 @@ pub enum Command {
         /// Longest wavelength generated, ft (the FRA spectra hold up to 1000 ft)
         #[arg(long, default_value_t = 1000.0)]
         longest_ft: f64,
+    },
+    /// The car as a vehicle file (JSON) for --vehicle: the extended car of the flags, --preset
+    /// or --vehicle, in US or SI units
+    Vehicle {
+        /// Units of the file written
+        #[arg(long, value_enum, default_value = "us")]
+        units: UnitsArg,
+        /// A free-text name written into the file
+        #[arg(long)]
+        name: Option<String>,
+        /// Train speed, mph, written into the file (the axles' delays)
+        #[arg(long)]
+        speed: Option<f64>,
     },
     /// Draw one of the figures (3, 4, 5, 6, 7, 8, 9, 10a, 10b, 11, 12, 13a, 13b, 14) as SVG on stdout
     Figure {

@@ -2,8 +2,8 @@
 //! stdout (CSV, JSON or a table) or the [`CliError`] to report.
 
 use super::args::{
-    AnalysisFlags, CarFlags, Cli, Command, CriterionArg, InputFlags, InputKind, RandomFlags,
-    UnitArg, UnitsArg, WindowArg,
+    AnalysisFlags, CarFlags, Cli, Command, CriterionArg, InputFlags, InputKind, ModelArg,
+    RandomFlags, UnitArg, UnitsArg, WindowArg,
 };
 use super::error::CliError;
 use super::parse::{
@@ -34,9 +34,28 @@ use std::sync::Arc;
 
 /// Runs the command of `cli`: its stdout.
 pub fn run(cli: &Cli) -> Result<String, CliError> {
+    if cli.ext.model == ModelArg::Extended {
+        return super::extended::run(cli);
+    }
+    if let Command::Vehicle { units, name, speed } = &cli.command {
+        return super::extended::vehicle(cli, *units, name.as_deref(), *speed);
+    }
+    if let Some(flag) = cli.ext.first_extended_flag() {
+        return Err(CliError::value(
+            flag,
+            "belongs to the extended car: give --model extended",
+        ));
+    }
     let p = cli.car.parameters()?;
     match &cli.command {
-        Command::Tf { fmin, fmax, points } => tf(&p, *fmin, *fmax, *points),
+        Command::Tf { speed: Some(_), .. } => Err(CliError::value(
+            "--speed",
+            "tf of the paper's model has no speed (both trucks in phase): give --model extended",
+        )),
+        Command::Tf {
+            fmin, fmax, points, ..
+        } => tf(&p, *fmin, *fmax, *points),
+        Command::Vehicle { .. } => unreachable!("handled above"),
         Command::Metrics { input } => metrics(&p, input),
         Command::Optimise {
             input,
@@ -101,19 +120,26 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
 impl CarFlags {
     /// The car, checked by the core (each field names its flag and range).
     pub fn parameters(&self) -> Result<CarParameters, CliError> {
-        let p = CarParameters {
-            car_weight_lb: self.car_weight,
-            transformer_weight_lb: self.transformer_weight,
-            length_ft: self.length,
-            truck_ft: self.truck,
-            fs_hz: self.fs,
-            fb_hz: self.fb,
-            fg_hz: self.fg,
-            ng: self.ng,
-            ns: self.ns,
-        };
+        let p = self.over(CarParameters::PAPER);
         p.validate()?;
         Ok(p)
+    }
+
+    /// `base` with every car flag given in its place (not validated).
+    pub fn over(&self, base: CarParameters) -> CarParameters {
+        CarParameters {
+            car_weight_lb: self.car_weight.unwrap_or(base.car_weight_lb),
+            transformer_weight_lb: self
+                .transformer_weight
+                .unwrap_or(base.transformer_weight_lb),
+            length_ft: self.length.unwrap_or(base.length_ft),
+            truck_ft: self.truck.unwrap_or(base.truck_ft),
+            fs_hz: self.fs.unwrap_or(base.fs_hz),
+            fb_hz: self.fb.unwrap_or(base.fb_hz),
+            fg_hz: self.fg.unwrap_or(base.fg_hz),
+            ng: self.ng.unwrap_or(base.ng),
+            ns: self.ns.unwrap_or(base.ns),
+        }
     }
 }
 
@@ -182,12 +208,17 @@ impl RandomFlags {
     }
 
     pub fn random(&self) -> Result<RandomInput, CliError> {
+        self.random_at(self.speed.unwrap_or(110.0))
+    }
+
+    /// The random input, a track run over at `speed_mph`.
+    pub fn random_at(&self, speed_mph: f64) -> Result<RandomInput, CliError> {
         let Some(spectrum) = self.track()? else {
             return Ok(PowerLawSpectrum::with_slope(self.n)?.into());
         };
         let t = TrackInput {
             spectrum,
-            speed_mph: self.speed,
+            speed_mph,
         };
         t.validate()?;
         Ok(RandomInput::Track(t))

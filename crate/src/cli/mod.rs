@@ -5,6 +5,7 @@
 pub mod args;
 pub mod commands;
 pub mod error;
+pub mod extended;
 pub mod parse;
 #[cfg(test)]
 mod tests;

@@ -1,0 +1,316 @@
+//! `--model extended` (issue 11): the extended car built from --vehicle or --preset and the
+//! flags, and the commands that use it (tf, metrics, vehicle). optimise, pareto and figure
+//! refuse it (exit 2 naming --model) rather than silently using the paper's model.
+
+use super::args::{Cli, Command, ExtFlags, InputFlags, InputKind, PresetArg, UnitsArg};
+use super::error::CliError;
+use railcar::extended::{ExtendedCar, ExtendedResponse, ResponsePoint};
+use railcar::extended_analysis::{
+    ext_peaks, ext_rms_acceleration, ext_sperling_wz, ext_weighted_rms_m_s2,
+};
+use railcar::vehicle::{read_vehicle_json, write_vehicle_json, VehicleUnits};
+use railcar::{check_points, comfort_reaction, lin_space, sperling_scale};
+use railcar::{Band, CarParameters, Input, InputError, Peak, RandomInput};
+use serde_json::json;
+
+/// Train speed of a track input when --speed is left out, mph (as for the paper's model).
+const DEFAULT_TRACK_SPEED_MPH: f64 = 110.0;
+
+/// The flag of a core key of the extended car, for messages.
+fn flag_of(key: &str) -> &'static str {
+    match key {
+        "car_lb" => "--car-weight",
+        "tr_lb" => "--transformer-weight",
+        "length_ft" => "--length",
+        "truck_ft" => "--truck",
+        "fs" => "--fs",
+        "fb" => "--fb",
+        "fg" => "--fg",
+        "ng" => "--ng",
+        "ns" => "--ns",
+        "pitch_radius_ft" => "--pitch-radius",
+        "nb" => "--nb",
+        "transformer_x_ft" => "--transformer-x",
+        "bogie_lb" => "--bogie-weight",
+        "bogie_radius_ft" => "--bogie-radius",
+        "axle_spacing_ft" => "--axle-spacing",
+        "fp" => "--fp",
+        "np" => "--np",
+        "speed" => "--speed",
+        "fb_free_free" => "--fb-free-free",
+        _ => "--model",
+    }
+}
+
+/// A core refusal of the extended car, naming the flag.
+fn flag_error(e: InputError) -> CliError {
+    CliError::value(flag_of(&e.field), e.message)
+}
+
+impl ExtFlags {
+    /// The first flag of the extended model given, if any (they need --model extended).
+    pub fn first_extended_flag(&self) -> Option<&'static str> {
+        [
+            (self.pitch_radius.is_some(), "--pitch-radius"),
+            (self.nb.is_some(), "--nb"),
+            (self.transformer_x.is_some(), "--transformer-x"),
+            (self.bogie_weight.is_some(), "--bogie-weight"),
+            (self.bogie_radius.is_some(), "--bogie-radius"),
+            (self.axle_spacing.is_some(), "--axle-spacing"),
+            (self.fp.is_some(), "--fp"),
+            (self.np.is_some(), "--np"),
+            (self.fb_free_free.is_some(), "--fb-free-free"),
+            (self.no_delay, "--no-delay"),
+            (self.vehicle.is_some(), "--vehicle"),
+            (self.preset.is_some(), "--preset"),
+        ]
+        .into_iter()
+        .find_map(|(given, flag)| given.then_some(flag))
+    }
+}
+
+/// How the axles' delays are set: the speed of the car and of a track input.
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Speed {
+    /// Both at this speed, mph.
+    At(f64),
+    /// --no-delay: every axle in phase (a track input still at this speed, mph).
+    NoDelay(f64),
+    /// No speed given: only a track input has one (the default).
+    Unset,
+}
+
+/// The extended car of the flags: --vehicle or --preset (or the paper's car of the car flags),
+/// then every car and extended flag given over it, and the speed (--speed, else the vehicle
+/// file's). Not yet validated.
+fn base_car(cli: &Cli, speed_flag: Option<f64>) -> Result<(ExtendedCar, Speed), CliError> {
+    let e = &cli.ext;
+    let c = &cli.car;
+    let mut car = if let Some(path) = &e.vehicle {
+        let text = std::fs::read_to_string(path).map_err(|err| CliError::file(path, err))?;
+        read_vehicle_json(&text)
+            .map_err(|err| CliError::file(path, err))?
+            .2
+    } else {
+        match e.preset {
+            None => ExtendedCar::from_paper(c.over(CarParameters::PAPER)),
+            Some(PresetArg::Paper) => ExtendedCar::paper(),
+            Some(PresetArg::PaperPitch) => ExtendedCar::paper_with_pitch_and_delay(1.0),
+            Some(PresetArg::Manchester) => ExtendedCar::manchester_benchmark_1(1.0),
+        }
+    };
+    let file_speed = if e.vehicle.is_some() {
+        car.speed_mph
+    } else {
+        None
+    };
+    car.car = c.over(car.car);
+    let set = |slot: &mut f64, v: Option<f64>| {
+        if let Some(v) = v {
+            *slot = v;
+        }
+    };
+    set(&mut car.pitch_radius_ft, e.pitch_radius);
+    set(&mut car.nb, e.nb);
+    set(&mut car.transformer_x_ft, e.transformer_x);
+    set(&mut car.bogie_weight_lb, e.bogie_weight);
+    set(&mut car.bogie_radius_ft, e.bogie_radius);
+    set(&mut car.axle_spacing_ft, e.axle_spacing);
+    set(&mut car.fp_hz, e.fp);
+    set(&mut car.np, e.np);
+    if e.fb_free_free.is_some() {
+        car.fb_free_free_hz = e.fb_free_free;
+    }
+    let given = speed_flag.or(file_speed);
+    let speed = match (e.no_delay, given) {
+        (true, v) => Speed::NoDelay(v.unwrap_or(DEFAULT_TRACK_SPEED_MPH)),
+        (false, Some(v)) => Speed::At(v),
+        (false, None) => Speed::Unset,
+    };
+    car.speed_mph = None;
+    Ok((car, speed))
+}
+
+/// The checked car at `speed_mph` (None: delay off).
+fn checked(mut car: ExtendedCar, speed_mph: Option<f64>) -> Result<ExtendedCar, CliError> {
+    car.speed_mph = speed_mph;
+    car.validate().map_err(flag_error)?;
+    Ok(car)
+}
+
+/// The refusal when a command needs the car's speed and none was given.
+fn speed_required(command: &str) -> CliError {
+    CliError::value(
+        "--speed",
+        format!(
+            "required with --model extended for {command} (the axles' delays), \
+             0 < value ≤ {} mph; or --no-delay for every axle in phase",
+            railcar::MAX_SPEED_MPH
+        ),
+    )
+}
+
+/// Runs a command with --model extended.
+pub fn run(cli: &Cli) -> Result<String, CliError> {
+    match &cli.command {
+        Command::Tf {
+            speed,
+            fmin,
+            fmax,
+            points,
+        } => {
+            let (car, s) = base_car(cli, *speed)?;
+            let car = match s {
+                Speed::At(v) => checked(car, Some(v))?,
+                Speed::NoDelay(_) => checked(car, None)?,
+                Speed::Unset => return Err(speed_required("tf")),
+            };
+            tf(&car, *fmin, *fmax, *points)
+        }
+        Command::Metrics { input } => metrics(cli, input),
+        Command::Vehicle { units, name, speed } => vehicle(cli, *units, name.as_deref(), *speed),
+        Command::Optimise { .. } => Err(not_yet("optimise")),
+        Command::Pareto { .. } => Err(not_yet("pareto")),
+        Command::Figure { .. } => Err(not_yet("figure")),
+        Command::Reproduce { .. } => Err(CliError::value(
+            "--model",
+            "reproduce is the paper's study, of the paper's model: leave out --model extended",
+        )),
+        Command::Spectrum { .. } | Command::GenerateProfile { .. } => Err(CliError::value(
+            "--model",
+            "spectrum and generate-profile do not use the car: leave out --model extended",
+        )),
+    }
+}
+
+fn not_yet(command: &str) -> CliError {
+    CliError::value(
+        "--model",
+        format!(
+            "extended is not yet available for `railcar {command}` (only tf, metrics and vehicle); \
+             use --model paper (the default)"
+        ),
+    )
+}
+
+/// `railcar tf --model extended`: |H| at the front end, centre, rear end and transformer as
+/// CSV, g per ft of track.
+fn tf(car: &ExtendedCar, fmin: f64, fmax: f64, points: usize) -> Result<String, CliError> {
+    let band = Band::new(fmin, fmax)?;
+    check_points("points", points)?;
+    let r = ExtendedResponse::new(car).map_err(flag_error)?;
+    let mut out = String::from("f_hz,front_end,centre,rear_end,transformer\n");
+    for f in lin_space(band.lo_hz, band.hi_hz, points) {
+        let [a, b, c, d] = r.transfer_functions4(f);
+        out += &format!("{f},{a},{b},{c},{d}\n");
+    }
+    Ok(out)
+}
+
+fn peak_json(p: &Peak) -> serde_json::Value {
+    json!({ "f_hz": p.f_hz, "value": p.value, "unbounded": p.value.is_none(), "at_band_edge": p.at_band_edge })
+}
+
+/// `railcar metrics --model extended`: peaks, rms and the comfort indices at the front end,
+/// centre, rear end and transformer, as JSON (the paper's model's layout, plus the car's speed
+/// and its modes).
+fn metrics(cli: &Cli, input: &InputFlags) -> Result<String, CliError> {
+    let (car, s) = base_car(cli, input.random.speed)?;
+    let is_track = input.random.track.is_some() || input.random.profile.is_some();
+    let random = matches!(input.input, InputKind::Random);
+    let (car_speed, track_speed) = match s {
+        Speed::At(v) => (Some(v), v),
+        Speed::NoDelay(v) => (None, v),
+        Speed::Unset if random && is_track => {
+            (Some(DEFAULT_TRACK_SPEED_MPH), DEFAULT_TRACK_SPEED_MPH)
+        }
+        Speed::Unset => {
+            return Err(speed_required(if random {
+                "the paper's K f^-n input"
+            } else {
+                "sine input"
+            }))
+        }
+    };
+    let car = checked(car, car_speed)?;
+    let inp = match input.input {
+        InputKind::Sine => Input::Sine,
+        InputKind::Random => Input::Random(input.random.random_at(track_speed)?),
+    };
+    let peak_band = input.band.unwrap_or(Band::PEAKS);
+    let rms_band = input.band.unwrap_or(Band::RMS);
+    let r = ExtendedResponse::new(&car).map_err(flag_error)?;
+    let points = ResponsePoint::MAIN;
+    let all = ext_peaks(&r, &inp, peak_band, &points);
+    let rms = match &inp {
+        Input::Random(s) => Some(ext_rms_acceleration(&r, s, rms_band, &points)),
+        Input::Sine => None,
+    };
+    let comfort = match &inp {
+        Input::Random(s @ RandomInput::Track(_)) => Some((
+            ext_weighted_rms_m_s2(&r, s, rms_band, &points),
+            ext_sperling_wz(&r, s, rms_band, &points),
+        )),
+        _ => None,
+    };
+    let locations: Vec<_> = points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let top = all[i]
+                .iter()
+                .max_by(|a, b| a.magnitude().total_cmp(&b.magnitude()));
+            json!({
+                "location": p.name(),
+                "peak": top.map(peak_json),
+                "peaks": all[i].iter().map(peak_json).collect::<Vec<_>>(),
+                "rms_g": rms.as_ref().map(|v| v[i].rms_g),
+                "a_w_m_s2": comfort.as_ref().map(|c| c.0[i]),
+                "a_w_reaction": comfort.as_ref().and_then(|c| c.0[i]).map(comfort_reaction),
+                "wz": comfort.as_ref().map(|c| c.1[i]),
+                "wz_scale": comfort.as_ref().and_then(|c| c.1[i]).map(sperling_scale),
+            })
+        })
+        .collect();
+    let modes: Vec<_> = r
+        .modes()
+        .iter()
+        .map(|m| {
+            json!({ "f_hz": m.f_hz, "damped_f_hz": m.damped_f_hz,
+                    "damping_ratio": m.damping_ratio, "oscillatory": m.oscillatory })
+        })
+        .collect();
+    let units = match &inp {
+        Input::Sine => "peak values in g per ft of track displacement",
+        Input::Random(r) if r.is_absolute() => {
+            "peak values in g²/Hz, rms in g, a_w (ISO 2631-1) in m/s², W_z (Sperling)"
+        }
+        Input::Random(_) => "peak values in g²/Hz, rms in g, per unit K (ft²·Hz^(n−1))",
+    };
+    let out = json!({
+        "model": "extended", "speed_mph": car.speed_mph, "delay": car.speed_mph.is_some(),
+        "input": inp.name(), "peak_band_hz": [peak_band.lo_hz, peak_band.hi_hz],
+        "rms_band_hz": rms.as_ref().map(|_| [rms_band.lo_hz, rms_band.hi_hz]),
+        "units": units, "locations": locations, "modes": modes,
+    });
+    Ok(format!("{out:#}\n"))
+}
+
+/// `railcar vehicle`: the extended car of the flags as a vehicle file.
+pub fn vehicle(
+    cli: &Cli,
+    units: UnitsArg,
+    name: Option<&str>,
+    speed: Option<f64>,
+) -> Result<String, CliError> {
+    let (car, s) = base_car(cli, speed)?;
+    let car = match s {
+        Speed::At(v) => checked(car, Some(v))?,
+        _ => checked(car, None)?,
+    };
+    let units = match units {
+        UnitsArg::Us => VehicleUnits::Us,
+        UnitsArg::Si => VehicleUnits::Si,
+    };
+    Ok(write_vehicle_json(&car, units, name))
+}
