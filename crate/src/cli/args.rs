@@ -82,7 +82,7 @@ pub enum PresetArg {
     /// The paper's car as the paper models it
     Paper,
     /// The paper's car with rigid pitch (r = L/√12) and the rear truck delayed at --speed
-    #[value(alias = "paper_pitch_delay")]
+    #[value(name = "paper_pitch", alias = "paper_pitch_delay")]
     PaperPitch,
     /// The Manchester benchmark vehicle 1 (2-D vertical; Iwnicki 1998)
     #[value(alias = "manchester1")]

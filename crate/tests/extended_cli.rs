@@ -1,0 +1,389 @@
+//! The command line of the extended car (issue 11's contract; native only): `--model
+//! extended` for tf and metrics against the paper's model and closed forms, the issue's
+//! independent case, vehicle files through the CLI, and bad flags.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::f64::consts::PI;
+use std::process::Command;
+
+fn railcar(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_railcar"))
+        .args(args)
+        .output()
+        .expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn ok(args: &[&str]) -> String {
+    let (code, out, err) = railcar(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    out
+}
+
+/// The header and the rows of a CSV.
+fn csv(text: &str) -> (String, Vec<Vec<f64>>) {
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().to_string();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+fn close(a: f64, b: f64, tol: f64) -> bool {
+    (a - b).abs() <= tol * a.abs().max(b.abs()).max(1e-300)
+}
+
+const BAND: [&str; 6] = ["--fmin", "0", "--fmax", "15", "--points", "61"];
+
+#[test]
+fn tf_extended_header_and_the_paper_limit() {
+    let (h, paper) = csv(&ok(&[&["tf"][..], &BAND].concat()));
+    assert_eq!(h, "f_hz,end,centre,transformer");
+    let args = [&["--model", "extended", "--no-delay", "tf"][..], &BAND].concat();
+    let (h, ext) = csv(&ok(&args));
+    assert_eq!(h, "f_hz,front_end,centre,rear_end,transformer");
+    assert_eq!(ext.len(), 61);
+    for (p, e) in paper.iter().zip(&ext) {
+        assert_eq!(p[0], e[0]);
+        // front end = rear end = the paper's end; centre; transformer (to 1e-12 of the row's
+        // largest, as the core's paper-limit test).
+        let scale = p[1..].iter().fold(0.0f64, |a, &b| a.max(b));
+        for (pi, ei) in [(1, 1), (2, 2), (1, 3), (3, 4)] {
+            assert!((p[pi] - e[ei]).abs() <= 1e-12 * scale, "{p:?} vs {e:?}");
+        }
+    }
+    // The paper's model is unchanged by the new flags' existence.
+    let (_, default_model) = csv(&ok(&[&["--model", "paper", "tf"][..], &BAND].concat()));
+    assert_eq!(default_model, paper);
+}
+
+#[test]
+fn tf_extended_at_a_speed_follows_the_closed_form_of_the_truck_delay() {
+    // Massless rigid bogies, one input per truck, the transformer at the centre: the centre
+    // responds to (1 + e^(−iωτ))/2 times the in-phase input, τ = (L − 2x_t)/V = 60 ft / V.
+    let v_mph = 80.0;
+    let tau = 60.0 / (v_mph * 5280.0 / 3600.0);
+    let (_, paper) = csv(&ok(&[&["tf"][..], &BAND].concat()));
+    let args = [&["--model", "extended", "tf", "--speed", "80"][..], &BAND].concat();
+    let (_, ext) = csv(&ok(&args));
+    for (p, e) in paper.iter().zip(&ext) {
+        let factor = (PI * p[0] * tau).cos().abs();
+        assert!(
+            (e[2] - factor * p[2]).abs() <= 1e-11 * p[2].max(1.0),
+            "{p:?} {e:?}"
+        );
+        assert!(
+            (e[4] - factor * p[3]).abs() <= 1e-11 * p[3].max(1.0),
+            "{p:?} {e:?}"
+        );
+    }
+}
+
+fn locations(json: &str) -> Vec<serde_json::Value> {
+    let v: serde_json::Value = serde_json::from_str(json).unwrap();
+    v["locations"].as_array().unwrap().clone()
+}
+
+#[test]
+fn metrics_extended_names_its_locations_and_equals_the_paper_in_its_limit() {
+    let track = [
+        "metrics", "--input", "random", "--track", "fra4", "--speed", "110",
+    ];
+    let paper = locations(&ok(&track));
+    let ext = locations(&ok(
+        &[&["--model", "extended", "--no-delay"][..], &track].concat()
+    ));
+    let names: Vec<_> = ext
+        .iter()
+        .map(|l| l["location"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["front_end", "centre", "rear_end", "transformer"]);
+    for (pi, ei) in [(0, 0), (1, 1), (0, 2), (2, 3)] {
+        for key in ["rms_g", "a_w_m_s2", "wz"] {
+            let (p, e) = (
+                paper[pi][key].as_f64().unwrap(),
+                ext[ei][key].as_f64().unwrap(),
+            );
+            assert!(close(p, e, 1e-9), "{key} {pi}: {p} vs {e}");
+        }
+        let (p, e) = (
+            paper[pi]["peak"]["value"].as_f64().unwrap(),
+            ext[ei]["peak"]["value"].as_f64().unwrap(),
+        );
+        assert!(close(p, e, 1e-9), "peak {pi}: {p} vs {e}");
+    }
+}
+
+#[test]
+fn metrics_extended_gives_the_issues_independent_case() {
+    // The paper's car, trucks 60 ft apart with the rear one delayed by 60 ft / V, rigid pitch
+    // r = L/√12 = 24.54 ft; FRA class 4 at 110 mph, 0–10 Hz: 0.203, 0.064, 0.231 g.
+    let want = [0.203, 0.064, 0.231];
+    for args in [
+        vec![
+            "--model",
+            "extended",
+            "--pitch-radius",
+            "24.5374",
+            "metrics",
+            "--input",
+            "random",
+            "--track",
+            "fra4",
+            "--speed",
+            "110",
+            "--band",
+            "0,10",
+        ],
+        vec![
+            "--model",
+            "extended",
+            "--preset",
+            "paper_pitch",
+            "metrics",
+            "--input",
+            "random",
+            "--track",
+            "fra4",
+            "--speed",
+            "110",
+        ],
+    ] {
+        let out = ok(&args);
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["speed_mph"].as_f64(), Some(110.0));
+        let l = locations(&out);
+        for (i, w) in want.iter().enumerate() {
+            let g = l[i]["rms_g"].as_f64().unwrap();
+            assert!((g - w).abs() <= 0.0006, "{args:?}: {i} {g}");
+        }
+        assert!(l[0]["a_w_m_s2"].as_f64().unwrap() > 0.0 && l[0]["wz"].as_f64().unwrap() > 0.0);
+    }
+}
+
+#[test]
+fn a_vehicle_file_round_trips_through_the_cli() {
+    let dir = std::env::temp_dir().join(format!("railcar-vehicle-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for units in ["us", "si"] {
+        let text = ok(&[
+            "--model",
+            "extended",
+            "--preset",
+            "manchester",
+            "vehicle",
+            "--units",
+            units,
+            "--name",
+            "Manchester vehicle 1",
+        ]);
+        assert!(text.contains(&format!("\"units\": \"{units}\"")), "{text}");
+        let path = dir.join(format!("m1-{units}.json"));
+        std::fs::write(&path, &text).unwrap();
+        let p = path.to_str().unwrap();
+        // Written again from the file: the same file (up to the last digit of a conversion).
+        let again = ok(&[
+            "--model",
+            "extended",
+            "--vehicle",
+            p,
+            "vehicle",
+            "--units",
+            units,
+            "--name",
+            "Manchester vehicle 1",
+        ]);
+        let (a, b): (serde_json::Value, serde_json::Value) = (
+            serde_json::from_str(&text).unwrap(),
+            serde_json::from_str(&again).unwrap(),
+        );
+        for (k, x) in a.as_object().unwrap() {
+            match (x.as_f64(), b[k].as_f64()) {
+                (Some(x), Some(y)) => assert!(close(x, y, 1e-14), "{k}: {x} vs {y}"),
+                _ => assert_eq!(x, &b[k]),
+            }
+        }
+        let from_file = csv(&ok(&[
+            &[
+                "--model",
+                "extended",
+                "--vehicle",
+                p,
+                "tf",
+                "--speed",
+                "100",
+            ][..],
+            &BAND,
+        ]
+        .concat()))
+        .1;
+        let from_preset = csv(&ok(&[
+            &[
+                "--model",
+                "extended",
+                "--preset",
+                "manchester",
+                "tf",
+                "--speed",
+                "100",
+            ][..],
+            &BAND,
+        ]
+        .concat()))
+        .1;
+        for (x, y) in from_file.iter().zip(&from_preset) {
+            for c in 0..5 {
+                assert!(close(x[c], y[c], 1e-10), "{units}: {x:?} vs {y:?}");
+            }
+        }
+    }
+    // A bad file: one line naming the file and the key.
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, "{\"units\": \"si\", \"length_ft\": 85}").unwrap();
+    let (code, out, err) = railcar(&[
+        "--model",
+        "extended",
+        "--vehicle",
+        bad.to_str().unwrap(),
+        "tf",
+        "--speed",
+        "50",
+    ]);
+    assert_eq!(code, 2);
+    assert!(out.is_empty());
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("bad.json") && err.contains("length_ft"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_extended_flags_exit_2_with_one_line_naming_the_flag() {
+    for (args, needle) in [
+        (vec!["--model", "extended", "tf"], "--speed"),
+        (
+            vec!["--model", "extended", "metrics", "--input", "sine"],
+            "--speed",
+        ),
+        (vec!["--model", "extended", "tf", "--speed", "0"], "--speed"),
+        (
+            vec!["--model", "extended", "tf", "--speed", "1e6"],
+            "--speed",
+        ),
+        (
+            vec!["--model", "extended", "--nb", "-1", "tf", "--speed", "50"],
+            "--nb",
+        ),
+        (
+            vec![
+                "--model",
+                "extended",
+                "--pitch-radius",
+                "0",
+                "tf",
+                "--no-delay",
+            ],
+            "--pitch-radius",
+        ),
+        (
+            vec![
+                "--model",
+                "extended",
+                "--transformer-x",
+                "90",
+                "--no-delay",
+                "tf",
+            ],
+            "--transformer-x",
+        ),
+        (
+            vec![
+                "--model",
+                "extended",
+                "--axle-spacing",
+                "40",
+                "--no-delay",
+                "tf",
+            ],
+            "--axle-spacing",
+        ),
+        (
+            vec![
+                "--model",
+                "extended",
+                "--bogie-weight",
+                "-5",
+                "--no-delay",
+                "tf",
+            ],
+            "--bogie-weight",
+        ),
+        (
+            vec![
+                "--model",
+                "extended",
+                "--bogie-weight",
+                "5000",
+                "--axle-spacing",
+                "8",
+                "--fp",
+                "0",
+                "--no-delay",
+                "tf",
+            ],
+            "--fp",
+        ),
+        (
+            vec!["--model", "extended", "--np", "nan", "--no-delay", "tf"],
+            "--np",
+        ),
+        (
+            vec!["--model", "extended", "--truck", "50", "--no-delay", "tf"],
+            "--truck",
+        ),
+        (
+            vec![
+                "--model",
+                "extended",
+                "--vehicle",
+                "/nonexistent.json",
+                "--no-delay",
+                "tf",
+            ],
+            "/nonexistent.json",
+        ),
+        (
+            vec!["--model", "extended", "optimise", "--input", "sine"],
+            "--model",
+        ),
+        (
+            vec!["--model", "extended", "pareto", "--input", "sine"],
+            "--model",
+        ),
+        (vec!["--model", "extended", "figure", "3"], "--model"),
+        (vec!["--model", "bogus", "tf"], "--model"),
+        (
+            vec!["--model", "extended", "--preset", "bogus", "tf"],
+            "--preset",
+        ),
+        (vec!["--pitch-radius", "20", "tf"], "--pitch-radius"),
+        (
+            vec!["--preset", "manchester", "metrics", "--input", "sine"],
+            "--preset",
+        ),
+        (vec!["tf", "--speed", "50"], "--speed"),
+    ] {
+        let (code, out, err) = railcar(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?}: {out}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
