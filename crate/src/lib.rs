@@ -55,5 +55,6 @@ pub use study::{
     PAPER_SPEEDS_MPH, SPEED_RANGE_MPH,
 };
 pub use units::{
-    Quantity, Units, FT_S_PER_MPH, GRAVITY_FT_S2, KG_PER_LB, KMH_PER_MPH, M_PER_FT, M_S2_PER_G,
+    Quantity, Units, FT_PER_MILE, FT_S_PER_MPH, GRAVITY_FT_S2, KG_PER_LB, KMH_PER_MPH, M_PER_FT,
+    M_PER_IN, M_S2_PER_G, STANDARD_GRAVITY_M_S2, S_PER_HOUR,
 };

@@ -1,18 +1,35 @@
-//! Display units: the paper's US customary units or SI. The core computes in lb, ft and Hz;
-//! these factors convert a quantity for display and export only.
+//! Every physical constant and unit conversion of the core, and the display units: the paper's US
+//! customary units or SI. The core computes in lb, ft and Hz; these factors convert a quantity for
+//! display and export only (docs/model.md §6).
+//!
+//! One g: the paper's G = 32.2 ft/s² is the model's g ([`GRAVITY_FT_S2`]), and every m/s² is
+//! derived from that same constant ([`M_S2_PER_G`] = 32.2 × 0.3048 = 9.81456 m/s²), so the
+//! paper's figures reproduce as printed and an SI acceleration is the same physical quantity as
+//! the g it came from. ISO's standard gravity is named ([`STANDARD_GRAVITY_M_S2`]) but nothing
+//! converts with it.
 
 use serde::{Deserialize, Serialize};
 
 /// Acceleration of gravity used by the paper, ft/s² (the model's g).
 pub const GRAVITY_FT_S2: f64 = 32.2;
-/// Metres per foot.
+/// Metres per foot (exact, international foot).
 pub const M_PER_FT: f64 = 0.3048;
+/// Metres per inch (exact).
+pub const M_PER_IN: f64 = 0.0254;
 /// Kilograms per pound (mass).
 pub const KG_PER_LB: f64 = 0.453_592_37;
-/// Standard gravity, m/s² per g.
-pub const M_S2_PER_G: f64 = 9.806_65;
+/// m/s² per g, for the model's g: the paper's 32.2 ft/s² in metres (9.81456 m/s²). Every SI
+/// acceleration (responses, a_w, Sperling's input) is converted with this factor.
+pub const M_S2_PER_G: f64 = GRAVITY_FT_S2 * M_PER_FT;
+/// ISO 80000 standard gravity, m/s² (9.80665). Named for reference only: nothing converts with
+/// it, because the model's g is the paper's [`GRAVITY_FT_S2`] (see [`M_S2_PER_G`]).
+pub const STANDARD_GRAVITY_M_S2: f64 = 9.806_65;
+/// Feet per mile.
+pub const FT_PER_MILE: f64 = 5280.0;
+/// Seconds per hour.
+pub const S_PER_HOUR: f64 = 3600.0;
 /// Feet per second in one mile per hour.
-pub const FT_S_PER_MPH: f64 = 5280.0 / 3600.0;
+pub const FT_S_PER_MPH: f64 = FT_PER_MILE / S_PER_HOUR;
 /// Kilometres per hour in one mile per hour.
 pub const KMH_PER_MPH: f64 = 1.609_344;
 

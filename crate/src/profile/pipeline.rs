@@ -12,6 +12,7 @@
 
 use crate::error::ProfileError;
 use crate::numeric::{chi_square_quantile, digamma, CONFIDENCE};
+use crate::units::{M_PER_FT, M_PER_IN};
 use rustfft::num_complex::Complex;
 use rustfft::FftPlanner;
 use serde::{Deserialize, Serialize};
@@ -42,8 +43,8 @@ impl LengthUnit {
     /// Metres per unit (exact: 1 ft = 0.3048 m, 1 in = 0.0254 m).
     pub fn metres(self) -> f64 {
         match self {
-            LengthUnit::Ft => 0.3048,
-            LengthUnit::In => 0.0254,
+            LengthUnit::Ft => M_PER_FT,
+            LengthUnit::In => M_PER_IN,
             LengthUnit::M => 1.0,
             LengthUnit::Mm => 0.001,
         }
@@ -616,7 +617,7 @@ impl Default for ChordCorrection {
     /// The paper's 14 ft chord, bins trusted down to a gain of 1/4 (a correction ≤ 16).
     fn default() -> Self {
         ChordCorrection {
-            chord_m: 14.0 * 0.3048,
+            chord_m: 14.0 * M_PER_FT,
             min_gain: 0.25,
         }
     }
