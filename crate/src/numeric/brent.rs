@@ -107,15 +107,33 @@ pub fn minimise_1d(
         .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
         .collect();
     let ys: Vec<f64> = xs.iter().map(|&x| f(x)).collect();
+    refine_scanned_minimum(f, &xs, &ys, Some(x_tol))
+}
+
+/// The minimum of `f` from values already scanned, `ys[i]` = f(`xs[i]`) (infinite where
+/// unbounded; at least one point): Brent's method on the bracket of the best scanned value's
+/// neighbours to `x_tol` (or, with `None`, the best scanned value itself), never worse than the
+/// best scanned value; the flat range spans the scanned values within [`FLAT_TOLERANCE`] of the
+/// minimum, widened to include the minimiser.
+pub fn refine_scanned_minimum(
+    f: impl FnMut(f64) -> f64,
+    xs: &[f64],
+    ys: &[f64],
+    x_tol: Option<f64>,
+) -> Minimum1d {
+    let n = xs.len();
     let best = (0..n).min_by(|&i, &j| ys[i].total_cmp(&ys[j])).unwrap_or(0);
     let (a, b) = (xs[best.saturating_sub(1)], xs[(best + 1).min(n - 1)]);
-    let (mut x, mut y) = brent_minimise(&mut f, a, b, x_tol);
+    let (mut x, mut y) = match x_tol {
+        Some(x_tol) => brent_minimise(f, a, b, x_tol),
+        None => (xs[best], ys[best]),
+    };
     if ys[best] < y {
         (x, y) = (xs[best], ys[best]);
     }
     let flat: Vec<f64> = xs
         .iter()
-        .zip(&ys)
+        .zip(ys)
         .filter(|(_, &v)| v <= y + FLAT_TOLERANCE * y.abs())
         .map(|(&x, _)| x)
         .collect();
@@ -130,7 +148,6 @@ pub fn minimise_1d(
     }
 }
 
-#[cfg(test)]
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,8 +11,8 @@ use crate::design::{Criterion, Objective, X_TOL};
 use crate::error::InputError;
 use crate::excitation::{roughness_family, Band, Input, PowerLawSpectrum, RandomInput};
 use crate::excitation::{standard_spectra, TrackInput, TrackSpectrum};
-use crate::numeric::{brent_minimise, Minimum1d, FLAT_TOLERANCE};
 use crate::numeric::{lin_space, log_space};
+use crate::numeric::{refine_scanned_minimum, Minimum1d};
 use serde::{Deserialize, Serialize};
 
 /// Most points accepted for one curve or sweep.
@@ -269,31 +269,9 @@ fn refine_minimum(
     ys: &[Option<f64>],
     refine: bool,
 ) -> Minimum1d {
-    let y = |i: usize| ys[i].unwrap_or(f64::INFINITY);
-    let best = (0..xs.len())
-        .min_by(|&a, &b| y(a).total_cmp(&y(b)))
-        .unwrap_or(0);
-    let (a, b) = (xs[best.saturating_sub(1)], xs[(best + 1).min(xs.len() - 1)]);
+    let ys: Vec<f64> = ys.iter().map(|v| v.unwrap_or(f64::INFINITY)).collect();
     let step = (xs[xs.len() - 1] - xs[0]).abs() / (xs.len() - 1).max(1) as f64;
-    let (mut x, mut v) = if refine {
-        brent_minimise(objective, a, b, X_TOL.max(0.01 * step))
-    } else {
-        (xs[best], y(best))
-    };
-    if y(best) < v {
-        (x, v) = (xs[best], y(best));
-    }
-    let flat: Vec<f64> = (0..xs.len())
-        .filter(|&i| y(i) <= v + FLAT_TOLERANCE * v.abs())
-        .map(|i| xs[i])
-        .collect();
-    let lo = flat.first().copied().unwrap_or(x).min(x);
-    let hi = flat.last().copied().unwrap_or(x).max(x);
-    Minimum1d {
-        x,
-        value: v.is_finite().then_some(v),
-        flat_range: [lo, hi],
-    }
+    refine_scanned_minimum(objective, xs, &ys, refine.then(|| X_TOL.max(0.01 * step)))
 }
 
 /// rms acceleration against the varied parameter at one location.
