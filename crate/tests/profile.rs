@@ -542,7 +542,6 @@ fn parse_err_bytes(bytes: &[u8]) -> ProfileError {
     parse_profile_csv(bytes, &ImportOptions::default()).unwrap_err()
 }
 
-#[cfg(not(target_arch = "wasm32"))]
 #[test]
 fn a_file_over_the_size_limit_is_refused_before_parsing() {
     let big = vec![b'#'; railcar::profile::MAX_PROFILE_BYTES + 1];
