@@ -1,5 +1,6 @@
-//! The crate's error types: a bad field of a car, an input or a request ([`InputError`]), and a
-//! bad profile file or analysis option ([`ProfileError`], with its line).
+//! The crate's error types: a bad field of a car, an input or a request ([`InputError`]), a bad
+//! profile file or analysis option ([`ProfileError`], with its line), and a serialised value of
+//! the wrong shape ([`WireError`]).
 
 use serde::Serialize;
 use std::fmt;
@@ -90,3 +91,27 @@ impl fmt::Display for ProfileError {
 }
 
 impl std::error::Error for ProfileError {}
+
+/// A serialised input or spectrum whose fields do not make one (missing or conflicting fields).
+/// serde reports it through its `Display`, so the message reaches the caller unchanged.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct WireError {
+    /// What is missing or conflicting, and what shape is expected.
+    pub message: String,
+}
+
+impl WireError {
+    pub fn new(message: impl Into<String>) -> Self {
+        WireError {
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for WireError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for WireError {}

@@ -37,7 +37,7 @@ pub use design::{
     Sensitivity, SensitivityRow, Step, CYCLES, CYCLE_TOL, DOMINANCE_TOL, MAX_SEATS,
     PAPER_CHOICES_NS, SCAN_POINTS, SENSITIVITY_STEP, X_TOL,
 };
-pub use error::{InputError, ProfileError};
+pub use error::{InputError, ProfileError, WireError};
 pub use excitation::{
     roughness_family, standard_spectra, Band, Disturbance, Input, MeasuredSpectrum,
     PowerLawSpectrum, RandomInput, RandomWire, SpectrumWire, TrackInput, TrackSpectrum,

@@ -2,7 +2,7 @@
 //! spectral density φ(f) = K f^(−n) of the paper (Figs. 7 and 8, level per unit K), or a track
 //! spectrum run over at a train speed (absolute level, see [`crate::excitation`]).
 
-use crate::error::{check_range, InputError};
+use crate::error::{check_range, InputError, WireError};
 use crate::excitation::{PowerLawSpectrum, TrackInput, TrackSpectrum};
 use serde::{Deserialize, Serialize};
 
@@ -38,8 +38,8 @@ enum InputKind {
 }
 
 impl TryFrom<RandomWire> for RandomInput {
-    type Error = String;
-    fn try_from(w: RandomWire) -> Result<Self, String> {
+    type Error = WireError;
+    fn try_from(w: RandomWire) -> Result<Self, WireError> {
         match w {
             RandomWire {
                 k: Some(k),
@@ -58,21 +58,21 @@ impl TryFrom<RandomWire> for RandomInput {
                 spectrum,
                 speed_mph,
             })),
-            _ => {
-                Err("a random input is {k, n} (the paper's K f^-n) or {spectrum, speed_mph}".into())
-            }
+            _ => Err(WireError::new(
+                "a random input is {k, n} (the paper's K f^-n) or {spectrum, speed_mph}",
+            )),
         }
     }
 }
 
 impl TryFrom<RandomWire> for Input {
-    type Error = String;
-    fn try_from(w: RandomWire) -> Result<Self, String> {
+    type Error = WireError;
+    fn try_from(w: RandomWire) -> Result<Self, WireError> {
         match w.kind {
             Some(InputKind::Sine) if w.k.is_none() && w.spectrum.is_none() => Ok(Input::Sine),
-            Some(InputKind::Sine) => Err("a sine input has no spectrum".into()),
+            Some(InputKind::Sine) => Err(WireError::new("a sine input has no spectrum")),
             Some(InputKind::Random) => Ok(Input::Random(w.try_into()?)),
-            None => Err("missing field `kind` (sine or random)".into()),
+            None => Err(WireError::new("missing field `kind` (sine or random)")),
         }
     }
 }

@@ -6,7 +6,7 @@
 //! The standard spectra below are published per unit *angular* spatial frequency Ω = 2πν
 //! (rad/m); for those, φ_x(ν) = 2π · S(2πν), and the published constants are kept as printed.
 
-use crate::error::{check_range, InputError};
+use crate::error::{check_range, InputError, WireError};
 use crate::excitation::{check_slope, MeasuredSpectrum};
 use crate::units::{FT_S_PER_MPH, M_PER_FT};
 use serde::{Deserialize, Serialize};
@@ -86,9 +86,9 @@ enum SpectrumKind {
 }
 
 impl TryFrom<SpectrumWire> for TrackSpectrum {
-    type Error = String;
-    fn try_from(w: SpectrumWire) -> Result<Self, String> {
-        let need = |what: &str| format!("a {what} spectrum needs its fields");
+    type Error = WireError;
+    fn try_from(w: SpectrumWire) -> Result<Self, WireError> {
+        let need = |what: &str| WireError::new(format!("a {what} spectrum needs its fields"));
         Ok(match w.kind {
             SpectrumKind::PowerLaw => TrackSpectrum::PowerLaw {
                 k: w.k.ok_or_else(|| need("power_law (k, n)"))?,
