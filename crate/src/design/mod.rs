@@ -1,10 +1,15 @@
-//! Choosing the suspension: the objective and bounds, the paper's cyclic search, and the joint
-//! search, Pareto front and sensitivity beyond it.
+//! Choosing the suspension (docs/model.md §11): the objective and bounds, the paper's cyclic
+//! search, and beyond it the joint search, the centre-versus-end Pareto front and the
+//! sensitivity at an optimum.
 
 mod cyclic;
+mod joint;
 mod objective;
-mod search;
+mod pareto;
+mod sensitivity;
 
 pub use cyclic::*;
+pub use joint::*;
 pub use objective::*;
-pub use search::*;
+pub use pareto::*;
+pub use sensitivity::*;
