@@ -1,4 +1,4 @@
-//! Independent checks of the model, beside the paper: model.md's values table, the paper's own
+//! Independent checks of the model, beside the paper: docs/model.md §5.1's values, the paper's own
 //! six-real-equation form, closed-form limits and a second quadrature. Run natively and, under
 //! wasm-bindgen-test, inside wasm.
 

@@ -55,6 +55,7 @@ fn every_published_value_is_reproduced_within_its_tolerance() {
 
 #[test]
 fn rms_band_matters_as_model_md_says() {
+    // docs/model.md §8: the analysis bands, and why.
     // Over 0–15 Hz the end-of-car rms optima drop to about 0.083 (high) and 0.121 (middle).
     for (spectrum, want) in [
         (PowerLawSpectrum::HIGH, 0.083),

@@ -1,7 +1,7 @@
 //! Passenger comfort (issue 5): the ISO 2631-1:1997 frequency weighting W_k for vertical
 //! whole-body vibration, the weighted rms acceleration a_w it gives from an output spectral
 //! density, and the standard's comfort scale; Sperling's ride index W_z (vertical) in its
-//! spectral form, and its verbal scale.
+//! spectral form, and its verbal scale (docs/model.md §10; as criteria, §9.3).
 
 use crate::analysis::weighted_rms;
 use crate::car::Location;

@@ -1,5 +1,7 @@
 //! What the paper minimises: the peaks of a response over a band (every local maximum, located
 //! by refinement), and the rms acceleration A_rms = [∫ |TF|² φ df]^½ (eq. B7).
+//! Derivation: docs/model.md §5.2 (output spectral density and rms), §8 (the bands), §9.1–9.2
+//! (the criteria).
 
 use crate::car::Location;
 use crate::car::{Mode, Response};

@@ -1,5 +1,5 @@
 //! The classical tuned-absorber optimum (Den Hartog) for the transformer, a reference beside the
-//! optimum this crate computes.
+//! optimum this crate computes (docs/model.md §11.6).
 //!
 //! The transformer on its spring and damper is a damped vibration absorber on the car's first
 //! bending mode. For an undamped primary (mass M₁, natural frequency Ω_n) under a harmonic force,

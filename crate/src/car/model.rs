@@ -3,6 +3,8 @@
 //! A flexible beam (the car body) on two suspension points, its rigid bounce `A` and first
 //! bending mode `B` with shape φ(x) = 1 − (π/2)·sin(πx/L), and a transformer `g` hung on a
 //! spring and damper under the midpoint. Units are the paper's: lb, ft, Hz, and g = 32.2 ft/s².
+//! The derivation, entry by entry: docs/model.md §2 (geometry, parameters) and §3 (equations of
+//! motion); the units: §6.
 
 use crate::error::{check_range, InputError};
 use nalgebra::{Matrix3, Vector3};
@@ -205,7 +207,7 @@ impl CarParameters {
         mode_shape(self.truck_ft / self.length_ft)
     }
 
-    /// The matrices M̄, C̄, K̄ and the base-excitation vectors k̄_b, c̄_b of model.md (all divided
+    /// The matrices M̄, C̄, K̄ and the base-excitation vectors k̄_b, c̄_b of docs/model.md §3.5 (all divided
     /// by the car mass M), in rad/s.
     pub fn matrices(&self) -> SystemMatrices {
         let ws = 2.0 * PI * self.fs_hz;
@@ -241,7 +243,7 @@ pub fn mode_shape(x_over_l: f64) -> f64 {
     1.0 - 0.5 * PI * (PI * x_over_l).sin()
 }
 
-/// M̄ q̈ + C̄ q̇ + K̄ q = k̄_b s + c̄_b ṡ, q = (A, B, g): model.md's equations divided by M.
+/// M̄ q̈ + C̄ q̇ + K̄ q = k̄_b s + c̄_b ṡ, q = (A, B, g): docs/model.md §3.5's equations divided by M.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SystemMatrices {
     pub mass: Matrix3<f64>,
@@ -325,7 +327,7 @@ mod tests {
         assert!((p.zeta() - 0.29984).abs() < 1e-5);
         let m = p.matrices();
         assert!((m.mass[(1, 1)] - (PI * PI / 8.0 - 1.0)).abs() < 1e-15);
-        // K̄ and C̄ are symmetric and match model.md's K̄12 entry.
+        // K̄ and C̄ are symmetric and match docs/model.md §3.5's K̄12 entry.
         assert_eq!(m.stiffness, m.stiffness.transpose());
         assert_eq!(m.damping, m.damping.transpose());
         let (ws, wg) = (2.0 * PI, 2.0 * PI * 4.65);

@@ -3,6 +3,8 @@
 //! Q(ω) = [K̄ − ω² M̄ + iω C̄]⁻¹ (k̄_b + iω c̄_b), displacement per unit S₀; the acceleration
 //! transfer function at a point x is |Q_A + φ(x) Q_B| ω² / G, in g per ft of track displacement
 //! (eqs. B3–B5).
+//! Derivation: docs/model.md §4.1 (the complex solution), §4.3 (modes), §5.1 (transfer
+//! functions).
 
 use crate::car::{mode_shape, CarParameters, Location, SystemMatrices, CENTRE_SHAPE};
 

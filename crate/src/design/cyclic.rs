@@ -1,4 +1,5 @@
-//! The paper's cyclic optimisation: one parameter at a time, cycling until they settle.
+//! The paper's cyclic optimisation: one parameter at a time, cycling until they settle
+//! (docs/model.md §11.2).
 
 use crate::car::{CarParameters, Parameter};
 use crate::design::{Bounds, Objective};

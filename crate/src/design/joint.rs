@@ -1,7 +1,7 @@
 //! The joint search beyond the paper's one-at-a-time search: f_g, n_g and n_s minimised
 //! jointly (Nelder–Mead with restarts from several starts: the cyclic optimum, the current
 //! design and a spread of Halton points), and the design space and request checks every design
-//! search shares (docs/model.md §11).
+//! search shares (docs/model.md §11.3).
 
 use crate::car::{CarParameters, Parameter};
 use crate::design::{cyclic_optimise, Bounds, CyclicResult, Objective};

@@ -4,7 +4,8 @@
 //!
 //! Each one-dimensional search scans the bounds (the functions have kinks where the largest peak
 //! switches, near-flat plateaus and several local minima), then refines the best bracket by
-//! Brent's method (golden section with parabolic steps).
+//! Brent's method (golden section with parabolic steps). Derivation: docs/model.md §8 (bands),
+//! §9 (criteria, §9.4 the objective), §11.1 (one parameter at a time).
 
 use crate::analysis::{largest_peaks, rms_acceleration};
 use crate::analysis::{sperling_wz, weighted_rms_m_s2};

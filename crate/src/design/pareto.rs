@@ -1,6 +1,6 @@
 //! The centre-versus-end compromise as a Pareto front: the designs no other design beats at both
 //! the car centre and the car end, by the augmented Chebyshev scalarisation, with the paper's own
-//! choices of n_s beside it (docs/model.md §11).
+//! choices of n_s beside it (docs/model.md §11.4).
 
 use super::joint::{design_space, multi_start, FRONT_X_TOL, NM_EVALS_PER_DIM, NM_STEP};
 use super::joint::{Progress, SPREAD_STARTS};

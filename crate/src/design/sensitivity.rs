@@ -1,5 +1,5 @@
 //! The sensitivity of every criterion to a ±10 % change of each parameter at an optimum (the
-//! question the paper ends on; docs/model.md §11).
+//! question the paper ends on; docs/model.md §11.5).
 
 use crate::car::{CarParameters, Parameter};
 use crate::design::{Bands, Criterion, Objective};

@@ -1,6 +1,6 @@
 //! Track input: a sine of unit amplitude, or random roughness: the power-law displacement
 //! spectral density φ(f) = K f^(−n) of the paper (Figs. 7 and 8, level per unit K), or a track
-//! spectrum run over at a train speed (absolute level, see [`crate::excitation`]).
+//! spectrum run over at a train speed (absolute level, see [`crate::excitation`]). Derivation: docs/model.md §7.
 
 use crate::error::{check_range, InputError, WireError};
 use crate::excitation::{PowerLawSpectrum, TrackInput, TrackSpectrum};

@@ -1,4 +1,5 @@
-//! The paper's random input: the power-law displacement spectral density φ(f) = K f^(−n).
+//! The paper's random input: the power-law displacement spectral density φ(f) = K f^(−n)
+//! (docs/model.md §7.1).
 
 use crate::error::{check_range, InputError};
 use serde::{Deserialize, Serialize};

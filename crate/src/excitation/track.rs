@@ -1,5 +1,6 @@
 //! Track roughness as a spatial spectrum of the vertical profile, and the temporal spectrum it
-//! becomes under a car running at speed V: φ_t(f) = φ_x(f/V) / V (the paper's Figs. 7 and 8).
+//! becomes under a car running at speed V: φ_t(f) = φ_x(f/V) / V (the paper's Figs. 7 and 8;
+//! docs/model.md §7.2 for the speed conversion, §7.3 for the library).
 //!
 //! Convention everywhere in this module: one-sided spectral densities per unit *cyclic* spatial
 //! frequency ν (cycles per unit length), so that the variance of the profile is ∫₀^∞ φ_x(ν) dν.

@@ -1,5 +1,5 @@
 //! The paper's whole study in one call: every published optimum computed beside the paper's
-//! number (Tables I and II, the f_g and n_g optima, the transformer's penalty).
+//! number (Tables I and II, the f_g and n_g optima, the transformer's penalty); what it showed: docs/model.md §12.
 
 use crate::car::{CarParameters, Location, Parameter};
 use crate::design::{Bounds, Criterion, Objective};
