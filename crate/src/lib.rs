@@ -4,7 +4,7 @@
 //!
 //! The modules are layered, each importing only from those before it (checked by
 //! `tools/layers.mjs`): [`units`] and `error` → `numeric` → `car` → `excitation` → [`profile`]
-//! → `analysis` → `design` → `study` → [`figures`] → `web`. The core's types and functions are
+//! → `analysis` → `design` → `study` → [`figures`] → [`state`] → `web`. The core's types and functions are
 //! re-exported here; the profile pipeline, the figures and the bindings keep their namespaces.
 
 mod analysis;
@@ -15,6 +15,7 @@ mod excitation;
 pub mod figures;
 mod numeric;
 pub mod profile;
+pub mod state;
 mod study;
 mod units;
 #[cfg(all(target_arch = "wasm32", any(feature = "page", feature = "extra")))]
@@ -25,6 +26,9 @@ pub use analysis::{
     sperling_from_weighted_ms, sperling_scale, sperling_weighting, sperling_wz, weighted_rms,
     weighted_rms_m_s2, wk_weighting, Peak, Rms, PEAK_F_TOL, RMS_REL_TOL,
 };
+/// The extended car (issue 11): pitch, axle delays, bogies, bending damping, the transformer
+/// anywhere; the paper's car is its exact special case (docs/model.md §14).
+pub use car::extended;
 pub use car::{
     acceleration_gain, den_hartog, mode_shape, Amplitudes, CarParameters, Location, Mode,
     Parameter, Response, SystemMatrices, TunedAbsorber, CENTRE_SHAPE, MAX_DAMPING,
@@ -45,7 +49,7 @@ pub use excitation::{
     FRA_AV_CM2_RAD_PER_M, FRA_K, FRA_OMEGA_C, MAX_BAND_HZ, MAX_MEASURED_POINTS, MAX_RANDOM_SLOPE,
     MAX_SPEED_MPH, SMOOTHING_PER_DECADE,
 };
-pub use numeric::{lin_space, log_space, Minimum1d, FLAT_TOLERANCE};
+pub use numeric::{integrate, lin_space, log_space, Integral, Minimum1d, FLAT_TOLERANCE};
 pub use study::{
     check_points, comfort_speed_sweep, figure_sweep, input_spectra, peak_sweep, reproduce_paper,
     rms_sweep, roughness_curves, seat_curve, speed_sweep, transfer_curves, Case, FigureSettings,

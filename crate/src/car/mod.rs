@@ -2,6 +2,7 @@
 //! steady-state response, and the tuned-absorber view of the transformer.
 
 mod absorber;
+pub mod extended;
 mod model;
 mod response;
 

@@ -59,6 +59,8 @@ pub const MAX_FREQUENCY_HZ: f64 = 1000.0;
 pub const MAX_DAMPING: f64 = 10.0;
 /// Upper limit accepted for a weight, lb.
 pub const MAX_WEIGHT_LB: f64 = 1.0e8;
+/// Highest train speed accepted, mph (about 480 km/h).
+pub const MAX_SPEED_MPH: f64 = 300.0;
 /// Upper limit accepted for the car length, ft.
 pub const MAX_LENGTH_FT: f64 = 1000.0;
 

@@ -6,3 +6,5 @@ pub mod bindings;
 #[cfg(feature = "extra")]
 pub mod extra;
 mod js;
+#[cfg(feature = "page")]
+pub mod state;
