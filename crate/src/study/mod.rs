@@ -1,8 +1,10 @@
 //! The paper's studies: sweeps of one parameter, the figures' data, and the reproduction of
 //! its published optima.
 
+mod figure_data;
 mod reproduce;
 mod sweeps;
 
+pub use figure_data::*;
 pub use reproduce::*;
 pub use sweeps::*;

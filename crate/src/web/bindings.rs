@@ -160,7 +160,14 @@ impl Car {
     }
 }
 
-/// Figure `id` ("3" … "11", "10a", "10b") computed and laid out: title, axes, named series,
+/// The ids of the study's figures, in the page's order ("3" … "14", "10a", "13b"): the
+/// catalogue's [`figures::FigureId::ALL`], so that the page copies no list of its own.
+#[wasm_bindgen]
+pub fn figure_ids() -> Vec<String> {
+    figures::figure_ids().into_iter().map(String::from).collect()
+}
+
+/// Figure `id` (one of [`figure_ids`]) computed and laid out: title, axes, named series,
 /// markers and a text description.
 #[wasm_bindgen]
 pub fn figure(id: &str, params: JsValue, settings: JsValue) -> Result<JsValue, JsValue> {

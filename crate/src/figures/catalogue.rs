@@ -1,0 +1,399 @@
+//! The catalogue of figures: every figure's id, as the page, the share links and the command
+//! line spell it ("3" … "14", "10a", "front"), and one table of what each shows.
+
+use crate::car::Parameter;
+use crate::error::InputError;
+use crate::units::Quantity;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
+
+/// A figure: the paper's Figures 3–11 (10 in two parts), the added 12–14 (13 in two parts),
+/// and the Pareto front of a design search. Serialised as its id string ("10a").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub enum FigureId {
+    #[serde(rename = "3")]
+    Fig3,
+    #[serde(rename = "4")]
+    Fig4,
+    #[serde(rename = "5")]
+    Fig5,
+    #[serde(rename = "6")]
+    Fig6,
+    #[serde(rename = "7")]
+    Fig7,
+    #[serde(rename = "8")]
+    Fig8,
+    #[serde(rename = "9")]
+    Fig9,
+    #[serde(rename = "10a")]
+    Fig10a,
+    #[serde(rename = "10b")]
+    Fig10b,
+    #[serde(rename = "11")]
+    Fig11,
+    #[serde(rename = "12")]
+    Fig12,
+    #[serde(rename = "13a")]
+    Fig13a,
+    #[serde(rename = "13b")]
+    Fig13b,
+    #[serde(rename = "14")]
+    Fig14,
+    /// The centre-versus-end Pareto front: laid out from a design search's result
+    /// ([`crate::figures::front_plot`]), not computed from a car alone.
+    #[serde(rename = "front")]
+    Front,
+}
+
+/// How a figure is laid out (which routine of `layout` draws it up).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// Transfer functions against frequency (Fig. 3).
+    Transfer,
+    /// Every peak and the maximum function against a swept parameter (Figs. 4–6, 9).
+    Peaks,
+    /// Track roughness spectra against spatial frequency (Fig. 7).
+    Roughness,
+    /// Input spectra in time (Fig. 8).
+    InputSpectra,
+    /// rms acceleration against a swept parameter (Figs. 10a, 10b, 11).
+    Rms,
+    /// rms acceleration against train speed (Fig. 12).
+    Speed,
+    /// rms and a_w along the car (Fig. 13a).
+    SeatsAw,
+    /// Sperling's W_z along the car (Fig. 13b).
+    SeatsWz,
+    /// a_w against train speed (Fig. 14).
+    ComfortSpeed,
+    /// A design search's Pareto front.
+    Front,
+}
+
+/// The input a figure is computed for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FigureInput {
+    /// Unit sine track displacement at every frequency.
+    Sine,
+    /// The chosen random input ([`crate::study::FigureSettings::spectrum`]).
+    Random,
+    /// The comfort input: a track at a speed ([`crate::study::FigureSettings::comfort_input`]).
+    Comfort,
+    /// The design objective's input.
+    Objective,
+}
+
+/// The range a figure sweeps one car parameter over.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SweptRange {
+    pub parameter: Parameter,
+    pub from: f64,
+    pub to: f64,
+}
+
+/// A figure's horizontal axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum XAxis {
+    /// The swept parameter.
+    Swept,
+    /// A fixed quantity under a label (its unit symbol appended).
+    Of(&'static str, Quantity),
+    /// The design criterion at the car centre.
+    Criterion,
+}
+
+/// One row of the catalogue.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FigureSpec {
+    pub id: FigureId,
+    pub title: &'static str,
+    pub layout: Layout,
+    pub input: FigureInput,
+    pub sweep: Option<SweptRange>,
+    pub x_axis: XAxis,
+}
+
+const fn swept(parameter: Parameter, from: f64, to: f64) -> Option<SweptRange> {
+    Some(SweptRange {
+        parameter,
+        from,
+        to,
+    })
+}
+
+const FREQUENCY: XAxis = XAxis::Of("frequency", Quantity::Frequency);
+const SPEED: XAxis = XAxis::Of("train speed V", Quantity::Speed);
+const ALONG: XAxis = XAxis::Of("position along the car x", Quantity::Length);
+
+/// Every figure, in [`FigureId`] order: the one table every question about a figure reads.
+pub const FIGURES: [FigureSpec; 15] = {
+    use FigureId as F;
+    use FigureInput as I;
+    use Layout as L;
+    use Parameter as P;
+    [
+        FigureSpec {
+            id: F::Fig3,
+            title: "Fig. 3  Acceleration transfer functions",
+            layout: L::Transfer,
+            input: I::Sine,
+            sweep: None,
+            x_axis: FREQUENCY,
+        },
+        FigureSpec {
+            id: F::Fig4,
+            title: "Fig. 4  Peaks vs transformer frequency (sine input)",
+            layout: L::Peaks,
+            input: I::Sine,
+            sweep: swept(P::Fg, 3.0, 7.0),
+            x_axis: XAxis::Swept,
+        },
+        FigureSpec {
+            id: F::Fig5,
+            title: "Fig. 5  Peaks vs transformer damping (sine input)",
+            layout: L::Peaks,
+            input: I::Sine,
+            sweep: swept(P::Ng, 0.0, 0.5),
+            x_axis: XAxis::Swept,
+        },
+        FigureSpec {
+            id: F::Fig6,
+            title: "Fig. 6  Peaks vs car damping (sine input)",
+            layout: L::Peaks,
+            input: I::Sine,
+            sweep: swept(P::Ns, 0.0, 0.3),
+            x_axis: XAxis::Swept,
+        },
+        FigureSpec {
+            id: F::Fig7,
+            title: "Fig. 7  Track roughness spectra",
+            layout: L::Roughness,
+            input: I::Random,
+            sweep: None,
+            x_axis: XAxis::Of("spatial frequency ν", Quantity::SpatialFrequency),
+        },
+        FigureSpec {
+            id: F::Fig8,
+            title: "Fig. 8  Input spectra in time",
+            layout: L::InputSpectra,
+            input: I::Random,
+            sweep: None,
+            x_axis: FREQUENCY,
+        },
+        FigureSpec {
+            id: F::Fig9,
+            title: "Fig. 9  Peak output spectral density vs car damping (random input)",
+            layout: L::Peaks,
+            input: I::Random,
+            sweep: swept(P::Ns, 0.0, 0.8),
+            x_axis: XAxis::Swept,
+        },
+        FigureSpec {
+            id: F::Fig10a,
+            title: "Fig. 10a  rms acceleration vs transformer frequency",
+            layout: L::Rms,
+            input: I::Random,
+            sweep: swept(P::Fg, 3.0, 7.0),
+            x_axis: XAxis::Swept,
+        },
+        FigureSpec {
+            id: F::Fig10b,
+            title: "Fig. 10b  rms acceleration vs transformer damping",
+            layout: L::Rms,
+            input: I::Random,
+            sweep: swept(P::Ng, 0.0, 0.5),
+            x_axis: XAxis::Swept,
+        },
+        FigureSpec {
+            id: F::Fig11,
+            title: "Fig. 11  rms acceleration vs car damping",
+            layout: L::Rms,
+            input: I::Random,
+            sweep: swept(P::Ns, 0.0, 0.5),
+            x_axis: XAxis::Swept,
+        },
+        FigureSpec {
+            id: F::Fig12,
+            title: "Fig. 12  rms acceleration vs train speed",
+            layout: L::Speed,
+            input: I::Random,
+            sweep: None,
+            x_axis: SPEED,
+        },
+        FigureSpec {
+            id: F::Fig13a,
+            title: "Fig. 13a  rms and ISO 2631 weighted acceleration along the car",
+            layout: L::SeatsAw,
+            input: I::Comfort,
+            sweep: None,
+            x_axis: ALONG,
+        },
+        FigureSpec {
+            id: F::Fig13b,
+            title: "Fig. 13b  Sperling ride index along the car",
+            layout: L::SeatsWz,
+            input: I::Comfort,
+            sweep: None,
+            x_axis: ALONG,
+        },
+        FigureSpec {
+            id: F::Fig14,
+            title: "Fig. 14  Ride comfort a_w vs train speed",
+            layout: L::ComfortSpeed,
+            input: I::Comfort,
+            sweep: None,
+            x_axis: SPEED,
+        },
+        FigureSpec {
+            id: F::Front,
+            title: "Pareto front: car centre vs car end",
+            layout: L::Front,
+            input: I::Objective,
+            sweep: None,
+            x_axis: XAxis::Criterion,
+        },
+    ]
+};
+
+impl FigureId {
+    /// The figures of the study, in the page's order: every figure computed from a car and
+    /// figure settings (all but [`FigureId::Front`]).
+    pub const ALL: [FigureId; 14] = [
+        FigureId::Fig3,
+        FigureId::Fig4,
+        FigureId::Fig5,
+        FigureId::Fig6,
+        FigureId::Fig7,
+        FigureId::Fig8,
+        FigureId::Fig9,
+        FigureId::Fig10a,
+        FigureId::Fig10b,
+        FigureId::Fig11,
+        FigureId::Fig12,
+        FigureId::Fig13a,
+        FigureId::Fig13b,
+        FigureId::Fig14,
+    ];
+
+    /// The id as the page, the links and the command line spell it: "3", "10a", "front".
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            FigureId::Fig3 => "3",
+            FigureId::Fig4 => "4",
+            FigureId::Fig5 => "5",
+            FigureId::Fig6 => "6",
+            FigureId::Fig7 => "7",
+            FigureId::Fig8 => "8",
+            FigureId::Fig9 => "9",
+            FigureId::Fig10a => "10a",
+            FigureId::Fig10b => "10b",
+            FigureId::Fig11 => "11",
+            FigureId::Fig12 => "12",
+            FigureId::Fig13a => "13a",
+            FigureId::Fig13b => "13b",
+            FigureId::Fig14 => "14",
+            FigureId::Front => "front",
+        }
+    }
+
+    /// The figure's row of [`FIGURES`].
+    pub const fn spec(self) -> &'static FigureSpec {
+        &FIGURES[self as usize]
+    }
+
+    /// A figure of the study ([`FigureId::ALL`]) by its id; refused naming the field `figure`
+    /// and the figures there are.
+    pub fn study(id: &str) -> Result<FigureId, InputError> {
+        FigureId::ALL
+            .into_iter()
+            .find(|f| f.as_str() == id)
+            .ok_or_else(|| {
+                InputError::new(
+                    "figure",
+                    format!(
+                        "no figure {id:?}; the figures are {}",
+                        figure_ids().join(", ")
+                    ),
+                )
+            })
+    }
+}
+
+/// The ids of the study's figures, in order (what the page lists).
+pub fn figure_ids() -> Vec<&'static str> {
+    FigureId::ALL.iter().map(|f| f.as_str()).collect()
+}
+
+impl fmt::Display for FigureId {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl FromStr for FigureId {
+    type Err = InputError;
+
+    /// Any figure, the Pareto front ("front") included.
+    fn from_str(id: &str) -> Result<FigureId, InputError> {
+        FIGURES
+            .iter()
+            .map(|s| s.id)
+            .find(|f| f.as_str() == id)
+            .ok_or_else(|| {
+                InputError::new(
+                    "figure",
+                    format!(
+                        "no figure {id:?}; the figures are {}, and front",
+                        figure_ids().join(", ")
+                    ),
+                )
+            })
+    }
+}
+
+/// The title of each figure.
+pub fn figure_title(id: &str) -> Option<&'static str> {
+    id.parse::<FigureId>().ok().map(|f| f.spec().title)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::study::figure_sweep;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn ids_round_trip_through_text_serde_and_the_table() {
+        for (i, spec) in FIGURES.iter().enumerate() {
+            let id = spec.id;
+            assert_eq!(id as usize, i, "{id}: the table is in FigureId order");
+            assert_eq!(id.as_str().parse::<FigureId>().unwrap(), id);
+            let json = serde_json::to_string(&id).unwrap();
+            assert_eq!(json, format!("\"{id}\""));
+            assert_eq!(serde_json::from_str::<FigureId>(&json).unwrap(), id);
+        }
+        assert_eq!(
+            figure_ids().join(" "),
+            "3 4 5 6 7 8 9 10a 10b 11 12 13a 13b 14"
+        );
+        let e = "13".parse::<FigureId>().unwrap_err();
+        assert_eq!(e.field, "figure");
+        assert!(e.message.contains("\"13\"") && e.message.contains("13a, 13b, 14, and front"));
+        let e = FigureId::study("front").unwrap_err();
+        assert!(e
+            .message
+            .ends_with("the figures are 3, 4, 5, 6, 7, 8, 9, 10a, 10b, 11, 12, 13a, 13b, 14"));
+    }
+
+    #[test]
+    fn swept_ranges_are_the_studys() {
+        for id in FigureId::ALL {
+            let ours = id.spec().sweep.map(|r| (r.parameter, r.from, r.to));
+            let study = figure_sweep(id.as_str(), 21).map(|s| (s.parameter, s.from, s.to));
+            assert_eq!(ours, study, "{id}");
+            assert_eq!(ours.is_some(), id.spec().x_axis == XAxis::Swept, "{id}");
+        }
+    }
+}

@@ -1,0 +1,290 @@
+//! The figures against train speed and along the car: rms acceleration against speed
+//! (Fig. 12), rms, a_w and W_z at every seat (Figs. 13a–b), a_w against speed (Fig. 14).
+
+use super::{axis, fmt, location_name, speed_text, x_label, LOCATION_COLOURS, PALETTE};
+use crate::analysis::{comfort_reaction, sperling_scale};
+use crate::car::CarParameters;
+use crate::error::InputError;
+use crate::excitation::RandomInput;
+use crate::figures::catalogue::{FigureSpec, Layout};
+use crate::figures::plot::{fmt_tick, Marker, Plot, Series};
+use crate::study::{
+    comfort_speed_figure, seat_profile, speed_figure, FigureSettings, SeatProfile, SeatQuantity,
+    COMFORT_SPEED_LOCATIONS,
+};
+use crate::units::{Quantity, Units, M_S2_PER_G};
+
+/// Figure 12: rms acceleration against train speed at the three locations, for the chosen
+/// track (or, for the paper's K f^(−n), the spatial K ν^(−n) with the same K and n).
+pub(super) fn speed_plot(
+    spec: &FigureSpec,
+    p: &CarParameters,
+    s: &FigureSettings,
+    units: Units,
+) -> Plot {
+    let data = speed_figure(p, s);
+    let d = &data.sweep;
+    let absolute = s.spectrum.is_absolute();
+    let q = if absolute {
+        Quantity::Rms
+    } else {
+        Quantity::RmsPerRootK
+    };
+    let (kx, ky) = (units.factor(Quantity::Speed), units.factor(q));
+    let x: Vec<f64> = d.speeds_mph.iter().map(|v| v * kx).collect();
+    let current = match &s.spectrum {
+        RandomInput::Track(t) => Some(t.speed_mph),
+        RandomInput::Paper(_) => None,
+    };
+    let series = d
+        .rms_g
+        .iter()
+        .enumerate()
+        .map(|(i, (l, v))| Series {
+            name: location_name(*l),
+            colour: LOCATION_COLOURS[i % 3],
+            width: 2.5,
+            faint: false,
+            x: x.clone(),
+            y: v.iter().map(|v| v.map(|v| v * ky)).collect(),
+        })
+        .collect();
+    let summary: Vec<String> = d
+        .rms_g
+        .iter()
+        .zip(&data.at_input)
+        .map(|((l, _), a)| {
+            format!(
+                "{} {} {}",
+                location_name(*l),
+                fmt(a.rms_g.map(|v| v * ky)),
+                units.symbol(q)
+            )
+        })
+        .collect();
+    let speed_unit = units.symbol(Quantity::Speed);
+    let head = match &s.spectrum {
+        RandomInput::Track(t) => format!(
+            "rms acceleration over {}–{} Hz at the car end, centre and transformer against train speed on {}. At {} {speed_unit}: {}.",
+            s.rms_band.lo_hz, s.rms_band.hi_hz, t.spectrum.label(), fmt_tick(t.speed_mph * kx), summary.join(", ")
+        ),
+        RandomInput::Paper(_) => format!(
+            "rms acceleration over {}–{} Hz per unit K^½ against train speed for the spatial roughness K·ν^−n with the chosen n; choose a track spectrum for absolute values.",
+            s.rms_band.lo_hz, s.rms_band.hi_hz
+        ),
+    };
+    Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label: x_label(spec, None, units),
+        y_label: axis("rms acceleration", units, q),
+        log_axes: false,
+        series,
+        markers: vec![],
+        current_x: current.map(|v| v * kx),
+        description: head,
+        reciprocal_x_label: None,
+    }
+}
+
+/// The comfort figures' input named for a description, with why it was chosen.
+fn comfort_input_text(s: &FigureSettings, units: Units) -> String {
+    let t = s.comfort_input();
+    let what = format!(
+        "{} at {}",
+        t.spectrum.label(),
+        speed_text(t.speed_mph, units)
+    );
+    match s.spectrum {
+        RandomInput::Track(_) => what,
+        RandomInput::Paper(_) => format!(
+            "{what} (comfort needs an absolute roughness level; the chosen input is per unit K)"
+        ),
+    }
+}
+
+/// Figs. 13a (rms and a_w) and 13b (W_z) along the car, the paper's three locations marked
+/// (the transformer's value at its place under the centre).
+pub(super) fn seat_plot(
+    spec: &FigureSpec,
+    p: &CarParameters,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    let kx = units.factor(Quantity::Length);
+    let ka = units.factor(Quantity::Rms);
+    let at = format!(
+        "{} over {}–{} Hz",
+        comfort_input_text(s, units),
+        s.rms_band.lo_hz,
+        s.rms_band.hi_hz
+    );
+    // The paper's three locations: the end, the centre and the transformer under it.
+    let marked = |c: &SeatProfile, to: &dyn Fn(f64) -> f64| {
+        let half = 0.5 * p.length_ft * kx;
+        [
+            ("car end", 0.0),
+            ("car centre", half),
+            ("transformer", half),
+        ]
+        .into_iter()
+        .zip(c.at_locations)
+        .zip(LOCATION_COLOURS)
+        .map(|(((label, x), v), colour)| Marker {
+            label: label.into(),
+            colour,
+            x,
+            y: to(v),
+        })
+        .collect::<Vec<_>>()
+    };
+    let series = |name: &str, colour: [u8; 3], c: &SeatProfile, to: &dyn Fn(f64) -> f64| Series {
+        name: name.into(),
+        colour,
+        width: 2.5,
+        faint: false,
+        x: c.x_ft.iter().map(|v| v * kx).collect(),
+        y: c.value.iter().map(|&v| Some(to(v))).collect(),
+    };
+    let (y_label, series, markers, description) = if spec.layout == Layout::SeatsAw {
+        let rms = seat_profile(p, s, SeatQuantity::RmsG)?;
+        let aw = seat_profile(p, s, SeatQuantity::AwG)?;
+        let display = |g: f64| g * ka;
+        let markers = marked(&aw, &display);
+        let said: Vec<String> = marked(&aw, &|g| g * M_S2_PER_G)
+            .iter()
+            .map(|m| {
+                format!(
+                    "{} {} m/s² ({})",
+                    m.label,
+                    fmt_tick(m.y),
+                    comfort_reaction(m.y)
+                )
+            })
+            .collect();
+        (
+            axis("acceleration", units, Quantity::Rms),
+            vec![
+                series("rms acceleration", PALETTE[0], &rms, &display),
+                series("ISO 2631-1 a_w (W_k)", PALETTE[4], &aw, &display),
+            ],
+            markers,
+            format!(
+                "rms acceleration and the ISO 2631-1 frequency-weighted a_w (W_k; dots: a_w at the paper's three locations) at every seat along the car, {at}. a_w: {}.",
+                said.join(", ")
+            ),
+        )
+    } else {
+        let wz = seat_profile(p, s, SeatQuantity::Wz)?;
+        let same = |v: f64| v;
+        let markers = marked(&wz, &same);
+        let said: Vec<String> = markers
+            .iter()
+            .map(|m| format!("{} {} ({})", m.label, fmt_tick(m.y), sperling_scale(m.y)))
+            .collect();
+        (
+            "Sperling ride index W_z".into(),
+            vec![series("W_z", PALETTE[5], &wz, &same)],
+            markers,
+            format!(
+                "Sperling's ride index W_z (vertical weighting) at every seat along the car, {at}: {}.",
+                said.join(", ")
+            ),
+        )
+    };
+    Ok(Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label: x_label(spec, None, units),
+        y_label,
+        log_axes: false,
+        series,
+        markers,
+        current_x: None,
+        description,
+        reciprocal_x_label: None,
+    })
+}
+
+/// ISO 2631-1 Annex C's first comfort boundaries, m/s², drawn on Fig. 14 when in range.
+const COMFORT_LINES_M_S2: [f64; 3] = [0.315, 0.63, 1.0];
+
+/// Fig. 14: a_w at the car end and centre against train speed on the comfort input's track,
+/// for the current car and, when there is one, the optimised car.
+pub(super) fn comfort_speed_plot(
+    spec: &FigureSpec,
+    p: &CarParameters,
+    s: &FigureSettings,
+    units: Units,
+) -> Plot {
+    let d = comfort_speed_figure(p, s);
+    let input = &d.input;
+    let (kx, ka) = (units.factor(Quantity::Speed), units.factor(Quantity::Rms));
+    let x: Vec<f64> = d.speeds_mph.iter().map(|v| v * kx).collect();
+    let to_display = |v: &Option<f64>| v.map(|v| v / M_S2_PER_G * ka);
+    let looks = [
+        ("current", 2.5, [LOCATION_COLOURS[0], LOCATION_COLOURS[1]]),
+        ("optimised", 2.0, [[120, 30, 10], [10, 40, 120]]),
+    ];
+    let mut series = Vec::new();
+    let mut top = 0.0f64;
+    for (car, (what, width, colours)) in d.cars.iter().zip(looks) {
+        for (i, v) in car.aw_m_s2.iter().enumerate() {
+            let y: Vec<Option<f64>> = v.iter().map(to_display).collect();
+            top = y.iter().flatten().fold(top, |a, b| a.max(*b));
+            series.push(Series {
+                name: format!("{}, {what}", location_name(COMFORT_SPEED_LOCATIONS[i])),
+                colour: colours[i],
+                width,
+                faint: false,
+                x: x.clone(),
+                y,
+            });
+        }
+    }
+    for v in COMFORT_LINES_M_S2 {
+        let y = v / M_S2_PER_G * ka;
+        if y < 1.3 * top {
+            series.push(Series {
+                name: format!("ISO 2631: {} m/s²", fmt_tick(v)),
+                colour: [150, 150, 150],
+                width: 1.0,
+                faint: false,
+                x: vec![x[0], x[x.len() - 1]],
+                y: vec![Some(y), Some(y)],
+            });
+        }
+    }
+    let at_speed = |v: &[Option<f64>]| {
+        let one = |a: Option<f64>| {
+            a.map_or("unbounded".to_string(), |a| {
+                format!("{} m/s² ({})", fmt_tick(a), comfort_reaction(a))
+            })
+        };
+        format!("end {}, centre {}", one(v[0]), one(v[1]))
+    };
+    let mut description = format!(
+        "ISO 2631-1 weighted acceleration a_w at the car end and centre against train speed on {} over {}–{} Hz. At {}: current car {}",
+        input.spectrum.label(),
+        s.rms_band.lo_hz,
+        s.rms_band.hi_hz,
+        speed_text(input.speed_mph, units),
+        at_speed(&d.cars[0].at_input_m_s2)
+    );
+    match d.cars.get(1) {
+        Some(o) => description += &format!("; optimised car {}.", at_speed(&o.at_input_m_s2)),
+        None => description += ". Run the joint optimisation to compare the optimised car.",
+    }
+    Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label: x_label(spec, None, units),
+        y_label: axis("weighted acceleration a_w", units, Quantity::Rms),
+        log_axes: false,
+        series,
+        markers: vec![],
+        current_x: Some(input.speed_mph * kx),
+        description,
+        reciprocal_x_label: None,
+    }
+}

@@ -1,0 +1,309 @@
+//! Each figure's layout: its series, markers, axis labels and description in display units,
+//! from data computed in `crate::study`. Nothing here computes physics: it scales, names and
+//! describes.
+
+mod comfort;
+mod front;
+mod spectra;
+mod sweeps;
+
+pub use front::{criterion_axis, front_plot};
+
+use crate::car::{CarParameters, Location, Parameter};
+use crate::error::InputError;
+use crate::excitation::{Input, RandomInput};
+use crate::figures::catalogue::{FigureId, FigureInput, FigureSpec, Layout, XAxis};
+use crate::figures::plot::{fmt_tick, Marker, Plot, Series};
+use crate::numeric::Minimum1d;
+use crate::study::{figure_transfer_curves, peak_sweep, rms_sweep, FigureSettings, Sweep};
+use crate::units::{Quantity, Units};
+
+/// Line colours of the paper's three locations: end, centre, transformer.
+const LOCATION_COLOURS: [[u8; 3]; 3] = [[200, 60, 30], [30, 90, 200], [40, 140, 60]];
+/// Colours of the spectra families (the standard spectra of Fig. 7 take eight, the chosen one
+/// the last).
+const PALETTE: [[u8; 3]; 10] = [
+    [90, 90, 90],
+    [200, 60, 30],
+    [30, 90, 200],
+    [40, 140, 60],
+    [150, 60, 170],
+    [190, 130, 20],
+    [0, 150, 160],
+    [230, 120, 170],
+    [120, 80, 40],
+    [20, 20, 20],
+];
+
+/// Computes figure `id` ("3" … "14", "10a") for the car `p` and lays it out in `units`.
+pub fn figure_plot(
+    id: &str,
+    p: &CarParameters,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    p.validate()?;
+    s.validate()?;
+    plot_figure(FigureId::study(id)?, p, s, units)
+}
+
+/// Computes figure `id` of the study for the car `p` and lays it out in `units`; refuses the
+/// Pareto front (laid out from a search's result by [`front_plot`]).
+pub fn plot_figure(
+    id: FigureId,
+    p: &CarParameters,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    p.validate()?;
+    s.validate()?;
+    let spec = id.spec();
+    let sweep = || {
+        let r = spec
+            .sweep
+            .expect("a sweep figure has its range in the catalogue");
+        Sweep {
+            parameter: r.parameter,
+            from: r.from,
+            to: r.to,
+            points: s.points,
+            refine_minimum: !s.draft,
+        }
+    };
+    let locs = &Location::PAPER;
+    let plot = match spec.layout {
+        Layout::Transfer => transfer_plot(spec, p, s, units),
+        Layout::Peaks => {
+            let input = match spec.input {
+                FigureInput::Sine => Input::Sine,
+                _ => Input::Random(s.spectrum.clone()),
+            };
+            let d = peak_sweep(p, &input, s.peak_band, &sweep(), locs);
+            sweeps::peak_plot(spec, &d, p, units)
+        }
+        Layout::Rms => {
+            let d = rms_sweep(p, &s.spectrum, s.rms_band, &sweep(), locs);
+            sweeps::rms_plot(spec, &d, p, units)
+        }
+        Layout::Roughness => spectra::roughness_plot(spec, s, units),
+        Layout::InputSpectra => spectra::input_plot(spec, s, units),
+        Layout::Speed => comfort::speed_plot(spec, p, s, units),
+        Layout::SeatsAw | Layout::SeatsWz => comfort::seat_plot(spec, p, s, units)?,
+        Layout::ComfortSpeed => comfort::comfort_speed_plot(spec, p, s, units),
+        Layout::Front => {
+            return Err(InputError::new(
+                "figure",
+                "the Pareto front is laid out from a design search's result, not from a car",
+            ))
+        }
+    };
+    Ok(plot)
+}
+
+/// Every figure of the study for one car, laid out in `units`.
+pub fn all_plots(
+    p: &CarParameters,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Vec<Plot>, InputError> {
+    FigureId::ALL
+        .iter()
+        .map(|&id| plot_figure(id, p, s, units))
+        .collect()
+}
+
+/// Fig. 3: the transfer functions at the end, the centre and the transformer.
+fn transfer_plot(spec: &FigureSpec, p: &CarParameters, s: &FigureSettings, units: Units) -> Plot {
+    let d = figure_transfer_curves(p, s);
+    let k = units.factor(Quantity::TransferFunction);
+    let series = [
+        ("car end", &d.end),
+        ("car centre", &d.centre),
+        ("transformer", &d.transformer),
+    ]
+    .into_iter()
+    .enumerate()
+    .map(|(i, (name, y))| Series {
+        name: name.into(),
+        colour: LOCATION_COLOURS[i],
+        width: 2.0,
+        faint: false,
+        x: d.f_hz.clone(),
+        y: scaled(y, k),
+    })
+    .collect();
+    let description = format!(
+        "Acceleration per unit track displacement against frequency, {}–{} Hz, at the car end, car centre and transformer.",
+        s.peak_band.lo_hz, s.peak_band.hi_hz
+    );
+    Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label: x_label(spec, None, units),
+        y_label: axis(
+            "acceleration / track displacement",
+            units,
+            Quantity::TransferFunction,
+        ),
+        log_axes: false,
+        series,
+        markers: vec![],
+        current_x: None,
+        description,
+        reciprocal_x_label: None,
+    }
+}
+
+/// The horizontal axis's label of a figure (`swept` for a sweep figure).
+fn x_label(spec: &FigureSpec, swept: Option<Parameter>, units: Units) -> String {
+    match (spec.x_axis, swept) {
+        (XAxis::Of(label, q), _) => axis(label, units, q),
+        (XAxis::Swept, Some(p)) => parameter_axis(p, units),
+        (XAxis::Swept | XAxis::Criterion, _) => {
+            unreachable!("figure {}: no label for its x axis", spec.id)
+        }
+    }
+}
+
+fn location_name(l: Location) -> String {
+    match l {
+        Location::End => "car end".into(),
+        Location::Centre => "car centre".into(),
+        Location::Transformer => "transformer".into(),
+        Location::Point(x) => format!("x = {x} ft"),
+    }
+}
+
+fn axis(label: &str, units: Units, q: Quantity) -> String {
+    match units.symbol(q) {
+        "" => label.to_string(),
+        s => format!("{label} ({s})"),
+    }
+}
+
+fn parameter_axis(p: Parameter, units: Units) -> String {
+    match p {
+        Parameter::Fg => axis("transformer frequency f_g", units, Quantity::Frequency),
+        Parameter::Ng => "transformer damping n_g".into(),
+        Parameter::Ns => "car damping n_s".into(),
+        other => other.label().into(),
+    }
+}
+
+fn scaled(v: &[f64], k: f64) -> Vec<Option<f64>> {
+    v.iter().map(|&y| y.is_finite().then_some(y * k)).collect()
+}
+
+fn fmt(v: Option<f64>) -> String {
+    v.map_or("unbounded".into(), |v| format!("{v:.4}"))
+}
+
+/// A location's minimiser: its marker (unless unbounded) and a sentence for the description.
+fn minimiser(
+    l: Location,
+    m: &Minimum1d,
+    k: f64,
+    colour: [u8; 3],
+    key: &str,
+) -> (Option<Marker>, String) {
+    let marker = m.value.map(|v| Marker {
+        label: format!("{} minimum", location_name(l)),
+        colour,
+        x: m.x,
+        y: v * k,
+    });
+    let text = format!(
+        "{}: minimum {} at {key} = {:.4}",
+        location_name(l),
+        fmt(m.value.map(|v| v * k)),
+        m.x
+    );
+    (marker, text)
+}
+
+/// The rms quantity of a random input: absolute, or per unit K^½ for the paper's.
+fn rms_quantity(r: &RandomInput) -> Quantity {
+    if r.is_absolute() {
+        Quantity::Rms
+    } else {
+        Quantity::RmsPerRootK
+    }
+}
+
+/// A speed in mph as shown in `units`: "110 mph" or "177.03 km/h".
+fn speed_text(mph: f64, units: Units) -> String {
+    format!(
+        "{} {}",
+        fmt_tick(mph * units.factor(Quantity::Speed)),
+        units.symbol(Quantity::Speed)
+    )
+}
+
+/// A random input in words: "n = 2.07" or the track and speed.
+fn random_label(r: &RandomInput, units: Units) -> String {
+    match r {
+        RandomInput::Paper(s) => format!("n = {}", s.n),
+        RandomInput::Track(t) => format!(
+            "{} at {}",
+            t.spectrum.label(),
+            speed_text(t.speed_mph, units)
+        ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::excitation::{MeasuredSpectrum, TrackInput, TrackSpectrum};
+    use crate::figures::plot_csv;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn csv_and_units_follow_the_plot() {
+        let s = FigureSettings {
+            points: 21,
+            ..FigureSettings::default()
+        };
+        let us = figure_plot("3", &CarParameters::PAPER, &s, Units::Us).unwrap();
+        let si = figure_plot("3", &CarParameters::PAPER, &s, Units::Si).unwrap();
+        assert!(us.y_label.contains("g per ft") && si.y_label.contains("g per m"));
+        let (a, b) = (us.series[0].y[100].unwrap(), si.series[0].y[100].unwrap());
+        assert!((b * crate::units::M_PER_FT - a).abs() < 1e-12);
+        let csv = plot_csv(&us);
+        assert_eq!(csv.lines().count(), 1 + us.series[0].x.len());
+        assert!(csv.starts_with("\"frequency (Hz)\",\"car end [acceleration"));
+        assert!(figure_plot("13", &CarParameters::PAPER, &s, Units::Us).is_err());
+    }
+
+    #[test]
+    fn csv_writes_one_table_per_x_grid() {
+        // Fig. 7 with a measured spectrum: the library curves on the figure's grid, the
+        // measured band on the measurement's own ν.
+        let m = MeasuredSpectrum {
+            nu_cycles_per_m: vec![0.01, 0.1, 1.0, 10.0],
+            psd_m2_per_cycle_per_m: vec![1e-2, 1e-4, 1e-6, 1e-8],
+            n: 2.0,
+            dof: vec![20.0; 4],
+            k: 1e-6,
+            peaks: vec![],
+        };
+        let s = FigureSettings {
+            points: 21,
+            spectrum: RandomInput::Track(TrackInput {
+                spectrum: TrackSpectrum::Measured(std::sync::Arc::new(m)),
+                speed_mph: 110.0,
+            }),
+            ..FigureSettings::default()
+        };
+        let plot = figure_plot("7", &CarParameters::PAPER, &s, Units::Si).unwrap();
+        let csv = plot_csv(&plot);
+        let tables: Vec<&str> = csv.split("\n\n").collect();
+        assert_eq!(tables.len(), 2, "{csv}");
+        assert_eq!(tables[0].lines().count(), 1 + 21);
+        // The measured values inside the figure's range (1e-3 … 1 cycle/ft, up to 3.3 cycles/m).
+        let band: Vec<&str> = tables[1].lines().collect();
+        assert_eq!(band.len(), 1 + 3, "{}", tables[1]);
+        assert!((band[1].split(',').next().unwrap().parse::<f64>().unwrap() - 0.01).abs() < 1e-12);
+    }
+}

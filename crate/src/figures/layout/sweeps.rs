@@ -1,0 +1,114 @@
+//! The sweep figures: every peak and the maximum function (Figs. 4–6, 9), rms acceleration
+//! (Figs. 10a, 10b, 11), against one car parameter.
+
+use super::{
+    axis, location_name, minimiser, random_label, rms_quantity, x_label, LOCATION_COLOURS,
+};
+use crate::car::CarParameters;
+use crate::excitation::Input;
+use crate::figures::catalogue::FigureSpec;
+use crate::figures::plot::{Plot, Series};
+use crate::study::{PeakSweep, RmsSweep};
+use crate::units::{Quantity, Units};
+
+pub(super) fn peak_plot(spec: &FigureSpec, d: &PeakSweep, p: &CarParameters, units: Units) -> Plot {
+    let (q, what) = match &d.input {
+        Input::Sine => (
+            Quantity::TransferFunction,
+            "peak acceleration / track displacement",
+        ),
+        Input::Random(r) if r.is_absolute() => {
+            (Quantity::OutputPsd, "peak output spectral density")
+        }
+        Input::Random(_) => (Quantity::OutputPsdPerK, "peak output spectral density"),
+    };
+    let k = units.factor(q);
+    let mut series = Vec::new();
+    let mut markers = Vec::new();
+    let mut summary = Vec::new();
+    for (i, l) in d.locations.iter().enumerate() {
+        let colour = LOCATION_COLOURS[i % 3];
+        for c in l.curves.iter().filter(|c| !c.at_band_edge) {
+            series.push(Series {
+                name: format!(
+                    "{} peak near {:.1} Hz",
+                    location_name(l.location),
+                    c.near_hz
+                ),
+                colour,
+                width: 1.0,
+                faint: true,
+                x: d.values.clone(),
+                y: c.value.iter().map(|v| v.map(|v| v * k)).collect(),
+            });
+        }
+        series.push(Series {
+            name: format!("{} maximum function", location_name(l.location)),
+            colour,
+            width: 3.0,
+            faint: false,
+            x: d.values.clone(),
+            y: l.maximum.iter().map(|v| v.map(|v| v * k)).collect(),
+        });
+        let (marker, text) = minimiser(l.location, &l.minimum, k, colour, d.sweep.parameter.key());
+        markers.extend(marker);
+        summary.push(text);
+    }
+    Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label: x_label(spec, Some(d.sweep.parameter), units),
+        y_label: axis(what, units, q),
+        log_axes: false,
+        series,
+        markers,
+        current_x: Some(d.sweep.parameter.get(p)),
+        description: format!(
+            "Every peak of the response (thin) and the maximum function (thick) at the car end, centre and transformer against {}. {}.",
+            d.sweep.parameter.label(),
+            summary.join("; ")
+        ),
+        reciprocal_x_label: None,
+    }
+}
+
+pub(super) fn rms_plot(spec: &FigureSpec, d: &RmsSweep, p: &CarParameters, units: Units) -> Plot {
+    let q = rms_quantity(&d.spectrum);
+    let k = units.factor(q);
+    let mut series = Vec::new();
+    let mut markers = Vec::new();
+    let mut summary = Vec::new();
+    for (i, l) in d.locations.iter().enumerate() {
+        let colour = LOCATION_COLOURS[i % 3];
+        series.push(Series {
+            name: location_name(l.location),
+            colour,
+            width: 2.5,
+            faint: false,
+            x: d.values.clone(),
+            y: l.rms_g.iter().map(|v| v.map(|v| v * k)).collect(),
+        });
+        let (marker, text) = minimiser(l.location, &l.minimum, k, colour, d.sweep.parameter.key());
+        markers.extend(marker);
+        summary.push(text);
+    }
+    Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label: x_label(spec, Some(d.sweep.parameter), units),
+        y_label: axis("rms acceleration", units, q),
+        log_axes: false,
+        series,
+        markers,
+        current_x: Some(d.sweep.parameter.get(p)),
+        description: format!(
+            "rms acceleration over {}–{} Hz for random input {} at the car end, centre and transformer against {}. {}.",
+            d.band.lo_hz,
+            d.band.hi_hz,
+            random_label(&d.spectrum, units),
+            d.sweep.parameter.label(),
+            summary.join("; ")
+        ),
+        reciprocal_x_label: None,
+    }
+}

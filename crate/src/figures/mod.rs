@@ -1,0 +1,25 @@
+//! The paper's Figures 3–11 and the added 12–14: each figure's data turned into a [`Plot`]
+//! (named series, markers, axes with units), and one drawing routine for every plot, generic
+//! over plotters' backends, so that the same code draws on a canvas in the page and to SVG
+//! natively or in wasm. The plot's series are also what the page reads out on hover and
+//! exports as CSV.
+//!
+//! - `catalogue`: the [`FigureId`]s and the one table ([`FIGURES`]) of what each figure shows;
+//! - `plot`: the laid-out [`Plot`] and its parts;
+//! - `layout`: each figure's series, markers, axes and description, from data computed by
+//!   `crate::study` (no physics here: only display units, names and words);
+//! - `draw`: [`draw_plot`] on any plotters backend; `export`: [`plot_svg`] and [`plot_csv`].
+
+mod catalogue;
+mod draw;
+mod export;
+mod layout;
+mod plot;
+
+pub use catalogue::{
+    figure_ids, figure_title, FigureId, FigureInput, FigureSpec, Layout, SweptRange, XAxis, FIGURES,
+};
+pub use draw::draw_plot;
+pub use export::{plot_csv, plot_svg};
+pub use layout::{all_plots, criterion_axis, figure_plot, front_plot, plot_figure};
+pub use plot::{FigureError, Frame, Marker, Plot, Series};
