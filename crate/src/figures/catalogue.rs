@@ -103,6 +103,29 @@ pub enum XAxis {
     Criterion,
 }
 
+/// A figure's vertical axis: its label and quantity for an absolute input (a track at a speed,
+/// and the sine input), and for the paper's random input, per unit K.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum YAxis {
+    Of {
+        absolute: (&'static str, Quantity),
+        per_k: (&'static str, Quantity),
+    },
+    /// The design criterion at the car end.
+    Criterion,
+}
+
+impl YAxis {
+    /// The label and quantity for an absolute input or one per unit K.
+    pub fn of(self, absolute: bool) -> Option<(&'static str, Quantity)> {
+        match self {
+            YAxis::Of { absolute: a, .. } if absolute => Some(a),
+            YAxis::Of { per_k, .. } => Some(per_k),
+            YAxis::Criterion => None,
+        }
+    }
+}
+
 /// One row of the catalogue.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FigureSpec {
@@ -112,6 +135,7 @@ pub struct FigureSpec {
     pub input: FigureInput,
     pub sweep: Option<SweptRange>,
     pub x_axis: XAxis,
+    pub y_axis: YAxis,
 }
 
 const fn swept(parameter: Parameter, from: f64, to: f64) -> Option<SweptRange> {
@@ -125,6 +149,23 @@ const fn swept(parameter: Parameter, from: f64, to: f64) -> Option<SweptRange> {
 const FREQUENCY: XAxis = XAxis::Of("frequency", Quantity::Frequency);
 const SPEED: XAxis = XAxis::Of("train speed V", Quantity::Speed);
 const ALONG: XAxis = XAxis::Of("position along the car x", Quantity::Length);
+
+/// A vertical axis the same for every input.
+const fn y(label: &'static str, q: Quantity) -> YAxis {
+    YAxis::Of {
+        absolute: (label, q),
+        per_k: (label, q),
+    }
+}
+
+const RMS: YAxis = YAxis::Of {
+    absolute: ("rms acceleration", Quantity::Rms),
+    per_k: ("rms acceleration", Quantity::RmsPerRootK),
+};
+const SINE_PEAKS: YAxis = y(
+    "peak acceleration / track displacement",
+    Quantity::TransferFunction,
+);
 
 /// Every figure, in [`FigureId`] order: the one table every question about a figure reads.
 pub const FIGURES: [FigureSpec; 15] = {
@@ -140,6 +181,10 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Sine,
             sweep: None,
             x_axis: FREQUENCY,
+            y_axis: y(
+                "acceleration / track displacement",
+                Quantity::TransferFunction,
+            ),
         },
         FigureSpec {
             id: F::Fig4,
@@ -148,6 +193,7 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Sine,
             sweep: swept(P::Fg, 3.0, 7.0),
             x_axis: XAxis::Swept,
+            y_axis: SINE_PEAKS,
         },
         FigureSpec {
             id: F::Fig5,
@@ -156,6 +202,7 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Sine,
             sweep: swept(P::Ng, 0.0, 0.5),
             x_axis: XAxis::Swept,
+            y_axis: SINE_PEAKS,
         },
         FigureSpec {
             id: F::Fig6,
@@ -164,6 +211,7 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Sine,
             sweep: swept(P::Ns, 0.0, 0.3),
             x_axis: XAxis::Swept,
+            y_axis: SINE_PEAKS,
         },
         FigureSpec {
             id: F::Fig7,
@@ -172,6 +220,10 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Random,
             sweep: None,
             x_axis: XAxis::Of("spatial frequency ν", Quantity::SpatialFrequency),
+            y_axis: YAxis::Of {
+                absolute: ("roughness PSD φ_x", Quantity::RoughnessPsd),
+                per_k: ("roughness PSD, relative", Quantity::RoughnessPsd),
+            },
         },
         FigureSpec {
             id: F::Fig8,
@@ -180,6 +232,10 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Random,
             sweep: None,
             x_axis: FREQUENCY,
+            y_axis: YAxis::Of {
+                absolute: ("displacement PSD φ_t", Quantity::DisplacementPsd),
+                per_k: ("displacement PSD φ, K = 1", Quantity::DisplacementPsd),
+            },
         },
         FigureSpec {
             id: F::Fig9,
@@ -188,6 +244,10 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Random,
             sweep: swept(P::Ns, 0.0, 0.8),
             x_axis: XAxis::Swept,
+            y_axis: YAxis::Of {
+                absolute: ("peak output spectral density", Quantity::OutputPsd),
+                per_k: ("peak output spectral density", Quantity::OutputPsdPerK),
+            },
         },
         FigureSpec {
             id: F::Fig10a,
@@ -196,6 +256,7 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Random,
             sweep: swept(P::Fg, 3.0, 7.0),
             x_axis: XAxis::Swept,
+            y_axis: RMS,
         },
         FigureSpec {
             id: F::Fig10b,
@@ -204,6 +265,7 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Random,
             sweep: swept(P::Ng, 0.0, 0.5),
             x_axis: XAxis::Swept,
+            y_axis: RMS,
         },
         FigureSpec {
             id: F::Fig11,
@@ -212,6 +274,7 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Random,
             sweep: swept(P::Ns, 0.0, 0.5),
             x_axis: XAxis::Swept,
+            y_axis: RMS,
         },
         FigureSpec {
             id: F::Fig12,
@@ -220,6 +283,7 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Random,
             sweep: None,
             x_axis: SPEED,
+            y_axis: RMS,
         },
         FigureSpec {
             id: F::Fig13a,
@@ -228,6 +292,7 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Comfort,
             sweep: None,
             x_axis: ALONG,
+            y_axis: y("acceleration", Quantity::Rms),
         },
         FigureSpec {
             id: F::Fig13b,
@@ -236,6 +301,7 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Comfort,
             sweep: None,
             x_axis: ALONG,
+            y_axis: y("Sperling ride index W_z", Quantity::Ratio),
         },
         FigureSpec {
             id: F::Fig14,
@@ -244,6 +310,7 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Comfort,
             sweep: None,
             x_axis: SPEED,
+            y_axis: y("weighted acceleration a_w", Quantity::Rms),
         },
         FigureSpec {
             id: F::Front,
@@ -252,6 +319,7 @@ pub const FIGURES: [FigureSpec; 15] = {
             input: I::Objective,
             sweep: None,
             x_axis: XAxis::Criterion,
+            y_axis: YAxis::Criterion,
         },
     ]
 };

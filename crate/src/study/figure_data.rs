@@ -9,7 +9,7 @@ use crate::analysis::{
 };
 use crate::car::{CarParameters, Location, Response};
 use crate::error::InputError;
-use crate::excitation::{RandomInput, TrackInput};
+use crate::excitation::{MeasuredSpectrum, RandomInput, TrackInput};
 use crate::numeric::lin_space;
 use crate::study::{
     comfort_speed_sweep, seat_curve, speed_sweep, transfer_curves, FigureSettings, SpeedSweep,
@@ -21,6 +21,15 @@ use crate::units::M_S2_PER_G;
 /// a draft.
 pub fn figure_transfer_curves(p: &CarParameters, s: &FigureSettings) -> TransferCurves {
     transfer_curves(p, s.peak_band, (s.points * 15 / 2).clamp(301, 1501))
+}
+
+/// Fig. 7's fit of a measured spectrum, K·ν^(−n) in m²/(cycle/m), at each of its spatial
+/// frequencies (ν in cycles/m).
+pub fn measured_fit_psd(m: &MeasuredSpectrum) -> Vec<f64> {
+    m.nu_cycles_per_m
+        .iter()
+        .map(|nu| m.k * nu.powf(-m.n))
+        .collect()
 }
 
 /// Fig. 12's data: rms acceleration against train speed at the paper's three locations, and
@@ -152,5 +161,103 @@ pub fn comfort_speed_figure(p: &CarParameters, s: &FigureSettings) -> ComfortSpe
         input,
         speeds_mph: speeds,
         cars,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::{sperling_wz, weighted_rms};
+    use crate::excitation::TrackSpectrum;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    fn fra4_at_110() -> FigureSettings {
+        FigureSettings {
+            spectrum: RandomInput::Track(TrackInput {
+                spectrum: TrackSpectrum::Fra { class: 4 },
+                speed_mph: 110.0,
+            }),
+            ..FigureSettings::default()
+        }
+    }
+
+    fn close(a: f64, b: f64, rel: f64) -> bool {
+        (a - b).abs() <= rel * b.abs()
+    }
+
+    #[test]
+    fn seat_profiles_agree_with_the_direct_integrals_at_the_papers_locations() {
+        // The seat curve is a quadratic in the mode shape fitted through three integrals: at
+        // the paper's locations it must give what integrating there directly gives.
+        let (p, s) = (CarParameters::PAPER, fra4_at_110());
+        let r = Response::new(&p);
+        let input = RandomInput::Track(s.comfort_input());
+        let rms = seat_profile(&p, &s, SeatQuantity::RmsG).unwrap();
+        let aw = seat_profile(&p, &s, SeatQuantity::AwG).unwrap();
+        let wz = seat_profile(&p, &s, SeatQuantity::Wz).unwrap();
+        let direct = rms_acceleration(&r, &input, s.rms_band, &Location::PAPER);
+        let direct_aw = weighted_rms(&r, &input, s.rms_band, &Location::PAPER, wk_weighting);
+        let direct_wz = sperling_wz(&r, &input, s.rms_band, &Location::PAPER);
+        for i in 0..3 {
+            let (a, b) = (rms.at_locations[i], direct[i].rms_g.unwrap());
+            assert!(close(a, b, 1e-6), "rms at {i}: {a} vs {b}");
+            let (a, b) = (aw.at_locations[i], direct_aw[i].rms_g.unwrap());
+            assert!(close(a, b, 1e-6), "a_w at {i}: {a} vs {b}");
+            let (a, b) = (wz.at_locations[i], direct_wz[i].unwrap());
+            assert!(close(a, b, 1e-6), "W_z at {i}: {a} vs {b}");
+        }
+        // An odd number of seats from x = 0 to L, the middle one at the centre.
+        let n = rms.x_ft.len();
+        assert!(n % 2 == 1 && rms.value.len() == n);
+        assert!(close(rms.x_ft[n / 2], 0.5 * p.length_ft, 1e-12));
+        assert_eq!(rms.value[n / 2], rms.at_locations[1]);
+    }
+
+    #[test]
+    fn speed_curves_pass_through_the_value_at_the_inputs_speed() {
+        // 110 mph is on both speed grids at the default 201 points (20 + 33·180/66 and
+        // 20 + 12·7.5): the sweep over speeds and the direct value at the input agree there.
+        let (p, s) = (CarParameters::PAPER, fra4_at_110());
+        let d = speed_figure(&p, &s);
+        let i = d
+            .sweep
+            .speeds_mph
+            .iter()
+            .position(|&v| close(v, 110.0, 1e-12));
+        let i = i.expect("110 mph on Fig. 12's grid");
+        for ((_, v), a) in d.sweep.rms_g.iter().zip(&d.at_input) {
+            assert!(close(v[i].unwrap(), a.rms_g.unwrap(), 1e-9));
+        }
+        let mut opt = p;
+        opt.ns = 0.2;
+        let c = comfort_speed_figure(
+            &p,
+            &FigureSettings {
+                optimum: Some(opt),
+                ..s
+            },
+        );
+        assert_eq!(c.cars.len(), 2);
+        let i = c.speeds_mph.iter().position(|&v| close(v, 110.0, 1e-12));
+        let i = i.expect("110 mph on Fig. 14's grid");
+        for car in &c.cars {
+            for (v, a) in car.aw_m_s2.iter().zip(&car.at_input_m_s2) {
+                assert!(close(v[i].unwrap(), a.unwrap(), 1e-9));
+            }
+        }
+        assert_ne!(c.cars[0].at_input_m_s2, c.cars[1].at_input_m_s2);
+    }
+
+    #[test]
+    fn an_undamped_car_has_no_seat_values() {
+        let p = CarParameters {
+            ns: 0.0,
+            ng: 0.0,
+            ..CarParameters::PAPER
+        };
+        let e = seat_profile(&p, &fra4_at_110(), SeatQuantity::AwG).unwrap_err();
+        assert_eq!(e.field, "figure");
+        assert!(e.message.contains("unbounded"), "{}", e.message);
     }
 }

@@ -1,7 +1,7 @@
 //! The figures against train speed and along the car: rms acceleration against speed
 //! (Fig. 12), rms, a_w and W_z at every seat (Figs. 13a–b), a_w against speed (Fig. 14).
 
-use super::{axis, fmt, location_name, speed_text, x_label, LOCATION_COLOURS, PALETTE};
+use super::{fmt, location_name, speed_text, x_label, y_axis, LOCATION_COLOURS, PALETTE};
 use crate::analysis::{comfort_reaction, sperling_scale};
 use crate::car::CarParameters;
 use crate::error::InputError;
@@ -24,12 +24,7 @@ pub(super) fn speed_plot(
 ) -> Plot {
     let data = speed_figure(p, s);
     let d = &data.sweep;
-    let absolute = s.spectrum.is_absolute();
-    let q = if absolute {
-        Quantity::Rms
-    } else {
-        Quantity::RmsPerRootK
-    };
+    let (y_label, q) = y_axis(spec, s.spectrum.is_absolute(), units);
     let (kx, ky) = (units.factor(Quantity::Speed), units.factor(q));
     let x: Vec<f64> = d.speeds_mph.iter().map(|v| v * kx).collect();
     let current = match &s.spectrum {
@@ -77,7 +72,7 @@ pub(super) fn speed_plot(
         id: spec.id,
         title: spec.title.into(),
         x_label: x_label(spec, None, units),
-        y_label: axis("rms acceleration", units, q),
+        y_label,
         log_axes: false,
         series,
         markers: vec![],
@@ -163,7 +158,7 @@ pub(super) fn seat_plot(
             })
             .collect();
         (
-            axis("acceleration", units, Quantity::Rms),
+            y_axis(spec, true, units).0,
             vec![
                 series("rms acceleration", PALETTE[0], &rms, &display),
                 series("ISO 2631-1 a_w (W_k)", PALETTE[4], &aw, &display),
@@ -183,7 +178,7 @@ pub(super) fn seat_plot(
             .map(|m| format!("{} {} ({})", m.label, fmt_tick(m.y), sperling_scale(m.y)))
             .collect();
         (
-            "Sperling ride index W_z".into(),
+            y_axis(spec, true, units).0,
             vec![series("W_z", PALETTE[5], &wz, &same)],
             markers,
             format!(
@@ -279,7 +274,7 @@ pub(super) fn comfort_speed_plot(
         id: spec.id,
         title: spec.title.into(),
         x_label: x_label(spec, None, units),
-        y_label: axis("weighted acceleration a_w", units, Quantity::Rms),
+        y_label: y_axis(spec, true, units).0,
         log_axes: false,
         series,
         markers: vec![],

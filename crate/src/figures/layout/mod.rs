@@ -140,11 +140,7 @@ fn transfer_plot(spec: &FigureSpec, p: &CarParameters, s: &FigureSettings, units
         id: spec.id,
         title: spec.title.into(),
         x_label: x_label(spec, None, units),
-        y_label: axis(
-            "acceleration / track displacement",
-            units,
-            Quantity::TransferFunction,
-        ),
+        y_label: y_axis(spec, true, units).0,
         log_axes: false,
         series,
         markers: vec![],
@@ -163,6 +159,16 @@ fn x_label(spec: &FigureSpec, swept: Option<Parameter>, units: Units) -> String 
             unreachable!("figure {}: no label for its x axis", spec.id)
         }
     }
+}
+
+/// The vertical axis's label of a figure and its quantity, for an absolute input or one per
+/// unit K.
+fn y_axis(spec: &FigureSpec, absolute: bool, units: Units) -> (String, Quantity) {
+    let (label, q) = spec
+        .y_axis
+        .of(absolute)
+        .unwrap_or_else(|| unreachable!("figure {}: no label for its y axis", spec.id));
+    (axis(label, units, q), q)
 }
 
 fn location_name(l: Location) -> String {
@@ -221,15 +227,6 @@ fn minimiser(
     (marker, text)
 }
 
-/// The rms quantity of a random input: absolute, or per unit K^½ for the paper's.
-fn rms_quantity(r: &RandomInput) -> Quantity {
-    if r.is_absolute() {
-        Quantity::Rms
-    } else {
-        Quantity::RmsPerRootK
-    }
-}
-
 /// A speed in mph as shown in `units`: "110 mph" or "177.03 km/h".
 fn speed_text(mph: f64, units: Units) -> String {
     format!(
@@ -274,6 +271,33 @@ mod tests {
         assert_eq!(csv.lines().count(), 1 + us.series[0].x.len());
         assert!(csv.starts_with("\"frequency (Hz)\",\"car end [acceleration"));
         assert!(figure_plot("13", &CarParameters::PAPER, &s, Units::Us).is_err());
+    }
+
+    #[test]
+    fn every_figure_is_laid_out_under_its_catalogue_row() {
+        let s = FigureSettings {
+            points: 21,
+            draft: true,
+            ..FigureSettings::default()
+        };
+        let plots = all_plots(&CarParameters::PAPER, &s, Units::Si).unwrap();
+        assert_eq!(plots.len(), FigureId::ALL.len());
+        for (plot, id) in plots.iter().zip(FigureId::ALL) {
+            assert_eq!(plot.id, id);
+            assert_eq!(plot.title, id.spec().title);
+            assert_eq!(
+                plot.current_x.is_some(),
+                id.spec().sweep.is_some() || matches!(id, FigureId::Fig14),
+                "{id}"
+            );
+        }
+        let e = plot_figure(FigureId::Front, &CarParameters::PAPER, &s, Units::Us).unwrap_err();
+        assert!(
+            e.field == "figure" && e.message.contains("design search"),
+            "{e:?}"
+        );
+        let e = figure_plot("front", &CarParameters::PAPER, &s, Units::Us).unwrap_err();
+        assert!(e.message.starts_with("no figure \"front\""), "{e:?}");
     }
 
     #[test]

@@ -1,11 +1,13 @@
 //! The spectra figures: track roughness against spatial frequency (Fig. 7, with a measured
 //! spectrum's band, fit and peaks) and the input spectra in time (Fig. 8).
 
-use super::{axis, scaled, speed_text, x_label, PALETTE};
+use super::{scaled, speed_text, x_label, y_axis, PALETTE};
 use crate::excitation::{MeasuredSpectrum, RandomInput, TrackInput, TrackSpectrum};
 use crate::figures::catalogue::FigureSpec;
 use crate::figures::plot::{Marker, Plot, Series};
-use crate::study::{input_spectra, roughness_curves, FigureSettings, PAPER_SPEEDS_MPH};
+use crate::study::{
+    input_spectra, measured_fit_psd, roughness_curves, FigureSettings, PAPER_SPEEDS_MPH,
+};
 use crate::units::{Quantity, Units, M_PER_FT};
 
 /// Fig. 7: the roughness spectra of the library (or the paper's slopes) and the chosen one.
@@ -34,18 +36,13 @@ pub(super) fn roughness_plot(spec: &FigureSpec, s: &FigureSettings, units: Units
         );
     }
     let wl = units.symbol(Quantity::Length);
-    let (y_label, description) = match &s.spectrum {
-        RandomInput::Paper(_) => (
-            axis("roughness PSD, relative", units, Quantity::RoughnessPsd),
-            "Roughness spectral density against spatial frequency for slopes n from 2.0 to 4.1 (the range of measured surfaces) and the paper's two inputs, 2.07 and 2.64, all through one point.".to_string(),
-        ),
-        RandomInput::Track(t) => (
-            axis("roughness PSD φ_x", units, Quantity::RoughnessPsd),
-            format!(
+    let (y_label, _) = y_axis(spec, s.spectrum.is_absolute(), units);
+    let description = match &s.spectrum {
+        RandomInput::Paper(_) =>             "Roughness spectral density against spatial frequency for slopes n from 2.0 to 4.1 (the range of measured surfaces) and the paper's two inputs, 2.07 and 2.64, all through one point.".to_string(),
+        RandomInput::Track(t) => format!(
                 "Vertical track roughness spectral density (one-sided) against spatial frequency: the US FRA classes 1–6 and the ERRI B176 low and high levels at their published levels, and the chosen {} in bold.{description_extra}",
                 t.spectrum.label()
             ),
-        ),
     };
     Plot {
         id: spec.id,
@@ -66,20 +63,21 @@ pub(super) fn input_plot(spec: &FigureSpec, s: &FigureSettings, units: Units) ->
     let d = input_spectra(&s.spectrum, s.peak_band, s.points, |v| speed_text(v, units));
     let k = units.factor(Quantity::DisplacementPsd);
     let series = spectrum_series(&d.curves, Some(d.chosen), &d.f_hz, k);
-    let (what, description) = match &s.spectrum {
-        RandomInput::Paper(_) => ("displacement PSD φ, K = 1", "Random inputs φ(f) = K f^−n against frequency: the paper's high estimate n = 2.07 and middle estimate n = 2.64, and the chosen slope when it differs.".to_string()),
-        RandomInput::Track(t) => ("displacement PSD φ_t", format!(
+    let (y_label, _) = y_axis(spec, s.spectrum.is_absolute(), units);
+    let description = match &s.spectrum {
+        RandomInput::Paper(_) => "Random inputs φ(f) = K f^−n against frequency: the paper's high estimate n = 2.07 and middle estimate n = 2.64, and the chosen slope when it differs.".to_string(),
+        RandomInput::Track(t) => format!(
             "The chosen track as the wheels feel it in time, φ_t(f) = φ_x(f/V)/V, at {}, and at the paper's {} and {} for comparison: a faster train moves the roughness to higher frequencies and raises its level.",
             speed_text(t.speed_mph, units),
             speed_text(PAPER_SPEEDS_MPH[0], units),
             speed_text(PAPER_SPEEDS_MPH[1], units)
-        )),
+        ),
     };
     Plot {
         id: spec.id,
         title: spec.title.into(),
         x_label: x_label(spec, None, units),
-        y_label: axis(what, units, Quantity::DisplacementPsd),
+        y_label,
         log_axes: true,
         series,
         markers: vec![],
@@ -129,16 +127,14 @@ pub(super) fn measured_overlay(
         });
     }
     if m.k > 0.0 {
+        let fit = measured_fit_psd(m);
         series.push(Series {
             name: format!("fit K·ν^−n, n = {:.2}", m.n),
             colour: [0, 0, 0],
             width: 1.0,
             faint: true,
             x: x.clone(),
-            y: keep
-                .iter()
-                .map(|&i| Some(m.k * m.nu_cycles_per_m[i].powf(-m.n) * ky))
-                .collect(),
+            y: keep.iter().map(|&i| Some(fit[i] * ky)).collect(),
         });
     }
     let wl = units.symbol(Quantity::Length);

@@ -1,27 +1,20 @@
 //! The sweep figures: every peak and the maximum function (Figs. 4–6, 9), rms acceleration
 //! (Figs. 10a, 10b, 11), against one car parameter.
 
-use super::{
-    axis, location_name, minimiser, random_label, rms_quantity, x_label, LOCATION_COLOURS,
-};
+use super::{location_name, minimiser, random_label, x_label, y_axis, LOCATION_COLOURS};
 use crate::car::CarParameters;
 use crate::excitation::Input;
 use crate::figures::catalogue::FigureSpec;
 use crate::figures::plot::{Plot, Series};
 use crate::study::{PeakSweep, RmsSweep};
-use crate::units::{Quantity, Units};
+use crate::units::Units;
 
 pub(super) fn peak_plot(spec: &FigureSpec, d: &PeakSweep, p: &CarParameters, units: Units) -> Plot {
-    let (q, what) = match &d.input {
-        Input::Sine => (
-            Quantity::TransferFunction,
-            "peak acceleration / track displacement",
-        ),
-        Input::Random(r) if r.is_absolute() => {
-            (Quantity::OutputPsd, "peak output spectral density")
-        }
-        Input::Random(_) => (Quantity::OutputPsdPerK, "peak output spectral density"),
+    let absolute = match &d.input {
+        Input::Sine => true,
+        Input::Random(r) => r.is_absolute(),
     };
+    let (y_label, q) = y_axis(spec, absolute, units);
     let k = units.factor(q);
     let mut series = Vec::new();
     let mut markers = Vec::new();
@@ -58,7 +51,7 @@ pub(super) fn peak_plot(spec: &FigureSpec, d: &PeakSweep, p: &CarParameters, uni
         id: spec.id,
         title: spec.title.into(),
         x_label: x_label(spec, Some(d.sweep.parameter), units),
-        y_label: axis(what, units, q),
+        y_label,
         log_axes: false,
         series,
         markers,
@@ -73,7 +66,7 @@ pub(super) fn peak_plot(spec: &FigureSpec, d: &PeakSweep, p: &CarParameters, uni
 }
 
 pub(super) fn rms_plot(spec: &FigureSpec, d: &RmsSweep, p: &CarParameters, units: Units) -> Plot {
-    let q = rms_quantity(&d.spectrum);
+    let (y_label, q) = y_axis(spec, d.spectrum.is_absolute(), units);
     let k = units.factor(q);
     let mut series = Vec::new();
     let mut markers = Vec::new();
@@ -96,7 +89,7 @@ pub(super) fn rms_plot(spec: &FigureSpec, d: &RmsSweep, p: &CarParameters, units
         id: spec.id,
         title: spec.title.into(),
         x_label: x_label(spec, Some(d.sweep.parameter), units),
-        y_label: axis("rms acceleration", units, q),
+        y_label,
         log_axes: false,
         series,
         markers,
