@@ -45,14 +45,16 @@ pub use excitation::{
     FRA_AV_CM2_RAD_PER_M, FRA_K, FRA_OMEGA_C, MAX_BAND_HZ, MAX_MEASURED_POINTS, MAX_RANDOM_SLOPE,
     MAX_SPEED_MPH, SMOOTHING_PER_DECADE,
 };
+/// The sweep ranges of the paper's figures, from the figure catalogue.
+pub use figures::figure_sweep;
 pub use numeric::{lin_space, log_space, Minimum1d, FLAT_TOLERANCE};
 pub use study::{
-    check_points, comfort_speed_sweep, figure_sweep, input_spectra, peak_sweep, reproduce_paper,
-    rms_sweep, roughness_curves, seat_curve, speed_sweep, transfer_curves, Case, FigureSettings,
-    InputSpectra, LocationPeaks, LocationRms, PeakCurve, PeakSweep, Reproduction, RmsSweep,
-    RoughnessCurves, SeatCurve, SpeedSweep, Sweep, TransferCurves, ABOVE_BOUNCE, COMFORT_FALLBACK,
-    FIGURE7_NU_REF, FIGURE7_PSD_REF, FIGURE7_SLOPES, MAX_POINTS, MAX_SWEEP_POINTS,
-    PAPER_SPEEDS_MPH, SPEED_RANGE_MPH,
+    check_points, comfort_speed_sweep, input_spectra, peak_sweep, reproduce_paper, rms_sweep,
+    roughness_curves, seat_curve, speed_sweep, transfer_curves, Case, FigureSettings, InputSpectra,
+    LocationPeaks, LocationRms, PeakCurve, PeakSweep, Reproduction, RmsSweep, RoughnessCurves,
+    SeatCurve, SpeedSweep, Sweep, TransferCurves, ABOVE_BOUNCE, COMFORT_FALLBACK, FIGURE7_NU_REF,
+    FIGURE7_PSD_REF, FIGURE7_SLOPES, MAX_POINTS, MAX_SWEEP_POINTS, PAPER_SPEEDS_MPH,
+    SPEED_RANGE_MPH,
 };
 pub use units::{
     Quantity, Units, FT_S_PER_MPH, GRAVITY_FT_S2, KG_PER_LB, KMH_PER_MPH, M_PER_FT, M_S2_PER_G,

@@ -3,6 +3,7 @@
 
 use crate::car::Parameter;
 use crate::error::InputError;
+use crate::study::Sweep;
 use crate::units::Quantity;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -420,6 +421,26 @@ impl FromStr for FigureId {
     }
 }
 
+impl FigureSpec {
+    /// The figure's sweep at `points` values, minimisers refined; `None` unless it sweeps a
+    /// parameter.
+    pub fn sweep_at(&self, points: usize) -> Option<Sweep> {
+        self.sweep.map(|r| Sweep {
+            parameter: r.parameter,
+            from: r.from,
+            to: r.to,
+            points,
+            refine_minimum: true,
+        })
+    }
+}
+
+/// The sweep ranges of the paper's figures: figure `figure`'s sweep at `points` values, `None`
+/// for a figure that sweeps no parameter (or no figure).
+pub fn figure_sweep(figure: &str, points: usize) -> Option<Sweep> {
+    figure.parse::<FigureId>().ok()?.spec().sweep_at(points)
+}
+
 /// The title of each figure.
 pub fn figure_title(id: &str) -> Option<&'static str> {
     id.parse::<FigureId>().ok().map(|f| f.spec().title)
@@ -428,7 +449,6 @@ pub fn figure_title(id: &str) -> Option<&'static str> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::study::figure_sweep;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
 
@@ -456,12 +476,28 @@ mod tests {
     }
 
     #[test]
-    fn swept_ranges_are_the_studys() {
-        for id in FigureId::ALL {
-            let ours = id.spec().sweep.map(|r| (r.parameter, r.from, r.to));
-            let study = figure_sweep(id.as_str(), 21).map(|s| (s.parameter, s.from, s.to));
-            assert_eq!(ours, study, "{id}");
-            assert_eq!(ours.is_some(), id.spec().x_axis == XAxis::Swept, "{id}");
+    fn swept_ranges_are_the_papers() {
+        // Mixson & Steiner's abscissas: f_g 3–7 Hz (Figs. 4, 10a), n_g 0–0.5 (Figs. 5, 10b),
+        // n_s 0–0.3 (Fig. 6), 0–0.8 (Fig. 9), 0–0.5 (Fig. 11).
+        let range = |id: &str| figure_sweep(id, 21).map(|s| (s.parameter, s.from, s.to, s.points));
+        assert_eq!(range("4"), Some((Parameter::Fg, 3.0, 7.0, 21)));
+        assert_eq!(range("10a"), range("4"));
+        assert_eq!(range("5"), Some((Parameter::Ng, 0.0, 0.5, 21)));
+        assert_eq!(range("10b"), range("5"));
+        assert_eq!(range("6"), Some((Parameter::Ns, 0.0, 0.3, 21)));
+        assert_eq!(range("9"), Some((Parameter::Ns, 0.0, 0.8, 21)));
+        assert_eq!(range("11"), Some((Parameter::Ns, 0.0, 0.5, 21)));
+        for id in ["3", "7", "8", "12", "13a", "13b", "14", "front", "13", ""] {
+            assert_eq!(range(id), None, "{id}");
+        }
+        for spec in FIGURES {
+            assert_eq!(
+                spec.sweep.is_some(),
+                spec.x_axis == XAxis::Swept,
+                "{}",
+                spec.id
+            );
+            assert!(spec.sweep_at(5).is_none_or(|s| s.refine_minimum));
         }
     }
 }

@@ -17,8 +17,8 @@ mod layout;
 mod plot;
 
 pub use catalogue::{
-    figure_ids, figure_title, FigureId, FigureInput, FigureSpec, Layout, SweptRange, XAxis, YAxis,
-    FIGURES,
+    figure_ids, figure_sweep, figure_title, FigureId, FigureInput, FigureSpec, Layout, SweptRange,
+    XAxis, YAxis, FIGURES,
 };
 pub use draw::draw_plot;
 pub use export::{plot_csv, plot_svg};

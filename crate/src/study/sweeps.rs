@@ -693,22 +693,3 @@ pub const COMFORT_FALLBACK: TrackInput = TrackInput {
     spectrum: TrackSpectrum::Fra { class: 4 },
     speed_mph: 110.0,
 };
-
-/// The sweep ranges of the paper's figures.
-pub fn figure_sweep(figure: &str, points: usize) -> Option<Sweep> {
-    let (parameter, from, to) = match figure {
-        "4" | "10a" => (Parameter::Fg, 3.0, 7.0),
-        "5" | "10b" => (Parameter::Ng, 0.0, 0.5),
-        "6" => (Parameter::Ns, 0.0, 0.3),
-        "9" => (Parameter::Ns, 0.0, 0.8),
-        "11" => (Parameter::Ns, 0.0, 0.5),
-        _ => return None,
-    };
-    Some(Sweep {
-        parameter,
-        from,
-        to,
-        points,
-        refine_minimum: true,
-    })
-}

@@ -164,7 +164,10 @@ impl Car {
 /// catalogue's [`figures::FigureId::ALL`], so that the page copies no list of its own.
 #[wasm_bindgen]
 pub fn figure_ids() -> Vec<String> {
-    figures::figure_ids().into_iter().map(String::from).collect()
+    figures::figure_ids()
+        .into_iter()
+        .map(String::from)
+        .collect()
 }
 
 /// Figure `id` (one of [`figure_ids`]) computed and laid out: title, axes, named series,

@@ -58,17 +58,11 @@ pub fn plot_figure(
     p.validate()?;
     s.validate()?;
     let spec = id.spec();
-    let sweep = || {
-        let r = spec
-            .sweep
-            .expect("a sweep figure has its range in the catalogue");
-        Sweep {
-            parameter: r.parameter,
-            from: r.from,
-            to: r.to,
-            points: s.points,
-            refine_minimum: !s.draft,
-        }
+    let sweep = || Sweep {
+        refine_minimum: !s.draft,
+        ..spec
+            .sweep_at(s.points)
+            .expect("a sweep figure has its range in the catalogue")
     };
     let locs = &Location::PAPER;
     let plot = match spec.layout {
