@@ -66,3 +66,39 @@ pub(crate) fn fmt_tick(v: f64) -> String {
         .trim_end_matches(".0")
         .to_string()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn a_plot_keeps_its_id_string_through_json() {
+        // The worker sends the Pareto front's plot to the page as JSON, and the page sends it
+        // back to be drawn: the id stays the string the page matches ("front", "10a").
+        let json = r#"{"id":"front","title":"t","x_label":"x","y_label":"y","log_axes":false,
+            "series":[{"name":"s","colour":[1,2,3],"width":1.0,"faint":false,"x":[0.0,1.0],
+            "y":[null,2.0]}],"markers":[],"current_x":null,"description":"d",
+            "reciprocal_x_label":null}"#;
+        let plot: Plot = serde_json::from_str(json).unwrap();
+        assert_eq!(plot.id, FigureId::Front);
+        assert_eq!(plot.series[0].y, vec![None, Some(2.0)]);
+        let back = serde_json::to_string(&Plot {
+            id: FigureId::Fig10a,
+            ..plot
+        })
+        .unwrap();
+        assert!(back.starts_with(r#"{"id":"10a","title":"t""#), "{back}");
+        let bad = json.replace("\"front\"", "\"13\"");
+        assert!(serde_json::from_str::<Plot>(&bad).is_err());
+    }
+
+    #[test]
+    fn ticks_round_to_a_thousandth_without_a_trailing_zero() {
+        assert_eq!(fmt_tick(110.0), "110");
+        assert_eq!(fmt_tick(177.02784), "177.028");
+        assert_eq!(fmt_tick(0.0004), "0");
+        assert_eq!(fmt_tick(2.5), "2.5");
+    }
+}
