@@ -60,6 +60,34 @@ mod tests {
     use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
+    fn csv_has_a_row_per_x_value_for_every_figure() {
+        let s = FigureSettings {
+            points: 21,
+            ..FigureSettings::default()
+        };
+        for plot in all_plots(&CarParameters::PAPER, &s, Units::Si).unwrap() {
+            let csv = plot_csv(&plot);
+            let first = &plot.series[0];
+            let shared = plot.series.iter().take_while(|s| s.x == first.x).count();
+            let table = csv.split("\n\n").next().unwrap();
+            assert_eq!(table.lines().count(), 1 + first.x.len(), "{}", plot.id);
+            let header = table.lines().next().unwrap();
+            assert_eq!(
+                header.matches("\",\"").count(),
+                shared,
+                "{}: {header}",
+                plot.id
+            );
+        }
+    }
+
+    // Under wasm, plotters measures text with the page's canvas (extra.rs refuses an SVG
+    // without a document): the browser test of the SVG export covers it there.
+    #[test]
+    #[cfg_attr(
+        target_arch = "wasm32",
+        ignore = "plotters measures text with a canvas: no document under node"
+    )]
     fn svg_draws_every_figure() {
         let s = FigureSettings {
             points: 21,
