@@ -305,7 +305,7 @@ fn range(key: &str) -> Option<Range> {
 /// The page's schema.
 pub fn schema() -> Schema {
     let d = PageState::default();
-    let figures: Vec<&'static str> = crate::figures::FIGURE_IDS.to_vec();
+    let figures: Vec<&'static str> = crate::figures::figure_ids();
     let mut views = figures.clone();
     views.extend([FRONT, REPRODUCE]);
     let keys = LINK_KEYS
