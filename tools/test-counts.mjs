@@ -8,10 +8,18 @@
 // that are native only by design (NATIVE_ONLY, each with its reason) are not counted natively.
 import { readFileSync } from 'node:fs';
 
-const EXEMPT = new Set(['bin', 'cli']);
+// Native only: the CLI's binaries (bin, tests/cli.rs) and the profile reader's property tests
+// (proptest seeds itself from the OS's random source, which wasm32-unknown-unknown lacks).
+const EXEMPT = new Set(['bin', 'cli', 'proptest_profile']);
 // Tests that are native only by design, each with its reason: not counted on the native side.
+const PROPTEST = 'proptest: needs the OS random source, absent on wasm32-unknown-unknown';
 const NATIVE_ONLY = new Map([
-  ['profile', new Map([['a_file_over_the_size_limit_is_refused_before_parsing', 'allocates 256 MiB + 1 byte']])],
+  ['lib', new Map([['figures::export::tests::svg_draws_every_figure', 'plotters measures SVG text with a canvas: no document under node (the browser tests export SVG)']])],
+  ['state', new Map([
+    ['properties::any_text_decodes_without_panic', PROPTEST],
+    ['properties::hostile_pairs_are_named', PROPTEST],
+    ['properties::valid_states_round_trip', PROPTEST],
+  ])],
 ]);
 
 // Maps binary name → tests passed, from cargo's "Running <source> (<path>)" header and the
