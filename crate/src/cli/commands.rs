@@ -19,7 +19,6 @@ use railcar::profile::{
 use railcar::reproduce_paper;
 use railcar::Response;
 use railcar::Units;
-use railcar::M_PER_FT;
 use railcar::{check_points, transfer_curves, FigureSettings};
 use railcar::{comfort_reaction, sperling_scale, sperling_wz, weighted_rms_m_s2};
 use railcar::{cyclic_optimise, Bands, Bounds, Objective};
@@ -28,6 +27,7 @@ use railcar::{peaks, rms_acceleration, Peak};
 use railcar::{Band, Input, PowerLawSpectrum, RandomInput};
 use railcar::{CarParameters, Location};
 use railcar::{MeasuredSpectrum, TrackInput, TrackSpectrum};
+use railcar::{M_PER_FT, M_PER_IN};
 use serde_json::json;
 use std::path::Path;
 use std::sync::Arc;
@@ -459,7 +459,7 @@ fn generate_profile(
     let mut out = String::with_capacity(24 * y.len());
     out += "distance_ft,elevation_in\n";
     for (i, v) in y.iter().enumerate() {
-        out += &format!("{:.6},{:.6}\n", i as f64 * spacing_ft, v / 0.0254);
+        out += &format!("{:.6},{:.6}\n", i as f64 * spacing_ft, v / M_PER_IN);
     }
     Ok(out)
 }

@@ -229,7 +229,7 @@ impl Default for PageState {
             rms_fmax: Band::RMS.hi_hz,
             points: FigureSettings::default().points,
             units: UnitsChoice::Us,
-            view: crate::figures::FIGURE_IDS[0].to_string(),
+            view: crate::figures::FigureId::ALL[0].as_str().to_string(),
             crit: CritChoice::Peak,
             loc: LocChoice::End,
             seats: DEFAULT_SEATS.to_string(),
@@ -506,7 +506,7 @@ impl PageState {
                 )
             }
             "view" => {
-                let ids = crate::figures::FIGURE_IDS;
+                let ids = crate::figures::figure_ids();
                 let ok = text.is_some_and(|t| ids.contains(&t) || t == FRONT || t == REPRODUCE);
                 return one_of(
                     ok,
