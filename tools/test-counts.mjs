@@ -8,9 +8,11 @@
 // that are native only by design (NATIVE_ONLY, each with its reason) are not counted natively.
 import { readFileSync } from 'node:fs';
 
-// Native only: the CLI's binaries (bin, tests/cli.rs) and the profile reader's property tests
-// (proptest seeds itself from the OS's random source, which wasm32-unknown-unknown lacks).
-const EXEMPT = new Set(['bin', 'cli', 'proptest_profile']);
+// Native only: the CLI's binaries (bin, tests/cli.rs, tests/extended_cli.rs), the profile reader's
+// property tests (proptest seeds itself from the OS's random source, which wasm32-unknown-unknown
+// lacks) and the vehicle file's reader (JSON text through serde_json, which only the CLI links;
+// the page reads a vehicle as a JS object).
+const EXEMPT = new Set(['bin', 'cli', 'extended_cli', 'proptest_profile', 'vehicle']);
 // Tests that are native only by design, each with its reason: not counted on the native side.
 const PROPTEST = 'proptest: needs the OS random source, absent on wasm32-unknown-unknown';
 const NATIVE_ONLY = new Map([
