@@ -10,6 +10,7 @@
 //! The axles' delays use the car's own speed ([`ExtendedCar::speed_mph`]): for a track run over
 //! at a speed it must be the track's speed, which [`car_at_input_speed`] sets.
 
+use crate::analysis::metrics::search_grid;
 use crate::analysis::{
     sperling_from_weighted_ms, sperling_weighting, wk_weighting, Peak, Rms, PEAK_F_TOL, RMS_REL_TOL,
 };
@@ -23,10 +24,6 @@ use num_complex::Complex64;
 const MAX_PIECES: usize = 4000;
 /// Points integrated together (one solve of the car per frequency serves them all).
 const CHUNK: usize = 4;
-/// Intervals of the uniform part of the peak-search grid.
-const GRID_INTERVALS: usize = 60;
-/// Grid points on each side of a mode, a quarter of its half-power bandwidth apart.
-const MODE_POINTS: i32 = 4;
 
 /// `car` with its speed set to the speed of a track input (the axles' delays and the track's
 /// time-domain spectrum then use the same V); unchanged for the paper's per-unit-K input.
@@ -176,21 +173,13 @@ pub fn ext_peaks(
     points: &[ResponsePoint],
 ) -> Vec<Vec<Peak>> {
     let modes = r.modes();
-    let span = band.hi_hz - band.lo_hz;
-    let mut grid: Vec<f64> = (0..=GRID_INTERVALS)
-        .map(|i| band.lo_hz + span * i as f64 / GRID_INTERVALS as f64)
-        .collect();
-    for m in modes.iter().filter(|m| m.oscillatory) {
-        let step = m.f_hz * (0.5 * m.damping_ratio).clamp(1e-5, 0.03);
-        for j in -MODE_POINTS..=MODE_POINTS {
-            let x = m.f_hz + j as f64 * step;
-            if x > band.lo_hz && x < band.hi_hz {
-                grid.push(x);
-            }
-        }
-    }
-    grid.sort_by(f64::total_cmp);
-    grid.dedup();
+    let grid = search_grid(
+        modes
+            .iter()
+            .filter(|m| m.oscillatory)
+            .map(|m| (m.f_hz, m.damping_ratio)),
+        band,
+    );
     points
         .iter()
         .map(|&p| {

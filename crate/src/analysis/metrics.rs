@@ -38,17 +38,18 @@ const GRID_INTERVALS: usize = 60;
 const MODE_POINTS: i32 = 4;
 
 /// Frequencies at which to look for peaks: a uniform grid over the band (it finds the broad
-/// peaks of heavily damped motion) plus a fine cluster around every mode, spaced by a fraction
-/// of the mode's bandwidth, so that a lightly damped peak is never stepped over.
-fn search_grid(modes: &[Mode], band: Band) -> Vec<f64> {
+/// peaks of heavily damped motion) plus a fine cluster around every mode, given as its
+/// (frequency in Hz, damping ratio), spaced by a fraction of the mode's bandwidth, so that a
+/// lightly damped peak is never stepped over. Shared by the paper's car and the extended one.
+pub(crate) fn search_grid(modes: impl IntoIterator<Item = (f64, f64)>, band: Band) -> Vec<f64> {
     let span = band.hi_hz - band.lo_hz;
     let mut grid: Vec<f64> = (0..=GRID_INTERVALS)
         .map(|i| band.lo_hz + span * i as f64 / GRID_INTERVALS as f64)
         .collect();
-    for m in modes {
-        let step = m.f_hz * (0.5 * m.damping_ratio).clamp(1e-5, 0.03);
+    for (f_hz, damping_ratio) in modes {
+        let step = f_hz * (0.5 * damping_ratio).clamp(1e-5, 0.03);
         for j in -MODE_POINTS..=MODE_POINTS {
-            let x = m.f_hz + j as f64 * step;
+            let x = f_hz + j as f64 * step;
             if x > band.lo_hz && x < band.hi_hz {
                 grid.push(x);
             }
@@ -65,7 +66,7 @@ fn search_grid(modes: &[Mode], band: Band) -> Vec<f64> {
 /// the band counts when the response rises towards it; undamped resonances give `value: None`.
 pub fn peaks(r: &Response, input: &Input, band: Band, locations: &[Location]) -> Vec<Vec<Peak>> {
     let modes = r.modes();
-    let grid = search_grid(&modes, band);
+    let grid = search_grid(modes.iter().map(|m| (m.f_hz, m.damping_ratio)), band);
     let nl = locations.len();
     let mut values = vec![0.0; grid.len() * nl];
     for (i, &f) in grid.iter().enumerate() {

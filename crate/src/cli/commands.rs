@@ -23,7 +23,7 @@ use railcar::{check_points, transfer_curves, FigureSettings};
 use railcar::{comfort_reaction, sperling_scale, sperling_wz, weighted_rms_m_s2};
 use railcar::{cyclic_optimise, Bands, Bounds, Objective};
 use railcar::{joint_optimise, pareto_front, sensitivity, SENSITIVITY_STEP};
-use railcar::{peaks, rms_acceleration, Peak};
+use railcar::{peaks, rms_acceleration, Peak, Rms};
 use railcar::{Band, Input, PowerLawSpectrum, RandomInput};
 use railcar::{CarParameters, Location};
 use railcar::{MeasuredSpectrum, TrackInput, TrackSpectrum};
@@ -275,21 +275,7 @@ fn metrics(p: &CarParameters, input: &InputFlags) -> Result<String, CliError> {
     let locations: Vec<_> = Location::PAPER
         .iter()
         .enumerate()
-        .map(|(i, loc)| {
-            let top = all[i]
-                .iter()
-                .max_by(|a, b| a.magnitude().total_cmp(&b.magnitude()));
-            json!({
-                "location": loc.name(),
-                "peak": top.map(peak_json),
-                "peaks": all[i].iter().map(peak_json).collect::<Vec<_>>(),
-                "rms_g": rms.as_ref().map(|v| v[i].rms_g),
-                "a_w_m_s2": comfort.as_ref().map(|c| c.0[i]),
-                "a_w_reaction": comfort.as_ref().and_then(|c| c.0[i]).map(comfort_reaction),
-                "wz": comfort.as_ref().map(|c| c.1[i]),
-                "wz_scale": comfort.as_ref().and_then(|c| c.1[i]).map(sperling_scale),
-            })
-        })
+        .map(|(i, loc)| location_json(&loc.name(), i, &all, rms.as_deref(), comfort.as_ref()))
         .collect();
     let units = match &inp {
         Input::Sine => "peak values in g per ft of track displacement",
@@ -489,4 +475,32 @@ fn figure(
         return Ok(plot_csv(&plot));
     }
     plot_svg(&plot, (width, height)).map_err(|e| CliError::Figure(e.to_string()))
+}
+
+/// The comfort indices of every location, when the input has an absolute level: (a_w in m/s²,
+/// Sperling's W_z), each `None` where an undamped mode makes it unbounded.
+pub(super) type LocationComfort = (Vec<Option<f64>>, Vec<Option<f64>>);
+
+/// One location's entry of `metrics`' JSON (the paper's car and the extended one alike): its
+/// largest peak, every peak, and, where computed, rms, a_w and W_z with their verbal scales.
+pub(super) fn location_json(
+    name: &str,
+    i: usize,
+    peaks: &[Vec<Peak>],
+    rms: Option<&[Rms]>,
+    comfort: Option<&LocationComfort>,
+) -> serde_json::Value {
+    let top = peaks[i]
+        .iter()
+        .max_by(|a, b| a.magnitude().total_cmp(&b.magnitude()));
+    json!({
+        "location": name,
+        "peak": top.map(peak_json),
+        "peaks": peaks[i].iter().map(peak_json).collect::<Vec<_>>(),
+        "rms_g": rms.map(|v| v[i].rms_g),
+        "a_w_m_s2": comfort.map(|c| c.0[i]),
+        "a_w_reaction": comfort.and_then(|c| c.0[i]).map(comfort_reaction),
+        "wz": comfort.map(|c| c.1[i]),
+        "wz_scale": comfort.and_then(|c| c.1[i]).map(sperling_scale),
+    })
 }

@@ -3,14 +3,15 @@
 //! refuse it (exit 2 naming --model) rather than silently using the paper's model.
 
 use super::args::{Cli, Command, ExtFlags, InputFlags, InputKind, PresetArg, UnitsArg};
+use super::commands::location_json;
 use super::error::CliError;
 use railcar::extended::{ExtendedCar, ExtendedResponse, ResponsePoint};
 use railcar::extended_analysis::{
     ext_peaks, ext_rms_acceleration, ext_sperling_wz, ext_weighted_rms_m_s2,
 };
 use railcar::vehicle::{read_vehicle_json, write_vehicle_json, VehicleUnits};
-use railcar::{check_points, comfort_reaction, lin_space, sperling_scale};
-use railcar::{Band, CarParameters, Input, InputError, Peak, RandomInput};
+use railcar::{check_points, lin_space};
+use railcar::{Band, CarParameters, Input, InputError, RandomInput};
 use serde_json::json;
 
 /// Train speed of a track input when --speed is left out, mph (as for the paper's model).
@@ -207,10 +208,6 @@ fn tf(car: &ExtendedCar, fmin: f64, fmax: f64, points: usize) -> Result<String, 
     Ok(out)
 }
 
-fn peak_json(p: &Peak) -> serde_json::Value {
-    json!({ "f_hz": p.f_hz, "value": p.value, "unbounded": p.value.is_none(), "at_band_edge": p.at_band_edge })
-}
-
 /// `railcar metrics --model extended`: peaks, rms and the comfort indices at the front end,
 /// centre, rear end and transformer, as JSON (the paper's model's layout, plus the car's speed
 /// and its modes).
@@ -256,21 +253,7 @@ fn metrics(cli: &Cli, input: &InputFlags) -> Result<String, CliError> {
     let locations: Vec<_> = points
         .iter()
         .enumerate()
-        .map(|(i, p)| {
-            let top = all[i]
-                .iter()
-                .max_by(|a, b| a.magnitude().total_cmp(&b.magnitude()));
-            json!({
-                "location": p.name(),
-                "peak": top.map(peak_json),
-                "peaks": all[i].iter().map(peak_json).collect::<Vec<_>>(),
-                "rms_g": rms.as_ref().map(|v| v[i].rms_g),
-                "a_w_m_s2": comfort.as_ref().map(|c| c.0[i]),
-                "a_w_reaction": comfort.as_ref().and_then(|c| c.0[i]).map(comfort_reaction),
-                "wz": comfort.as_ref().map(|c| c.1[i]),
-                "wz_scale": comfort.as_ref().and_then(|c| c.1[i]).map(sperling_scale),
-            })
-        })
+        .map(|(i, p)| location_json(&p.name(), i, &all, rms.as_deref(), comfort.as_ref()))
         .collect();
     let modes: Vec<_> = r
         .modes()
