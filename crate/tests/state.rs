@@ -794,10 +794,12 @@ mod properties {
 #[cfg(all(target_arch = "wasm32", feature = "page"))]
 mod binding {
     use super::*;
+    // Explicit, so that it wins over the prelude's #[test] that the glob import also brings.
     use railcar::web::state::{
         state_check, state_decode, state_defaults, state_encode, state_request, state_schema,
     };
     use wasm_bindgen::JsValue;
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn the_page_reads_and_checks_through_the_binding() {
