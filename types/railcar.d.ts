@@ -7,6 +7,17 @@ export function units_table(units: string): Record<string, { factor: number, sym
 export function validate_parameters(car: object): void;
 export function validate_settings(settings: object): void;
 export function validate_design(car: object, objective: object, free: string[], bounds: object): void;
+// The page's state (crate/src/web/state.rs): schema, defaults, check, link codec, conversions.
+export function state_schema(): import('../www/state.js').Schema;
+export function state_defaults(): Record<string, any>;
+export function state_check(state: object, key: string, value: number | string, fit: object | null): string | null | undefined;
+export function state_decode(hash: string, fit: object | null): { state: Record<string, any>, problems: string[] };
+export function state_encode(state: object): string;
+export function state_car(state: object): Record<string, number>;
+export function state_settings(state: object, draft: boolean, profile: object | null, optimum: object | null): any;
+export function state_input(state: object, profile: object | null): any;
+export function state_request(state: object, profile: object | null): { car: Record<string, number>, objective: any, free: string[], bounds: any };
+export function state_run_from(state: object): number[] | null;
 export function draw_figure(canvas: HTMLCanvasElement, id: string, car: object, settings: object): any;
 export function all_figures(car: object, settings: object): any;
 export function figure_csv(id: string, car: object, settings: object): string;

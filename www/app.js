@@ -7,8 +7,8 @@
 
 import { WorkerJobs } from './jobs.js';
 import { ProfileImporter, loadProfile } from './profile.js';
-import { FIGURES, getDefaults, getState, initState, makeDefaults, onStateChange, replaceState, stateFromHash } from './state.js';
-import { checkContext, errorText, session } from './session.js';
+import { getDefaults, getState, initState, onStateChange, replaceState, schema, stateFromHash } from './state.js';
+import { errorText, session } from './session.js';
 import { dom, lookupDom } from './dom.js';
 import { buildParameterFields, renderControls, wireControls } from './controls.js';
 import { buildFigures, drawFigure, figureElement, onScreen } from './figures.js';
@@ -36,7 +36,7 @@ function applyState(s) {
 }
 
 /** The figure (or the reproduction) a state's view names. */
-const viewTarget = () => (getState().view === 'reproduce' ? dom.reproduce.section : figureElement(getState().view));
+const viewTarget = () => (getState().view === schema().reproduce ? dom.reproduce.section : figureElement(getState().view));
 
 /**
  * `loadWasm` gives the page's module; `makeWorker` the profile worker, `workerWasm` (optional) the
@@ -54,7 +54,7 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
     const rc = await loadWasm();
     session.rc = rc;
     performance.mark('railcar:wasm-ready');
-    initState(makeDefaults(rc.paper_parameters()));
+    initState(rc);
     onStateChange(scheduleHash); // the hash follows every change
     session.unitTable = rc.units_table('us');
     lookupDom();
@@ -74,22 +74,22 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
       showProfileOptions(kept.options);
       renderProfile();
     }
-    const { s, problems } = stateFromHash(location.hash, getDefaults(), checkContext());
+    const { s, problems } = stateFromHash(location.hash, session.profile);
     applyState(s);
     showMessages(problems);
     // The figures in view at full resolution first, the rest as drafts, refined when they
     // scroll into view: the page is ready (every figure drawn) sooner.
     const target = viewTarget();
-    if (getState().view !== '3') target?.scrollIntoView();
-    for (const id of FIGURES) drawFigure(id, !onScreen(id));
+    if (getState().view !== getDefaults().view) target?.scrollIntoView();
+    for (const id of schema().figures) drawFigure(id, !onScreen(id));
     renderSummary();
-    if (getState().view !== '3') target?.scrollIntoView(); // again, now that the text above is laid out
+    if (getState().view !== getDefaults().view) target?.scrollIntoView(); // again, now that the text above is laid out
     performance.mark('railcar:ready');
     document.body.dataset.ready = 'true';
     reopenRun();
     window.addEventListener('hashchange', () => {
       if (location.hash.replace(/^#/, '') === currentHash()) return;
-      const r = stateFromHash(location.hash, getDefaults(), checkContext());
+      const r = stateFromHash(location.hash, session.profile);
       dropResult(); // the result belongs to the old state; reopenRun() below runs the link's
       applyState(r.s);
       showMessages(r.problems);

@@ -3,27 +3,12 @@
 // the bands, the units; their rendering from the state and their events, each a setState().
 
 import { dom, el, fieldError, fieldInput } from './dom.js';
-import { BAND_KEYS, BOUND_KEYS, MEASURED, PARAMS, check, getDefaults, getState, setState } from './state.js';
-import { checkContext, session, shown, unitOf, unshown } from './session.js';
+import { check, getDefaults, getState, isMeasured, params, quantityOf, schema, setState } from './state.js';
+import { session, shown, unitOf, unshown } from './session.js';
 import { fmtNum, parseNumber } from './units.js';
 import { changed, update } from './update.js';
 import { rerenderDesign } from './design.js';
 import { copyLink, writeHash } from './links.js';
-
-const SPEED_RANGE_MPH = { min: 10, max: 250, step: 1 }; // slider; the field takes up to 300 mph
-// Where each spectrum comes from, shown under the choice.
-/** @type {Record<string, string>} */
-const TRACK_SOURCES = {
-  paper: 'Mixson & Steiner (1969), Fig. 8: φ(f) = K f^−n with K = 1; results per unit K.',
-  power_law: 'The paper’s form as a spatial spectrum φ(ν) = K ν^−n at the train speed: absolute results.',
-  fra: 'US FRA track classes (one-sided, per rad/m): S(Ω) = k A_v Ω_c² / (Ω²(Ω² + Ω_c²)), k = 0.25, Ω_c = 0.8245 rad/m, as tabulated by Berawi (2013) and used in TTB-2D (NTNU).',
-  erri: 'ERRI B176 / ORE B176 (1989): S(Ω) = A_v Ω_c² / ((Ω² + Ω_r²)(Ω² + Ω_c²)), Ω_c = 0.8246, Ω_r = 0.0206 rad/m; checked against GENSYS’s and SIMPACK’s tables.',
-  measured: 'The imported profile’s Welch spectrum, smoothed to 20 values per decade and continued beyond its ends with the fitted slope.',
-  measured_fit: 'The imported profile’s least-squares fit K ν^−n over the fit band; a share link carries this K and n.',
-};
-// A field refused because of its partner may be valid once the partner changes.
-/** @type {Record<string, string>} */
-const PARTNERS = { fmin: 'fmax', fmax: 'fmin', rms_fmin: 'rms_fmax', rms_fmax: 'rms_fmin', length_ft: 'truck_ft', truck_ft: 'length_ft' };
 
 /** Each car parameter's slider and number field, by key (made by buildParameterFields()). */
 /** @type {Map<string, { slider: HTMLInputElement, number: HTMLInputElement }>} */
@@ -33,10 +18,10 @@ let unitSpans = [];
 
 export function buildParameterFields() {
   const box = dom.parameterFields;
-  for (const p of PARAMS) {
+  for (const p of params()) {
     const f = el('div', { class: 'field', 'data-key': p.key });
     const label = el('label', { for: `field-${p.key}` });
-    label.append(document.createTextNode(p.label + ' '), el('span', { class: 'unit', 'data-q': p.q }));
+    label.append(document.createTextNode(p.label + ' '), el('span', { class: 'unit', 'data-q': p.quantity }));
     const slider = el('input', { type: 'range', 'data-key': p.key, 'aria-label': `${p.label} slider` });
     const number = el('input', { type: 'number', id: `field-${p.key}`, name: p.key, inputmode: 'decimal' });
     const reset = el('button', { type: 'button', class: 'reset', 'data-key': p.key, title: `paper value of ${p.label}`, 'aria-label': `reset ${p.label} to the paper value` }, 'paper');
@@ -45,13 +30,23 @@ export function buildParameterFields() {
     paramInputs.set(p.key, { slider, number });
   }
   unitSpans = /** @type {HTMLElement[]} */ ([...document.querySelectorAll('.unit')]);
+  // The paper's slopes (Fig. 8), high then middle, as the core has them.
+  const { high, middle } = schema().slopes;
+  /** @type {[string, number][]} */ ([['high', high], ['middle', middle]]).forEach(([name, n], i) => {
+    const b = dom.slopeButtons[i];
+    if (!b) return;
+    b.dataset.slope = String(n);
+    b.textContent = `${name} ${n}`;
+  });
 }
 
 /** @param {import('./state.js').Param} p */
 function sliderRange(p) {
-  const k = session.unitTable[p.q]?.factor ?? 1;
-  const max = p.key === 'truck_ft' ? Math.min(p.max, getState().length_ft / 2 - 0.1) : p.max;
-  return { min: p.min * k, max: max * k, step: p.step * k };
+  const k = session.unitTable[p.quantity]?.factor ?? 1;
+  const { min, step } = p.slider;
+  // x_t lies within the half length (the core's check): the slider stops just short of it.
+  const max = p.key === 'truck_ft' ? Math.min(p.slider.max, getState().length_ft / 2 - 0.1) : p.slider.max;
+  return { min: min * k, max: max * k, step: step * k };
 }
 
 /** @param {number} v */
@@ -65,12 +60,12 @@ export function renderControls() {
     const s = unitOf(span.dataset.q ?? '');
     span.textContent = s ? `(${s})` : '';
   }
-  for (const p of PARAMS) {
+  for (const p of params()) {
     const { slider, number } = /** @type {{ slider: HTMLInputElement, number: HTMLInputElement }} */ (paramInputs.get(p.key));
     const r = sliderRange(p);
     Object.assign(slider, { min: r.min, max: r.max, step: r.step });
     number.step = String(r.step);
-    const v = shown(p.q, state[p.key]);
+    const v = shown(p.quantity, state[p.key]);
     slider.value = String(v);
     number.value = shownText(v);
     fieldError(p.key, '');
@@ -80,11 +75,12 @@ export function renderControls() {
   dom.fieldN.value = state.n;
   dom.fieldK.value = kText();
   const kv = session.unitTable.speed?.factor ?? 1;
-  Object.assign(dom.speedSlider, { min: SPEED_RANGE_MPH.min * kv, max: SPEED_RANGE_MPH.max * kv, step: SPEED_RANGE_MPH.step * kv });
+  const sp = schema().speed_slider_mph;
+  Object.assign(dom.speedSlider, { min: sp.min * kv, max: sp.max * kv, step: sp.step * kv });
   dom.speedSlider.value = String(shown('speed', state.speed));
   dom.fieldSpeed.value = shownText(shown('speed', state.speed));
-  for (const k of BAND_KEYS) dom.bands[k].value = state[k];
-  for (const k of ['n', 'k', 'speed', ...BAND_KEYS]) fieldError(k, '');
+  for (const k of Object.keys(dom.bands)) dom.bands[k].value = state[k];
+  for (const k of ['n', 'k', 'speed', ...Object.keys(dom.bands)]) fieldError(k, '');
   renderTrack();
   dom.units.value = state.units;
   renderDesignControls();
@@ -99,8 +95,8 @@ function renderDesignControls() {
   d.seatsField.hidden = state.loc !== 'seats';
   const vary = state.vary.split(',');
   for (const c of d.vary) c.checked = vary.includes(c.value);
-  for (const k of BOUND_KEYS) d.bounds[k].value = state[k];
-  for (const k of ['seats', ...BOUND_KEYS]) fieldError(k, '');
+  for (const k of Object.keys(d.bounds)) d.bounds[k].value = state[k];
+  for (const k of ['seats', ...Object.keys(d.bounds)]) fieldError(k, '');
 }
 
 /** Which track fields apply to the roughness chosen, and where it comes from. */
@@ -116,19 +112,13 @@ export function renderTrack() {
   for (const b of dom.slopeButtons) b.disabled = fromProfile;
   dom.kUnit.textContent = state.units === 'si' ? '(m²·(cycle/m)^(n−1))' : '(ft²·(cycle/ft)^(n−1))';
   for (const o of dom.trackOptions) {
-    if (MEASURED.includes(o.value)) o.disabled = !session.profile;
+    if (isMeasured(o.value)) o.disabled = !session.profile;
   }
   const key = t.startsWith('fra') ? 'fra' : t.startsWith('erri') ? 'erri' : t;
-  dom.trackSource.textContent = TRACK_SOURCES[key];
+  dom.trackSource.textContent = schema().track_sources[key];
   dom.trackNote.textContent = t === 'paper'
     ? 'Figures 4–6 are for sine input, 9–11 for random input K·f^−n with this slope (per unit K); Fig. 12 takes K·ν^−n at each speed.'
     : 'Figures 4–6 are for sine input; 7–12 and the random results for this track at this speed, in absolute units.';
-}
-
-/** The display quantity of a keyed value, if it has one. @param {string} key */
-function quantityOf(key) {
-  const p = PARAMS.find((x) => x.key === key);
-  return p ? p.q : key === 'speed' ? 'speed' : key === 'k' ? 'k' : null;
 }
 
 /**
@@ -137,13 +127,13 @@ function quantityOf(key) {
  * @returns {boolean} whether it was taken
  */
 function setValue(key, displayValue, event) {
-  const p = PARAMS.find((x) => x.key === key);
+  const p = params().find((x) => x.key === key);
   const q = quantityOf(key);
   const value = q ? unshown(q, displayValue) : displayValue;
-  let problem = check(key, value, getState(), checkContext());
-  if (problem && p && getState().units === 'si' && ['weight', 'length'].includes(p.q)) {
-    const us = p.q === 'weight' ? 'lb' : 'ft';
-    problem += ` (the core checks ${us}; 1 ${us} = ${fmtNum(session.unitTable[p.q].factor, 6)} ${unitOf(p.q)})`;
+  let problem = check(key, value, getState(), session.profile);
+  if (problem && p && getState().units === 'si' && ['weight', 'length'].includes(p.quantity)) {
+    const us = p.quantity === 'weight' ? 'lb' : 'ft';
+    problem += ` (the core checks ${us}; 1 ${us} = ${fmtNum(session.unitTable[p.quantity].factor, 6)} ${unitOf(p.quantity)})`;
   }
   fieldError(key, problem);
   if (problem) return false;
@@ -151,7 +141,7 @@ function setValue(key, displayValue, event) {
   const patch = { [key]: value };
   // A measured track's K and n are its fit's (what a link carries), whatever was typed before.
   const fit = session.profile?.result.fit_us;
-  if (key === 'track' && MEASURED.includes(value) && fit) Object.assign(patch, { k: fit.k, n: fit.n });
+  if (key === 'track' && isMeasured(value) && fit) Object.assign(patch, { k: fit.k, n: fit.n });
   setState(patch);
   const target = event?.target;
   if (p) {
@@ -159,7 +149,7 @@ function setValue(key, displayValue, event) {
     if (target !== slider) slider.value = displayValue;
     if (target !== number) number.value = shownText(displayValue);
     if (key === 'length_ft') {
-      const t = /** @type {import('./state.js').Param} */ (PARAMS.find((x) => x.key === 'truck_ft'));
+      const t = /** @type {import('./state.js').Param} */ (params().find((x) => x.key === 'truck_ft'));
       /** @type {{ slider: HTMLInputElement }} */ (paramInputs.get('truck_ft')).slider.max = String(sliderRange(t).max);
     }
   }
@@ -168,7 +158,7 @@ function setValue(key, displayValue, event) {
     if (target !== dom.fieldSpeed) dom.fieldSpeed.value = shownText(displayValue);
   }
   if (key === 'track') {
-    if (MEASURED.includes(value)) {
+    if (isMeasured(value)) {
       dom.fieldN.value = getState().n;
       dom.fieldK.value = kText();
     }
@@ -177,7 +167,7 @@ function setValue(key, displayValue, event) {
   // K in SI depends on n: show it again for the new slope.
   if (key === 'n' && getState().units === 'si') dom.fieldK.value = kText();
   // A field refused because of its partner may be valid now: take its shown value again.
-  const partner = PARTNERS[key];
+  const partner = schema().partners[key];
   const other = partner ? fieldInput(partner) : null;
   if (other?.getAttribute('aria-invalid') === 'true') setValue(partner, parseNumber(other.value), { target: other });
   changed(/** @type {Event | undefined} */ (event));
@@ -213,15 +203,15 @@ export function wireControls() {
     const t = /** @type {HTMLElement} */ (e.target).closest('button');
     if (!t) return;
     if (t.classList.contains('reset')) {
-      const p = /** @type {import('./state.js').Param} */ (PARAMS.find((x) => x.key === t.dataset.key));
-      setValue(p.key, shown(p.q, getDefaults()[p.key]), e);
+      const p = /** @type {import('./state.js').Param} */ (params().find((x) => x.key === t.dataset.key));
+      setValue(p.key, shown(p.quantity, getDefaults()[p.key]), e);
     } else if (t.dataset.slope) {
       dom.fieldN.value = t.dataset.slope;
       if (setValue('n', Number(t.dataset.slope), e)) toRandom(e);
     }
   });
   dom.resetAll.addEventListener('click', (e) => {
-    update(Object.fromEntries(PARAMS.map((p) => [p.key, getDefaults()[p.key]])), { event: e, controls: true });
+    update(Object.fromEntries(params().map((p) => [p.key, getDefaults()[p.key]])), { event: e, controls: true });
   });
   dom.units.addEventListener('change', (e) => {
     const units = /** @type {HTMLSelectElement} */ (e.target).value;

@@ -3,14 +3,13 @@
 // worker (progress, cancel, only the latest run touches the page), their results, "Apply".
 
 import { dom, el, fieldError } from './dom.js';
-import { BOUND_KEYS, FRONT, VARIED, absolute, bandsOf, bounds, carParameters, check, getState, objective, setState } from './state.js';
-import { checkContext, errorText, extraModule, session, shown, unitOf } from './session.js';
+import { absolute, bandsOf, check, getState, request as stateRequest, runFrom, schema, setState } from './state.js';
+import { errorText, extraModule, session, shown, unitOf } from './session.js';
 import { fmtCar, fmtNum, parseNumber } from './units.js';
 import { drawFigure, figureElement, markDirty, scheduleDraw, showFront } from './figures.js';
 import { update } from './update.js';
 import { writeHash } from './links.js';
 
-const FRONT_POINTS = 21;
 /** @type {Record<string, string>} */
 const CRITERION_NAMES = { peak: 'largest peak', rms: 'rms', aw: 'a_w', wz: 'W_z' };
 
@@ -21,7 +20,7 @@ export function wireDesign() {
   const d = dom.design;
   /** @param {string} key @param {any} value */
   const set = (key, value) => {
-    const problem = check(key, value, getState(), checkContext());
+    const problem = check(key, value, getState(), session.profile);
     fieldError(key, problem);
     if (problem) return false;
     setState({ [key]: value });
@@ -36,7 +35,7 @@ export function wireDesign() {
       else t.value = getState().loc;
     }
     if (t.name === 'vary') {
-      const keys = VARIED.filter((k) => d.vary.find((c) => c.value === k)?.checked);
+      const keys = schema().varied.filter((k) => d.vary.find((c) => c.value === k)?.checked);
       if (!keys.length || !set('vary', keys.join(','))) {
         t.checked = true;
         d.result.textContent = 'Choose at least one parameter to vary.';
@@ -46,7 +45,7 @@ export function wireDesign() {
   d.panel.addEventListener('input', (e) => {
     const t = /** @type {HTMLInputElement} */ (e.target);
     if (t.name === 'seats') set('seats', t.value);
-    else if (BOUND_KEYS.includes(t.name)) {
+    else if (t.name in d.bounds) {
       set(t.name, parseNumber(t.value));
       // The partner bound may be valid now.
       const partner = t.name.endsWith('_lo') ? t.name.replace('_lo', '_hi') : t.name.replace('_hi', '_lo');
@@ -75,10 +74,8 @@ function objectiveUnits(crit = getState().crit) {
   return { unit: unitOf(q), show: (v) => fmtNum(v === null ? null : shown(q, v)) };
 }
 
-function request() {
-  const s = getState();
-  return { car: carParameters(s), objective: objective(s, session.profile), free: s.vary.split(','), bounds: bounds(s) };
-}
+/** The design request of the current state (the core builds it; a bad field throws its message). */
+const request = () => stateRequest(getState(), session.profile);
 
 // Checks the request in the page's module first: a bad field is named before any worker starts.
 function checkedRequest() {
@@ -100,7 +97,7 @@ export function dropResult() {
   session.design = null;
   if (session.designJobs?.busy) session.designJobs.cancel();
   for (const e of [d.jointTable, d.absorberNote, d.sensitivityTable, d.history]) e.hidden = true;
-  /** @type {HTMLElement} */ (figureElement(FRONT)).hidden = true;
+  /** @type {HTMLElement} */ (figureElement(schema().front)).hidden = true;
   d.busy.hidden = true;
   d.result.textContent = '';
   delete document.body.dataset.design;
@@ -119,7 +116,7 @@ export function clearDesign() {
 /** @param {string[]} keys the varied parameters that ended at a bound */
 function onBoundNote(keys) {
   if (!keys.length) return '';
-  const b = bounds(getState());
+  const b = request().bounds;
   /** @type {Record<string, string>} */
   const range = { fg: `${b.fg_hz[0]}–${b.fg_hz[1]} Hz`, ng: `${b.ng[0]}–${b.ng[1]}`, ns: `${b.ns[0]}–${b.ns[1]}` };
   return ` ${keys.join(', ')} stopped at a bound (${keys.map((k) => `${k} ${range[k]}`).join(', ')}): the optimum may lie beyond it.`;
@@ -191,8 +188,8 @@ async function runDesign(kind, from = null) {
   bar.value = 0;
   d.busy.hidden = false;
   document.body.dataset.design = 'running';
-  out.textContent = kind === 'joint' ? 'Searching f_g, n_g and n_s jointly…' : `Computing the ${FRONT_POINTS}-point Pareto front…`;
-  const args = kind === 'joint' ? { ...q, bands: bandsOf(getState()) } : { ...q, points: FRONT_POINTS };
+  out.textContent = kind === 'joint' ? 'Searching f_g, n_g and n_s jointly…' : `Computing the ${schema().front_points}-point Pareto front…`;
+  const args = kind === 'joint' ? { ...q, bands: bandsOf(getState(), session.profile) } : { ...q, points: schema().front_points };
   try {
     // The front is drawn by the on-demand module: loaded while the worker searches.
     if (kind === 'front') extraModule();
@@ -278,11 +275,11 @@ function renderFront(r, ms, scroll = true) {
   const u = objectiveUnits(f.objective.criterion);
   const [first, last] = [f.points[0], f.points.at(-1)];
   dom.design.result.textContent = `Pareto front of ${CRITERION_NAMES[f.objective.criterion]}, car centre against car end: ${f.points.length} designs, from the centre’s optimum (${fmtCar(first.car)}: centre ${u.show(first.centre)}, end ${u.show(first.end)}) to the end’s (${fmtCar(last.car)}: centre ${u.show(last.centre)}, end ${u.show(last.end)}) ${u.unit}; ${fmtNum(ms, 3)} ms. Pick a compromise on the figure.`;
-  const fig = /** @type {HTMLElement} */ (figureElement(FRONT));
+  const fig = /** @type {HTMLElement} */ (figureElement(schema().front));
   fig.hidden = false;
-  markDirty(FRONT);
+  markDirty(schema().front);
   showFront();
-  drawFigure(FRONT, false);
+  drawFigure(schema().front, false);
   if (scroll) fig.scrollIntoView({ block: 'nearest' });
 }
 
@@ -307,7 +304,7 @@ function applyOptimum() {
  * the search is deterministic, so the page shows what the link's author saw.
  */
 export function reopenRun() {
-  const { run, run_from: from } = getState();
+  const { run } = getState();
   if (!run) return;
-  runDesign(run, from ? from.split(',').map(Number) : null);
+  runDesign(run, runFrom(getState()));
 }

@@ -3,7 +3,7 @@
 // while a control moves, the hover and keyboard readout, and the SVG / PNG / CSV exports.
 
 import { dom, el } from './dom.js';
-import { FIGURES, FRONT, carParameters, getState, setState, settings } from './state.js';
+import { carParameters, getState, schema, setState, settings } from './state.js';
 import { errorText, extraModule, session } from './session.js';
 import { fmtNum } from './units.js';
 import { pickOnFront } from './design.js';
@@ -40,9 +40,9 @@ export const figureElement = (id) => figures.get(id)?.element;
 export function buildFigures() {
   const list = dom.figureList;
   const observer = new IntersectionObserver(onVisibility, { threshold: [0, 0.1, 0.25, 0.5, 0.75, 1] });
-  for (const id of [...FIGURES, FRONT]) {
+  for (const id of [...schema().figures, schema().front]) {
     const fig = el('figure', { id: `fig-${id}`, class: 'figure' });
-    if (id === FRONT) fig.hidden = true;
+    if (id === schema().front) fig.hidden = true;
     const canvas = el('canvas', { 'data-figure': id, role: 'img', tabindex: '0', 'aria-label': `Figure ${id}` });
     const readout = el('output', { class: 'readout', 'aria-live': 'off' }, ' ');
     const caption = el('figcaption');
@@ -64,8 +64,8 @@ export function buildFigures() {
     canvas.addEventListener('keydown', (e) => keyCursor(id, e));
   }
   // A design picked on the front becomes the result to apply.
-  figure(FRONT).canvas.addEventListener('click', (e) => {
-    const f = figure(FRONT);
+  figure(schema().front).canvas.addEventListener('click', (e) => {
+    const f = figure(schema().front);
     const hit = f.frame && nearestAt(f, e);
     if (hit && hit.s.name === 'Pareto front') pickOnFront(hit.i);
   });
@@ -129,7 +129,7 @@ export function currentSettings(draft) {
 export function drawFigure(id, draft) {
   const f = figure(id);
   sizeCanvas(f.canvas);
-  const res = id === FRONT ? drawFront(f) : session.rc.draw_figure(f.canvas, id, carParameters(getState()), currentSettings(draft));
+  const res = id === schema().front ? drawFront(f) : session.rc.draw_figure(f.canvas, id, carParameters(getState()), currentSettings(draft));
   if (!res) return;
   f.plot = res.plot;
   f.frame = res.frame;
@@ -161,7 +161,7 @@ export function markDirty(id) {
 
 /** The front is shown (and counts as in view). */
 export function showFront() {
-  visible.add(FRONT);
+  visible.add(schema().front);
 }
 
 /**
@@ -176,7 +176,7 @@ export function scheduleDraw(draft, event) {
     drawQueued = false;
     const t0 = pendingEvent?.timeStamp;
     pendingEvent = null;
-    for (const id of [...FIGURES, FRONT]) {
+    for (const id of [...schema().figures, schema().front]) {
       const f = figure(id);
       const inView = visible.has(id) && (!draft || (visibleRatio.get(id) ?? 0) >= DRAFT_MIN_RATIO);
       if (inView && (f.dirty || draft)) drawFigure(id, draft);
@@ -264,7 +264,7 @@ function download(name, blob) {
 /** @param {string} id @param {string} kind svg, png or csv */
 async function exportFigure(id, kind) {
   const name = `railcar-fig${id}`;
-  if (id === FRONT) return exportFront(name, kind);
+  if (id === schema().front) return exportFront(name, kind);
   if (kind === 'svg') {
     // The SVG backend lives in the on-demand module, loaded on the first export.
     const svg = (await extraModule()).figure_svg(id, carParameters(getState()), currentSettings(false), 1280, 794);
@@ -286,7 +286,7 @@ async function exportFront(name, kind) {
   if (kind === 'svg') {
     download(`${name}.svg`, new Blob([(await extraModule()).plot_svg(plot, 1280, 794)], { type: 'image/svg+xml' }));
   } else if (kind === 'csv') download(`${name}.csv`, new Blob([csv], { type: 'text/csv' }));
-  else figure(FRONT).canvas.toBlob((b) => download(`${name}.png`, b), 'image/png');
+  else figure(schema().front).canvas.toBlob((b) => download(`${name}.png`, b), 'image/png');
 }
 
 /** Whether a figure's canvas is on screen now. @param {string} id */

@@ -2,7 +2,7 @@
 // The URL hash follows the state (replaceState, no history), and the "Copy link" button.
 
 import { dom, el } from './dom.js';
-import { getDefaults, getState, hashOf } from './state.js';
+import { getState, hashOf } from './state.js';
 
 const HASH_MS = 300; // the hash follows the controls after this pause
 
@@ -10,7 +10,7 @@ const HASH_MS = 300; // the hash follows the controls after this pause
 let hashTimer;
 
 /** The hash of the current state (without '#'). */
-export const currentHash = () => hashOf(getState(), getDefaults());
+export const currentHash = () => hashOf(getState());
 
 export function scheduleHash() {
   clearTimeout(hashTimer);

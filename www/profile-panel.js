@@ -3,7 +3,7 @@
 // worker, what the analysis found, and the profile kept in this browser.
 
 import { dom, el } from './dom.js';
-import { MEASURED, getState } from './state.js';
+import { getState, isMeasured, schema } from './state.js';
 import { session } from './session.js';
 import { fmtNum, parseNumber } from './units.js';
 import { update } from './update.js';
@@ -18,7 +18,7 @@ export function profileOptions() {
   return {
     import: { distance_unit: p.distanceUnit.value, elevation_unit: p.elevationUnit.value },
     welch: { segment_points: segment === '' ? null : Number(segment), overlap: parseNumber(p.overlap.value), window: p.window.value },
-    chord: p.chord.checked ? { chord_m: parseNumber(p.chordFt.value) * 0.3048, min_gain: 0.25 } : null,
+    chord: p.chord.checked ? { chord_m: parseNumber(p.chordFt.value) * schema().m_per_ft, min_gain: 0.25 } : null,
     fit_band_m: [parseNumber(p.fitLo.value), parseNumber(p.fitHi.value)],
   };
 }
@@ -32,7 +32,7 @@ export function showProfileOptions(o) {
   p.segment.value = o.welch.segment_points ?? '';
   p.overlap.value = o.welch.overlap;
   p.chord.checked = !!o.chord;
-  if (o.chord) p.chordFt.value = String(Number((o.chord.chord_m / 0.3048).toPrecision(6)));
+  if (o.chord) p.chordFt.value = String(Number((o.chord.chord_m / schema().m_per_ft).toPrecision(6)));
   [p.fitLo.value, p.fitHi.value] = o.fit_band_m;
 }
 
@@ -54,12 +54,12 @@ export function renderProfile() {
   if (!profile) return;
   const a = profile.result.analysis;
   const psd = a.psd;
-  const chord = a.corrected ? ` Mid-chord offsets of a ${fmtNum(a.corrected.chord.chord_m / 0.3048, 3)} ft chord undone where the chord passes at least ${a.corrected.chord.min_gain} of the wave (${a.corrected.trusted_bands_cycles_per_m.map((/** @type {number[]} */ [lo, hi]) => `${fmtNum(1 / hi, 3)}–${fmtNum(1 / lo, 3)} m`).join(', ')}).` : '';
+  const chord = a.corrected ? ` Mid-chord offsets of a ${fmtNum(a.corrected.chord.chord_m / schema().m_per_ft, 3)} ft chord undone where the chord passes at least ${a.corrected.chord.min_gain} of the wave (${a.corrected.trusted_bands_cycles_per_m.map((/** @type {number[]} */ [lo, hi]) => `${fmtNum(1 / hi, 3)}–${fmtNum(1 / lo, 3)} m`).join(', ')}).` : '';
   profileStatus(`${profile.name}: ${a.points} points over ${fmtNum(a.length_m, 4)} m, every ${fmtNum(a.spacing_m, 3)} m${a.resampled ? ' (resampled from uneven spacing)' : ''}. ` +
     `Welch: ${psd.segments} segments of ${psd.segment_points} points, ${fmtNum(psd.dof, 3)} degrees of freedom, 95 % band ×${fmtNum(psd.lower_factor, 3)} to ×${fmtNum(psd.upper_factor, 3)}.${chord} ` +
     `Fit over ${fmtNum(1 / a.fit.nu_band_cycles_per_m[1], 3)}–${fmtNum(1 / a.fit.nu_band_cycles_per_m[0], 3)} m: K = ${fmtNum(a.fit.k, 4)} m²·(cycle/m)^(n−1), n = ${fmtNum(a.fit.n, 4)} (r² ${fmtNum(a.fit.r_squared, 3)}, ${a.fit.points} values).`);
   for (const peak of a.peaks) {
-    list.append(el('li', {}, `peak at λ = ${fmtNum(peak.wavelength_m, 4)} m (${fmtNum(peak.wavelength_m / 0.3048, 4)} ft), ${fmtNum(peak.ratio_to_background, 3)} × the background`));
+    list.append(el('li', {}, `peak at λ = ${fmtNum(peak.wavelength_m, 4)} m (${fmtNum(peak.wavelength_m / schema().m_per_ft, 4)} ft), ${fmtNum(peak.ratio_to_background, 3)} × the background`));
   }
 }
 
@@ -70,7 +70,7 @@ export function renderProfile() {
 function applyProfile(record, event) {
   session.profile = record;
   const fit = record.result.fit_us;
-  const track = MEASURED.includes(getState().track) ? getState().track : 'measured';
+  const track = isMeasured(getState().track) ? getState().track : 'measured';
   update({ k: fit.k, n: fit.n, track, input: 'random' }, { event, controls: true, render: renderProfile });
 }
 
@@ -118,7 +118,7 @@ export function wireProfile() {
     session.profile = null;
     forgetProfile().catch(() => {});
     // The track falls back to K·ν^−n: it keeps the fit's K and n.
-    const patch = MEASURED.includes(getState().track) ? { track: 'power_law' } : {};
+    const patch = isMeasured(getState().track) ? { track: 'power_law' } : {};
     update(patch, {
       event: e,
       controls: true,

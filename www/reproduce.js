@@ -4,6 +4,7 @@
 import { dom, el } from './dom.js';
 import { errorText, session } from './session.js';
 import { fmtNum } from './units.js';
+import { getDefaults, schema } from './state.js';
 
 /** @type {Record<string, string>} */
 const LOCATION_NAMES = { centre: 'Middle of car', end: 'End of car', transformer: 'Transformer' };
@@ -55,10 +56,14 @@ async function runReproduce() {
   /** @param {string} input @param {string} criterion @param {string} location @param {string} parameter */
   const find = (input, criterion, location, parameter) => r.cases.find((c) => c.input === input && c.criterion === criterion && c.location === location && c.parameter === parameter);
   const locs = ['centre', 'end', 'transformer'];
+  // The paper's slopes and bands, as the core has them.
+  const { high, middle } = schema().slopes;
+  const d = getDefaults();
+  const rmsBand = `${d.rms_fmin}–${d.rms_fmax} Hz`;
   dom.reproduce.tables.replaceChildren(
-    table('Table I. Optimum car damping n_s, peak minimisation (0–15 Hz)', ['Location', 'Sine', 'High random (n = 2.07)', 'Middle random (n = 2.64)'],
+    table(`Table I. Optimum car damping n_s, peak minimisation (${d.fmin}–${d.fmax} Hz)`, ['Location', 'Sine', `High random (n = ${high})`, `Middle random (n = ${middle})`],
       locs.map((l) => [LOCATION_NAMES[l], cell(find('sine', 'peak', l, 'ns')), cell(find('high_random', 'peak', l, 'ns')), cell(find('middle_random', 'peak', l, 'ns'))])),
-    table('Table II. Optimum car damping n_s from two methods', ['Location', 'High random, peak-min', 'High random, rms (0–10 Hz)', 'Middle random, peak-min', 'Middle random, rms (0–10 Hz)'],
+    table('Table II. Optimum car damping n_s from two methods', ['Location', 'High random, peak-min', `High random, rms (${rmsBand})`, 'Middle random, peak-min', `Middle random, rms (${rmsBand})`],
       locs.map((l) => [LOCATION_NAMES[l], cell(find('high_random', 'peak', l, 'ns')), cell(find('high_random', 'rms', l, 'ns')), cell(find('middle_random', 'peak', l, 'ns')), cell(find('middle_random', 'rms', l, 'ns'))])),
     table('Other published values', ['Value', 'Computed (paper, difference)', 'How'],
       r.cases.filter((c) => c.parameter !== 'ns').map((c) => [`${c.input} ${c.criterion}, ${c.location}: ${c.parameter}`, cell(c), c.source])),

@@ -42,9 +42,6 @@ export function extraModule() {
   return session.extra;
 }
 
-/** The context state.js checks values in. */
-export const checkContext = () => ({ core: session.rc, profile: session.profile });
-
 /** A value of quantity `q` in the shown units. @param {string} q @param {number} v */
 export const shown = (q, v) => toDisplay(session.unitTable, q, v, /** @type {{ units: string, n: number }} */ (getState()));
 

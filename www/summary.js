@@ -9,10 +9,10 @@ import { fmtNum } from './units.js';
 export function renderSummary() {
   const state = getState();
   const { rc, profile } = session;
-  const input = inputOf(state, profile);
-  const bands = bandsOf(state);
   let text;
   try {
+    const input = inputOf(state, profile);
+    const bands = bandsOf(state, profile);
     const car = new rc.Car(carParameters(state));
     const m = car.metrics(input, bands.peak);
     const rms = state.input === 'random' ? car.metrics(input, bands.rms).rms : null;
@@ -20,12 +20,13 @@ export function renderSummary() {
     const abs = absolute(state);
     const q = state.input === 'sine' ? 'transfer_function' : abs ? 'output_psd_abs' : 'output_psd';
     const names = ['car end', 'car centre', 'transformer'];
-    // Absolute rms in both g and m/s², whichever the units.
+    // Absolute rms in both g and m/s², whichever the units (the core's factor of SI).
+    const mPerS2 = rc.units_table('si').rms.factor;
     /** @param {number | null} v */
     const rmsText = (v) => {
       if (v === null) return 'unbounded';
       if (!abs) return fmtNum(shown('rms', v));
-      return `${fmtNum(v)} g (${fmtNum(v * 9.80665)} m/s²)`;
+      return `${fmtNum(v)} g (${fmtNum(v * mPerS2)} m/s²)`;
     };
     /** @typedef {{ value: number | null, f_hz: number }} Peak */
     const parts = m.peaks.map((/** @type {Peak[]} */ peaks, /** @type {number} */ i) => {

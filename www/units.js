@@ -28,12 +28,12 @@ export function parseNumber(text) {
 
 /**
  * The factor from the core's units to the shown ones. The level K of K ν^−n is in
- * ft²·(cycle/ft)^(n−1) in the core: in m²·(cycle/m)^(n−1) it is K · 0.3048^(3−n), a factor that
- * depends on the slope.
+ * ft²·(cycle/ft)^(n−1) in the core: in m²·(cycle/m)^(n−1) it is K · (m per ft)^(3−n), a factor
+ * that depends on the slope (m per ft: the table's length factor).
  * @param {UnitTable} table @param {string} q @param {{ units: string, n: number }} s
  */
 export function factor(table, q, s) {
-  if (q === 'k') return s.units === 'si' ? 0.3048 ** (3 - s.n) : 1;
+  if (q === 'k') return s.units === 'si' ? (table.length?.factor ?? 1) ** (3 - s.n) : 1;
   return table[q]?.factor ?? 1;
 }
 

@@ -1,160 +1,122 @@
 // @ts-check
-// Unit tests of www/state.js, the page's state and share-link codec, in node (no browser, no
-// wasm: a stand-in for the core's validation that accepts everything or refuses one field).
+// Unit tests of www/state.js's own logic, in node with no wasm: the store, and how it hands the
+// state, the profile and its fit to the core's binding and what it makes of the answers. A
+// stand-in binding records the calls; tests/unit/state-wasm.test.mjs runs the same module on
+// the real one (dist/railcar.js).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  LINK_KEYS, PARAMS, TEXT_KEYS, bounds, carParameters, check, getState, hashOf, initState, inputOf, makeDefaults,
-  objective, onStateChange, parseSeats, replaceState, setState, settings, stateFromHash,
+  absolute, bandsOf, carParameters, check, getDefaults, getState, hashOf, initState, inputOf, isMeasured, keySchema,
+  onStateChange, params, quantityOf, replaceState, request, runFrom, schema, setState, settings, stateFromHash,
 } from '../../www/state.js';
 
-// The paper's car, as the core's paper_parameters() gives it.
-const PAPER = { car_weight_lb: 153600, transformer_weight_lb: 13000, length_ft: 85, truck_ft: 12.5, fs_hz: 1, fb_hz: 5, fg_hz: 4.65, ng: 0.18, ns: 0.085 };
-const defaults = makeDefaults(PAPER);
-/** A core that accepts every value. */
-const lenient = { validate_parameters() {}, validate_settings() {}, validate_design() {} };
-/** A core that checks what the real one checks for these tests: x_t < L/2, fmin < fmax. */
-const core = {
-  /** @param {any} c */
-  validate_parameters(c) {
-    if (!(c.truck_ft < c.length_ft / 2)) throw new Error(`truck_ft: the suspension point must lie within the car's half length (${c.length_ft / 2} ft)`);
-  },
-  /** @param {any} s */
-  validate_settings(s) {
-    if (!(s.peak_band.lo_hz < s.peak_band.hi_hz)) throw new Error('fmin: must be below fmax');
-  },
-  validate_design() {},
+/** A schema of two car parameters, a choice and a number, in the binding's shape. */
+const SCHEMA = {
+  keys: [
+    { key: 'car_lb', kind: 'number', default: 100, choices: [], range: null, slider: { min: 1, max: 2, step: 1 }, label: 'W', quantity: 'weight', field: 'car_weight_lb' },
+    { key: 'fg', kind: 'number', default: 4, choices: [], range: null, slider: { min: 2, max: 8, step: 0.1 }, label: 'f_g', quantity: 'frequency', field: 'fg_hz' },
+    { key: 'track', kind: 'choice', default: 'paper', choices: ['paper', 'fra4', 'measured'], range: null, slider: null, label: null, quantity: null, field: null },
+    { key: 'speed', kind: 'number', default: 110, choices: [], range: null, slider: { min: 10, max: 250, step: 1 }, label: null, quantity: 'speed', field: null },
+  ],
+  tracks: ['paper', 'fra4', 'measured'],
+  measured: ['measured'],
 };
-const ctx = { core, profile: null };
+const DEFAULTS = { car_lb: 100, fg: 4, track: 'paper', speed: 110 };
 
-test('the defaults are the paper car and the README example', () => {
-  assert.equal(defaults.car_lb, 153600);
-  assert.equal(defaults.ns, 0.085);
-  assert.equal(defaults.n, 2.07);
-  assert.equal(defaults.speed, 110);
-  assert.equal(defaults.points, 201);
-  assert.equal(defaults.view, '3');
-  for (const key of LINK_KEYS) assert.ok(key in defaults, `no default for ${key}`);
-  assert.deepEqual(carParameters(defaults), PAPER);
+/** @type {{ fn: string, args: any[] }[]} */
+let calls = [];
+/** @param {string} fn @param {any} answer */
+const record = (fn, answer) => (/** @type {any[]} */ ...args) => {
+  calls.push({ fn, args });
+  return typeof answer === 'function' ? answer(...args) : answer;
+};
+const binding = /** @type {any} */ ({
+  state_schema: record('state_schema', SCHEMA),
+  state_defaults: record('state_defaults', () => ({ ...DEFAULTS })),
+  state_check: record('state_check', (/** @type {any} */ s, /** @type {string} */ key) => (key === 'fg' ? 'fg: must be 2–8' : undefined)),
+  state_decode: record('state_decode', { state: { ...DEFAULTS, fg: 5 }, problems: ['unknown key “x” ignored'] }),
+  state_encode: record('state_encode', 'fg=5'),
+  state_car: record('state_car', { car_weight_lb: 100, fg_hz: 4 }),
+  state_settings: record('state_settings', { points: 21, peak_band: { lo_hz: 0, hi_hz: 15 }, rms_band: { lo_hz: 0, hi_hz: 10 } }),
+  state_input: record('state_input', { kind: 'sine' }),
+  state_request: record('state_request', { car: {}, objective: {}, free: ['fg'], bounds: {} }),
+  state_run_from: record('state_run_from', null),
 });
 
-test('a default state has an empty link, and each change appears once', () => {
-  assert.equal(hashOf(defaults, defaults), '');
-  assert.equal(hashOf({ ...defaults, fg: 4.2, track: 'fra4' }, defaults), 'fg=4.2&track=fra4');
-  // Numbers are written in 10 significant digits.
-  assert.equal(hashOf({ ...defaults, ns: 0.1 + 0.2 }, defaults), 'ns=0.3');
-  assert.equal(hashOf({ ...defaults, seats: '0.5:1' }, defaults), 'seats=0.5%3A1');
-});
+const profile = { result: { fit_us: { kind: 'power_law', k: 1e-6, n: 2 }, measured: { points: [] } } };
 
-test('a link round-trips every key', () => {
-  const s = {
-    ...defaults, car_lb: 120000, tr_lb: 9000, length_ft: 70, truck_ft: 10, fs: 1.2, fb: 6, fg: 4, ng: 0.2, ns: 0.3,
-    input: 'random', track: 'erri_high', n: 2.64, k: 1e-5, speed: 80, fmin: 1, fmax: 12, rms_fmin: 0.5, rms_fmax: 8,
-    points: 101, units: 'si', view: '12', crit: 'rms', loc: 'seats', seats: '0.1:2, 0.9:1', vary: 'ng,ns',
-    fg_lo: 3.5, fg_hi: 6, ng_lo: 0.05, ng_hi: 0.5, ns_lo: 0.01, ns_hi: 0.9, run: 'joint', run_from: '4,0.2,0.3',
-  };
-  const h = hashOf(s, defaults);
-  const back = stateFromHash(`#${h}`, defaults, { core: lenient, profile: null });
-  assert.deepEqual(back.problems, []);
-  assert.deepEqual(back.s, s);
-  assert.equal(LINK_KEYS.length, Object.keys(s).length);
-  for (const k of TEXT_KEYS) assert.equal(typeof back.s[k], 'string', k);
-});
-
-test('unknown keys and bad values are listed and ignored, good ones applied', () => {
-  const { s, problems } = stateFromHash('#fg=4.2&evil=<b>x</b>&ns=abc&track=moon&units=', defaults, ctx);
-  assert.equal(s.fg, 4.2);
-  assert.equal(s.ns, defaults.ns);
-  assert.equal(s.track, 'paper');
-  assert.deepEqual(problems, [
-    // Unknown keys first, then the rejected ones in the link's key order.
-    'unknown key “evil” ignored',
-    'ns=abc ignored: ns: not a number',
-    'track=moon ignored: track must be one of paper, power_law, fra1, fra2, fra3, fra4, fra5, fra6, erri_low, erri_high, measured, measured_fit',
-    'units= ignored: units must be us or si',
-  ]);
-});
-
-test('values that depend on each other are read in any order', () => {
-  // x_t = 30 ft needs L > 60 ft, and fmin = 20 needs fmax above it; both come later in the link.
-  const { s, problems } = stateFromHash('#truck_ft=30&fmin=20&length_ft=100&fmax=25', defaults, ctx);
-  assert.deepEqual(problems, []);
-  assert.equal(s.truck_ft, 30);
-  assert.equal(s.fmin, 20);
-  // Alone, each is refused with the core's message.
-  const bad = stateFromHash('#truck_ft=50', defaults, ctx);
-  assert.equal(bad.s.truck_ft, 12.5);
-  assert.deepEqual(bad.problems, ['truck_ft=50 ignored: truck_ft: the suspension point must lie within the car\'s half length (42.5 ft)']);
-});
-
-test('a measured track without the profile falls back to its fitted K·ν^−n', () => {
-  const { s, problems } = stateFromHash('#track=measured&k=2e-6&n=2.5', defaults, ctx);
-  assert.equal(s.track, 'power_law');
-  assert.equal(s.k, 2e-6);
-  assert.equal(s.n, 2.5);
-  assert.equal(problems.length, 1);
-  assert.match(problems[0], /^track=measured: this link was made with a measured profile, which a link cannot carry/);
-  // With a kept profile whose fit differs, the link's K and n are used.
-  const profile = { result: { fit_us: { k: 1e-6, n: 2 }, measured: {} } };
-  const other = stateFromHash('#track=measured&k=2e-6&n=2.5', defaults, { core, profile });
-  assert.equal(other.s.track, 'power_law');
-  assert.match(other.problems[0], /the profile kept in this browser is not the one this link was made with/);
-  const same = stateFromHash('#track=measured_fit&k=1e-6&n=2', defaults, { core, profile });
-  assert.equal(same.s.track, 'measured_fit');
-  assert.deepEqual(same.problems, []);
-});
-
-test('check names the field and its allowed values', () => {
-  assert.equal(check('input', 'square', defaults, ctx), 'input must be sine or random');
-  assert.equal(check('track', 'measured', defaults, ctx), 'track: import a measured profile first');
-  assert.equal(check('view', '99', defaults, ctx), 'view must be one of 3, 4, 5, 6, 7, 8, 9, 10a, 10b, 11, 12, 13a, 13b, 14, front or reproduce');
-  assert.equal(check('points', 20.5, defaults, ctx), 'points: values per sweep must be a whole number');
-  assert.equal(check('fg', NaN, defaults, ctx), 'fg: not a number');
-  assert.equal(check('crit', 'max', defaults, ctx), 'crit must be one of peak, rms, aw, wz');
-  assert.equal(check('loc', 'roof', defaults, ctx), 'loc must be one of end, centre, transformer, seats');
-  assert.equal(check('vary', 'fg,fg', defaults, ctx), 'vary: a list of fg, ng, ns, each at most once');
-  assert.equal(check('vary', 'ns,fg', defaults, ctx), null);
-  assert.equal(check('run', 'pareto', defaults, ctx), 'run must be joint or front');
-  assert.equal(check('run_from', '1,2', defaults, ctx), 'run_from: f_g, n_g and n_s of the run’s start');
-  assert.equal(check('fmin', 16, defaults, ctx), 'fmin: must be below fmax');
-  assert.equal(check('fmin', 1, defaults, ctx), null);
-});
-
-test('seats: x/L:weight pairs, each checked', () => {
-  assert.deepEqual(parseSeats('0.25:1, 0.5 : 2,0.75:1'), { seats: [{ x: 0.25, w: 1 }, { x: 0.5, w: 2 }, { x: 0.75, w: 1 }] });
-  assert.deepEqual(parseSeats(' , '), { error: 'seats: give at least one x/L:weight pair, e.g. 0.5:1' });
-  assert.deepEqual(parseSeats('1.5:1'), { error: 'seats: “1.5:1”: x/L must be 0–1 (0 the car end, 0.5 the centre)' });
-  assert.deepEqual(parseSeats('0.5:-1'), { error: 'seats: “0.5:-1”: the weight must be 0–1e6' });
-  assert.deepEqual(parseSeats('0.5:0'), { error: 'seats: at least one weight must be above 0' });
-  assert.deepEqual(parseSeats(Array(65).fill('0.5:1').join(',')), { error: 'seats: at most 64 pairs' });
-});
-
-test('the core\'s inputs from a state', () => {
-  assert.deepEqual(inputOf(defaults, null), { kind: 'sine' });
-  assert.deepEqual(inputOf({ ...defaults, input: 'random' }, null), { kind: 'random', k: 1, n: 2.07 });
-  assert.deepEqual(inputOf({ ...defaults, input: 'random', track: 'fra4' }, null), { kind: 'random', spectrum: { kind: 'fra', class: 4 }, speed_mph: 110 });
-  assert.deepEqual(inputOf({ ...defaults, input: 'random', track: 'erri_low' }, null), { kind: 'random', spectrum: { kind: 'erri', level: 'low' }, speed_mph: 110 });
-  assert.deepEqual(bounds(defaults), { fg_hz: [3, 7], ng: [0, 0.6], ns: [0, 1] });
-  const o = objective({ ...defaults, loc: 'seats', seats: '0.5:2', crit: 'rms' }, null);
-  assert.deepEqual(o.seats, [{ location: { kind: 'point', x_ft: 42.5 }, weight: 2 }]);
-  assert.deepEqual(o.location, { kind: 'end' });
-  assert.deepEqual(o.band, { lo_hz: 0, hi_hz: 10 });
-  assert.equal(settings(true, defaults, null).points, 21);
-  assert.equal(settings(false, defaults, null).points, 201);
+test('initState reads the schema and the defaults once; params are the keys with a field', () => {
+  calls = [];
+  initState(binding);
+  assert.deepEqual(calls.map((c) => c.fn), ['state_schema', 'state_defaults']);
+  assert.deepEqual(getState(), DEFAULTS);
+  assert.deepEqual(getDefaults(), DEFAULTS);
+  assert.notEqual(getState(), getDefaults(), 'the store and the defaults are two objects');
+  assert.equal(schema(), SCHEMA);
+  assert.deepEqual(params().map((p) => p.key), ['car_lb', 'fg']);
+  assert.equal(keySchema('track')?.kind, 'choice');
+  assert.equal(keySchema('nope'), undefined);
+  assert.equal(quantityOf('fg'), 'frequency');
+  assert.equal(quantityOf('speed'), 'speed');
+  assert.equal(quantityOf('track'), null);
+  assert.ok(isMeasured('measured') && !isMeasured('fra4'));
+  // Absolute units for every track but the schema's first (the paper's per-unit-K input).
+  assert.equal(absolute({ track: 'paper' }), false);
+  assert.equal(absolute({ track: 'fra4' }), true);
 });
 
 test('the store: setState merges and tells the listeners; replaceState does not', () => {
-  assert.ok(PARAMS.length === 9);
-  initState(defaults);
+  initState(binding);
   /** @type {object[]} */
   const heard = [];
   onStateChange((s, patch) => heard.push({ fg: s.fg, patch }));
-  setState({ fg: 4 });
-  assert.equal(getState().fg, 4);
-  assert.equal(getState().ns, defaults.ns);
-  assert.deepEqual(heard, [{ fg: 4, patch: { fg: 4 } }]);
-  replaceState({ ...defaults, fg: 5 });
+  setState({ fg: 4.5 });
+  assert.equal(getState().fg, 4.5);
+  assert.equal(getState().car_lb, 100);
+  assert.deepEqual(heard, [{ fg: 4.5, patch: { fg: 4.5 } }]);
+  replaceState({ ...DEFAULTS, fg: 5 });
   assert.equal(getState().fg, 5);
   assert.equal(heard.length, 1);
-  assert.equal(defaults.fg, 4.65, 'the defaults are never written');
+  assert.equal(getDefaults().fg, 4, 'the defaults are never written');
+});
+
+test('check: the binding gets the state, the key, the value and the profile’s fit; no message is null', () => {
+  initState(binding);
+  calls = [];
+  assert.equal(check('fg', 9, getState(), null), 'fg: must be 2–8');
+  assert.equal(check('car_lb', 120, getState(), profile), null);
+  assert.deepEqual(calls.map((c) => c.args.slice(1)), [['fg', 9, null], ['car_lb', 120, profile.result.fit_us]]);
+  assert.equal(calls[0].args[0], getState());
+});
+
+test('the link: decode gives {s, problems} and is told the fit; encode is the binding’s text', () => {
+  initState(binding);
+  calls = [];
+  const r = stateFromHash('#fg=5&x=1', profile);
+  assert.deepEqual(r, { s: { ...DEFAULTS, fg: 5 }, problems: ['unknown key “x” ignored'] });
+  assert.deepEqual(calls[0].args, ['#fg=5&x=1', profile.result.fit_us]);
+  stateFromHash('', null);
+  assert.deepEqual(calls[1].args, ['', null]);
+  assert.equal(hashOf(getState()), 'fg=5');
+});
+
+test('the conversions hand the profile’s analysis (or null) to the binding', () => {
+  initState(binding);
+  calls = [];
+  const s = getState();
+  assert.deepEqual(carParameters(s), { car_weight_lb: 100, fg_hz: 4 });
+  assert.deepEqual(inputOf(s, profile), { kind: 'sine' });
+  settings(true, s, null, { fg_hz: 4 });
+  assert.deepEqual(bandsOf(s, profile), { peak: { lo_hz: 0, hi_hz: 15 }, rms: { lo_hz: 0, hi_hz: 10 } });
+  assert.deepEqual(request(s, null).free, ['fg']);
+  assert.equal(runFrom(s), null);
+  assert.deepEqual(calls.map((c) => [c.fn, ...c.args.slice(1)]), [
+    ['state_car'],
+    ['state_input', profile.result],
+    ['state_settings', true, null, { fg_hz: 4 }],
+    ['state_settings', false, profile.result, null],
+    ['state_request', null],
+    ['state_run_from'],
+  ]);
+  for (const c of calls) assert.equal(c.args[0], s);
 });
