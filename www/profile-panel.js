@@ -18,7 +18,8 @@ export function profileOptions() {
   return {
     import: { distance_unit: p.distanceUnit.value, elevation_unit: p.elevationUnit.value },
     welch: { segment_points: segment === '' ? null : Number(segment), overlap: parseNumber(p.overlap.value), window: p.window.value },
-    chord: p.chord.checked ? { chord_m: parseNumber(p.chordFt.value) * schema().m_per_ft, min_gain: 0.25 } : null,
+    // The least trusted gain is the core's default (ChordCorrection's serde default).
+    chord: p.chord.checked ? { chord_m: parseNumber(p.chordFt.value) * schema().m_per_ft } : null,
     fit_band_m: [parseNumber(p.fitLo.value), parseNumber(p.fitHi.value)],
   };
 }

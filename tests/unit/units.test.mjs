@@ -39,3 +39,9 @@ test('display units: factors from the table, and K in SI depends on the slope', 
   assert.equal(factor(si, 'k', { units: 'us', n: 2 }), 1);
   assert.ok(Math.abs(factor(si, 'k', { units: 'si', n: 2.07 }) - 0.3048 ** 0.93) < 1e-15);
 });
+
+test('K’s factor takes m per ft from the table (no constant of its own)', () => {
+  const table = { length: { factor: 0.5, symbol: 'half-ft' } };
+  assert.equal(factor(table, 'k', { units: 'si', n: 1 }), 0.25);
+  assert.equal(factor({}, 'k', { units: 'si', n: 1 }), 1);
+});
