@@ -8,7 +8,7 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 use railcar::state::{
     decode, encode, form_pairs, js_number, js_number_string, parse_seats, schema, KeyKind,
     LocChoice, PageState, ProfileFit, ProfileSpectra, SeatPosition, TrackChoice, Value, LINK_KEYS,
-    TEXT_KEYS,
+    SCHEMA_JSON, TEXT_KEYS,
 };
 use railcar::{Band, Input, PowerLawSpectrum, RandomInput};
 use railcar::{Bounds, Criterion, Objective, Seat};
@@ -92,6 +92,32 @@ fn schema_lists_every_key_once_with_its_kind() {
     let fg = &s.keys[6];
     assert_eq!(fg.range.unwrap().max, 1000.0);
     assert_eq!(fg.slider.unwrap().step, 0.01);
+}
+
+/// The page's module hands over the schema as the text of crate/src/state/schema.json (so that
+/// it does not hold the code building it): that text must be `schema()`'s, byte for byte.
+#[test]
+fn schema_json_is_the_schemas() {
+    let json = serde_json::to_string_pretty(&schema()).unwrap() + "\n";
+    if json == SCHEMA_JSON {
+        return;
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    if std::env::var_os("RAILCAR_BLESS").is_some() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/state/schema.json");
+        std::fs::write(path, &json).unwrap();
+        eprintln!("wrote {path}");
+        return;
+    }
+    let line = json
+        .lines()
+        .zip(SCHEMA_JSON.lines())
+        .position(|(a, b)| a != b)
+        .map_or_else(|| "its end".to_string(), |i| format!("line {}", i + 1));
+    panic!(
+        "crate/src/state/schema.json is not schema()'s JSON (first difference at {line}); \
+         regenerate it with: RAILCAR_BLESS=1 cargo test --test state schema_json"
+    );
 }
 
 /// A non-default value of every key, valid together.

@@ -15,8 +15,8 @@ pub use codec::{
     decode, encode, form_pairs, js_number, js_number_string, to_precision_10, Decoded,
 };
 pub use schema::{
-    schema, KeyKind, KeySchema, Param, Range, Schema, Slider, LINK_KEYS, PARAMS, SPEED_SLIDER_MPH,
-    TEXT_KEYS,
+    schema, KeyKind, KeySchema, Param, Range, Schema, Slider, LINK_KEYS, PARAMS, SCHEMA_JSON,
+    SPEED_SLIDER_MPH, TEXT_KEYS,
 };
 pub use seats::{parse_seats, SeatPosition};
 
@@ -425,6 +425,45 @@ impl PageState {
                 _ => {}
             },
         }
+    }
+
+    /// Stores `value` at `key` unchecked against the rest of the state (a whole state handed
+    /// back by the page, which built it through [`check`](Self::check) and [`decode`]),
+    /// refusing only what the field cannot hold: a text for a number or the reverse, a choice
+    /// not in its list, a count of points that is not a whole number up to `u32::MAX` (what a
+    /// wasm32 `usize` holds). The message names the key.
+    pub fn assign(&mut self, key: &str, value: Value) -> Result<(), String> {
+        let text = schema::is_text_key(key);
+        let fits = match &value {
+            Value::Number(_) if text => false,
+            Value::Number(v) if key == "points" => {
+                v.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(v)
+            }
+            Value::Number(_) => self.number(key).is_some(),
+            Value::Text(t) => {
+                text && match key {
+                    "input" => InputChoice::parse(t).is_some(),
+                    "track" => TrackChoice::parse(t).is_some(),
+                    "units" => UnitsChoice::parse(t).is_some(),
+                    "crit" => CritChoice::parse(t).is_some(),
+                    "loc" => LocChoice::parse(t).is_some(),
+                    "run" => RunChoice::parse(t).is_some(),
+                    _ => true,
+                }
+            }
+        };
+        if !fits {
+            let what = match key {
+                _ if !text && self.number(key).is_none() => "a key of the link",
+                "points" => "a whole number of values per sweep",
+                _ if !text => "a number",
+                "input" | "track" | "units" | "crit" | "loc" | "run" => "one of its choices",
+                _ => "a text",
+            };
+            return Err(format!("{}: {what} expected", codec::js_slice(key, 40)));
+        }
+        self.put(key, value);
+        Ok(())
     }
 
     /// Checks `value` for `key` against the rest of the state, and stores it if it passes.

@@ -302,6 +302,12 @@ fn range(key: &str) -> Option<Range> {
     }
 }
 
+/// [`schema()`] as JSON (`serde_json::to_string_pretty` and a newline), what the page's module
+/// hands the page: the module then holds this text, not the code that builds the schema. A test
+/// (`crate/tests/state.rs`) checks it is `schema()`'s, byte for byte; regenerate it with
+/// `RAILCAR_BLESS=1 cargo test --test state`.
+pub const SCHEMA_JSON: &str = include_str!("schema.json");
+
 /// The page's schema.
 pub fn schema() -> Schema {
     let d = PageState::default();

@@ -1,31 +1,126 @@
 //! The page's state in JavaScript (wasm32, the page's module): the schema, the defaults, the
-//! check of one value, the share-link codec and the conversions to the core's inputs. Plain
-//! objects in and out through serde-wasm-bindgen; a malformed argument throws an Error with
-//! its message, a bad value is a message, never a panic.
+//! check of one value, the share-link codec and the conversions to the core's inputs. A
+//! malformed argument throws an Error with its message, a bad value is a message, never a
+//! panic.
 //!
 //! `state` is the object of [`PageState`] (`{car_lb, …, run_from}`, every key), `fit` the
 //! kept profile's fitted power law (its analysis's `fit_us`, `{k, n}`) or null, `profile` its
 //! analysis result (`{fit_us, measured, …}`) or null.
+//!
+//! Kept small, since every visit loads this module: the schema is the text of
+//! `state/schema.json` (checked against [`crate::state::schema`] by the tests), and the state,
+//! the fit and the profile are read key by key with `Reflect` (the state written back the same
+//! way) rather than through serde's derived code for 33 fields.
 
-use super::js::{from_js, js_error, message_error, to_js};
+use super::js::{js_error, message_error, to_js};
 use crate::car::CarParameters;
-use crate::state::{decode, encode, schema, PageState, ProfileFit, ProfileSpectra, Value};
-use serde::de::DeserializeOwned;
+use crate::excitation::TrackSpectrum;
+use crate::state::{decode, encode, PageState, ProfileFit, ProfileSpectra, Value, LINK_KEYS};
+use crate::state::{SCHEMA_JSON, TEXT_KEYS};
+use js_sys::{Array, Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 
-fn state(v: JsValue) -> Result<PageState, JsValue> {
-    from_js("state", v)
+/// `what: message`, as an exception.
+#[inline(never)]
+fn refused(what: &str, message: &str) -> JsValue {
+    message_error(&format!("{what}: {message}"))
 }
 
-/// null or undefined → None; else a `T`, fields it does not know ignored.
-fn optional<T: DeserializeOwned>(what: &str, v: JsValue) -> Result<Option<T>, JsValue> {
-    if v.is_null() || v.is_undefined() {
+/// `object[key]` (undefined when absent; a getter that throws, or a non-object, throws).
+fn field(object: &JsValue, key: &str) -> Result<JsValue, JsValue> {
+    Reflect::get(object, &JsValue::from_str(key))
+}
+
+/// A state object: every link key, no other, each a number or a text as its kind is.
+fn state(v: JsValue) -> Result<PageState, JsValue> {
+    let error = |m: &str| refused("state", m);
+    if !v.is_object() {
+        return Err(error("an object of the link's keys expected"));
+    }
+    for key in Object::keys(v.unchecked_ref::<Object>()).iter() {
+        let name = key.as_string().unwrap_or_default();
+        if !LINK_KEYS.contains(&name.as_str()) {
+            return Err(error(&format!("unknown field `{name}`")));
+        }
+    }
+    let mut s = PageState::default();
+    for key in LINK_KEYS {
+        let x = field(&v, key)?;
+        let value = match (x.as_f64(), x.as_string()) {
+            (Some(n), _) => Value::Number(n),
+            (None, Some(t)) => Value::Text(t),
+            _ if x.is_undefined() => return Err(error(&format!("missing field `{key}`"))),
+            // Neither: the other kind, which `assign` refuses with the message of this key's.
+            _ if TEXT_KEYS.contains(&key) => Value::Number(f64::NAN),
+            _ => Value::Text(String::new()),
+        };
+        s.assign(key, value).map_err(|m| error(&m))?;
+    }
+    Ok(s)
+}
+
+/// The state as the page holds it: `{car_lb, …, run_from}`.
+fn state_object(s: &PageState) -> JsValue {
+    let o = Object::new();
+    for key in LINK_KEYS {
+        let v = match s.get(key) {
+            Some(Value::Number(x)) => JsValue::from_f64(x),
+            Some(Value::Text(t)) => JsValue::from_str(&t),
+            None => continue,
+        };
+        // Setting a data property on a fresh plain object cannot fail.
+        let _ = Reflect::set(&o, &JsValue::from_str(key), &v);
+    }
+    o.into()
+}
+
+fn absent(v: &JsValue) -> bool {
+    v.is_null() || v.is_undefined()
+}
+
+/// The fit's `k` and `n` (other fields ignored), or None for null or undefined.
+fn fit(v: JsValue) -> Result<Option<ProfileFit>, JsValue> {
+    if absent(&v) {
         return Ok(None);
     }
-    serde_wasm_bindgen::from_value(v)
-        .map(Some)
-        .map_err(|e| message_error(&format!("{what}: {e}")))
+    let number = |key: &str| match field(&v, key)?.as_f64() {
+        Some(x) => Ok(x),
+        None => Err(refused("fit", &format!("{key}: a number expected"))),
+    };
+    Ok(Some(ProfileFit {
+        k: number("k")?,
+        n: number("n")?,
+    }))
+}
+
+/// The profile's `fit_us` (a track spectrum) and `measured` (its smoothed spectrum), other
+/// fields ignored, or None for null or undefined. `measured` is read as the core's measured
+/// track spectrum (`{kind: 'measured', …}`), whose reader the page's module holds anyway.
+fn profile(v: JsValue) -> Result<Option<ProfileSpectra>, JsValue> {
+    if absent(&v) {
+        return Ok(None);
+    }
+    let spectrum = |key: &str, x: JsValue| -> Result<TrackSpectrum, JsValue> {
+        if x.is_undefined() {
+            return Err(refused("profile", &format!("missing field `{key}`")));
+        }
+        serde_wasm_bindgen::from_value(x).map_err(|e| refused("profile", &format!("{key}: {e}")))
+    };
+    let fit_us = spectrum("fit_us", field(&v, "fit_us")?)?;
+    let measured = field(&v, "measured")?;
+    let measured = if measured.is_object() {
+        let flat = Object::assign(&Object::new(), measured.unchecked_ref());
+        let _ = Reflect::set(&flat, &"kind".into(), &"measured".into());
+        flat.into()
+    } else {
+        measured
+    };
+    let TrackSpectrum::Measured(measured) = spectrum("measured", measured)? else {
+        return Err(refused("profile", "measured: a measured spectrum expected"));
+    };
+    Ok(Some(ProfileSpectra { fit_us, measured }))
 }
 
 /// The schema: `{keys: [{key, kind, default, choices, range, slider, label, quantity,
@@ -34,13 +129,13 @@ fn optional<T: DeserializeOwned>(what: &str, v: JsValue) -> Result<Option<T>, Js
 /// locations, varied, runs, units, speed_slider_mph, default_k, m_per_ft, partners}`.
 #[wasm_bindgen]
 pub fn state_schema() -> Result<JsValue, JsValue> {
-    to_js(&schema())
+    js_sys::JSON::parse(SCHEMA_JSON)
 }
 
 /// The paper's state: every key at its default.
 #[wasm_bindgen]
 pub fn state_defaults() -> Result<JsValue, JsValue> {
-    to_js(&PageState::default())
+    Ok(state_object(&PageState::default()))
 }
 
 /// Checks `value` (a number for the numeric keys, a string for the others) for `key` against
@@ -50,10 +145,10 @@ pub fn state_check(
     state_: JsValue,
     key: &str,
     value: JsValue,
-    fit: JsValue,
+    fit_: JsValue,
 ) -> Result<Option<String>, JsValue> {
     let s = state(state_)?;
-    let fit: Option<ProfileFit> = optional("fit", fit)?;
+    let fit = fit(fit_)?;
     let value = match (value.as_f64(), value.as_string()) {
         (Some(v), _) => Value::Number(v),
         (None, Some(t)) => Value::Text(t),
@@ -62,22 +157,16 @@ pub fn state_check(
     Ok(s.check(key, &value, fit).err().map(|e| e.message))
 }
 
-#[derive(Serialize)]
-struct Decoded {
-    state: PageState,
-    problems: Vec<String>,
-}
-
 /// Reads a share link (`location.hash`, with or without `#`): `{state, problems}`, the lines
 /// of what was not used.
 #[wasm_bindgen]
-pub fn state_decode(hash: &str, fit: JsValue) -> Result<JsValue, JsValue> {
-    let fit: Option<ProfileFit> = optional("fit", fit)?;
-    let d = decode(hash, fit);
-    to_js(&Decoded {
-        state: d.state,
-        problems: d.problems,
-    })
+pub fn state_decode(hash: &str, fit_: JsValue) -> Result<JsValue, JsValue> {
+    let d = decode(hash, fit(fit_)?);
+    let problems: Array = d.problems.iter().map(|p| JsValue::from_str(p)).collect();
+    let o = Object::new();
+    let _ = Reflect::set(&o, &"state".into(), &state_object(&d.state));
+    let _ = Reflect::set(&o, &"problems".into(), &problems);
+    Ok(o.into())
 }
 
 /// The share link of `state`, without `#` (empty at the paper's values).
@@ -111,12 +200,20 @@ struct Settings {
 pub fn state_settings(
     state_: JsValue,
     draft: bool,
-    profile: JsValue,
+    profile_: JsValue,
     optimum: JsValue,
 ) -> Result<JsValue, JsValue> {
     let s = state(state_)?;
-    let profile: Option<ProfileSpectra> = optional("profile", profile)?;
-    let optimum: Option<CarParameters> = optional("optimum", optimum)?;
+    let profile = profile(profile_)?;
+    // Fields it does not know ignored, as the page passes its result's car as it is.
+    let optimum: Option<CarParameters> = if absent(&optimum) {
+        None
+    } else {
+        Some(
+            serde_wasm_bindgen::from_value(optimum)
+                .map_err(|e| refused("optimum", &e.to_string()))?,
+        )
+    };
     let f = s
         .settings(draft, profile.as_ref(), optimum)
         .map_err(js_error)?;
@@ -133,20 +230,27 @@ pub fn state_settings(
 
 /// The core's Input of `state` (`{kind: 'sine'}` or `{kind: 'random', …}`).
 #[wasm_bindgen]
-pub fn state_input(state_: JsValue, profile: JsValue) -> Result<JsValue, JsValue> {
-    let profile: Option<ProfileSpectra> = optional("profile", profile)?;
+pub fn state_input(state_: JsValue, profile_: JsValue) -> Result<JsValue, JsValue> {
+    let profile = profile(profile_)?;
     to_js(&state(state_)?.input(profile.as_ref()).map_err(js_error)?)
 }
 
 /// The design request of `state`: `{car, objective, free, bounds}`, seats in ft.
 #[wasm_bindgen]
-pub fn state_request(state_: JsValue, profile: JsValue) -> Result<JsValue, JsValue> {
-    let profile: Option<ProfileSpectra> = optional("profile", profile)?;
+pub fn state_request(state_: JsValue, profile_: JsValue) -> Result<JsValue, JsValue> {
+    let profile = profile(profile_)?;
     to_js(&state(state_)?.request(profile.as_ref()).map_err(js_error)?)
 }
 
 /// f_g, n_g, n_s the open result started from (`[fg, ng, ns]`), or null.
 #[wasm_bindgen]
 pub fn state_run_from(state_: JsValue) -> Result<JsValue, JsValue> {
-    to_js(&state(state_)?.run_from())
+    Ok(match state(state_)?.run_from() {
+        Some(v) => v
+            .iter()
+            .map(|&x| JsValue::from_f64(x))
+            .collect::<Array>()
+            .into(),
+        None => JsValue::NULL,
+    })
 }
