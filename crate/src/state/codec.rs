@@ -218,8 +218,17 @@ pub(crate) fn js_slice(s: &str, n: usize) -> String {
 }
 
 /// JavaScript's `Number(text)`: white space around it ignored, empty 0, `Infinity` with a sign,
-/// `0x`, `0o`, `0b` integers, decimal literals; anything else NaN.
+/// `0x`, `0o`, `0b` integers, decimal literals; anything else NaN. In wasm32 it is JavaScript's
+/// own (the page's module then holds no float parser; the tests run against both).
 pub fn js_number(text: &str) -> f64 {
+    #[cfg(target_arch = "wasm32")]
+    return wasm_bindgen::JsValue::from_str(text).unchecked_into_f64(); // unary +, which is Number()
+    #[cfg(not(target_arch = "wasm32"))]
+    rust_number(text)
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn rust_number(text: &str) -> f64 {
     let t = js_trim(text);
     if t.is_empty() {
         return 0.0;
@@ -255,6 +264,7 @@ pub fn js_number(text: &str) -> f64 {
 }
 
 /// `[+-]? (digits [. digits?] | . digits) ([eE] [+-]? digits)?`
+#[cfg(not(target_arch = "wasm32"))]
 fn decimal_literal(t: &str) -> bool {
     let b = t.as_bytes();
     let mut i = usize::from(matches!(b.first(), Some(b'+' | b'-')));
@@ -286,8 +296,19 @@ fn decimal_literal(t: &str) -> bool {
 }
 
 /// `Number(v.toPrecision(10))`: `v` rounded to 10 significant digits, halves away from zero
-/// (on the exact binary value, as the specification says).
+/// (on the exact binary value, as the specification says). In wasm32 it is JavaScript's own.
 pub fn to_precision_10(v: f64) -> f64 {
+    #[cfg(target_arch = "wasm32")]
+    return match js_sys::Number::from(v).to_precision(10) {
+        Ok(text) => wasm_bindgen::JsValue::from(text).unchecked_into_f64(),
+        Err(_) => v,
+    };
+    #[cfg(not(target_arch = "wasm32"))]
+    rust_precision_10(v)
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn rust_precision_10(v: f64) -> f64 {
     if !v.is_finite() || v == 0.0 {
         return v;
     }
@@ -325,8 +346,18 @@ pub fn to_precision_10(v: f64) -> f64 {
 }
 
 /// JavaScript's `String(v)` of a number: the shortest digits that read back as `v`, plainly
-/// written for 1e-6 ≤ |v| < 1e21, else as `d.ddde±x`.
+/// written for 1e-6 ≤ |v| < 1e21, else as `d.ddde±x`. In wasm32 it is JavaScript's own.
 pub fn js_number_string(v: f64) -> String {
+    #[cfg(target_arch = "wasm32")]
+    return js_sys::Number::from(v)
+        .to_string_with_radix(10)
+        .map_or_else(|_| String::new(), String::from);
+    #[cfg(not(target_arch = "wasm32"))]
+    rust_number_string(v)
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn rust_number_string(v: f64) -> String {
     if v.is_nan() {
         return "NaN".into();
     }
