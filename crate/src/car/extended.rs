@@ -1253,6 +1253,8 @@ fn solve_in_place(
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn lu_solves_a_small_complex_system() {
