@@ -10,18 +10,16 @@
 //! The axles' delays use the car's own speed ([`ExtendedCar::speed_mph`]): for a track run over
 //! at a speed it must be the track's speed, which [`car_at_input_speed`] sets.
 
-use crate::analysis::metrics::search_grid;
+use crate::analysis::metrics::{integrate_pieces, search_grid};
 use crate::analysis::{
-    sperling_from_weighted_ms, sperling_weighting, wk_weighting, Peak, Rms, PEAK_F_TOL, RMS_REL_TOL,
+    sperling_from_weighted_ms, sperling_weighting, wk_weighting, Peak, Rms, PEAK_F_TOL,
 };
 use crate::car::extended::{ExtendedCar, ExtendedResponse, ResponsePoint};
 use crate::excitation::{Band, Input, RandomInput};
-use crate::numeric::{brent_minimise, integrate, Integral};
+use crate::numeric::{brent_minimise, Integral};
 use crate::units::M_S2_PER_G;
 use num_complex::Complex64;
 
-/// Most pieces the rms quadrature may split the band into.
-const MAX_PIECES: usize = 4000;
 /// Points integrated together (one solve of the car per frequency serves them all).
 const CHUNK: usize = 4;
 
@@ -94,23 +92,8 @@ pub fn ext_weighted_rms(
 
 /// ∫ over the pieces `breaks` (sorted, the band's ends first and last); when the band starts at
 /// 0 Hz the first piece is taken in u = √f, as for the paper's car (the integrand ∝ f^(4−n)).
-fn mean_square(mut integrand: impl FnMut(f64) -> [f64; CHUNK], breaks: &[f64]) -> Integral<CHUNK> {
-    if breaks[0] > 0.0 || breaks.len() < 3 {
-        return integrate(integrand, breaks, RMS_REL_TOL, MAX_PIECES);
-    }
-    let head = integrate(
-        |u| integrand(u * u).map(|v| 2.0 * u * v),
-        &[0.0, breaks[1].sqrt()],
-        RMS_REL_TOL,
-        MAX_PIECES,
-    );
-    let mut total = integrate(&mut integrand, &breaks[1..], RMS_REL_TOL, MAX_PIECES);
-    for c in 0..CHUNK {
-        total.value[c] += head.value[c];
-        total.error[c] += head.error[c];
-    }
-    total.converged &= head.converged;
-    total
+fn mean_square(integrand: impl FnMut(f64) -> [f64; CHUNK], breaks: &[f64]) -> Integral<CHUNK> {
+    integrate_pieces(integrand, breaks)
 }
 
 /// A_rms at each point, g (eq. B7 for the extended car).

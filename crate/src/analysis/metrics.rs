@@ -230,11 +230,7 @@ fn weighted_rms_dyn(
 /// every mode, so that each resonance gets pieces matched to its width. When the band starts at
 /// 0 Hz the first piece is taken in u = √f (df = 2u du): the integrand ∝ f^(4−n) there has a
 /// non-integer power that Gauss–Kronrod converges on slowly, while u^(9−2n) is smooth enough.
-fn mean_square(
-    mut integrand: impl FnMut(f64) -> [f64; 3],
-    band: Band,
-    modes: &[Mode],
-) -> Integral<3> {
+fn mean_square(integrand: impl FnMut(f64) -> [f64; 3], band: Band, modes: &[Mode]) -> Integral<3> {
     let mut breaks = vec![band.lo_hz, band.hi_hz];
     for m in modes {
         let width = m.damping_ratio.clamp(1e-4, 0.3);
@@ -247,8 +243,18 @@ fn mean_square(
     }
     breaks.sort_by(f64::total_cmp);
     breaks.dedup();
+    integrate_pieces(integrand, &breaks)
+}
+
+/// ∫ over the pieces `breaks` (sorted, the band's ends first and last) at RMS_REL_TOL; when the
+/// band starts at 0 Hz the first piece is taken in u = √f (the integrand ∝ f^(4−n) there). Shared
+/// by the paper's car and the extended one.
+pub(crate) fn integrate_pieces<const N: usize>(
+    mut integrand: impl FnMut(f64) -> [f64; N],
+    breaks: &[f64],
+) -> Integral<N> {
     if breaks[0] > 0.0 || breaks.len() < 3 {
-        return integrate(integrand, &breaks, RMS_REL_TOL, MAX_PIECES);
+        return integrate(integrand, breaks, RMS_REL_TOL, MAX_PIECES);
     }
     let head = integrate(
         |u| integrand(u * u).map(|v| 2.0 * u * v),
@@ -257,7 +263,7 @@ fn mean_square(
         MAX_PIECES,
     );
     let mut total = integrate(&mut integrand, &breaks[1..], RMS_REL_TOL, MAX_PIECES);
-    for c in 0..3 {
+    for c in 0..N {
         total.value[c] += head.value[c];
         total.error[c] += head.error[c];
     }

@@ -277,13 +277,7 @@ fn metrics(p: &CarParameters, input: &InputFlags) -> Result<String, CliError> {
         .enumerate()
         .map(|(i, loc)| location_json(&loc.name(), i, &all, rms.as_deref(), comfort.as_ref()))
         .collect();
-    let units = match &inp {
-        Input::Sine => "peak values in g per ft of track displacement",
-        Input::Random(r) if r.is_absolute() => {
-            "peak values in g²/Hz, rms in g, a_w (ISO 2631-1) in m/s², W_z (Sperling)"
-        }
-        Input::Random(_) => "peak values in g²/Hz, rms in g, per unit K (ft²·Hz^(n−1))",
-    };
+    let units = metrics_units(&inp);
     let out = json!({
         "input": inp.name(), "peak_band_hz": [peak_band.lo_hz, peak_band.hi_hz],
         "rms_band_hz": rms.as_ref().map(|_| [rms_band.lo_hz, rms_band.hi_hz]),
@@ -503,4 +497,15 @@ pub(super) fn location_json(
         "wz": comfort.map(|c| c.1[i]),
         "wz_scale": comfort.and_then(|c| c.1[i]).map(sperling_scale),
     })
+}
+
+/// The units line of `metrics`' JSON for an input (both models).
+pub(super) fn metrics_units(inp: &Input) -> &'static str {
+    match inp {
+        Input::Sine => "peak values in g per ft of track displacement",
+        Input::Random(r) if r.is_absolute() => {
+            "peak values in g²/Hz, rms in g, a_w (ISO 2631-1) in m/s², W_z (Sperling)"
+        }
+        Input::Random(_) => "peak values in g²/Hz, rms in g, per unit K (ft²·Hz^(n−1))",
+    }
 }

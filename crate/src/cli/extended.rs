@@ -3,7 +3,7 @@
 //! refuse it (exit 2 naming --model) rather than silently using the paper's model.
 
 use super::args::{Cli, Command, ExtFlags, InputFlags, InputKind, PresetArg, UnitsArg};
-use super::commands::location_json;
+use super::commands::{location_json, metrics_units};
 use super::error::CliError;
 use railcar::extended::{ExtendedCar, ExtendedResponse, ResponsePoint};
 use railcar::extended_analysis::{
@@ -263,13 +263,7 @@ fn metrics(cli: &Cli, input: &InputFlags) -> Result<String, CliError> {
                     "damping_ratio": m.damping_ratio, "oscillatory": m.oscillatory })
         })
         .collect();
-    let units = match &inp {
-        Input::Sine => "peak values in g per ft of track displacement",
-        Input::Random(r) if r.is_absolute() => {
-            "peak values in g²/Hz, rms in g, a_w (ISO 2631-1) in m/s², W_z (Sperling)"
-        }
-        Input::Random(_) => "peak values in g²/Hz, rms in g, per unit K (ft²·Hz^(n−1))",
-    };
+    let units = metrics_units(&inp);
     let out = json!({
         "model": "extended", "speed_mph": car.speed_mph, "delay": car.speed_mph.is_some(),
         "input": inp.name(), "peak_band_hz": [peak_band.lo_hz, peak_band.hi_hz],
