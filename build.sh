@@ -383,17 +383,21 @@ cargo_test() {
     cargo test "$@" 2>&1 | tee "$out"
 }
 
+# cargo_test_wasm LOG ARGS...: the same through tools/wasm-test-runner.sh, which also keeps each test
+# binary's output in $LOGS/wasm/NAME.log for the count check.
 cargo_test_wasm() {
-    local -x CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER="$WASM_BINDGEN_TEST_RUNNER"
+    local -x CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER="$ROOT/tools/wasm-test-runner.sh"
+    local -x WASM_BINDGEN_TEST_RUNNER="$WASM_BINDGEN_TEST_RUNNER" RAILCAR_WASM_LOGS="$ROOT/$LOGS/wasm"
+    rm -rf "$RAILCAR_WASM_LOGS"
     cargo_test "$@"
 }
 
 test_counts() {
     if [ "$RAILCAR_TEST_COUNTS" = warn ]; then
-        node tools/test-counts.mjs "$LOGS/native.log" "$LOGS/wasm.log" \
+        node tools/test-counts.mjs "$LOGS/native.log" "$LOGS/wasm" \
             || log "warning: test-count shortfall (RAILCAR_TEST_COUNTS=warn: not failing)"
     else
-        node tools/test-counts.mjs "$LOGS/native.log" "$LOGS/wasm.log"
+        node tools/test-counts.mjs "$LOGS/native.log" "$LOGS/wasm"
     fi
 }
 

@@ -27,4 +27,9 @@ export default [
     files: ['tests/**/*.mjs', 'eslint.config.js'],
     languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: { ...globals.node, ...globals.browser } },
   },
+  {
+    // The build's node programs (sizes, service worker, standalone page, layering, test counts).
+    files: ['tools/**/*.mjs'],
+    languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: { ...globals.node } },
+  },
 ];

@@ -1,12 +1,15 @@
 // The test-count check of ./build.sh test: every test binary runs in wasm (wasm-bindgen-test-runner
-// under node) at least the tests it runs natively, and none runs zero.  Reads the two `cargo test`
-// logs (stdout and stderr together), prints a table (binary, native, wasm) and exits 1 on a shortfall.
-//   node tools/test-counts.mjs target/test-logs/native.log target/test-logs/wasm.log
+// under node) at least the tests it runs natively, and none runs zero.  Reads the native `cargo test`
+// log (stdout and stderr together) and the folder of per-binary wasm logs that
+// tools/wasm-test-runner.sh writes (one NAME.log per test binary: no reliance on the order of
+// cargo's headers in a log), prints a table (binary, native, wasm) and exits 1 on a shortfall.
+//   node tools/test-counts.mjs target/test-logs/native.log target/test-logs/wasm
 // A binary is named by its source: "lib" (the library's unit tests, src/lib.rs), "bin" (src/main.rs)
 // or the file stem of tests/NAME.rs.  Exempt from the wasm side: the CLI's binaries (bin, tests/cli.rs:
 // the CLI is native only), the benches, and the doc-tests (run natively only); and the few tests
 // that are native only by design (NATIVE_ONLY, each with its reason) are not counted natively.
-import { readFileSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
 
 // Native only: the CLI's binaries (bin, tests/cli.rs, tests/extended_cli.rs), the profile reader's
 // property tests (proptest seeds itself from the OS's random source, which wasm32-unknown-unknown
@@ -50,14 +53,28 @@ export function parseCounts(log, { native = false } = {}) {
   return counts;
 }
 
+// Maps binary name → tests passed, from a folder of one log per wasm test binary (NAME.log, NAME the
+// binary's crate name: railcar for the library's unit tests, else the file stem of tests/NAME.rs).
+export function wasmCounts(dir) {
+  const counts = new Map();
+  for (const file of readdirSync(dir).filter((f) => f.endsWith('.log')).sort()) {
+    const stem = file.replace(/\.log$/, '');
+    const name = stem === 'railcar' ? 'lib' : stem;
+    let n = 0;
+    for (const m of readFileSync(join(dir, file), 'utf8').matchAll(/^test result: \w+\. (\d+) passed/gm)) n += Number(m[1]);
+    counts.set(name, n);
+  }
+  return counts;
+}
+
 if (import.meta.url === `file://${process.argv[1]}`) {
-  const [nativeLog, wasmLog] = process.argv.slice(2);
-  if (!nativeLog || !wasmLog) {
-    console.error('usage: node tools/test-counts.mjs NATIVE.log WASM.log');
+  const [nativeLog, wasmDir] = process.argv.slice(2);
+  if (!nativeLog || !wasmDir) {
+    console.error('usage: node tools/test-counts.mjs NATIVE.log WASM_LOG_DIR');
     process.exit(2);
   }
   const native = parseCounts(readFileSync(nativeLog, 'utf8'), { native: true });
-  const wasm = parseCounts(readFileSync(wasmLog, 'utf8'));
+  const wasm = wasmCounts(wasmDir);
   if (native.size === 0) {
     console.error(`test-counts: no test binary found in ${nativeLog}`);
     process.exit(1);
@@ -85,13 +102,6 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   for (const r of rows) console.log(fmt(r));
   const total = (m) => [...m.entries()].filter(([k]) => !EXEMPT.has(k)).reduce((s, [, v]) => s + v, 0);
   console.log(fmt(['total (not exempt)', total(native), total(wasm), '']));
-  // cargo's "Running" header (stderr) can land out of order with the runner's results (stdout) in
-  // the wasm log, which attributes a binary's count to its neighbour; the totals are immune to it.
-  if (problems.length && total(wasm) >= total(native) && problems.every((p) => p.includes('not run'))) {
-    console.log(`test-counts: warning: ${problems.join('; ')}, but wasm runs ${total(wasm)} ≥ ${total(native)} ` +
-      'tests in total (a header out of order in the log)');
-    process.exit(0);
-  }
   if (problems.length) {
     console.error(`test-counts: ${problems.length} test binar${problems.length === 1 ? 'y' : 'ies'} short in wasm:`);
     for (const p of problems) console.error(`    ${p}`);

@@ -6,7 +6,6 @@ export function paper_parameters(): Record<string, number>;
 export function units_table(units: string): Record<string, { factor: number, symbol: string }>;
 export function validate_parameters(car: object): void;
 export function validate_settings(settings: object): void;
-export function validate_design(car: object, objective: object, free: string[], bounds: object): void;
 // The page's state (crate/src/web/state.rs): schema, defaults, check, link codec, conversions.
 export function state_schema(): import('../www/state.js').Schema;
 export function state_defaults(): Record<string, any>;
@@ -20,7 +19,6 @@ export function state_request(state: object, profile: object | null): { car: Rec
 export function state_run_from(state: object): number[] | null;
 export function draw_figure(canvas: HTMLCanvasElement, id: string, car: object, settings: object): any;
 export function all_figures(car: object, settings: object): any;
-export function figure_csv(id: string, car: object, settings: object): string;
 export class Car {
   constructor(car: object);
   metrics(input: object, band: object): any;

@@ -74,15 +74,11 @@ function objectiveUnits(crit = getState().crit) {
   return { unit: unitOf(q), show: (v) => fmtNum(v === null ? null : shown(q, v)) };
 }
 
-/** The design request of the current state (the core builds it; a bad field throws its message). */
+/**
+ * The design request of the current state: the core builds and checks it (a bad field throws
+ * its message before any worker starts).
+ */
 const request = () => stateRequest(getState(), session.profile);
-
-// Checks the request in the page's module first: a bad field is named before any worker starts.
-function checkedRequest() {
-  const r = request();
-  session.rc.validate_design(r.car, r.objective, r.free, r.bounds);
-  return r;
-}
 
 /**
  * Drops the open result and stops a running search (its promise then ends as superseded, and
@@ -127,7 +123,7 @@ async function runCyclic() {
   const out = dom.design.result;
   let q;
   try {
-    q = checkedRequest();
+    q = request();
   } catch (e) {
     out.textContent = errorText(e);
     return;
@@ -176,7 +172,7 @@ async function runDesign(kind, from = null) {
   const out = d.result;
   let q;
   try {
-    q = checkedRequest();
+    q = request();
     if (from) q.car = { ...q.car, fg_hz: from[0], ng: from[1], ns: from[2] };
   } catch (e) {
     out.textContent = errorText(e);

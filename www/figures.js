@@ -266,11 +266,11 @@ async function exportFigure(id, kind) {
   const name = `railcar-fig${id}`;
   if (id === schema().front) return exportFront(name, kind);
   if (kind === 'svg') {
-    // The SVG backend lives in the on-demand module, loaded on the first export.
+    // The SVG backend and the CSV writer live in the on-demand module, loaded on the first export.
     const svg = (await extraModule()).figure_svg(id, carParameters(getState()), currentSettings(false), 1280, 794);
     download(`${name}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
   } else if (kind === 'csv') {
-    download(`${name}.csv`, new Blob([session.rc.figure_csv(id, carParameters(getState()), currentSettings(false))], { type: 'text/csv' }));
+    download(`${name}.csv`, new Blob([(await extraModule()).figure_csv(id, carParameters(getState()), currentSettings(false))], { type: 'text/csv' }));
   } else {
     const f = figure(id);
     if (f.dirty) drawFigure(id, false);

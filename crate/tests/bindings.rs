@@ -230,8 +230,8 @@ fn joint_optimisation_beats_the_cyclic_one_and_reports_progress() {
 
 #[wasm_bindgen_test]
 fn pareto_front_through_the_bindings_is_non_dominated() {
-    use railcar::web::bindings::validate_design;
     use railcar::web::extra::design_front;
+    use railcar::web::extra::validate_design;
     let objective = serde_json::json!({
         "input": {"kind": "sine"}, "criterion": "peak", "location": {"kind": "end"},
         "band": {"lo_hz": 0.0, "hi_hz": 15.0}, "seats": []

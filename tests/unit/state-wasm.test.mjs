@@ -15,16 +15,22 @@ import {
 const dist = fileURLToPath(new URL('../../dist/', import.meta.url));
 const glue = `${dist}railcar.js`;
 const wasm = `${dist}railcar_bg.wasm`;
-const built = existsSync(glue) && existsSync(wasm);
-const skip = built ? false : `no ${glue} and ${wasm}: run ./build.sh build first`;
+const extraGlue = `${dist}railcar_extra.js`;
+const extraWasm = `${dist}railcar_extra_bg.wasm`;
+const built = [glue, wasm, extraGlue, extraWasm].every((f) => existsSync(f));
+const skip = built ? false : `no ${glue}, ${wasm} and the on-demand module: run ./build.sh build first`;
 if (!built) console.log(`# skipped: ${skip}`);
 
 /** @type {any} */
 let rc = null;
+/** @type {any} the on-demand module, whose searches check a design request as the page's does */
+let extra = null;
 if (built) {
   rc = await import(pathToFileURL(glue).href);
   rc.initSync({ module: readFileSync(wasm) });
   initState(rc);
+  extra = await import(pathToFileURL(extraGlue).href);
+  extra.initSync({ module: readFileSync(extraWasm) });
 }
 const d = () => getDefaults();
 const paper = { car_weight_lb: 153600, transformer_weight_lb: 13000, length_ft: 85, truck_ft: 12.5, fs_hz: 1, fb_hz: 5, fg_hz: 4.65, ng: 0.18, ns: 0.085 };
@@ -167,7 +173,7 @@ test('the core\'s inputs from a state', { skip }, () => {
   assert.deepEqual(q.objective.band, { lo_hz: 0, hi_hz: 10 });
   assert.deepEqual(q.car, carParameters(s));
   // The core's validation takes the request as it is.
-  rc.validate_design(q.car, q.objective, q.free, q.bounds);
+  extra.validate_design(q.car, q.objective, q.free, q.bounds);
   assert.equal(settings(true, s, null).points, 21);
   assert.equal(settings(false, s, null).points, 201);
   assert.deepEqual(bandsOf(s, null), { peak: { lo_hz: 0, hi_hz: 15 }, rms: { lo_hz: 0, hi_hz: 10 } });

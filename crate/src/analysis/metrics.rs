@@ -7,7 +7,7 @@ use crate::car::Location;
 use crate::car::{Mode, Response};
 use crate::excitation::{Band, Input, RandomInput};
 use crate::numeric::brent_minimise;
-use crate::numeric::{integrate, Integral};
+use crate::numeric::{integrate, sort_by_f64_key, sort_f64, Integral};
 use crate::units::GRAVITY_FT_S2;
 use serde::{Deserialize, Serialize};
 
@@ -55,7 +55,7 @@ pub(crate) fn search_grid(modes: impl IntoIterator<Item = (f64, f64)>, band: Ban
             }
         }
     }
-    grid.sort_by(f64::total_cmp);
+    sort_f64(&mut grid);
     grid.dedup();
     grid
 }
@@ -123,7 +123,7 @@ pub fn peaks(r: &Response, input: &Input, band: Band, locations: &[Location]) ->
                     at_band_edge: false,
                 });
             }
-            out.sort_by(|a, b| a.f_hz.total_cmp(&b.f_hz));
+            sort_by_f64_key(&mut out, |p| p.f_hz);
             out
         })
         .collect()
@@ -241,7 +241,7 @@ fn mean_square(integrand: impl FnMut(f64) -> [f64; 3], band: Band, modes: &[Mode
             }
         }
     }
-    breaks.sort_by(f64::total_cmp);
+    sort_f64(&mut breaks);
     breaks.dedup();
     integrate_pieces(integrand, &breaks)
 }

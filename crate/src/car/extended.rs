@@ -54,6 +54,7 @@ use crate::car::{
     MAX_SPEED_MPH, MAX_WEIGHT_LB,
 };
 use crate::error::{check_range, InputError};
+use crate::numeric::{sort_by_f64_key, sort_f64};
 use crate::units::{FT_S_PER_MPH, GRAVITY_FT_S2, KG_PER_LB, M_PER_FT};
 use nalgebra::{DMatrix, DVector, Schur};
 use num_complex::Complex64;
@@ -1091,7 +1092,7 @@ impl ExtendedResponse {
                 shape,
             });
         }
-        out.sort_by(|a, b| a.f_hz.total_cmp(&b.f_hz));
+        sort_by_f64_key(&mut out, |m| m.f_hz);
         out
     }
 
@@ -1160,7 +1161,7 @@ impl ExtendedResponse {
                 }
             }
         }
-        breaks.sort_by(f64::total_cmp);
+        sort_f64(&mut breaks);
         breaks.dedup();
         breaks
     }

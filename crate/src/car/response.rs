@@ -8,6 +8,7 @@
 
 use crate::car::{mode_shape, CarParameters, Location, SystemMatrices, CENTRE_SHAPE};
 
+use crate::numeric::sort_by_f64_key;
 use crate::units::GRAVITY_FT_S2;
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use num_complex::Complex64;
@@ -155,7 +156,7 @@ impl Response {
                 shape,
             }
         });
-        out.sort_by(|a, b| a.f_hz.total_cmp(&b.f_hz));
+        sort_by_f64_key(&mut out, |m| m.f_hz);
         out
     }
 

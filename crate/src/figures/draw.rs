@@ -48,6 +48,56 @@ fn segments(xs: &[f64], ys: &[Option<f64>], log_y: bool) -> Vec<Vec<(f64, f64)>>
     out
 }
 
+/// The legend: a row for each labelled series (its line sample, then its name) in a box at the
+/// upper right of the plotting area, or at its lower left (`lower_left`). It is the layout of
+/// plotters' series labels (a 30 px sample column, 10 px margins, rows 1.25 font sizes apart,
+/// 5 px from the edges), drawn here because plotters' own names its default font by a string,
+/// and parsing it links Unicode case tables: about 10 KB of the page's gzipped wasm.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[(&str, ShapeStyle)],
+    lower_left: bool,
+    font_px: u32,
+) -> Result<(), FigureError> {
+    const SAMPLE_PX: i32 = 30;
+    const MARGIN_PX: i32 = 10;
+    const EDGE_PX: i32 = 5;
+    if entries.is_empty() {
+        return Ok(());
+    }
+    let font = TextStyle::from((FONT, font_px).into_font());
+    let row_px = (f64::from(font_px) * 1.25).round() as i32;
+    let mut text_w = 0;
+    for (name, _) in entries {
+        text_w = text_w.max(area.estimate_text_size(name, &font).map_err(err)?.0 as i32);
+    }
+    let w = text_w + SAMPLE_PX + 2 * MARGIN_PX;
+    let h = row_px * entries.len() as i32 + 2 * MARGIN_PX;
+    let (area_w, area_h) = area.dim_in_pixel();
+    let (x, y) = if lower_left {
+        (EDGE_PX, area_h as i32 - h - EDGE_PX)
+    } else {
+        (area_w as i32 - w - EDGE_PX, EDGE_PX)
+    };
+    let corners = [(x, y), (x + w, y + h)];
+    area.draw(&Rectangle::new(corners, WHITE.mix(0.85).filled()))
+        .map_err(err)?;
+    area.draw(&Rectangle::new(corners, RGBColor(180, 180, 180)))
+        .map_err(err)?;
+    for (i, (name, style)) in entries.iter().enumerate() {
+        let top = y + MARGIN_PX + row_px * i as i32;
+        let mid = top + row_px / 2;
+        area.draw(&PathElement::new(
+            vec![(x + MARGIN_PX, mid), (x + MARGIN_PX + 18, mid)],
+            *style,
+        ))
+        .map_err(err)?;
+        area.draw(&Text::new(*name, (x + SAMPLE_PX + MARGIN_PX, top), &font))
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
 /// Draws `plot` on `root` and tells where its plotting area landed.
 pub fn draw_plot<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -115,6 +165,7 @@ pub fn draw_plot<DB: DrawingBackend>(
                 mesh.x_label_formatter(&|v| fmt_tick(*v));
             }
             mesh.draw().map_err(err)?;
+            let mut legend: Vec<(&str, ShapeStyle)> = Vec::new();
             for s in &plot.series {
                 let c = rgb(s.colour);
                 let style = if s.faint {
@@ -124,14 +175,11 @@ pub fn draw_plot<DB: DrawingBackend>(
                 };
                 let mut labelled = s.faint;
                 for seg in segments(&s.x, &s.y, plot.log_axes) {
-                    let drawn = chart
+                    chart
                         .draw_series(LineSeries::new(seg, style))
                         .map_err(err)?;
                     if !labelled {
-                        let legend_style = c.stroke_width(px(s.width));
-                        drawn.label(s.name.clone()).legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 18, y)], legend_style)
-                        });
+                        legend.push((s.name.as_str(), c.stroke_width(px(s.width))));
                         labelled = true;
                     }
                 }
@@ -152,19 +200,13 @@ pub fn draw_plot<DB: DrawingBackend>(
                     .draw_series([Circle::new((m.x, m.y), px(5.0), rgb(m.colour).filled())])
                     .map_err(err)?;
             }
-            chart
-                .configure_series_labels()
-                // The spectra fall from upper left to lower right: their legend goes below.
-                .position(if plot.log_axes {
-                    SeriesLabelPosition::LowerLeft
-                } else {
-                    SeriesLabelPosition::UpperRight
-                })
-                .label_font((FONT, px(if plot.series.len() > 6 { 10.0 } else { 12.0 })))
-                .background_style(WHITE.mix(0.85))
-                .border_style(RGBColor(180, 180, 180))
-                .draw()
-                .map_err(err)?;
+            // The spectra fall from upper left to lower right: their legend goes below.
+            draw_legend(
+                &chart.plotting_area().strip_coord_spec(),
+                &legend,
+                plot.log_axes,
+                px(if plot.series.len() > 6 { 10.0 } else { 12.0 }),
+            )?;
             let (xr, yr) = chart.plotting_area().get_pixel_range();
             Frame {
                 area_px: [xr.start, yr.start, xr.end, yr.end],

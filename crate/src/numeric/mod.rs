@@ -5,10 +5,12 @@ mod brent;
 mod grid;
 mod nelder_mead;
 mod quadrature;
+mod sort;
 mod special;
 
 pub use brent::*;
 pub use grid::*;
 pub use nelder_mead::*;
 pub use quadrature::*;
+pub use sort::*;
 pub use special::*;

@@ -1,5 +1,7 @@
 //! Nelder–Mead's simplex search in the unit box, with restarts.
 
+use super::sort_by_f64_key;
+
 /// Nelder–Mead's reflection, expansion, contraction and shrink coefficients (Nelder & Mead,
 /// *Computer Journal* 7, 1965; the standard 1, 2, ½, ½).
 const NM_REFLECT: f64 = 1.0;
@@ -44,7 +46,7 @@ pub fn nelder_mead(
         evals += d;
         let start_f = best_f;
         while evals < max_evals {
-            simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+            sort_by_f64_key(&mut simplex, |v| v.1);
             let (lo, hi) = (simplex[0].1, simplex[d].1);
             let diameter = simplex
                 .iter()
@@ -103,7 +105,7 @@ pub fn nelder_mead(
                 }
             }
         }
-        simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+        sort_by_f64_key(&mut simplex, |v| v.1);
         if simplex[0].1 < best_f {
             (best, best_f) = simplex[0].clone();
         }

@@ -11,7 +11,7 @@ use crate::design::{Criterion, Objective, X_TOL};
 use crate::error::InputError;
 use crate::excitation::{roughness_family, Band, Input, PowerLawSpectrum, RandomInput};
 use crate::excitation::{standard_spectra, TrackInput, TrackSpectrum};
-use crate::numeric::{lin_space, log_space};
+use crate::numeric::{lin_space, log_space, sort_by_f64_key, sort_f64};
 use crate::numeric::{refine_scanned_minimum, Minimum1d};
 use serde::{Deserialize, Serialize};
 
@@ -204,7 +204,7 @@ fn trace_curves(per_value: &[&[Peak]]) -> Vec<PeakCurve> {
                 }
             }
         }
-        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        sort_by_f64_key(&mut pairs, |p| p.0);
         let mut peak_used = vec![false; peaks.len()];
         let mut curve_used = vec![false; curves.len()];
         for (_, pi, ci) in pairs {
@@ -232,10 +232,10 @@ fn trace_curves(per_value: &[&[Peak]]) -> Vec<PeakCurve> {
     }
     for c in &mut curves {
         let mut fs: Vec<f64> = c.f_hz.iter().flatten().copied().collect();
-        fs.sort_by(f64::total_cmp);
+        sort_f64(&mut fs);
         c.near_hz = fs.get(fs.len() / 2).copied().unwrap_or(c.near_hz);
     }
-    curves.sort_by(|a, b| a.near_hz.total_cmp(&b.near_hz));
+    sort_by_f64_key(&mut curves, |c| c.near_hz);
     curves
 }
 

@@ -4,8 +4,6 @@
 use crate::analysis::{peaks, rms_acceleration};
 use crate::car::Response;
 use crate::car::{CarParameters, Location};
-use crate::design::validate_request;
-use crate::design::{Bounds, Objective};
 use crate::excitation::{Band, Input};
 use crate::figures::{self, Frame, Plot};
 use crate::study::{self, check_points};
@@ -203,27 +201,4 @@ pub fn draw_figure(
         frame: Frame,
     }
     to_js(&Drawn { plot: &plot, frame })
-}
-
-/// Figure `id`'s series as CSV, in the chosen units.
-#[wasm_bindgen]
-pub fn figure_csv(id: &str, params: JsValue, settings: JsValue) -> Result<String, JsValue> {
-    Ok(figures::plot_csv(&plot(id, params, settings)?))
-}
-
-/// Checks a design request before it goes to the worker: `objective` for the car `params`,
-/// `free` (an array of "fg", "ng", "ns") and `bounds` ({fg_hz, ng, ns} as [lo, hi]); throws
-/// naming the field and its allowed range.
-#[wasm_bindgen]
-pub fn validate_design(
-    params: JsValue,
-    objective: JsValue,
-    free: JsValue,
-    bounds: JsValue,
-) -> Result<(), JsValue> {
-    let p = car(params)?;
-    let objective: Objective = from_js("objective", objective)?;
-    let free: Vec<crate::car::Parameter> = from_js("free", free)?;
-    let bounds: Bounds = from_js("bounds", bounds)?;
-    validate_request(&objective, &p, &free, &bounds).map_err(js_error)
 }

@@ -6,7 +6,7 @@
 
 use crate::car::Parameter;
 use crate::car::{den_hartog, TunedAbsorber};
-use crate::design::{cyclic_optimise, Bands, Bounds, Objective};
+use crate::design::{cyclic_optimise, validate_request, Bands, Bounds, Objective};
 use crate::design::{
     joint_optimise, pareto_front, sensitivity, JointResult, ParetoFront, Sensitivity, CYCLES,
     SENSITIVITY_STEP,
@@ -235,4 +235,28 @@ pub fn optimise(
 #[wasm_bindgen]
 pub fn reproduce_paper() -> Result<JsValue, JsValue> {
     to_js(&study::reproduce_paper())
+}
+
+/// Checks a design request (the page's `state_request` checks its own the same way before a
+/// worker starts): `objective` for the car `params`,
+/// `free` (an array of "fg", "ng", "ns") and `bounds` ({fg_hz, ng, ns} as [lo, hi]); throws
+/// naming the field and its allowed range.
+#[wasm_bindgen]
+pub fn validate_design(
+    params: JsValue,
+    objective: JsValue,
+    free: JsValue,
+    bounds: JsValue,
+) -> Result<(), JsValue> {
+    let p = car(params)?;
+    let objective: Objective = from_js("objective", objective)?;
+    let free: Vec<crate::car::Parameter> = from_js("free", free)?;
+    let bounds: Bounds = from_js("bounds", bounds)?;
+    validate_request(&objective, &p, &free, &bounds).map_err(js_error)
+}
+
+/// Figure `id`'s series as CSV, in the chosen units (with the SVG export: loaded on the first export).
+#[wasm_bindgen]
+pub fn figure_csv(id: &str, params: JsValue, settings: JsValue) -> Result<String, JsValue> {
+    Ok(figures::plot_csv(&plot(id, params, settings)?))
 }

@@ -14,6 +14,7 @@
 
 use super::js::{js_error, message_error, to_js};
 use crate::car::CarParameters;
+use crate::design::validate_request;
 use crate::excitation::TrackSpectrum;
 use crate::state::{decode, encode, PageState, ProfileFit, ProfileSpectra, Value, LINK_KEYS};
 use crate::state::{SCHEMA_JSON, TEXT_KEYS};
@@ -235,11 +236,15 @@ pub fn state_input(state_: JsValue, profile_: JsValue) -> Result<JsValue, JsValu
     to_js(&state(state_)?.input(profile.as_ref()).map_err(js_error)?)
 }
 
-/// The design request of `state`: `{car, objective, free, bounds}`, seats in ft.
+/// The design request of `state`: `{car, objective, free, bounds}`, seats in ft, checked as the
+/// search will check it (`validate_request`), so that a bad field is named before any worker
+/// starts.
 #[wasm_bindgen]
 pub fn state_request(state_: JsValue, profile_: JsValue) -> Result<JsValue, JsValue> {
     let profile = profile(profile_)?;
-    to_js(&state(state_)?.request(profile.as_ref()).map_err(js_error)?)
+    let r = state(state_)?.request(profile.as_ref()).map_err(js_error)?;
+    validate_request(&r.objective, &r.car, &r.free, &r.bounds).map_err(js_error)?;
+    to_js(&r)
 }
 
 /// f_g, n_g, n_s the open result started from (`[fg, ng, ns]`), or null.
