@@ -279,13 +279,28 @@ ensure_chromium() {
 
 # wasm_module NAME PROFILE WASM_OPT_LEVEL: wasm-bindgen and wasm-opt on the built crate, into DIST,
 # then a check that the optimised module instantiates under node.
+# The result is kept in target/wasm-cache/NAME/ under a key of the input's hash, the two tools'
+# versions and the flags: when cargo's output has not changed, the kept files are copied instead
+# of running wasm-bindgen and wasm-opt again (a minute of a warm ./build.sh test).
 wasm_module() {
     local name="$1" profile="$2" opt="$3"
-    "$WASM_BINDGEN" --target web --no-typescript --out-dir "$DIST" --out-name "$name" \
-        "target/$WASM_TARGET/$profile/railcar.wasm"
-    node_modules/.bin/wasm-opt "$opt" "${WASM_OPT_FEATURES[@]}" --strip-debug --strip-producers \
-        "$DIST/${name}_bg.wasm" -o "$DIST/${name}_bg.opt.wasm"
-    mv "$DIST/${name}_bg.opt.wasm" "$DIST/${name}_bg.wasm"
+    local input="target/$WASM_TARGET/$profile/railcar.wasm" cache="target/wasm-cache/$name" key
+    key="$(sha256sum "$input" | cut -d' ' -f1) $("$WASM_BINDGEN" --version) \
+$(node_modules/.bin/wasm-opt --version) $opt ${WASM_OPT_FEATURES[*]}"
+    if [ -f "$cache/key" ] && [ "$(cat "$cache/key")" = "$key" ] \
+        && [ -f "$cache/$name.js" ] && [ -f "$cache/${name}_bg.wasm" ]; then
+        cp "$cache/$name.js" "$cache/${name}_bg.wasm" "$DIST/"
+        echo "    $name: cargo's output unchanged, wasm-bindgen and wasm-opt output reused ($cache)"
+    else
+        "$WASM_BINDGEN" --target web --no-typescript --out-dir "$DIST" --out-name "$name" "$input"
+        node_modules/.bin/wasm-opt "$opt" "${WASM_OPT_FEATURES[@]}" --strip-debug --strip-producers \
+            "$DIST/${name}_bg.wasm" -o "$DIST/${name}_bg.opt.wasm"
+        mv "$DIST/${name}_bg.opt.wasm" "$DIST/${name}_bg.wasm"
+        rm -rf "$cache"
+        mkdir -p "$cache"
+        cp "$DIST/$name.js" "$DIST/${name}_bg.wasm" "$cache/"
+        printf '%s' "$key" >"$cache/key"
+    fi
     node tools/instantiate.mjs "$DIST/$name.js" "$DIST/${name}_bg.wasm" \
         || die "optimised $DIST/${name}_bg.wasm does not instantiate in node"
 }
@@ -429,7 +444,9 @@ run_node_tests() {
         return 0
     fi
     if browser_tests_exist; then ensure_chromium; fi
-    stage "node --test (${#node_tests[@]} files)" node --test "${node_tests[@]}"
+    # Three files at a time: the browser tests mostly wait on the page (one at a time they used
+    # 38.6 s of CPU in 98.4 s), each file with its own Chromium and server port.
+    stage "node --test (${#node_tests[@]} files, 3 at a time)" node --test --test-concurrency=3 "${node_tests[@]}"
 }
 
 bench_to() {
