@@ -34,16 +34,18 @@ pub use car::extended;
 /// The vehicle file: an extended car as JSON in US or SI units (issue 11).
 pub use car::vehicle;
 pub use car::{
-    acceleration_gain, den_hartog, mode_shape, Amplitudes, CarParameters, Location, Mode,
-    Parameter, Response, SystemMatrices, TunedAbsorber, CENTRE_SHAPE, MAX_DAMPING,
+    absorber_peak_gain, acceleration_gain, den_hartog, den_hartog_minimax, minimax_absorber,
+    mode_shape, primary_gain, Amplitudes, CarParameters, Location, MinimaxAbsorber, Mode,
+    Parameter, PrimaryResponse, Response, SystemMatrices, TunedAbsorber, CENTRE_SHAPE, MAX_DAMPING,
     MAX_FREQUENCY_HZ, MAX_LENGTH_FT, MAX_WEIGHT_LB,
 };
 pub use design::validate_request;
 pub use design::{
-    cyclic_optimise, joint_optimise, pareto_front, sensitivity, Bands, Bounds, Criterion,
-    CyclicResult, FrontPoint, JointResult, JointStart, Objective, ParetoFront, Progress, Seat,
-    Sensitivity, SensitivityRow, Step, CYCLES, CYCLE_TOL, DOMINANCE_TOL, MAX_SEATS,
-    PAPER_CHOICES_NS, SCAN_POINTS, SENSITIVITY_STEP, X_TOL,
+    cyclic_optimise, cyclic_optimise_on, joint_optimise, joint_optimise_on, pareto_front,
+    pareto_front_on, sensitivity, sensitivity_on, Bands, Bounds, CarModel, Criterion, CyclicResult,
+    FrontPoint, JointResult, JointStart, Objective, ParetoFront, Progress, Seat, Sensitivity,
+    SensitivityRow, Step, CYCLES, CYCLE_TOL, DOMINANCE_TOL, MAX_SEATS, PAPER_CHOICES_NS,
+    SCAN_POINTS, SENSITIVITY_STEP, X_TOL,
 };
 pub use error::{InputError, ProfileError, WireError};
 pub use excitation::{

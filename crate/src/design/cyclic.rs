@@ -2,7 +2,7 @@
 //! (docs/model.md §11.2).
 
 use crate::car::{CarParameters, Parameter};
-use crate::design::{Bounds, Objective};
+use crate::design::{Bounds, CarModel, Objective};
 use crate::error::InputError;
 use serde::{Deserialize, Serialize};
 
@@ -47,13 +47,32 @@ pub fn cyclic_optimise(
     bounds: &Bounds,
     max_cycles: usize,
 ) -> Result<CyclicResult, InputError> {
-    start.validate()?;
-    objective.validate(start)?;
+    cyclic_optimise_on(
+        &CarModel::Paper,
+        objective,
+        start,
+        order,
+        bounds,
+        max_cycles,
+    )
+}
+
+/// [`cyclic_optimise`] of the car in `model` (the paper's or the extended car).
+pub fn cyclic_optimise_on(
+    model: &CarModel,
+    objective: &Objective,
+    start: &CarParameters,
+    order: &[Parameter],
+    bounds: &Bounds,
+    max_cycles: usize,
+) -> Result<CyclicResult, InputError> {
+    model.validate_car(start)?;
+    objective.validate_on(model, start)?;
     bounds.validate()?;
     let mut p = *start;
     let mut history = Vec::new();
     let mut converged = false;
-    let mut value = objective.evaluate(&p);
+    let mut value = objective.evaluate_on(model, &p);
     for cycle in 1..=max_cycles.max(1) {
         let mut moved = 0.0f64;
         for &parameter in order {
@@ -64,7 +83,7 @@ pub fn cyclic_optimise(
                 )
             })?;
             let from = parameter.get(&p);
-            let m = objective.minimise_over(&p, parameter, range);
+            let m = objective.minimise_over_on(model, &p, parameter, range);
             let keep = m.value.is_none_or(|v| v >= value) && value.is_finite();
             let to = if keep { from } else { m.x };
             p = parameter.with(&p, to);

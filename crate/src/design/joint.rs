@@ -4,7 +4,7 @@
 //! search shares (docs/model.md §11.3).
 
 use crate::car::{CarParameters, Parameter};
-use crate::design::{cyclic_optimise, Bounds, CyclicResult, Objective};
+use crate::design::{cyclic_optimise_on, Bounds, CarModel, CyclicResult, Objective};
 use crate::error::InputError;
 use crate::numeric::{nelder_mead, NM_RESTARTS};
 use serde::{Deserialize, Serialize};
@@ -119,18 +119,19 @@ pub fn validate_request(
     free: &[Parameter],
     bounds: &Bounds,
 ) -> Result<(), InputError> {
-    design_space(objective, start, free, bounds).map(|_| ())
+    design_space(&CarModel::Paper, objective, start, free, bounds).map(|_| ())
 }
 
-/// The design space of a request, once it is checked.
+/// The design space of a request of the car in `model`, once it is checked.
 pub(super) fn design_space(
+    model: &CarModel,
     objective: &Objective,
     start: &CarParameters,
     free: &[Parameter],
     bounds: &Bounds,
 ) -> Result<DesignSpace, InputError> {
-    start.validate()?;
-    objective.validate(start)?;
+    model.validate_car(start)?;
+    objective.validate_on(model, start)?;
     DesignSpace::new(start, free, bounds)
 }
 
@@ -178,8 +179,20 @@ pub fn joint_optimise(
     bounds: &Bounds,
     progress: Progress,
 ) -> Result<JointResult, InputError> {
-    let space = design_space(objective, start, free, bounds)?;
-    let cyclic = cyclic_optimise(objective, start, free, bounds, CYCLES)?;
+    joint_optimise_on(&CarModel::Paper, objective, start, free, bounds, progress)
+}
+
+/// [`joint_optimise`] of the car in `model` (the paper's or the extended car).
+pub fn joint_optimise_on(
+    model: &CarModel,
+    objective: &Objective,
+    start: &CarParameters,
+    free: &[Parameter],
+    bounds: &Bounds,
+    progress: Progress,
+) -> Result<JointResult, InputError> {
+    let space = design_space(model, objective, start, free, bounds)?;
+    let cyclic = cyclic_optimise_on(model, objective, start, free, bounds, CYCLES)?;
     let cyclic_value = cyclic.value.unwrap_or(f64::INFINITY);
     let mut starts_u = vec![space.unit(&cyclic.optimum), space.unit(start)];
     starts_u.extend(space.spread_starts(SPREAD_STARTS));
@@ -190,7 +203,7 @@ pub fn joint_optimise(
     progress(1.0 / (total + 1) as f64);
     let mut f = |u: &[f64]| {
         evaluations += 1;
-        objective.evaluate(&space.car(u))
+        objective.evaluate_on(model, &space.car(u))
     };
     let (u, v) = multi_start(&mut f, &starts_u, budget, |u0, u, v| {
         starts.push(JointStart {

@@ -4,12 +4,14 @@
 
 mod cyclic;
 mod joint;
+mod model;
 mod objective;
 mod pareto;
 mod sensitivity;
 
 pub use cyclic::*;
 pub use joint::*;
+pub use model::*;
 pub use objective::*;
 pub use pareto::*;
 pub use sensitivity::*;

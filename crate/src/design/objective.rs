@@ -7,10 +7,15 @@
 //! Brent's method (golden section with parabolic steps). Derivation: docs/model.md §8 (bands),
 //! §9 (criteria, §9.4 the objective), §11.1 (one parameter at a time).
 
+use crate::analysis::extended::{
+    ext_largest_peaks, ext_rms_acceleration, ext_sperling_wz, ext_weighted_rms_m_s2,
+};
 use crate::analysis::{largest_peaks, rms_acceleration};
 use crate::analysis::{sperling_wz, weighted_rms_m_s2};
+use crate::car::extended::{ExtendedResponse, ResponsePoint};
 use crate::car::Response;
 use crate::car::{CarParameters, Location, Parameter, MAX_DAMPING, MAX_FREQUENCY_HZ};
+use crate::design::CarModel;
 use crate::error::InputError;
 use crate::excitation::{Band, Input, RandomInput};
 use crate::numeric::{minimise_1d, Minimum1d};
@@ -94,6 +99,34 @@ impl Criterion {
                 .map(finite)
                 .collect(),
             _ => vec![f64::INFINITY; locations.len()],
+        }
+    }
+
+    /// The criterion at each of `points` of the extended car `r` (the same criteria through
+    /// [`crate::extended_analysis`]); +∞ where unbounded or not applicable to `input`.
+    pub fn extended_values(
+        self,
+        r: &ExtendedResponse,
+        input: &Input,
+        band: Band,
+        points: &[ResponsePoint],
+    ) -> Vec<f64> {
+        let finite = |v: Option<f64>| v.unwrap_or(f64::INFINITY);
+        match (self, input) {
+            (Criterion::Peak, _) => ext_largest_peaks(r, input, band, points),
+            (Criterion::Rms, Input::Random(s)) => ext_rms_acceleration(r, s, band, points)
+                .into_iter()
+                .map(|a| finite(a.rms_g))
+                .collect(),
+            (Criterion::Aw, Input::Random(s)) => ext_weighted_rms_m_s2(r, s, band, points)
+                .into_iter()
+                .map(finite)
+                .collect(),
+            (Criterion::Wz, Input::Random(s)) => ext_sperling_wz(r, s, band, points)
+                .into_iter()
+                .map(finite)
+                .collect(),
+            _ => vec![f64::INFINITY; points.len()],
         }
     }
 }
@@ -213,6 +246,19 @@ impl Objective {
         self.criterion.check_input(&self.input)
     }
 
+    /// [`Objective::validate`] for the car `p` in `model`: the extended car's seats are on
+    /// the body (its transformer is not a seat).
+    pub fn validate_on(&self, model: &CarModel, p: &CarParameters) -> Result<(), InputError> {
+        self.validate(p)?;
+        if self.seats.is_empty() {
+            model.check_location("location", self.location)
+        } else {
+            self.seats
+                .iter()
+                .try_for_each(|s| model.check_location("seats", s.location))
+        }
+    }
+
     /// The objective's value for a car; +∞ where the response is unbounded.
     pub fn evaluate(&self, p: &CarParameters) -> f64 {
         let seats = self.positions();
@@ -220,6 +266,23 @@ impl Objective {
         let values = self
             .criterion
             .values(&Response::new(p), &self.input, self.band, &locations);
+        Self::seat_mean(&seats, values)
+    }
+
+    /// The objective's value for the car `p` in `model` (the paper's model: exactly
+    /// [`Objective::evaluate`]); +∞ where the response is unbounded.
+    pub fn evaluate_on(&self, model: &CarModel, p: &CarParameters) -> f64 {
+        if matches!(model, CarModel::Paper) {
+            return self.evaluate(p);
+        }
+        let seats = self.positions();
+        let locations: Vec<Location> = seats.iter().map(|s| s.location).collect();
+        let values = model.values(self.criterion, p, &self.input, self.band, &locations);
+        Self::seat_mean(&seats, values)
+    }
+
+    /// Σ w_i J_i / Σ w_i over the seats with a weight above 0.
+    fn seat_mean(seats: &[Seat], values: Vec<f64>) -> f64 {
         let total: f64 = seats.iter().map(|s| s.weight).sum();
         seats
             .iter()
@@ -237,8 +300,19 @@ impl Objective {
         parameter: Parameter,
         bounds: [f64; 2],
     ) -> Minimum1d {
+        self.minimise_over_on(&CarModel::Paper, p, parameter, bounds)
+    }
+
+    /// [`Objective::minimise_over`] for the car in `model`.
+    pub fn minimise_over_on(
+        &self,
+        model: &CarModel,
+        p: &CarParameters,
+        parameter: Parameter,
+        bounds: [f64; 2],
+    ) -> Minimum1d {
         minimise_1d(
-            |x| self.evaluate(&parameter.with(p, x)),
+            |x| self.evaluate_on(model, &parameter.with(p, x)),
             bounds[0],
             bounds[1],
             SCAN_POINTS,

@@ -4,8 +4,8 @@
 
 use super::joint::{design_space, multi_start, FRONT_X_TOL, NM_EVALS_PER_DIM, NM_STEP};
 use super::joint::{Progress, SPREAD_STARTS};
-use crate::car::{CarParameters, Location, Parameter, Response};
-use crate::design::{Bounds, Objective};
+use crate::car::{CarParameters, Location, Parameter};
+use crate::design::{Bounds, CarModel, Objective};
 use crate::error::InputError;
 use crate::numeric::{lin_space, nelder_mead, NM_RESTARTS};
 use serde::{Deserialize, Serialize};
@@ -19,13 +19,29 @@ pub struct FrontPoint {
 }
 
 impl FrontPoint {
-    fn of(objective: &Objective, car: CarParameters) -> FrontPoint {
-        let v = objective.criterion.values(
-            &Response::new(&car),
-            &objective.input,
-            objective.band,
-            &[Location::Centre, Location::End],
-        );
+    /// The design `car` of `model` at the centre and the end. The paper's car is symmetric
+    /// (its end is x = 0); on the extended car "the end" is the worse of the front end and the
+    /// rear end, max(J(0), J(L)), since pitch and the delay make them differ.
+    pub fn of(model: &CarModel, objective: &Objective, car: CarParameters) -> FrontPoint {
+        let v = match model {
+            CarModel::Paper => model.values(
+                objective.criterion,
+                &car,
+                &objective.input,
+                objective.band,
+                &[Location::Centre, Location::End],
+            ),
+            CarModel::Extended(_) => {
+                let v = model.values(
+                    objective.criterion,
+                    &car,
+                    &objective.input,
+                    objective.band,
+                    &[Location::Centre, Location::End, CarModel::rear_end(&car)],
+                );
+                vec![v[0], v[1].max(v[2])]
+            }
+        };
         FrontPoint {
             car,
             centre: v[0],
@@ -83,13 +99,35 @@ pub fn pareto_front(
     points: usize,
     progress: Progress,
 ) -> Result<ParetoFront, InputError> {
+    pareto_front_on(
+        &CarModel::Paper,
+        objective,
+        start,
+        free,
+        bounds,
+        points,
+        progress,
+    )
+}
+
+/// [`pareto_front`] of the car in `model` (the paper's or the extended car; see
+/// [`FrontPoint::of`] for the extended car's end).
+pub fn pareto_front_on(
+    model: &CarModel,
+    objective: &Objective,
+    start: &CarParameters,
+    free: &[Parameter],
+    bounds: &Bounds,
+    points: usize,
+    progress: Progress,
+) -> Result<ParetoFront, InputError> {
     if !(3..=101).contains(&points) {
         return Err(InputError::new(
             "points",
             format!("a front needs 3–101 points, got {points}"),
         ));
     }
-    let space = design_space(&objective.at(Location::Centre), start, free, bounds)?;
+    let space = design_space(model, &objective.at(Location::Centre), start, free, bounds)?;
     let budget = NM_EVALS_PER_DIM * free.len() * (NM_RESTARTS + 1);
     let steps = points + 2 * (SPREAD_STARTS + 1);
     let mut done = 0;
@@ -97,7 +135,7 @@ pub fn pareto_front(
         done += 1;
         progress(done as f64 / steps as f64);
     };
-    let value = |u: &[f64]| FrontPoint::of(objective, space.car(u));
+    let value = |u: &[f64]| FrontPoint::of(model, objective, space.car(u));
     // The two ends: each location's optimum, ties broken by a little of the other's value.
     let mut starts = vec![space.unit(start)];
     starts.extend(space.spread_starts(SPREAD_STARTS));
@@ -161,7 +199,7 @@ pub fn pareto_front(
             ns,
             ..*start
         };
-        FrontPoint::of(objective, car)
+        FrontPoint::of(model, objective, car)
     };
     progress(1.0);
     Ok(ParetoFront {
@@ -174,6 +212,6 @@ pub fn pareto_front(
             .into_iter()
             .map(paper_car)
             .collect(),
-        current: FrontPoint::of(objective, *start),
+        current: FrontPoint::of(model, objective, *start),
     })
 }

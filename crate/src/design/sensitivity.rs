@@ -2,7 +2,7 @@
 //! question the paper ends on; docs/model.md §11.5).
 
 use crate::car::{CarParameters, Parameter};
-use crate::design::{Bands, Criterion, Objective};
+use crate::design::{Bands, CarModel, Criterion, Objective};
 use serde::{Deserialize, Serialize};
 
 /// The relative change of a parameter in [`sensitivity`] (the paper's question: ±10 %).
@@ -38,6 +38,18 @@ pub fn sensitivity(
     parameters: &[Parameter],
     step: f64,
 ) -> Sensitivity {
+    sensitivity_on(&CarModel::Paper, objective, bands, at, parameters, step)
+}
+
+/// [`sensitivity`] of the car in `model` (the paper's or the extended car).
+pub fn sensitivity_on(
+    model: &CarModel,
+    objective: &Objective,
+    bands: &Bands,
+    at: &CarParameters,
+    parameters: &[Parameter],
+    step: f64,
+) -> Sensitivity {
     let criteria: Vec<Criterion> = Criterion::ALL
         .into_iter()
         .filter(|c| c.check_input(&objective.input).is_ok())
@@ -51,7 +63,7 @@ pub fn sensitivity(
                     band: bands.of(criterion),
                     ..objective.clone()
                 }
-                .evaluate(p)
+                .evaluate_on(model, p)
             })
             .collect()
     };
