@@ -9,7 +9,6 @@ use super::error::CliError;
 use super::parse::{
     check_figure_size, check_generate, library_spectrum, parse_free, parse_seats, SeatAxis,
 };
-use railcar::den_hartog;
 use railcar::figures::{figure_plot, plot_csv, plot_svg};
 use railcar::log_space;
 use railcar::profile::{
@@ -22,6 +21,7 @@ use railcar::Units;
 use railcar::{check_points, transfer_curves, FigureSettings};
 use railcar::{comfort_reaction, sperling_scale, sperling_wz, weighted_rms_m_s2};
 use railcar::{cyclic_optimise, Bands, Bounds, Objective};
+use railcar::{den_hartog, den_hartog_minimax, PrimaryResponse};
 use railcar::{joint_optimise, pareto_front, sensitivity, SENSITIVITY_STEP};
 use railcar::{peaks, rms_acceleration, Peak, Rms};
 use railcar::{Band, Input, PowerLawSpectrum, RandomInput};
@@ -313,12 +313,35 @@ fn optimise(
             .band
             .map_or(Bands::PAPER, |b| Bands { peak: b, rms: b });
         let sens = sensitivity(&obj, &bands, &res.optimum, &order, SENSITIVITY_STEP);
-        json!({ "joint": res, "sensitivity": sens, "den_hartog": den_hartog(p) })
+        let (den_hartog, minimax) = den_hartog_json(p)?;
+        json!({ "joint": res, "sensitivity": sens, "den_hartog": den_hartog,
+                "den_hartog_minimax": minimax })
     } else {
         let res = cyclic_optimise(&obj, p, &order, &Bounds::PAPER, cycles)?;
         serde_json::to_value(&res)?
     };
     Ok(format!("{json:#}\n"))
+}
+
+/// The transformer's absorber references for `optimise --joint` (docs/model.md §11.6): Den
+/// Hartog's closed form (`den_hartog`, labelled as minimising the displacement) and the
+/// numerical minimax optima of the primary's displacement and acceleration.
+pub(super) fn den_hartog_json(
+    p: &CarParameters,
+) -> Result<(serde_json::Value, serde_json::Value), CliError> {
+    let mut closed = serde_json::to_value(den_hartog(p))?;
+    if let Some(o) = closed.as_object_mut() {
+        o.insert("minimises".into(), json!("displacement"));
+        o.insert(
+            "form".into(),
+            json!("closed: Den Hartog's tuning f/(1 + μ), Brock's damping"),
+        );
+    }
+    let minimax = json!({
+        "displacement": den_hartog_minimax(p, PrimaryResponse::Displacement),
+        "acceleration": den_hartog_minimax(p, PrimaryResponse::Acceleration),
+    });
+    Ok((closed, minimax))
 }
 
 /// `railcar pareto`: the centre-versus-end front, as JSON.

@@ -1,17 +1,22 @@
 //! `--model extended` (issue 11): the extended car built from --vehicle or --preset and the
-//! flags, and the commands that use it (tf, metrics, vehicle). optimise, pareto and figure
-//! refuse it (exit 2 naming --model) rather than silently using the paper's model.
+//! flags, and the commands that use it (tf, metrics, optimise, pareto, vehicle). figure
+//! refuses it (exit 2 naming --model) rather than silently using the paper's model.
 
-use super::args::{Cli, Command, ExtFlags, InputFlags, InputKind, PresetArg, UnitsArg};
-use super::commands::{location_json, metrics_units};
+use super::args::{
+    Cli, Command, CriterionArg, ExtFlags, InputFlags, InputKind, PresetArg, UnitsArg,
+};
+use super::commands::{den_hartog_json, location_json, metrics_units};
 use super::error::CliError;
+use super::parse::{parse_free, parse_seats, SeatAxis};
 use railcar::extended::{ExtendedCar, ExtendedResponse, ResponsePoint};
 use railcar::extended_analysis::{
     ext_peaks, ext_rms_acceleration, ext_sperling_wz, ext_weighted_rms_m_s2,
 };
 use railcar::vehicle::{read_vehicle_json, write_vehicle_json, VehicleUnits};
 use railcar::{check_points, lin_space};
-use railcar::{Band, CarParameters, Input, InputError, RandomInput};
+use railcar::{cyclic_optimise_on, joint_optimise_on, pareto_front_on, sensitivity_on};
+use railcar::{Band, Bands, Bounds, CarModel, CarParameters, Input, InputError, RandomInput};
+use railcar::{Location, Objective, SENSITIVITY_STEP};
 use serde_json::json;
 
 /// Train speed of a track input when --speed is left out, mph (as for the paper's model).
@@ -170,8 +175,36 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
         }
         Command::Metrics { input } => metrics(cli, input),
         Command::Vehicle { units, name, speed } => vehicle(cli, *units, name.as_deref(), *speed),
-        Command::Optimise { .. } => Err(not_yet("optimise")),
-        Command::Pareto { .. } => Err(not_yet("pareto")),
+        Command::Optimise {
+            input,
+            criterion,
+            location,
+            seats,
+            seats_xl,
+            order,
+            cycles,
+            joint,
+        } => {
+            let seats = match (seats, seats_xl) {
+                (Some(s), _) => Some((s.as_str(), SeatAxis::Feet)),
+                (None, Some(s)) => Some((s.as_str(), SeatAxis::FractionOfLength)),
+                (None, None) => None,
+            };
+            let search = Search {
+                location,
+                seats,
+                order,
+                cycles: *cycles,
+                joint: *joint,
+            };
+            optimise(cli, input, *criterion, &search)
+        }
+        Command::Pareto {
+            input,
+            criterion,
+            vary,
+            points,
+        } => pareto(cli, input, *criterion, vary, *points),
         Command::Figure { .. } => Err(not_yet("figure")),
         Command::Reproduce { .. } => Err(CliError::value(
             "--model",
@@ -188,8 +221,8 @@ fn not_yet(command: &str) -> CliError {
     CliError::value(
         "--model",
         format!(
-            "extended is not yet available for `railcar {command}` (only tf, metrics and vehicle); \
-             use --model paper (the default)"
+            "extended is not yet available for `railcar {command}` (only tf, metrics, optimise, \
+             pareto and vehicle); use --model paper (the default)"
         ),
     )
 }
@@ -208,10 +241,12 @@ fn tf(car: &ExtendedCar, fmin: f64, fmax: f64, points: usize) -> Result<String, 
     Ok(out)
 }
 
-/// `railcar metrics --model extended`: peaks, rms and the comfort indices at the front end,
-/// centre, rear end and transformer, as JSON (the paper's model's layout, plus the car's speed
-/// and its modes).
-fn metrics(cli: &Cli, input: &InputFlags) -> Result<String, CliError> {
+/// The checked extended car and the input of a command with --input (metrics, optimise,
+/// pareto): the car's speed is --speed (or the vehicle file's), and a track is run over at
+/// it; with --no-delay every axle is in phase and a track is run over at --speed (default
+/// 110 mph); a track without any speed is run at 110 mph with the delays at that speed. Sine
+/// input and the paper's K f^-n need --speed or --no-delay.
+fn car_and_input(cli: &Cli, input: &InputFlags) -> Result<(ExtendedCar, Input), CliError> {
     let (car, s) = base_car(cli, input.random.speed)?;
     let is_track = input.random.track.is_some() || input.random.profile.is_some();
     let random = matches!(input.input, InputKind::Random);
@@ -234,6 +269,14 @@ fn metrics(cli: &Cli, input: &InputFlags) -> Result<String, CliError> {
         InputKind::Sine => Input::Sine,
         InputKind::Random => Input::Random(input.random.random_at(track_speed)?),
     };
+    Ok((car, inp))
+}
+
+/// `railcar metrics --model extended`: peaks, rms and the comfort indices at the front end,
+/// centre, rear end and transformer, as JSON (the paper's model's layout, plus the car's speed
+/// and its modes).
+fn metrics(cli: &Cli, input: &InputFlags) -> Result<String, CliError> {
+    let (car, inp) = car_and_input(cli, input)?;
     let peak_band = input.band.unwrap_or(Band::PEAKS);
     let rms_band = input.band.unwrap_or(Band::RMS);
     let r = ExtendedResponse::new(&car).map_err(flag_error)?;
@@ -290,4 +333,180 @@ pub fn vehicle(
         UnitsArg::Si => VehicleUnits::Si,
     };
     Ok(write_vehicle_json(&car, units, name))
+}
+
+/// The options of `railcar optimise` besides the input and the criterion.
+struct Search<'a> {
+    location: &'a str,
+    seats: Option<(&'a str, SeatAxis)>,
+    order: &'a str,
+    cycles: usize,
+    joint: bool,
+}
+
+/// A design search's refusal, naming its flag (`seats_flag` and `free_flag` are the command's
+/// own: --seats or --seats-xl, --order or --vary).
+fn design_error(e: InputError, seats_flag: &'static str, free_flag: &'static str) -> CliError {
+    let flag = match e.field.as_str() {
+        "location" => "--location",
+        "seats" => seats_flag,
+        "criterion" => "--criterion",
+        "free" => free_flag,
+        "points" => "--points",
+        "fmin" | "fmax" => "--band",
+        _ => return flag_error(e),
+    };
+    CliError::value(flag, e.message)
+}
+
+/// `--location` of the extended car: front_end (or end, the paper's x = 0), centre, rear_end
+/// or a distance x in ft from the front end (0 ≤ x ≤ L, checked with the objective); the
+/// transformer is refused there, as it is not a seat.
+fn ext_location(s: &str, length_ft: f64) -> Result<Location, CliError> {
+    match s {
+        "front_end" | "front" | "end" => Ok(Location::End),
+        "rear_end" | "rear" => Ok(CarModel::rear_end(&CarParameters {
+            length_ft,
+            ..CarParameters::PAPER
+        })),
+        "transformer" => Ok(Location::Transformer),
+        other => Location::parse(other).map_err(|_| {
+            CliError::value(
+                "--location",
+                format!(
+                    "must be front_end (or end), centre, rear_end or a distance x in ft from the \
+                     front end, 0 ≤ x ≤ {length_ft}, got {}",
+                    super::parse::quote(other)
+                ),
+            )
+        }),
+    }
+}
+
+/// The objective of a design command of the extended car: the criterion at `location`, over
+/// the paper's band or --band.
+fn ext_objective(
+    inp: Input,
+    criterion: CriterionArg,
+    location: Location,
+    band: Option<Band>,
+) -> Objective {
+    let mut obj = Objective::paper(inp, criterion.criterion(), location);
+    if let Some(b) = band {
+        obj.band = b;
+    }
+    obj
+}
+
+/// The fields every design command of the extended car adds to the paper's model's JSON.
+fn add_extended_fields(v: &mut serde_json::Value, car: &ExtendedCar) -> Result<(), CliError> {
+    let vehicle = serde_json::to_value(car)?;
+    if let Some(o) = v.as_object_mut() {
+        o.insert("model".into(), json!("extended"));
+        o.insert("speed_mph".into(), json!(car.speed_mph));
+        o.insert("delay".into(), json!(car.speed_mph.is_some()));
+        o.insert("vehicle".into(), vehicle);
+    }
+    Ok(())
+}
+
+/// `railcar optimise --model extended`: the paper's cyclic search (or with --joint the joint
+/// one beside it, the sensitivity at its optimum and the absorber references) on the
+/// extended car, over f_g, n_g and n_s with every extension held; JSON in the paper's
+/// model's layout plus the model, the speed and the car (`vehicle`, at the start).
+fn optimise(
+    cli: &Cli,
+    input: &InputFlags,
+    criterion: CriterionArg,
+    search: &Search,
+) -> Result<String, CliError> {
+    let (car, inp) = car_and_input(cli, input)?;
+    let p = car.car;
+    let model = CarModel::Extended(car);
+    let location = ext_location(search.location, p.length_ft)?;
+    let mut obj = ext_objective(inp, criterion, location, input.band);
+    let seats_flag = search.seats.map_or("--seats", |(_, axis)| axis.flag());
+    if let Some((text, axis)) = search.seats {
+        obj.seats = parse_seats(text, axis, p.length_ft)?;
+    }
+    let order = parse_free("--order", search.order)?;
+    let error = |e| design_error(e, seats_flag, "--order");
+    let mut v = if search.joint {
+        let res = joint_optimise_on(&model, &obj, &p, &order, &Bounds::PAPER, &mut |_| {})
+            .map_err(error)?;
+        let bands = input
+            .band
+            .map_or(Bands::PAPER, |b| Bands { peak: b, rms: b });
+        let sens = sensitivity_on(&model, &obj, &bands, &res.optimum, &order, SENSITIVITY_STEP);
+        // Den Hartog's references are of the paper's 3-DOF model of the same body (its
+        // bending stiffness as f_B), when there is a transformer.
+        let body = CarParameters {
+            fb_hz: car.paper_fb_hz(),
+            ..p
+        };
+        let (den_hartog, minimax) = if p.transformer_weight_lb > 0.0 {
+            den_hartog_json(&body)?
+        } else {
+            (serde_json::Value::Null, serde_json::Value::Null)
+        };
+        json!({ "joint": res, "sensitivity": sens, "den_hartog": den_hartog,
+                "den_hartog_minimax": minimax })
+    } else {
+        let res = cyclic_optimise_on(&model, &obj, &p, &order, &Bounds::PAPER, search.cycles)
+            .map_err(error)?;
+        serde_json::to_value(&res)?
+    };
+    add_extended_fields(&mut v, &car)?;
+    Ok(format!("{v:#}\n"))
+}
+
+/// `railcar pareto --model extended`: the centre-versus-end front of the extended car, its
+/// "end" the worse of the front and rear ends (each point also gives both); JSON in the
+/// paper's model's layout plus the model, the speed and the car.
+fn pareto(
+    cli: &Cli,
+    input: &InputFlags,
+    criterion: CriterionArg,
+    vary: &str,
+    points: usize,
+) -> Result<String, CliError> {
+    let (car, inp) = car_and_input(cli, input)?;
+    let p = car.car;
+    let model = CarModel::Extended(car);
+    let obj = ext_objective(inp, criterion, Location::Centre, input.band);
+    let free = parse_free("--vary", vary)?;
+    let front = pareto_front_on(&model, &obj, &p, &free, &Bounds::PAPER, points, &mut |_| {})
+        .map_err(|e| design_error(e, "--seats", "--vary"))?;
+    let mut v = serde_json::to_value(&front)?;
+    let ends = |q: &CarParameters| {
+        let e = model.values(
+            obj.criterion,
+            q,
+            &obj.input,
+            obj.band,
+            &[Location::End, CarModel::rear_end(q)],
+        );
+        json!({ "front_end": e[0], "rear_end": e[1] })
+    };
+    for (key, list) in [
+        ("points", &front.points),
+        ("paper_choices", &front.paper_choices),
+        ("paper_curve", &front.paper_curve),
+    ] {
+        if let Some(rows) = v[key].as_array_mut() {
+            for (row, fp) in rows.iter_mut().zip(list.iter()) {
+                if let (Some(o), serde_json::Value::Object(e)) =
+                    (row.as_object_mut(), ends(&fp.car))
+                {
+                    o.extend(e);
+                }
+            }
+        }
+    }
+    if let (Some(o), serde_json::Value::Object(e)) = (v["current"].as_object_mut(), ends(&p)) {
+        o.extend(e);
+    }
+    v["end_is"] = json!("the worse of front_end and rear_end, max(J(0), J(L))");
+    add_extended_fields(&mut v, &car)?;
+    Ok(format!("{v:#}\n"))
 }
