@@ -359,13 +359,14 @@ fn bad_extended_flags_exit_2_with_one_line_naming_the_flag() {
             ],
             "/nonexistent.json",
         ),
+        // optimise and pareto take --model extended; sine input then needs the speed.
         (
             vec!["--model", "extended", "optimise", "--input", "sine"],
-            "--model",
+            "--speed",
         ),
         (
             vec!["--model", "extended", "pareto", "--input", "sine"],
-            "--model",
+            "--speed",
         ),
         (vec!["--model", "extended", "figure", "3"], "--model"),
         (vec!["--model", "bogus", "tf"], "--model"),
@@ -385,5 +386,349 @@ fn bad_extended_flags_exit_2_with_one_line_naming_the_flag() {
         assert!(out.is_empty(), "{args:?}: {out}");
         assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
         assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
+
+fn json(text: &str) -> serde_json::Value {
+    serde_json::from_str(text).unwrap()
+}
+
+const PAPER_LIMIT: [&str; 5] = ["--model", "extended", "--preset", "paper", "--no-delay"];
+const PITCH_DELAY: [&str; 4] = ["--model", "extended", "--preset", "paper_pitch"];
+const FRA4: [&str; 6] = ["--input", "random", "--track", "fra4", "--speed", "110"];
+
+/// f_g, n_g, n_s of a car's JSON.
+fn design(car: &serde_json::Value) -> [f64; 3] {
+    ["fg_hz", "ng", "ns"].map(|k| car[k].as_f64().unwrap())
+}
+
+#[test]
+fn optimise_and_pareto_extended_in_the_papers_limit_are_the_paper_models() {
+    for cmd in [
+        &["optimise", "--input", "sine"][..],
+        &[
+            &["optimise"][..],
+            &FRA4,
+            &["--criterion", "rms", "--location", "centre"],
+        ]
+        .concat(),
+        &[
+            &["optimise"][..],
+            &FRA4,
+            &["--criterion", "aw", "--seats", "0:1,42.5:2,85:1"],
+        ]
+        .concat(),
+    ] {
+        let paper = json(&ok(cmd));
+        let ext = json(&ok(&[&PAPER_LIMIT[..], cmd].concat()));
+        assert!(
+            paper.get("model").is_none(),
+            "the paper's JSON is unchanged"
+        );
+        assert_eq!(ext["model"], "extended");
+        assert_eq!(ext["delay"], false);
+        assert_eq!(
+            ext["history"].as_array().unwrap().len(),
+            paper["history"].as_array().unwrap().len()
+        );
+        let (p, e) = (design(&paper["optimum"]), design(&ext["optimum"]));
+        for (a, b) in p.iter().zip(&e) {
+            assert!(close(*a, *b, 1e-6), "{cmd:?}: {p:?} vs {e:?}");
+        }
+        let (vp, ve) = (
+            paper["value"].as_f64().unwrap(),
+            ext["value"].as_f64().unwrap(),
+        );
+        assert!(close(vp, ve, 1e-9), "{cmd:?}: {vp} vs {ve}");
+    }
+    // The paper's compromise, n_s alone: the same front, both ends equal.
+    let cmd = ["pareto", "--input", "sine", "--vary", "ns", "--points", "5"];
+    let paper = json(&ok(&cmd));
+    let ext = json(&ok(&[&PAPER_LIMIT[..], &cmd].concat()));
+    assert_eq!(ext["model"], "extended");
+    let (pp, pe) = (
+        paper["points"].as_array().unwrap(),
+        ext["points"].as_array().unwrap(),
+    );
+    assert_eq!(pp.len(), pe.len());
+    for (a, b) in pp.iter().zip(pe) {
+        let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap();
+        assert!(close(
+            a["car"]["ns"].as_f64().unwrap(),
+            b["car"]["ns"].as_f64().unwrap(),
+            1e-6
+        ));
+        assert!(
+            close(f(a, "centre"), f(b, "centre"), 1e-9) && close(f(a, "end"), f(b, "end"), 1e-9)
+        );
+        assert!(
+            close(f(b, "front_end"), f(b, "rear_end"), 1e-9)
+                && f(b, "end") == f(b, "rear_end").max(f(b, "front_end"))
+        );
+    }
+}
+
+#[test]
+fn optimise_joint_shows_both_absorber_optima() {
+    let paper = json(&ok(&["optimise", "--input", "sine", "--joint"]));
+    let ext = json(&ok(&[
+        &PAPER_LIMIT[..],
+        &["optimise", "--input", "sine", "--joint"],
+    ]
+    .concat()));
+    for v in [&paper, &ext] {
+        let dh = &v["den_hartog"];
+        assert_eq!(dh["minimises"], "displacement");
+        assert!((dh["fg_hz"].as_f64().unwrap() - 4.68).abs() < 0.01, "{dh}");
+        let m = &v["den_hartog_minimax"];
+        assert_eq!(m["displacement"]["minimises"], "displacement");
+        assert_eq!(m["acceleration"]["minimises"], "acceleration");
+        let d = m["displacement"]["fg_hz"].as_f64().unwrap();
+        assert!(close(d, dh["fg_hz"].as_f64().unwrap(), 1e-3), "{m}");
+        let (fa, na) = (
+            m["acceleration"]["fg_hz"].as_f64().unwrap(),
+            m["acceleration"]["ng"].as_f64().unwrap(),
+        );
+        assert!((fa - 4.93).abs() < 0.01 && (na - 0.20).abs() < 0.01, "{m}");
+    }
+    let (jp, je) = (
+        paper["joint"]["value"].as_f64().unwrap(),
+        ext["joint"]["value"].as_f64().unwrap(),
+    );
+    assert!(close(jp, je, 1e-9), "{jp} vs {je}");
+}
+
+/// The rms (or a_w) of `metrics --model extended` at each of front_end, centre, rear_end for
+/// the paper's car with pitch and delay, FRA 4 at 110 mph, at the design `d`.
+fn metrics_at(d: [f64; 3], key: &str) -> [f64; 3] {
+    let (fg, ng, ns) = (d[0].to_string(), d[1].to_string(), d[2].to_string());
+    let args = [
+        &PITCH_DELAY[..],
+        &["--fg", &fg, "--ng", &ng, "--ns", &ns, "metrics"],
+        &FRA4,
+    ]
+    .concat();
+    let v = locations(&ok(&args));
+    [0, 1, 2].map(|i| v[i][key].as_f64().unwrap())
+}
+
+#[test]
+fn optimise_extended_with_pitch_and_delay_agrees_with_metrics_at_its_optimum() {
+    // The rear end's rms: the value reported is metrics' rms_g at the optimum (a second path:
+    // the design search against the metrics command), and it differs from the paper model's.
+    let cmd = [
+        &["optimise"][..],
+        &FRA4,
+        &["--criterion", "rms", "--location", "rear_end"],
+    ]
+    .concat();
+    let ext = json(&ok(&[&PITCH_DELAY[..], &cmd].concat()));
+    assert_eq!(ext["model"], "extended");
+    assert_eq!(ext["speed_mph"], 110.0);
+    assert_eq!(ext["delay"], true);
+    assert_eq!(
+        ext["vehicle"]["pitch_radius_ft"].as_f64().unwrap(),
+        85.0 / 12f64.sqrt()
+    );
+    let d = design(&ext["optimum"]);
+    let value = ext["value"].as_f64().unwrap();
+    let m = metrics_at(d, "rms_g");
+    assert!(close(value, m[2], 1e-9), "{value} vs {m:?}");
+    let paper = json(&ok(&[
+        &cmd[..7],
+        &["--criterion", "rms", "--location", "end"],
+    ]
+    .concat()));
+    let pd = design(&paper["optimum"]);
+    println!(
+        "rear end rms, FRA 4 at 110 mph: extended {d:?} {value}; paper's model {pd:?} {}",
+        paper["value"]
+    );
+    assert!((d[0] - pd[0]).abs() > 0.05, "{d:?} vs {pd:?}");
+
+    // Seats along the car (x in ft from the front end): the weighted mean of the three a_w.
+    let seats = [
+        &["optimise"][..],
+        &FRA4,
+        &["--criterion", "aw", "--seats", "0:1,42.5:2,85:1"],
+    ]
+    .concat();
+    let ext = json(&ok(&[&PITCH_DELAY[..], &seats].concat()));
+    let d = design(&ext["optimum"]);
+    let value = ext["value"].as_f64().unwrap();
+    let m = metrics_at(d, "a_w_m_s2");
+    let mean = (m[0] + 2.0 * m[1] + m[2]) / 4.0;
+    assert!(close(value, mean, 1e-9), "{value} vs {m:?}");
+    // --seats-xl is the same seats as fractions of L.
+    let xl = [
+        &["optimise"][..],
+        &FRA4,
+        &["--criterion", "aw", "--seats-xl", "0:1,0.5:2,1:1"],
+    ]
+    .concat();
+    let ext_xl = json(&ok(&[&PITCH_DELAY[..], &xl].concat()));
+    assert!(close(ext_xl["value"].as_f64().unwrap(), value, 1e-12));
+}
+
+#[test]
+fn pareto_extended_with_pitch_and_delay_takes_the_worse_end() {
+    let args = [
+        &PITCH_DELAY[..],
+        &["pareto"],
+        &FRA4,
+        &["--criterion", "rms", "--vary", "ns", "--points", "3"],
+    ]
+    .concat();
+    let v = json(&ok(&args));
+    assert_eq!(v["model"], "extended");
+    let pts = v["points"].as_array().unwrap();
+    assert!(pts.len() >= 2, "{v}");
+    for p in pts.iter().chain([&v["current"]]) {
+        let f = |k: &str| p[k].as_f64().unwrap();
+        assert!(
+            close(f("end"), f("front_end").max(f("rear_end")), 1e-12),
+            "{p}"
+        );
+        // With pitch and the delay the rear end is the worse one on FRA 4 at 110 mph.
+        assert!(f("rear_end") > f("front_end"), "{p}");
+    }
+    // The current car is the independent case: 0.064 g at the centre, 0.231 g at the
+    // rear end.
+    let c = &v["current"];
+    assert!(
+        (c["centre"].as_f64().unwrap() - 0.064).abs() < 0.0006,
+        "{c}"
+    );
+    assert!(
+        (c["rear_end"].as_f64().unwrap() - 0.231).abs() < 0.0006,
+        "{c}"
+    );
+}
+
+#[test]
+fn bad_extended_design_flags_exit_2_naming_the_flag_and_its_range() {
+    let base = ["--model", "extended", "--preset", "paper_pitch"];
+    for (args, needles) in [
+        (
+            vec![
+                "optimise",
+                "--input",
+                "sine",
+                "--speed",
+                "110",
+                "--location",
+                "transformer",
+            ],
+            vec!["--location", "not a seat"],
+        ),
+        (
+            vec![
+                "optimise",
+                "--input",
+                "sine",
+                "--speed",
+                "110",
+                "--location",
+                "90",
+            ],
+            vec!["--location", "0 ≤ value ≤ 85"],
+        ),
+        (
+            vec![
+                "optimise",
+                "--input",
+                "sine",
+                "--speed",
+                "110",
+                "--location",
+                "nowhere",
+            ],
+            vec!["--location", "rear_end"],
+        ),
+        (
+            vec![
+                "optimise", "--input", "sine", "--speed", "110", "--seats", "90:1",
+            ],
+            vec!["--seats", "0 ≤ value ≤ 85"],
+        ),
+        (
+            vec![
+                "optimise",
+                "--input",
+                "sine",
+                "--speed",
+                "110",
+                "--seats-xl",
+                "1.5:1",
+            ],
+            vec!["--seats-xl", "0 … 1"],
+        ),
+        (
+            vec![
+                "optimise", "--input", "sine", "--speed", "110", "--order", "fg,zz",
+            ],
+            vec!["--order", "fg, ng, ns"],
+        ),
+        (
+            vec![
+                "optimise",
+                "--input",
+                "sine",
+                "--speed",
+                "110",
+                "--criterion",
+                "aw",
+            ],
+            vec!["--criterion", "track"],
+        ),
+        (
+            vec!["optimise", "--input", "sine", "--speed", "0"],
+            vec!["--speed", "0 < value ≤ 300"],
+        ),
+        (
+            vec![
+                "pareto", "--input", "sine", "--speed", "110", "--vary", "xx",
+            ],
+            vec!["--vary", "fg, ng, ns"],
+        ),
+        (
+            vec![
+                "pareto", "--input", "sine", "--speed", "110", "--points", "2",
+            ],
+            vec!["--points", "3–101"],
+        ),
+        (
+            vec![
+                "--nb", "11", "optimise", "--input", "sine", "--speed", "110",
+            ],
+            vec!["--nb", "0 ≤ value ≤ 10"],
+        ),
+        (
+            vec![
+                "--transformer-x",
+                "90",
+                "pareto",
+                "--input",
+                "sine",
+                "--speed",
+                "110",
+            ],
+            vec!["--transformer-x", "0 ≤ value ≤ 85"],
+        ),
+        (
+            vec![
+                "--fg", "-1", "optimise", "--input", "sine", "--speed", "110",
+            ],
+            vec!["--fg"],
+        ),
+    ] {
+        let args = [&base[..], &args].concat();
+        let (code, out, err) = railcar(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?}: {out}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{args:?}: {err}");
+        }
     }
 }

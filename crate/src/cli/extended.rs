@@ -478,15 +478,17 @@ fn pareto(
     let front = pareto_front_on(&model, &obj, &p, &free, &Bounds::PAPER, points, &mut |_| {})
         .map_err(|e| design_error(e, "--seats", "--vary"))?;
     let mut v = serde_json::to_value(&front)?;
+    // Both ends of each design, evaluated together with the centre as the front's search
+    // does (one adaptive quadrature for the three), so that "end" is exactly the worse one.
     let ends = |q: &CarParameters| {
         let e = model.values(
             obj.criterion,
             q,
             &obj.input,
             obj.band,
-            &[Location::End, CarModel::rear_end(q)],
+            &[Location::Centre, Location::End, CarModel::rear_end(q)],
         );
-        json!({ "front_end": e[0], "rear_end": e[1] })
+        json!({ "front_end": e[1], "rear_end": e[2] })
     };
     for (key, list) in [
         ("points", &front.points),
