@@ -527,7 +527,7 @@ fn optimise_extended_with_pitch_and_delay_agrees_with_metrics_at_its_optimum() {
     assert_eq!(ext["speed_mph"], 110.0);
     assert_eq!(ext["delay"], true);
     assert_eq!(
-        ext["vehicle"]["pitch_radius_ft"].as_f64().unwrap(),
+        ext["extended_car"]["pitch_radius_ft"].as_f64().unwrap(),
         85.0 / 12f64.sqrt()
     );
     let d = design(&ext["optimum"]);

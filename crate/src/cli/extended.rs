@@ -405,7 +405,7 @@ fn add_extended_fields(v: &mut serde_json::Value, car: &ExtendedCar) -> Result<(
         o.insert("model".into(), json!("extended"));
         o.insert("speed_mph".into(), json!(car.speed_mph));
         o.insert("delay".into(), json!(car.speed_mph.is_some()));
-        o.insert("vehicle".into(), vehicle);
+        o.insert("extended_car".into(), vehicle);
     }
     Ok(())
 }
@@ -413,7 +413,7 @@ fn add_extended_fields(v: &mut serde_json::Value, car: &ExtendedCar) -> Result<(
 /// `railcar optimise --model extended`: the paper's cyclic search (or with --joint the joint
 /// one beside it, the sensitivity at its optimum and the absorber references) on the
 /// extended car, over f_g, n_g and n_s with every extension held; JSON in the paper's
-/// model's layout plus the model, the speed and the car (`vehicle`, at the start).
+/// model's layout plus the model, the speed and the car (`extended_car`, at the start).
 fn optimise(
     cli: &Cli,
     input: &InputFlags,
