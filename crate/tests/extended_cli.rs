@@ -568,6 +568,28 @@ fn optimise_extended_with_pitch_and_delay_agrees_with_metrics_at_its_optimum() {
     .concat();
     let ext_xl = json(&ok(&[&PITCH_DELAY[..], &xl].concat()));
     assert!(close(ext_xl["value"].as_f64().unwrap(), value, 1e-12));
+
+    // The same car from a vehicle file (SI) with the bending damping given by a flag: the
+    // file's car is the preset's, and the flag is applied over it.
+    let dir = std::env::temp_dir().join(format!("railcar-design-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("paper_pitch.json");
+    std::fs::write(
+        &path,
+        ok(&[&PITCH_DELAY[..], &["vehicle", "--units", "si"]].concat()),
+    )
+    .unwrap();
+    let file = [
+        &["--model", "extended", "--vehicle", path.to_str().unwrap()][..],
+        &seats,
+    ]
+    .concat();
+    let from_file = json(&ok(&file));
+    assert!(close(from_file["value"].as_f64().unwrap(), value, 1e-9));
+    let damped = json(&ok(&[&file[..4], &["--nb", "0.02"], &seats].concat()));
+    assert_eq!(damped["extended_car"]["nb"], 0.02);
+    assert!(damped["value"].as_f64().unwrap() < value, "{damped}");
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
