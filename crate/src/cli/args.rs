@@ -274,7 +274,8 @@ pub enum Command {
         input: InputFlags,
         #[arg(long, value_enum, default_value = "peak")]
         criterion: CriterionArg,
-        /// end, centre, transformer or a distance along the car in ft
+        /// end, centre, transformer or a distance along the car in ft (with --model extended:
+        /// front_end or end, centre, rear_end or x in ft from the front end)
         #[arg(long, default_value = "end")]
         location: String,
         /// Seats of a combined objective, x:weight,… (x in ft); replaces --location
@@ -296,6 +297,7 @@ pub enum Command {
         joint: bool,
     },
     /// The centre-versus-end Pareto front of a criterion over the varied parameters, as JSON
+    /// (with --model extended the end is the worse of the front and rear ends)
     Pareto {
         #[command(flatten)]
         input: InputFlags,
