@@ -1,19 +1,8 @@
 //! The `railcar` command line (native only).
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::process::Command;
-
-fn railcar(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_railcar"))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+mod common;
+use common::railcar;
 
 #[test]
 fn reproduce_json_matches_the_paper() {

@@ -4,19 +4,9 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::f64::consts::PI;
-use std::process::Command;
 
-fn railcar(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_railcar"))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+mod common;
+use common::railcar;
 
 fn ok(args: &[&str]) -> String {
     let (code, out, err) = railcar(args);
