@@ -57,6 +57,16 @@ pub use excitation::{
 pub use figures::figure_sweep;
 pub use numeric::{integrate, lin_space, log_space, Integral, Minimum1d, FLAT_TOLERANCE};
 pub use study::{
+    bounce_filter, comfort_speed_figure, ext_car_at_speed, ext_car_for_input,
+    ext_comfort_speed_figure, ext_figure_transfer_curves, ext_locations, ext_mean_squares,
+    ext_peak_sweep, ext_rms_at_tol, ext_rms_sweep, ext_seat_profile, ext_speed_figure,
+    ext_transfer_curves, figure_curve_points, figure_transfer_curves, filter_zeros_hz,
+    geometric_filters, mode_figure, pitch_filter, rms_sweep_at_tol, seat_profile, speed_figure,
+    CarComfort, ComfortSpeedFigure, ExtCarComfort, ExtComfortSpeedFigure, ExtSeatProfile,
+    ExtSpeedFigure, ExtTransferCurves, GeometricFilters, ModeFigure, ModeLine, SeatProfile,
+    SeatQuantity, SpeedFigure, EXT_COMFORT_POINTS, FIGURE_REL_TOL,
+};
+pub use study::{
     check_points, comfort_speed_sweep, input_spectra, peak_sweep, reproduce_paper, rms_sweep,
     roughness_curves, seat_curve, speed_sweep, transfer_curves, Case, FigureSettings, InputSpectra,
     LocationPeaks, LocationRms, PeakCurve, PeakSweep, Reproduction, RmsSweep, RoughnessCurves,

@@ -177,7 +177,19 @@ pub fn weighted_rms(
     weighting: impl Fn(f64) -> f64,
 ) -> Vec<Rms> {
     // One copy of the integration for every weighting (it is large in wasm).
-    weighted_rms_dyn(r, spectrum, band, locations, &weighting)
+    weighted_rms_dyn(r, spectrum, band, locations, &weighting, RMS_REL_TOL)
+}
+
+/// [`rms_acceleration`] with the mean square's relative tolerance `rel_tol` instead of
+/// [`RMS_REL_TOL`]: for the figures' sweeps, which need 1e-6, never for the reproduction.
+pub(crate) fn rms_acceleration_at_tol(
+    r: &Response,
+    spectrum: &RandomInput,
+    band: Band,
+    locations: &[Location],
+    rel_tol: f64,
+) -> Vec<Rms> {
+    weighted_rms_dyn(r, spectrum, band, locations, &|_| 1.0, rel_tol)
 }
 
 fn weighted_rms_dyn(
@@ -186,6 +198,7 @@ fn weighted_rms_dyn(
     band: Band,
     locations: &[Location],
     weighting: &dyn Fn(f64) -> f64,
+    rel_tol: f64,
 ) -> Vec<Rms> {
     let input = Input::Random(spectrum.clone());
     let modes = r.modes();
@@ -204,7 +217,7 @@ fn weighted_rms_dyn(
                 let w2 = weighting(f).powi(2);
                 out.map(|v| v * w2)
             };
-            let res = mean_square(integrand, band, &modes);
+            let res = mean_square(integrand, band, &modes, rel_tol);
             chunk
                 .iter()
                 .enumerate()
@@ -230,7 +243,12 @@ fn weighted_rms_dyn(
 /// every mode, so that each resonance gets pieces matched to its width. When the band starts at
 /// 0 Hz the first piece is taken in u = √f (df = 2u du): the integrand ∝ f^(4−n) there has a
 /// non-integer power that Gauss–Kronrod converges on slowly, while u^(9−2n) is smooth enough.
-fn mean_square(integrand: impl FnMut(f64) -> [f64; 3], band: Band, modes: &[Mode]) -> Integral<3> {
+fn mean_square(
+    integrand: impl FnMut(f64) -> [f64; 3],
+    band: Band,
+    modes: &[Mode],
+    rel_tol: f64,
+) -> Integral<3> {
     let mut breaks = vec![band.lo_hz, band.hi_hz];
     for m in modes {
         let width = m.damping_ratio.clamp(1e-4, 0.3);
@@ -243,26 +261,35 @@ fn mean_square(integrand: impl FnMut(f64) -> [f64; 3], band: Band, modes: &[Mode
     }
     breaks.sort_by(f64::total_cmp);
     breaks.dedup();
-    integrate_pieces(integrand, &breaks)
+    integrate_pieces_at_tol(integrand, &breaks, rel_tol)
 }
 
 /// ∫ over the pieces `breaks` (sorted, the band's ends first and last) at RMS_REL_TOL; when the
 /// band starts at 0 Hz the first piece is taken in u = √f (the integrand ∝ f^(4−n) there). Shared
 /// by the paper's car and the extended one.
 pub(crate) fn integrate_pieces<const N: usize>(
-    mut integrand: impl FnMut(f64) -> [f64; N],
+    integrand: impl FnMut(f64) -> [f64; N],
     breaks: &[f64],
 ) -> Integral<N> {
+    integrate_pieces_at_tol(integrand, breaks, RMS_REL_TOL)
+}
+
+/// [`integrate_pieces`] to the relative tolerance `rel_tol` (the figures' looser one).
+pub(crate) fn integrate_pieces_at_tol<const N: usize>(
+    mut integrand: impl FnMut(f64) -> [f64; N],
+    breaks: &[f64],
+    rel_tol: f64,
+) -> Integral<N> {
     if breaks[0] > 0.0 || breaks.len() < 3 {
-        return integrate(integrand, breaks, RMS_REL_TOL, MAX_PIECES);
+        return integrate(integrand, breaks, rel_tol, MAX_PIECES);
     }
     let head = integrate(
         |u| integrand(u * u).map(|v| 2.0 * u * v),
         &[0.0, breaks[1].sqrt()],
-        RMS_REL_TOL,
+        rel_tol,
         MAX_PIECES,
     );
-    let mut total = integrate(&mut integrand, &breaks[1..], RMS_REL_TOL, MAX_PIECES);
+    let mut total = integrate(&mut integrand, &breaks[1..], rel_tol, MAX_PIECES);
     for c in 0..N {
         total.value[c] += head.value[c];
         total.error[c] += head.error[c];

@@ -15,7 +15,7 @@ use railcar::{Band, CarParameters, Input, InputError, RandomInput};
 use serde_json::json;
 
 /// Train speed of a track input when --speed is left out, mph (as for the paper's model).
-const DEFAULT_TRACK_SPEED_MPH: f64 = 110.0;
+pub(super) const DEFAULT_TRACK_SPEED_MPH: f64 = 110.0;
 
 /// The flag of a core key of the extended car, for messages.
 fn flag_of(key: &str) -> &'static str {
@@ -72,7 +72,7 @@ impl ExtFlags {
 
 /// How the axles' delays are set: the speed of the car and of a track input.
 #[derive(Clone, Copy, PartialEq, Debug)]
-enum Speed {
+pub(super) enum Speed {
     /// Both at this speed, mph.
     At(f64),
     /// --no-delay: every axle in phase (a track input still at this speed, mph).
@@ -84,7 +84,10 @@ enum Speed {
 /// The extended car of the flags: --vehicle or --preset (or the paper's car of the car flags),
 /// then every car and extended flag given over it, and the speed (--speed, else the vehicle
 /// file's). Not yet validated.
-fn base_car(cli: &Cli, speed_flag: Option<f64>) -> Result<(ExtendedCar, Speed), CliError> {
+pub(super) fn base_car(
+    cli: &Cli,
+    speed_flag: Option<f64>,
+) -> Result<(ExtendedCar, Speed), CliError> {
     let e = &cli.ext;
     let c = &cli.car;
     let mut car = if let Some(path) = &e.vehicle {
@@ -133,14 +136,17 @@ fn base_car(cli: &Cli, speed_flag: Option<f64>) -> Result<(ExtendedCar, Speed), 
 }
 
 /// The checked car at `speed_mph` (None: delay off).
-fn checked(mut car: ExtendedCar, speed_mph: Option<f64>) -> Result<ExtendedCar, CliError> {
+pub(super) fn checked(
+    mut car: ExtendedCar,
+    speed_mph: Option<f64>,
+) -> Result<ExtendedCar, CliError> {
     car.speed_mph = speed_mph;
     car.validate().map_err(flag_error)?;
     Ok(car)
 }
 
 /// The refusal when a command needs the car's speed and none was given.
-fn speed_required(command: &str) -> CliError {
+pub(super) fn speed_required(command: &str) -> CliError {
     CliError::value(
         "--speed",
         format!(
@@ -172,7 +178,7 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
         Command::Vehicle { units, name, speed } => vehicle(cli, *units, name.as_deref(), *speed),
         Command::Optimise { .. } => Err(not_yet("optimise")),
         Command::Pareto { .. } => Err(not_yet("pareto")),
-        Command::Figure { .. } => Err(not_yet("figure")),
+        Command::Figure { .. } => super::figure_ext::figure(cli),
         Command::Reproduce { .. } => Err(CliError::value(
             "--model",
             "reproduce is the paper's study, of the paper's model: leave out --model extended",

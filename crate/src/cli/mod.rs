@@ -6,6 +6,7 @@ pub mod args;
 pub mod commands;
 pub mod error;
 pub mod extended;
+pub mod figure_ext;
 pub mod parse;
 #[cfg(test)]
 mod tests;

@@ -45,6 +45,14 @@ pub enum FigureId {
     /// ([`crate::figures::front_plot`]), not computed from a car alone.
     #[serde(rename = "front")]
     Front,
+    /// The extended car's geometric filters of the trucks' (and axles') delays against
+    /// frequency (issue 11).
+    #[serde(rename = "filters")]
+    Filters,
+    /// The extended car's modes: each mode's deflected car along x with its frequency and
+    /// damping ratio (issue 11).
+    #[serde(rename = "modes")]
+    Modes,
 }
 
 /// How a figure is laid out (which routine of `layout` draws it up).
@@ -70,6 +78,10 @@ pub enum Layout {
     ComfortSpeed,
     /// A design search's Pareto front.
     Front,
+    /// The geometric filters |cos(ωτ/2)|², |sin(ωτ/2)|² against frequency (extended car).
+    Filters,
+    /// Each mode's deflected car along x (extended car).
+    Modes,
 }
 
 /// The input a figure is computed for.
@@ -169,7 +181,7 @@ const SINE_PEAKS: YAxis = y(
 );
 
 /// Every figure, in [`FigureId`] order: the one table every question about a figure reads.
-pub const FIGURES: [FigureSpec; 15] = {
+pub const FIGURES: [FigureSpec; 17] = {
     use FigureId as F;
     use FigureInput as I;
     use Layout as L;
@@ -322,6 +334,27 @@ pub const FIGURES: [FigureSpec; 15] = {
             x_axis: XAxis::Criterion,
             y_axis: YAxis::Criterion,
         },
+        FigureSpec {
+            id: F::Filters,
+            title: "Geometric filters of the trucks' delay",
+            layout: L::Filters,
+            input: I::Sine,
+            sweep: None,
+            x_axis: FREQUENCY,
+            y_axis: y("input filter |.|²", Quantity::Ratio),
+        },
+        FigureSpec {
+            id: F::Modes,
+            title: "Modes of the car",
+            layout: L::Modes,
+            input: I::Sine,
+            sweep: None,
+            x_axis: ALONG,
+            y_axis: y(
+                "normalised deflection, each mode 2.5 above the last",
+                Quantity::Ratio,
+            ),
+        },
     ]
 };
 
@@ -345,6 +378,49 @@ impl FigureId {
         FigureId::Fig14,
     ];
 
+    /// The figures of the extended car (issue 11), in the page's order: Fig. 3, the geometric
+    /// filters, the modes, then Figs. 4–14.
+    pub const EXTENDED: [FigureId; 16] = [
+        FigureId::Fig3,
+        FigureId::Filters,
+        FigureId::Modes,
+        FigureId::Fig4,
+        FigureId::Fig5,
+        FigureId::Fig6,
+        FigureId::Fig7,
+        FigureId::Fig8,
+        FigureId::Fig9,
+        FigureId::Fig10a,
+        FigureId::Fig10b,
+        FigureId::Fig11,
+        FigureId::Fig12,
+        FigureId::Fig13a,
+        FigureId::Fig13b,
+        FigureId::Fig14,
+    ];
+
+    /// Whether the figure is only defined for the extended car.
+    pub const fn extended_only(self) -> bool {
+        matches!(self, FigureId::Filters | FigureId::Modes)
+    }
+
+    /// A figure of the extended car ([`FigureId::EXTENDED`]) by its id; refused naming the
+    /// field `figure` and the figures there are.
+    pub fn extended(id: &str) -> Result<FigureId, InputError> {
+        FigureId::EXTENDED
+            .into_iter()
+            .find(|f| f.as_str() == id)
+            .ok_or_else(|| {
+                InputError::new(
+                    "figure",
+                    format!(
+                        "no figure {id:?} of the extended car; its figures are {}",
+                        extended_figure_ids().join(", ")
+                    ),
+                )
+            })
+    }
+
     /// The id as the page, the links and the command line spell it: "3", "10a", "front".
     pub const fn as_str(self) -> &'static str {
         match self {
@@ -363,6 +439,8 @@ impl FigureId {
             FigureId::Fig13b => "13b",
             FigureId::Fig14 => "14",
             FigureId::Front => "front",
+            FigureId::Filters => "filters",
+            FigureId::Modes => "modes",
         }
     }
 
@@ -394,6 +472,11 @@ pub fn figure_ids() -> Vec<&'static str> {
     FigureId::ALL.iter().map(|f| f.as_str()).collect()
 }
 
+/// The ids of the extended car's figures, in order.
+pub fn extended_figure_ids() -> Vec<&'static str> {
+    FigureId::EXTENDED.iter().map(|f| f.as_str()).collect()
+}
+
 impl fmt::Display for FigureId {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.as_str())
@@ -413,7 +496,7 @@ impl FromStr for FigureId {
                 InputError::new(
                     "figure",
                     format!(
-                        "no figure {id:?}; the figures are {}, and front",
+                        "no figure {id:?}; the figures are {}, and front (of the extended car also filters, modes)",
                         figure_ids().join(", ")
                     ),
                 )

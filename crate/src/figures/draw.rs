@@ -2,6 +2,7 @@
 //! SVG natively or in wasm.
 
 use crate::figures::plot::{fmt_tick, FigureError, Frame, Plot};
+use crate::figures::FigureId;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::ops::Range;
@@ -73,7 +74,12 @@ pub fn draw_plot<DB: DrawingBackend>(
     if !plot.log_axes {
         // Near zero damping a peak grows without bound: keep the minima readable by showing up
         // to three times the highest marked minimum (curves above are clipped).
-        let marked = plot.markers.iter().map(|m| m.y).fold(0.0, f64::max);
+        // (Not on the mode figure, whose markers are masses on stacked shapes.)
+        let marked = if plot.id == FigureId::Modes {
+            0.0
+        } else {
+            plot.markers.iter().map(|m| m.y).fold(0.0, f64::max)
+        };
         let top = if marked > 0.0 {
             y.end.min(3.0 * marked)
         } else {

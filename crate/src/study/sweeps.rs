@@ -4,7 +4,9 @@
 //! a_w and W_z along the car (Fig. 13) and comfort against speed (Fig. 14).
 
 use crate::analysis::weighted_rms_m_s2;
-use crate::analysis::{peaks, rms_acceleration, weighted_rms, Peak};
+use crate::analysis::{
+    peaks, rms_acceleration, rms_acceleration_at_tol, weighted_rms, Peak, RMS_REL_TOL,
+};
 use crate::car::Response;
 use crate::car::{mode_shape, CarParameters, Location, Parameter, CENTRE_SHAPE};
 use crate::design::{Criterion, Objective, X_TOL};
@@ -190,7 +192,7 @@ pub fn peak_sweep(
 /// Joins the peaks found at successive sweep values into curves: each peak continues the curve
 /// whose last frequency is nearest (within 30 %), the closest pairs first; the rest start new
 /// curves.
-fn trace_curves(per_value: &[&[Peak]]) -> Vec<PeakCurve> {
+pub(super) fn trace_curves(per_value: &[&[Peak]]) -> Vec<PeakCurve> {
     let n = per_value.len();
     let mut curves: Vec<PeakCurve> = Vec::new();
     let mut last_f: Vec<f64> = Vec::new();
@@ -240,7 +242,7 @@ fn trace_curves(per_value: &[&[Peak]]) -> Vec<PeakCurve> {
 }
 
 /// The largest peak at each sweep value and the curve it belongs to.
-fn maximum_function(
+pub(super) fn maximum_function(
     curves: &[PeakCurve],
     per_value: &[&[Peak]],
 ) -> (Vec<Option<f64>>, Vec<Option<usize>>) {
@@ -263,7 +265,7 @@ fn maximum_function(
 /// The minimum of a swept objective: the best sweep value, refined by Brent's method between
 /// its neighbours to a hundredth of the sweep step (at least [`X_TOL`]); the flat range is read
 /// off the sweep.
-fn refine_minimum(
+pub(super) fn refine_minimum(
     objective: impl FnMut(f64) -> f64,
     xs: &[f64],
     ys: &[Option<f64>],
@@ -301,12 +303,26 @@ pub fn rms_sweep(
     sweep: &Sweep,
     locations: &[Location],
 ) -> RmsSweep {
+    rms_sweep_at_tol(base, spectrum, band, sweep, locations, RMS_REL_TOL)
+}
+
+/// [`rms_sweep`] with the sweep's integrals to the relative tolerance `rel_tol` (the figures'
+/// [`crate::study::FIGURE_REL_TOL`]); the minimisers are refined at the full
+/// [`RMS_REL_TOL`] as in [`rms_sweep`].
+pub fn rms_sweep_at_tol(
+    base: &CarParameters,
+    spectrum: &RandomInput,
+    band: Band,
+    sweep: &Sweep,
+    locations: &[Location],
+    rel_tol: f64,
+) -> RmsSweep {
     let values = sweep.values();
     let all: Vec<Vec<Option<f64>>> = values
         .iter()
         .map(|&x| {
             let r = Response::new(&sweep.parameter.with(base, x));
-            rms_acceleration(&r, spectrum, band, locations)
+            rms_acceleration_at_tol(&r, spectrum, band, locations, rel_tol)
                 .into_iter()
                 .map(|v| v.rms_g)
                 .collect()

@@ -83,7 +83,7 @@ pub(super) fn speed_plot(
 }
 
 /// The comfort figures' input named for a description, with why it was chosen.
-fn comfort_input_text(s: &FigureSettings, units: Units) -> String {
+pub(super) fn comfort_input_text(s: &FigureSettings, units: Units) -> String {
     let t = s.comfort_input();
     let what = format!(
         "{} at {}",

@@ -3,10 +3,15 @@
 //! describes.
 
 mod comfort;
+mod extended;
 mod front;
 mod spectra;
 mod sweeps;
 
+pub use extended::{
+    extended_all_plots, extended_figure_plot, extended_plot, mode_label, model_plot, CarModel,
+    MODE_SPACING,
+};
 pub use front::{criterion_axis, front_plot};
 
 use crate::car::{CarParameters, Location, Parameter};
@@ -15,11 +20,47 @@ use crate::excitation::{Input, RandomInput};
 use crate::figures::catalogue::{FigureId, FigureInput, FigureSpec, Layout, XAxis};
 use crate::figures::plot::{fmt_tick, Marker, Plot, Series};
 use crate::numeric::Minimum1d;
-use crate::study::{figure_transfer_curves, peak_sweep, rms_sweep, FigureSettings, Sweep};
+use crate::study::{
+    figure_transfer_curves, peak_sweep, rms_sweep_at_tol, FigureSettings, Sweep, FIGURE_REL_TOL,
+};
 use crate::units::{Quantity, Units};
 
 /// Line colours of the paper's three locations: end, centre, transformer.
 const LOCATION_COLOURS: [[u8; 3]; 3] = [[200, 60, 30], [30, 90, 200], [40, 140, 60]];
+/// Line colours of the extended car's four points: front end, centre, rear end, transformer.
+const EXT_COLOURS: [[u8; 3]; 4] = [[200, 60, 30], [30, 90, 200], [150, 60, 170], [40, 140, 60]];
+
+/// How a model's locations are named and coloured in the sweep figures.
+pub(super) struct Looks {
+    pub name: fn(Location) -> String,
+    pub colours: &'static [[u8; 3]],
+    /// The locations in words, for the descriptions.
+    pub places: &'static str,
+}
+
+/// The paper's car: its end, centre and transformer.
+pub(super) const PAPER_LOOKS: Looks = Looks {
+    name: location_name,
+    colours: &LOCATION_COLOURS,
+    places: "the car end, centre and transformer",
+};
+
+/// The extended car: [`crate::study::ext_locations`] (its front end as the paper's end, its rear
+/// end as the point at x = L).
+pub(super) const EXT_LOOKS: Looks = Looks {
+    name: ext_location_name,
+    colours: &EXT_COLOURS,
+    places: "the front end, centre, rear end and transformer",
+};
+
+fn ext_location_name(l: Location) -> String {
+    match l {
+        Location::End => "front end".into(),
+        Location::Centre => "car centre".into(),
+        Location::Transformer => "transformer".into(),
+        Location::Point(_) => "rear end".into(),
+    }
+}
 /// Colours of the spectra families (the standard spectra of Fig. 7 take eight, the chosen one
 /// the last).
 const PALETTE: [[u8; 3]; 10] = [
@@ -73,11 +114,12 @@ pub fn plot_figure(
                 _ => Input::Random(s.spectrum.clone()),
             };
             let d = peak_sweep(p, &input, s.peak_band, &sweep(), locs);
-            sweeps::peak_plot(spec, &d, p, units)
+            sweeps::peak_plot(spec, &d, p, units, &PAPER_LOOKS)
         }
         Layout::Rms => {
-            let d = rms_sweep(p, &s.spectrum, s.rms_band, &sweep(), locs);
-            sweeps::rms_plot(spec, &d, p, units)
+            // A figure needs 1e-6 on the rms, not the reproduction's 1e-9.
+            let d = rms_sweep_at_tol(p, &s.spectrum, s.rms_band, &sweep(), locs, FIGURE_REL_TOL);
+            sweeps::rms_plot(spec, &d, p, units, &PAPER_LOOKS)
         }
         Layout::Roughness => spectra::roughness_plot(spec, s, units),
         Layout::InputSpectra => spectra::input_plot(spec, s, units),
@@ -88,6 +130,15 @@ pub fn plot_figure(
             return Err(InputError::new(
                 "figure",
                 "the Pareto front is laid out from a design search's result, not from a car",
+            ))
+        }
+        Layout::Filters | Layout::Modes => {
+            return Err(InputError::new(
+                "figure",
+                format!(
+                    "figure {id} is of the extended car (model extended): the paper's model has \
+                     no trucks' delay, no pitch and no bogies"
+                ),
             ))
         }
     };
@@ -200,21 +251,20 @@ fn fmt(v: Option<f64>) -> String {
 
 /// A location's minimiser: its marker (unless unbounded) and a sentence for the description.
 fn minimiser(
-    l: Location,
+    name: &str,
     m: &Minimum1d,
     k: f64,
     colour: [u8; 3],
     key: &str,
 ) -> (Option<Marker>, String) {
     let marker = m.value.map(|v| Marker {
-        label: format!("{} minimum", location_name(l)),
+        label: format!("{name} minimum"),
         colour,
         x: m.x,
         y: v * k,
     });
     let text = format!(
-        "{}: minimum {} at {key} = {:.4}",
-        location_name(l),
+        "{name}: minimum {} at {key} = {:.4}",
         fmt(m.value.map(|v| v * k)),
         m.x
     );

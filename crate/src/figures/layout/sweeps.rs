@@ -1,7 +1,7 @@
 //! The sweep figures: every peak and the maximum function (Figs. 4–6, 9), rms acceleration
 //! (Figs. 10a, 10b, 11), against one car parameter.
 
-use super::{location_name, minimiser, random_label, x_label, y_axis, LOCATION_COLOURS};
+use super::{minimiser, random_label, x_label, y_axis, Looks};
 use crate::car::CarParameters;
 use crate::excitation::Input;
 use crate::figures::catalogue::FigureSpec;
@@ -9,7 +9,13 @@ use crate::figures::plot::{Plot, Series};
 use crate::study::{PeakSweep, RmsSweep};
 use crate::units::Units;
 
-pub(super) fn peak_plot(spec: &FigureSpec, d: &PeakSweep, p: &CarParameters, units: Units) -> Plot {
+pub(super) fn peak_plot(
+    spec: &FigureSpec,
+    d: &PeakSweep,
+    p: &CarParameters,
+    units: Units,
+    looks: &Looks,
+) -> Plot {
     let absolute = match &d.input {
         Input::Sine => true,
         Input::Random(r) => r.is_absolute(),
@@ -20,14 +26,10 @@ pub(super) fn peak_plot(spec: &FigureSpec, d: &PeakSweep, p: &CarParameters, uni
     let mut markers = Vec::new();
     let mut summary = Vec::new();
     for (i, l) in d.locations.iter().enumerate() {
-        let colour = LOCATION_COLOURS[i % 3];
+        let colour = looks.colours[i % looks.colours.len()];
         for c in l.curves.iter().filter(|c| !c.at_band_edge) {
             series.push(Series {
-                name: format!(
-                    "{} peak near {:.1} Hz",
-                    location_name(l.location),
-                    c.near_hz
-                ),
+                name: format!("{} peak near {:.1} Hz", (looks.name)(l.location), c.near_hz),
                 colour,
                 width: 1.0,
                 faint: true,
@@ -36,14 +38,20 @@ pub(super) fn peak_plot(spec: &FigureSpec, d: &PeakSweep, p: &CarParameters, uni
             });
         }
         series.push(Series {
-            name: format!("{} maximum function", location_name(l.location)),
+            name: format!("{} maximum function", (looks.name)(l.location)),
             colour,
             width: 3.0,
             faint: false,
             x: d.values.clone(),
             y: l.maximum.iter().map(|v| v.map(|v| v * k)).collect(),
         });
-        let (marker, text) = minimiser(l.location, &l.minimum, k, colour, d.sweep.parameter.key());
+        let (marker, text) = minimiser(
+            &(looks.name)(l.location),
+            &l.minimum,
+            k,
+            colour,
+            d.sweep.parameter.key(),
+        );
         markers.extend(marker);
         summary.push(text);
     }
@@ -57,7 +65,8 @@ pub(super) fn peak_plot(spec: &FigureSpec, d: &PeakSweep, p: &CarParameters, uni
         markers,
         current_x: Some(d.sweep.parameter.get(p)),
         description: format!(
-            "Every peak of the response (thin) and the maximum function (thick) at the car end, centre and transformer against {}. {}.",
+            "Every peak of the response (thin) and the maximum function (thick) at {} against {}. {}.",
+            looks.places,
             d.sweep.parameter.label(),
             summary.join("; ")
         ),
@@ -65,23 +74,35 @@ pub(super) fn peak_plot(spec: &FigureSpec, d: &PeakSweep, p: &CarParameters, uni
     }
 }
 
-pub(super) fn rms_plot(spec: &FigureSpec, d: &RmsSweep, p: &CarParameters, units: Units) -> Plot {
+pub(super) fn rms_plot(
+    spec: &FigureSpec,
+    d: &RmsSweep,
+    p: &CarParameters,
+    units: Units,
+    looks: &Looks,
+) -> Plot {
     let (y_label, q) = y_axis(spec, d.spectrum.is_absolute(), units);
     let k = units.factor(q);
     let mut series = Vec::new();
     let mut markers = Vec::new();
     let mut summary = Vec::new();
     for (i, l) in d.locations.iter().enumerate() {
-        let colour = LOCATION_COLOURS[i % 3];
+        let colour = looks.colours[i % looks.colours.len()];
         series.push(Series {
-            name: location_name(l.location),
+            name: (looks.name)(l.location),
             colour,
             width: 2.5,
             faint: false,
             x: d.values.clone(),
             y: l.rms_g.iter().map(|v| v.map(|v| v * k)).collect(),
         });
-        let (marker, text) = minimiser(l.location, &l.minimum, k, colour, d.sweep.parameter.key());
+        let (marker, text) = minimiser(
+            &(looks.name)(l.location),
+            &l.minimum,
+            k,
+            colour,
+            d.sweep.parameter.key(),
+        );
         markers.extend(marker);
         summary.push(text);
     }
@@ -95,10 +116,11 @@ pub(super) fn rms_plot(spec: &FigureSpec, d: &RmsSweep, p: &CarParameters, units
         markers,
         current_x: Some(d.sweep.parameter.get(p)),
         description: format!(
-            "rms acceleration over {}–{} Hz for random input {} at the car end, centre and transformer against {}. {}.",
+            "rms acceleration over {}–{} Hz for random input {} at {} against {}. {}.",
             d.band.lo_hz,
             d.band.hi_hz,
             random_label(&d.spectrum, units),
+            looks.places,
             d.sweep.parameter.label(),
             summary.join("; ")
         ),

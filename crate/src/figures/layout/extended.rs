@@ -1,0 +1,673 @@
+//! The extended car's figures (issue 11): Fig. 3 at the front end, centre, rear end and
+//! transformer, the geometric filters, the modes, the sweeps (Figs. 4–6, 9–11), rms and a_w
+//! against speed (Figs. 12, 14) and along the car (Figs. 13a–b), laid out from
+//! `crate::study`'s extended data. The paper's car with every extension off
+//! ([`ExtendedCar::is_paper_model`]) is drawn by the paper model's fast 3-DOF path: its
+//! figures are then the paper model's, to the last digit.
+
+use super::comfort::comfort_input_text;
+use super::spectra::{input_plot, roughness_plot};
+use super::sweeps::{peak_plot, rms_plot};
+use super::{
+    fmt, plot_figure, scaled, speed_text, x_label, y_axis, EXT_COLOURS, EXT_LOOKS, PALETTE,
+};
+use crate::analysis::{comfort_reaction, sperling_scale};
+use crate::car::extended::{Dof, ExtendedCar, ResponsePoint};
+use crate::car::CarParameters;
+use crate::error::InputError;
+use crate::excitation::{Input, RandomInput};
+use crate::figures::catalogue::{FigureId, FigureInput, FigureSpec, Layout};
+use crate::figures::plot::{fmt_tick, Marker, Plot, Series};
+use crate::study::{
+    ext_comfort_speed_figure, ext_figure_transfer_curves, ext_peak_sweep, ext_rms_sweep,
+    ext_seat_profile, ext_speed_figure, geometric_filters, mode_figure, ExtSeatProfile,
+    FigureSettings, SeatQuantity, Sweep, EXT_COMFORT_POINTS, FIGURE_REL_TOL,
+};
+use crate::units::{Quantity, Units, M_S2_PER_G};
+use serde::{Deserialize, Serialize};
+
+/// The car a figure is drawn for: the paper's 3-DOF model or the extended car.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "model", content = "car", rename_all = "snake_case")]
+pub enum CarModel {
+    Paper(CarParameters),
+    Extended(ExtendedCar),
+}
+
+/// Figure `id` of either model ([`plot_figure`] or [`extended_plot`]).
+pub fn model_plot(
+    id: FigureId,
+    model: &CarModel,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    match model {
+        CarModel::Paper(p) => plot_figure(id, p, s, units),
+        CarModel::Extended(e) => extended_plot(id, e, s, units),
+    }
+}
+
+/// Computes figure `id` (one of [`FigureId::EXTENDED`]: "3", "filters", "modes", "4" … "14")
+/// for the extended car and lays it out in `units`.
+pub fn extended_figure_plot(
+    id: &str,
+    car: &ExtendedCar,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    extended_plot(FigureId::extended(id)?, car, s, units)
+}
+
+/// Every figure of [`FigureId::EXTENDED`] for the extended car, laid out in `units`; the
+/// filters only for a car with a speed (with the delay off there is no filter).
+pub fn extended_all_plots(
+    car: &ExtendedCar,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Vec<Plot>, InputError> {
+    FigureId::EXTENDED
+        .iter()
+        .filter(|&&id| id != FigureId::Filters || car.speed_mph.is_some())
+        .map(|&id| extended_plot(id, car, s, units))
+        .collect()
+}
+
+/// Computes figure `id` for the extended car and lays it out in `units`. The Pareto front is
+/// refused (laid out from a search's result), and so are the filters without a speed.
+pub fn extended_plot(
+    id: FigureId,
+    car: &ExtendedCar,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    car.validate()?;
+    s.validate()?;
+    let spec = id.spec();
+    let sweep = || Sweep {
+        refine_minimum: !s.draft,
+        ..spec
+            .sweep_at(s.points)
+            .expect("a sweep figure has its range in the catalogue")
+    };
+    let paper_model = car.is_paper_model();
+    Ok(match spec.layout {
+        Layout::Front => {
+            return Err(InputError::new(
+                "figure",
+                "the Pareto front is laid out from a design search's result, not from a car",
+            ))
+        }
+        Layout::Filters => filters_plot(spec, car, s, units)?,
+        Layout::Modes => modes_plot(spec, car, units)?,
+        Layout::Roughness => roughness_plot(spec, s, units),
+        Layout::InputSpectra => input_plot(spec, s, units),
+        _ if paper_model => plot_figure(id, &car.car, s, units)?,
+        Layout::Transfer => transfer_plot(spec, car, s, units)?,
+        Layout::Peaks => {
+            let input = match spec.input {
+                FigureInput::Sine => Input::Sine,
+                _ => Input::Random(s.spectrum.clone()),
+            };
+            let d = ext_peak_sweep(car, &input, s.peak_band, &sweep())?;
+            with_speed(peak_plot(spec, &d, &car.car, units, &EXT_LOOKS), car, units)
+        }
+        Layout::Rms => {
+            let d = ext_rms_sweep(car, &s.spectrum, s.rms_band, &sweep(), FIGURE_REL_TOL)?;
+            with_speed(rms_plot(spec, &d, &car.car, units, &EXT_LOOKS), car, units)
+        }
+        Layout::Speed => speed_plot(spec, car, s, units)?,
+        Layout::SeatsAw | Layout::SeatsWz => seat_plot(spec, car, s, units)?,
+        Layout::ComfortSpeed => comfort_speed_plot(spec, car, s, units)?,
+    })
+}
+
+/// The axles' delay in words: "trucks' delay at 110 mph" or "delay off".
+fn delay_text(car: &ExtendedCar, units: Units) -> String {
+    match car.speed_mph {
+        Some(v) => format!(
+            "the extended car with the axles' delay at {} (trucks {} s apart; for a track input at the track's speed)",
+            speed_text(v, units),
+            fmt_tick(car.truck_delay_s())
+        ),
+        None => "the extended car with the axles' delay off (every axle in phase)".into(),
+    }
+}
+
+fn with_speed(mut plot: Plot, car: &ExtendedCar, units: Units) -> Plot {
+    plot.description = format!("{} For {}.", plot.description, delay_text(car, units));
+    plot
+}
+
+/// Fig. 3: |H| at the front end, centre, rear end and transformer at the car's speed.
+fn transfer_plot(
+    spec: &FigureSpec,
+    car: &ExtendedCar,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    let d = ext_figure_transfer_curves(car, s)?;
+    let k = units.factor(Quantity::TransferFunction);
+    let series = [
+        ("front end", &d.front_end),
+        ("car centre", &d.centre),
+        ("rear end", &d.rear_end),
+        ("transformer", &d.transformer),
+    ]
+    .into_iter()
+    .enumerate()
+    .map(|(i, (name, y))| Series {
+        name: name.into(),
+        colour: EXT_COLOURS[i],
+        width: 2.0,
+        faint: false,
+        x: d.f_hz.clone(),
+        y: scaled(y, k),
+    })
+    .collect();
+    let description = format!(
+        "Acceleration per unit track displacement against frequency, {}–{} Hz, at the front end, car centre, rear end and transformer, for {}.",
+        s.peak_band.lo_hz,
+        s.peak_band.hi_hz,
+        delay_text(car, units)
+    );
+    Ok(Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label: x_label(spec, None, units),
+        y_label: y_axis(spec, true, units).0,
+        log_axes: false,
+        series,
+        markers: vec![],
+        current_x: None,
+        description,
+        reciprocal_x_label: None,
+    })
+}
+
+/// Colours of the filters: bounce, pitch, wheelbase.
+const FILTER_COLOURS: [[u8; 3]; 3] = [[30, 90, 200], [200, 60, 30], [90, 90, 90]];
+
+/// The geometric filters |cos(ωτ/2)|² (bounce) and |sin(ωτ/2)|² (pitch) of the trucks' delay
+/// τ = l/V, and the wheelbase's cos²(ωτ_a/2), against frequency over the peak band at the car's
+/// speed, every frequency where an input vanishes marked and labelled.
+fn filters_plot(
+    spec: &FigureSpec,
+    car: &ExtendedCar,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    let d = geometric_filters(car, s.peak_band, figure_curve_points(s))?;
+    let line = |name: String, colour: [u8; 3], y: &[f64]| Series {
+        name,
+        colour,
+        width: 2.0,
+        faint: false,
+        x: d.f_hz.clone(),
+        y: y.iter().map(|&v| Some(v)).collect(),
+    };
+    let mut series = vec![
+        line("bounce |cos(ωτ/2)|²".into(), FILTER_COLOURS[0], &d.bounce),
+        line("pitch |sin(ωτ/2)|²".into(), FILTER_COLOURS[1], &d.pitch),
+    ];
+    if let Some(w) = &d.wheelbase {
+        series.push(line(
+            "bogie axles |cos(ωτ_a/2)|²".into(),
+            FILTER_COLOURS[2],
+            w,
+        ));
+    }
+    let mut markers = Vec::new();
+    let mark = |markers: &mut Vec<Marker>, what: &str, law: &str, zeros: &[f64], c: [u8; 3]| {
+        for &f in zeros {
+            markers.push(Marker {
+                label: format!("{what} input vanishes: f = {law} = {} Hz", fmt_tick(f)),
+                colour: c,
+                x: f,
+                y: 0.0,
+            });
+        }
+    };
+    mark(
+        &mut markers,
+        "bounce",
+        "(2k+1)V/(2l)",
+        &d.bounce_zeros_hz,
+        FILTER_COLOURS[0],
+    );
+    mark(
+        &mut markers,
+        "pitch",
+        "kV/l",
+        &d.pitch_zeros_hz,
+        FILTER_COLOURS[1],
+    );
+    mark(
+        &mut markers,
+        "bogie axles'",
+        "(2k+1)V/(2·2a)",
+        &d.wheelbase_zeros_hz,
+        FILTER_COLOURS[2],
+    );
+    let list = |z: &[f64]| {
+        z.iter()
+            .map(|f| fmt_tick(*f))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut description = format!(
+        "What of one track profile reaches the car's bounce (cos²(ωτ/2)) and pitch (sin²(ωτ/2)) with the rear truck l = {} ft behind the front one at {} (τ = l/V = {} s). The bounce input vanishes at f = (2k+1)V/(2l): {} Hz; the pitch input at f = kV/l: {} Hz. At the body's bounce frequency f_s = {} Hz the bounce input vanishes at V = 2 l f_s/(2k+1) = {} (k = 0).",
+        fmt_tick(d.truck_spacing_ft),
+        speed_text(d.speed_mph, units),
+        fmt_tick(car.truck_delay_s()),
+        list(&d.bounce_zeros_hz),
+        list(&d.pitch_zeros_hz),
+        fmt_tick(car.car.fs_hz),
+        speed_text(
+            2.0 * d.truck_spacing_ft * car.car.fs_hz / crate::units::FT_S_PER_MPH,
+            units
+        ),
+    );
+    if d.wheelbase.is_some() {
+        description += &format!(
+            " Each bogie's two axles {} ft apart cancel at f = (2k+1)V/(2·2a): {} Hz.",
+            fmt_tick(d.axle_spacing_ft),
+            list(&d.wheelbase_zeros_hz)
+        );
+    }
+    Ok(Plot {
+        id: spec.id,
+        title: format!("{} at {}", spec.title, speed_text(d.speed_mph, units)),
+        x_label: x_label(spec, None, units),
+        y_label: y_axis(spec, true, units).0,
+        log_axes: false,
+        series,
+        markers,
+        current_x: None,
+        description,
+        reciprocal_x_label: None,
+    })
+}
+
+/// Frequencies of a figure's curve against frequency (as the paper's Fig. 3).
+fn figure_curve_points(s: &FigureSettings) -> usize {
+    crate::study::figure_curve_points(s)
+}
+
+/// How far apart the modes are stacked on the mode figure.
+pub const MODE_SPACING: f64 = 2.5;
+
+/// A mode's legend entry: its frequency (Hz, four significant digits) and damping ratio, and
+/// the coordinate that dominates it.
+pub fn mode_label(i: usize, f_hz: f64, damping_ratio: f64, oscillatory: bool, d: Dof) -> String {
+    if oscillatory {
+        format!(
+            "mode {}: {} Hz, ζ = {:.3} ({})",
+            i + 1,
+            sig4(f_hz),
+            damping_ratio,
+            d.name()
+        )
+    } else {
+        format!(
+            "mode {}: overdamped, decay {} Hz ({})",
+            i + 1,
+            sig4(f_hz),
+            d.name()
+        )
+    }
+}
+
+/// A value to four significant digits.
+fn sig4(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let digits = (3 - v.abs().log10().floor() as i32).max(0) as usize;
+    format!("{v:.digits$}")
+}
+
+/// Each mode's deflected car along x, normalised to a largest displacement of 1 and stacked
+/// [`MODE_SPACING`] apart (the lowest mode at the bottom); the transformer's and the bogies'
+/// displacements marked at their places.
+fn modes_plot(spec: &FigureSpec, car: &ExtendedCar, units: Units) -> Result<Plot, InputError> {
+    let d = mode_figure(car, 81)?;
+    let kx = units.factor(Quantity::Length);
+    let x: Vec<f64> = d.x_ft.iter().map(|v| v * kx).collect();
+    let mut series = Vec::new();
+    let mut markers = Vec::new();
+    let mut said = Vec::new();
+    for (i, m) in d.modes.iter().enumerate() {
+        let base = MODE_SPACING * i as f64;
+        let colour = PALETTE[(i + 1) % PALETTE.len()];
+        let name = mode_label(i, m.f_hz, m.damping_ratio, m.oscillatory, m.dominant);
+        series.push(Series {
+            name: name.clone(),
+            colour,
+            width: 2.5,
+            faint: false,
+            x: x.clone(),
+            y: m.body.iter().map(|v| Some(base + v)).collect(),
+        });
+        series.push(Series {
+            name: format!("mode {} at rest", i + 1),
+            colour,
+            width: 1.0,
+            faint: true,
+            x: vec![x[0], x[x.len() - 1]],
+            y: vec![Some(base), Some(base)],
+        });
+        if let Some((xg, v)) = m.transformer {
+            markers.push(Marker {
+                label: format!("transformer, mode {}", i + 1),
+                colour: [40, 140, 60],
+                x: xg * kx,
+                y: base + v,
+            });
+        }
+        for &(xb, v) in &m.bogies {
+            markers.push(Marker {
+                label: format!("bogie, mode {}", i + 1),
+                colour: [90, 90, 90],
+                x: xb * kx,
+                y: base + v,
+            });
+        }
+        said.push(name);
+    }
+    let description = format!(
+        "The car's {} modes from the complex eigenvalues of its state matrix, each drawn as the body's deflection z(x) = z + (x − L/2)θ + φ(x)q_B along the car, normalised to a largest displacement of 1 and stacked {MODE_SPACING} apart; green dots: the transformer at x_g, grey dots: the bogies under their axles. {}.",
+        d.modes.len(),
+        said.join("; ")
+    );
+    Ok(Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label: x_label(spec, None, units),
+        y_label: y_axis(spec, true, units).0,
+        log_axes: false,
+        series,
+        markers,
+        current_x: None,
+        description,
+        reciprocal_x_label: None,
+    })
+}
+
+fn point_name(p: ResponsePoint) -> String {
+    match p {
+        ResponsePoint::FrontEnd => "front end".into(),
+        ResponsePoint::Centre => "car centre".into(),
+        ResponsePoint::RearEnd => "rear end".into(),
+        ResponsePoint::Transformer => "transformer".into(),
+        ResponsePoint::Body(x) => format!("x = {x} ft"),
+    }
+}
+
+/// Fig. 12: A_rms at the front end, centre, rear end and transformer against train speed,
+/// the delay re-evaluated at each speed.
+fn speed_plot(
+    spec: &FigureSpec,
+    car: &ExtendedCar,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    let d = ext_speed_figure(car, s, FIGURE_REL_TOL)?;
+    let (y_label, q) = y_axis(spec, s.spectrum.is_absolute(), units);
+    let (kx, ky) = (units.factor(Quantity::Speed), units.factor(q));
+    let x: Vec<f64> = d.speeds_mph.iter().map(|v| v * kx).collect();
+    let series = d
+        .rms_g
+        .iter()
+        .enumerate()
+        .map(|(i, v)| Series {
+            name: point_name(ResponsePoint::MAIN[i]),
+            colour: EXT_COLOURS[i],
+            width: 2.5,
+            faint: false,
+            x: x.clone(),
+            y: v.iter().map(|v| v.map(|v| v * ky)).collect(),
+        })
+        .collect();
+    let summary: Vec<String> = ResponsePoint::MAIN
+        .iter()
+        .zip(&d.at_input)
+        .map(|(p, a)| {
+            format!(
+                "{} {} {}",
+                point_name(*p),
+                fmt(a.map(|v| v * ky)),
+                units.symbol(q)
+            )
+        })
+        .collect();
+    let speed_unit = units.symbol(Quantity::Speed);
+    let (current, head) = match &s.spectrum {
+        RandomInput::Track(t) => (Some(t.speed_mph), format!(
+            "rms acceleration over {}–{} Hz at the front end, centre, rear end and transformer against train speed on {}. At {} {speed_unit}: {}.",
+            s.rms_band.lo_hz, s.rms_band.hi_hz, t.spectrum.label(), fmt_tick(t.speed_mph * kx), summary.join(", ")
+        )),
+        RandomInput::Paper(_) => (None, format!(
+            "rms acceleration over {}–{} Hz per unit K^½ against train speed for the spatial roughness K·ν^−n with the chosen n; choose a track spectrum for absolute values.",
+            s.rms_band.lo_hz, s.rms_band.hi_hz
+        )),
+    };
+    let delay = if car.speed_mph.is_some() {
+        " The axles' delay is that of each speed."
+    } else {
+        " The axles' delay is off (every axle in phase)."
+    };
+    Ok(Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label: x_label(spec, None, units),
+        y_label,
+        log_axes: false,
+        series,
+        markers: vec![],
+        current_x: current.map(|v| v * kx),
+        description: head + delay,
+        reciprocal_x_label: None,
+    })
+}
+
+/// Figs. 13a (rms and a_w) and 13b (W_z) along the extended car, its four points marked (the
+/// transformer's value at its x_g).
+fn seat_plot(
+    spec: &FigureSpec,
+    car: &ExtendedCar,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    let kx = units.factor(Quantity::Length);
+    let ka = units.factor(Quantity::Rms);
+    let l = car.car.length_ft;
+    let at = format!(
+        "{} over {}–{} Hz",
+        comfort_input_text(s, units),
+        s.rms_band.lo_hz,
+        s.rms_band.hi_hz
+    );
+    let marked = |c: &ExtSeatProfile, to: &dyn Fn(f64) -> f64| {
+        [0.0, 0.5 * l, l, c.transformer_x_ft]
+            .into_iter()
+            .zip(ResponsePoint::MAIN)
+            .zip(c.at_points)
+            .zip(EXT_COLOURS)
+            .map(|(((x, p), v), colour)| Marker {
+                label: point_name(p),
+                colour,
+                x: x * kx,
+                y: to(v),
+            })
+            .collect::<Vec<_>>()
+    };
+    let series =
+        |name: &str, colour: [u8; 3], c: &ExtSeatProfile, to: &dyn Fn(f64) -> f64| Series {
+            name: name.into(),
+            colour,
+            width: 2.5,
+            faint: false,
+            x: c.x_ft.iter().map(|v| v * kx).collect(),
+            y: c.value.iter().map(|&v| Some(to(v))).collect(),
+        };
+    let (series, markers, description) = if spec.layout == Layout::SeatsAw {
+        let rms = ext_seat_profile(car, s, SeatQuantity::RmsG, FIGURE_REL_TOL)?;
+        let aw = ext_seat_profile(car, s, SeatQuantity::AwG, FIGURE_REL_TOL)?;
+        let display = |g: f64| g * ka;
+        let said: Vec<String> = marked(&aw, &|g| g * M_S2_PER_G)
+            .iter()
+            .map(|m| {
+                format!(
+                    "{} {} m/s² ({})",
+                    m.label,
+                    fmt_tick(m.y),
+                    comfort_reaction(m.y)
+                )
+            })
+            .collect();
+        let rms_said: Vec<String> = marked(&rms, &display)
+            .iter()
+            .map(|m| format!("{} {}", m.label, fmt(Some(m.y))))
+            .collect();
+        (
+            vec![
+                series("rms acceleration", PALETTE[0], &rms, &display),
+                series("ISO 2631-1 a_w (W_k)", PALETTE[4], &aw, &display),
+            ],
+            marked(&aw, &display),
+            format!(
+                "rms acceleration and the ISO 2631-1 frequency-weighted a_w (W_k; dots: a_w at the front end, centre, rear end and the transformer at its x_g) at every seat along the car, {at}, for {}. rms ({}): {}. a_w: {}.",
+                delay_text(car, units),
+                units.symbol(Quantity::Rms),
+                rms_said.join(", "),
+                said.join(", ")
+            ),
+        )
+    } else {
+        let wz = ext_seat_profile(car, s, SeatQuantity::Wz, FIGURE_REL_TOL)?;
+        let same = |v: f64| v;
+        let markers = marked(&wz, &same);
+        let said: Vec<String> = markers
+            .iter()
+            .map(|m| format!("{} {} ({})", m.label, fmt_tick(m.y), sperling_scale(m.y)))
+            .collect();
+        (
+            vec![series("W_z", PALETTE[5], &wz, &same)],
+            markers,
+            format!(
+                "Sperling's ride index W_z (vertical weighting) at every seat along the car, {at}, for {}: {}.",
+                delay_text(car, units),
+                said.join(", ")
+            ),
+        )
+    };
+    Ok(Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label: x_label(spec, None, units),
+        y_label: y_axis(spec, true, units).0,
+        log_axes: false,
+        series,
+        markers,
+        current_x: None,
+        description,
+        reciprocal_x_label: None,
+    })
+}
+
+/// ISO 2631-1 Annex C's first comfort boundaries, m/s², drawn on Fig. 14 when in range.
+const COMFORT_LINES_M_S2: [f64; 3] = [0.315, 0.63, 1.0];
+
+/// Fig. 14: a_w at the front end, centre and rear end against train speed (the delay of each
+/// speed), for the car and, when there is one, the optimised paper parameters in it.
+fn comfort_speed_plot(
+    spec: &FigureSpec,
+    car: &ExtendedCar,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    let d = ext_comfort_speed_figure(car, s, FIGURE_REL_TOL)?;
+    let input = &d.input;
+    let (kx, ka) = (units.factor(Quantity::Speed), units.factor(Quantity::Rms));
+    let x: Vec<f64> = d.speeds_mph.iter().map(|v| v * kx).collect();
+    let to_display = |v: &Option<f64>| v.map(|v| v / M_S2_PER_G * ka);
+    let looks = [
+        (
+            "current",
+            2.5,
+            [EXT_COLOURS[0], EXT_COLOURS[1], EXT_COLOURS[2]],
+        ),
+        (
+            "optimised",
+            2.0,
+            [[120, 30, 10], [10, 40, 120], [90, 30, 100]],
+        ),
+    ];
+    let mut series = Vec::new();
+    let mut top = 0.0f64;
+    for (c, (what, width, colours)) in d.cars.iter().zip(looks) {
+        for (i, v) in c.aw_m_s2.iter().enumerate() {
+            let y: Vec<Option<f64>> = v.iter().map(to_display).collect();
+            top = y.iter().flatten().fold(top, |a, b| a.max(*b));
+            series.push(Series {
+                name: format!("{}, {what}", point_name(EXT_COMFORT_POINTS[i])),
+                colour: colours[i],
+                width,
+                faint: false,
+                x: x.clone(),
+                y,
+            });
+        }
+    }
+    for v in COMFORT_LINES_M_S2 {
+        let y = v / M_S2_PER_G * ka;
+        if y < 1.3 * top {
+            series.push(Series {
+                name: format!("ISO 2631: {} m/s²", fmt_tick(v)),
+                colour: [150, 150, 150],
+                width: 1.0,
+                faint: false,
+                x: vec![x[0], x[x.len() - 1]],
+                y: vec![Some(y), Some(y)],
+            });
+        }
+    }
+    let at_speed = |v: &[Option<f64>]| {
+        let one = |a: Option<f64>| {
+            a.map_or("unbounded".to_string(), |a| {
+                format!("{} m/s² ({})", fmt_tick(a), comfort_reaction(a))
+            })
+        };
+        format!(
+            "front end {}, centre {}, rear end {}",
+            one(v[0]),
+            one(v[1]),
+            one(v[2])
+        )
+    };
+    let mut description = format!(
+        "ISO 2631-1 weighted acceleration a_w at the front end, centre and rear end against train speed on {} over {}–{} Hz, for {}. At {}: current car {}",
+        input.spectrum.label(),
+        s.rms_band.lo_hz,
+        s.rms_band.hi_hz,
+        delay_text(car, units),
+        speed_text(input.speed_mph, units),
+        at_speed(&d.cars[0].at_input_m_s2)
+    );
+    match d.cars.get(1) {
+        Some(o) => description += &format!("; optimised car {}.", at_speed(&o.at_input_m_s2)),
+        None => description += ".",
+    }
+    Ok(Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label: x_label(spec, None, units),
+        y_label: y_axis(spec, true, units).0,
+        log_axes: false,
+        series,
+        markers: vec![],
+        current_x: Some(input.speed_mph * kx),
+        description,
+        reciprocal_x_label: None,
+    })
+}
