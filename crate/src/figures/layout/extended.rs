@@ -334,6 +334,7 @@ fn modes_plot(spec: &FigureSpec, car: &ExtendedCar, units: Units) -> Result<Plot
     let kx = units.factor(Quantity::Length);
     let x: Vec<f64> = d.x_ft.iter().map(|v| v * kx).collect();
     let mut series = Vec::new();
+    let mut rest = Vec::new();
     let mut markers = Vec::new();
     let mut said = Vec::new();
     for (i, m) in d.modes.iter().enumerate() {
@@ -348,7 +349,8 @@ fn modes_plot(spec: &FigureSpec, car: &ExtendedCar, units: Units) -> Result<Plot
             x: x.clone(),
             y: m.body.iter().map(|v| Some(base + v)).collect(),
         });
-        series.push(Series {
+        // The car at rest under each mode, after the modes (one CSV table of the shapes).
+        rest.push(Series {
             name: format!("mode {} at rest", i + 1),
             colour,
             width: 1.0,
@@ -374,6 +376,7 @@ fn modes_plot(spec: &FigureSpec, car: &ExtendedCar, units: Units) -> Result<Plot
         }
         said.push(name);
     }
+    series.extend(rest);
     let description = format!(
         "The car's {} modes from the complex eigenvalues of its state matrix, each drawn as the body's deflection z(x) = z + (x − L/2)θ + φ(x)q_B along the car, normalised to a largest displacement of 1 and stacked {MODE_SPACING} apart; green dots: the transformer at x_g, grey dots: the bogies under their axles. {}.",
         d.modes.len(),
