@@ -4,6 +4,7 @@
 //! extended analysis's values (the independent case), the figures' looser quadrature
 //! tolerance agrees with the reproduction's, and `railcar figure --model extended` (native).
 //! Runs natively and in wasm (the SVG and command-line tests natively).
+#![allow(clippy::needless_range_loop)] // the same index into parallel per-point vectors
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 

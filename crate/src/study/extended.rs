@@ -503,13 +503,17 @@ pub struct ExtSpeedFigure {
     pub at_input: Vec<Option<f64>>,
 }
 
+/// What a speed sweep evaluates at one speed: one value per point (`None` if unbounded), from
+/// the car at that speed, its modes and the track input at that speed.
+type PerSpeed<'a> = dyn Fn(&ExtendedResponse, &[ExtMode], &RandomInput) -> Vec<Option<f64>> + 'a;
+
 /// `value` of the car at each speed on `track` (the delay of that speed when on), one
 /// number per point, regrouped per point. The modes are computed once.
 fn ext_across_speeds(
     car: &ExtendedCar,
     track: &crate::excitation::TrackSpectrum,
     speeds_mph: &[f64],
-    value: &dyn Fn(&ExtendedResponse, &[ExtMode], &RandomInput) -> Vec<Option<f64>>,
+    value: &PerSpeed<'_>,
 ) -> Result<Vec<Vec<Option<f64>>>, InputError> {
     let modes = ExtendedResponse::new(car)?.modes();
     let per_speed: Vec<Vec<Option<f64>>> = speeds_mph
@@ -730,12 +734,13 @@ mod tests {
 
     #[test]
     fn filter_zeros_follow_the_closed_form() {
-        // l = 60 ft at 110 mph (161.33 ft/s): bounce zeros at (k + ½)·2.689 Hz, pitch at k·2.689.
+        // l = 60 ft at 110 mph (161.33 ft/s): bounce zeros at (k + ½)·2.689 Hz (1.34 … 14.79),
+        // pitch at k·2.689 (0 … 13.44).
         let band = Band::new(0.0, 15.0).unwrap();
         let base = 110.0 * FT_S_PER_MPH / 60.0;
         let b = filter_zeros_hz(60.0, 110.0, band, true);
         let p = filter_zeros_hz(60.0, 110.0, band, false);
-        assert_eq!(b.len(), 5);
+        assert_eq!(b.len(), 6);
         assert_eq!(p.len(), 6);
         for (k, f) in b.iter().enumerate() {
             assert!((f - (2 * k + 1) as f64 * base / 2.0).abs() < 1e-12);
