@@ -1,14 +1,15 @@
 //! Native medians of the core's hot paths (`./build.sh bench` collects them with the wasm ones).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use railcar::figures::all_plots;
+use railcar::extended::ExtendedCar;
+use railcar::figures::{all_plots, extended_all_plots};
 use railcar::profile::{analyse_profile, synthesize_profile, ProfileOptions};
 use railcar::reproduce_paper;
 use railcar::Response;
 use railcar::Units;
 use railcar::{joint_optimise, pareto_front};
 use railcar::{transfer_curves, FigureSettings};
-use railcar::{Band, Input, PowerLawSpectrum};
+use railcar::{Band, Input, PowerLawSpectrum, RandomInput, TrackInput, TrackSpectrum};
 use railcar::{Bounds, Criterion as Objectives, Objective};
 use railcar::{CarParameters, Location, Parameter};
 use std::hint::black_box;
@@ -33,6 +34,28 @@ fn benches(c: &mut Criterion) {
         b.iter(|| black_box(all_plots(&p, &FigureSettings::default(), Units::Us).expect("valid")))
     });
     slow.bench_function("reproduce", |b| b.iter(|| black_box(reproduce_paper())));
+    // Issue 11: the paper's car with pitch and the trucks' delay on FRA class 4 at 110 mph,
+    // every figure of the extended car (Figs. 3-14, the filters and the modes) at 201 values
+    // per sweep, and the slider's draft of them (21 values, minimisers unrefined).
+    let ext = ExtendedCar::paper_with_pitch_and_delay(110.0);
+    let fra4 = FigureSettings {
+        spectrum: RandomInput::Track(TrackInput {
+            spectrum: TrackSpectrum::Fra { class: 4 },
+            speed_mph: 110.0,
+        }),
+        ..FigureSettings::default()
+    };
+    let draft = FigureSettings {
+        points: 21,
+        draft: true,
+        ..fra4.clone()
+    };
+    slow.bench_function("extended_all_figures", |b| {
+        b.iter(|| black_box(extended_all_plots(&ext, &fra4, Units::Us).expect("valid")))
+    });
+    slow.bench_function("extended_draft", |b| {
+        b.iter(|| black_box(extended_all_plots(&ext, &draft, Units::Us).expect("valid")))
+    });
     slow.finish();
 
     // Issue 5's design searches: f_g, n_g, n_s jointly on rms at the car centre (high estimate),

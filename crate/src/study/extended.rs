@@ -13,9 +13,9 @@
 //! the rms), the same adaptive Gauss–Kronrod quadrature as [`crate::rms_acceleration`] started
 //! from pieces cut at f_k (1 ± 3ζ_k) around every mode.
 
-use crate::analysis::extended::ext_peaks;
 use crate::analysis::{
-    integrate_pieces_at_tol, sperling_from_weighted_ms, sperling_weighting, wk_weighting, Peak,
+    integrate_pieces_at_tol, search_grid, sperling_from_weighted_ms, sperling_weighting,
+    wk_weighting, Peak, PEAK_F_TOL,
 };
 use crate::car::extended::{
     bounce_input_factor, pitch_input_factor, Dof, ExtMode, ExtendedCar, ExtendedResponse,
@@ -24,7 +24,7 @@ use crate::car::extended::{
 use crate::car::{mode_shape, Location};
 use crate::error::InputError;
 use crate::excitation::{Band, Input, RandomInput, TrackInput};
-use crate::numeric::lin_space;
+use crate::numeric::{brent_minimise, lin_space};
 use crate::study::sweeps::{maximum_function, refine_minimum, trace_curves};
 use crate::study::{
     FigureSettings, LocationPeaks, LocationRms, PeakSweep, RmsSweep, SeatQuantity, Sweep,
@@ -341,26 +341,38 @@ pub fn ext_mean_squares(
                 && m.f_hz <= band.hi_hz
         })
         .collect();
+    let moves = |p: ResponsePoint| {
+        undamped.iter().any(|m| {
+            let amp = m.shape.iter().map(|v| v.norm()).fold(0.0, f64::max);
+            r.displacement(&m.shape, p).norm() > 1e-9 * amp
+        })
+    };
     points
         .chunks(CHUNK)
         .flat_map(|chunk| {
+            let moved: Vec<bool> = chunk.iter().map(|&p| moves(p)).collect();
+            if moved.iter().all(|&m| m) {
+                // Every point unbounded: no integral to take (it would not converge).
+                return vec![None; chunk.len()];
+            }
             let integrand = |f: f64| {
                 let mut h = [Complex64::new(0.0, 0.0); CHUNK];
                 r.accelerations(f, chunk, &mut h[..chunk.len()]);
                 let w = spectrum.spectral_weight(f) * weighting(f).powi(2);
-                h.map(|v| v.norm_sqr() * w)
+                let mut out = h.map(|v| v.norm_sqr() * w);
+                // An unbounded point's pole must not drive the refinement of the others.
+                for (o, _) in out.iter_mut().zip(&moved).filter(|(_, &m)| m) {
+                    *o = 0.0;
+                }
+                out
             };
             let res = integrate_pieces_at_tol(integrand, &breaks, rel_tol);
-            chunk
+            moved
                 .iter()
                 .enumerate()
-                .map(|(c, &p)| {
-                    let moves = undamped.iter().any(|m| {
-                        let amp = m.shape.iter().map(|v| v.norm()).fold(0.0, f64::max);
-                        r.displacement(&m.shape, p).norm() > 1e-9 * amp
-                    });
+                .map(|(c, &m)| {
                     let ms = res.value[c];
-                    (!moves && ms.is_finite()).then_some(ms.max(0.0))
+                    (!m && ms.is_finite()).then_some(ms.max(0.0))
                 })
                 .collect::<Vec<_>>()
         })
@@ -380,6 +392,81 @@ pub fn ext_rms_at_tol(
         .map(|v| v.map(f64::sqrt))
         .collect()
 }
+
+/// The response quantity of `input` at `f_hz` from the acceleration `h`: |H| (g/ft) for sine
+/// input, |H|² φ (g²/Hz) for random input.
+fn quantity_of(h: Complex64, phi: Option<f64>) -> f64 {
+    match phi {
+        None => h.norm(),
+        Some(phi) => h.norm_sqr() * phi,
+    }
+}
+
+/// Every local maximum of `input`'s response quantity over `band` at each point (at most
+/// [`MAX_POINTS_PER_SOLVE`]), as [`crate::extended_analysis::ext_peaks`] finds them (the same
+/// grid, the same refinement, the same values) but with one solve of the car per grid
+/// frequency for all the points, from `modes` computed once.
+pub fn ext_sweep_peaks(
+    r: &ExtendedResponse,
+    modes: &[ExtMode],
+    input: &Input,
+    band: Band,
+    points: &[ResponsePoint],
+) -> Vec<Vec<Peak>> {
+    assert!(points.len() <= MAX_POINTS_PER_SOLVE);
+    let grid = search_grid(
+        modes
+            .iter()
+            .filter(|m| m.oscillatory)
+            .map(|m| (m.f_hz, m.damping_ratio)),
+        band,
+    );
+    let mut ys = vec![Vec::with_capacity(grid.len()); points.len()];
+    let mut h = [Complex64::new(0.0, 0.0); MAX_POINTS_PER_SOLVE];
+    for &f in &grid {
+        let phi = input.spectral_weight(f);
+        r.accelerations(f, points, &mut h[..points.len()]);
+        for (y, v) in ys.iter_mut().zip(&h) {
+            y.push(quantity_of(*v, phi));
+        }
+    }
+    let q = |f: f64, p: ResponsePoint| quantity_of(r.acceleration(f, p), input.spectral_weight(f));
+    points
+        .iter()
+        .zip(&ys)
+        .map(|(&p, y)| {
+            let last = grid.len() - 1;
+            let mut out = Vec::new();
+            let edge = |i: usize| Peak {
+                f_hz: grid[i],
+                value: Some(y[i]),
+                at_band_edge: true,
+            };
+            if y[0] > y[1] {
+                out.push(edge(0));
+            }
+            for i in 1..last {
+                if y[i] > y[i - 1] && y[i] >= y[i + 1] {
+                    let tol = PEAK_F_TOL * grid[i];
+                    let (f, v) = brent_minimise(|f| -q(f, p), grid[i - 1], grid[i + 1], tol);
+                    let (f, v) = if -v >= y[i] { (f, -v) } else { (grid[i], y[i]) };
+                    out.push(Peak {
+                        f_hz: f,
+                        value: v.is_finite().then_some(v),
+                        at_band_edge: false,
+                    });
+                }
+            }
+            if y[last] > y[last - 1] {
+                out.push(edge(last));
+            }
+            out
+        })
+        .collect()
+}
+
+/// Most points [`ext_sweep_peaks`] solves for together.
+pub const MAX_POINTS_PER_SOLVE: usize = 4;
 
 /// The car of a sweep value: `car` with the swept paper parameter set to `x`.
 fn swept(car: &ExtendedCar, sweep: &Sweep, x: f64) -> ExtendedCar {
@@ -407,7 +494,7 @@ pub fn ext_peak_sweep(
         .iter()
         .map(|&x| {
             let r = ExtendedResponse::new(&swept(&car, sweep, x))?;
-            Ok(ext_peaks(&r, input, band, &points))
+            Ok(ext_sweep_peaks(&r, &r.modes(), input, band, &points))
         })
         .collect::<Result<_, InputError>>()?;
     let locations = ext_locations(&car)
@@ -419,7 +506,7 @@ pub fn ext_peak_sweep(
             let (maximum, maximum_curve) = maximum_function(&curves, &per_value);
             let objective = |x: f64| {
                 ExtendedResponse::new(&swept(&car, sweep, x)).map_or(f64::INFINITY, |r| {
-                    ext_peaks(&r, input, band, &points[li..=li])[0]
+                    ext_sweep_peaks(&r, &r.modes(), input, band, &points[li..=li])[0]
                         .iter()
                         .map(Peak::magnitude)
                         .fold(0.0, f64::max)
@@ -748,6 +835,24 @@ mod tests {
         }
         for f in &p {
             assert!(pitch_filter(*f, 60.0 / (110.0 * FT_S_PER_MPH)) < 1e-20);
+        }
+    }
+
+    #[test]
+    fn the_shared_solve_finds_the_analysis_peaks() {
+        use crate::analysis::extended::ext_peaks;
+        use crate::excitation::PowerLawSpectrum;
+        for car in [
+            ExtendedCar::paper_with_pitch_and_delay(110.0),
+            ExtendedCar::manchester_benchmark_1(110.0),
+        ] {
+            let r = ExtendedResponse::new(&car).unwrap();
+            for input in [Input::Sine, Input::Random(PowerLawSpectrum::HIGH.into())] {
+                let want = ext_peaks(&r, &input, Band::PEAKS, &ResponsePoint::MAIN);
+                let got =
+                    ext_sweep_peaks(&r, &r.modes(), &input, Band::PEAKS, &ResponsePoint::MAIN);
+                assert_eq!(got, want);
+            }
         }
     }
 
