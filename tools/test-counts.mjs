@@ -17,6 +17,10 @@ const EXEMPT = new Set(['bin', 'cli', 'extended_cli', 'proptest_profile', 'vehic
 const PROPTEST = 'proptest: needs the OS random source, absent on wasm32-unknown-unknown';
 const NATIVE_ONLY = new Map([
   ['lib', new Map([['figures::export::tests::svg_draws_every_figure', 'plotters measures SVG text with a canvas: no document under node (the browser tests export SVG)']])],
+  ['extended_figures', new Map([
+    ['native::svg_draws_the_new_figures', 'plotters measures SVG text with a canvas: no document under node'],
+    ['native::the_cli_draws_the_extended_figures', 'runs the railcar binary (the CLI is native only)'],
+  ])],
   ['state', new Map([
     ['properties::any_text_decodes_without_panic', PROPTEST],
     ['properties::hostile_pairs_are_named', PROPTEST],
