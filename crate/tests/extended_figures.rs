@@ -81,7 +81,7 @@ fn the_paper_limit_gives_the_paper_models_sweeps() {
     let high = RandomInput::Paper(railcar::PowerLawSpectrum::HIGH);
     for (id, input) in [("4", Input::Sine), ("9", Input::Random(high.clone()))] {
         let sweep = figure_sweep(id, 21).unwrap();
-        let e = ext_peak_sweep(&car, &input, Band::PEAKS, &sweep).unwrap();
+        let e = ext_peak_sweep(&car, &input, Band::PEAKS, &sweep, 0.0).unwrap();
         let w = peak_sweep(&p, &input, Band::PEAKS, &sweep, &Location::PAPER);
         for (ei, wi) in [(0, 0), (1, 1), (2, 0), (3, 2)] {
             let (a, b) = (&e.locations[ei], &w.locations[wi]);
@@ -449,6 +449,51 @@ fn the_figures_looser_tolerance_agrees_with_the_reproductions() {
                         assert!(opt_rel(*a, *b) <= 1e-6, "ext {id}: {a:?} vs {b:?}");
                     }
                 }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_figures_peak_tolerance_agrees_with_the_analysis() {
+    // Figs. 4, 5, 6 and 9 with each peak located to a ten-thousandth of its grid bracket
+    // against the analysis's 1e-7 in frequency: every peak and maximum to 1e-6.
+    let high = RandomInput::Paper(railcar::PowerLawSpectrum::HIGH);
+    for car in [
+        ExtendedCar::paper_with_pitch_and_delay(110.0),
+        ExtendedCar::manchester_benchmark_1(110.0),
+    ] {
+        for (id, input) in [
+            ("4", Input::Sine),
+            ("5", Input::Sine),
+            ("6", Input::Sine),
+            ("9", Input::Random(high.clone())),
+        ] {
+            let sweep = figure_sweep(id, 11).unwrap();
+            let tight = ext_peak_sweep(&car, &input, Band::PEAKS, &sweep, 0.0).unwrap();
+            let loose = ext_peak_sweep(
+                &car,
+                &input,
+                Band::PEAKS,
+                &sweep,
+                railcar::FIGURE_PEAK_BRACKET_TOL,
+            )
+            .unwrap();
+            for (t, l) in tight.locations.iter().zip(&loose.locations) {
+                assert_eq!(t.curves.len(), l.curves.len(), "{id}");
+                for (a, b) in l.maximum.iter().zip(&t.maximum) {
+                    assert!(opt_rel(*a, *b) <= 1e-6, "{id}: {a:?} vs {b:?}");
+                }
+                for (ct, cl) in t.curves.iter().zip(&l.curves) {
+                    for (a, b) in cl.value.iter().zip(&ct.value) {
+                        if a.is_some() || b.is_some() {
+                            assert!(opt_rel(*a, *b) <= 1e-6, "{id} curve: {a:?} vs {b:?}");
+                        }
+                    }
+                }
+                // Where the maximum function is flat (a peak the swept parameter does not
+                // move) the minimiser may move; its value may not.
+                assert!(opt_rel(l.minimum.value, t.minimum.value) <= 1e-6, "{id}");
             }
         }
     }

@@ -402,16 +402,25 @@ fn quantity_of(h: Complex64, phi: Option<f64>) -> f64 {
     }
 }
 
+/// How finely the figures locate a peak: Brent's method stops at this fraction of the grid
+/// bracket around it (or at [`PEAK_F_TOL`] if finer). The bracket is about the peak's width
+/// (the grid clusters around each mode at half its bandwidth), so the peak's value is found to
+/// about this fraction squared, ≤ 1e-6 relative, as a figure needs.
+pub const FIGURE_PEAK_BRACKET_TOL: f64 = 1e-4;
+
 /// Every local maximum of `input`'s response quantity over `band` at each point (at most
 /// [`MAX_POINTS_PER_SOLVE`]), as [`crate::extended_analysis::ext_peaks`] finds them (the same
-/// grid, the same refinement, the same values) but with one solve of the car per grid
-/// frequency for all the points, from `modes` computed once.
+/// grid, the same refinement, the same values when `bracket_tol` is 0) but with one solve of
+/// the car per grid frequency for all the points, from `modes` computed once. Each maximum is
+/// refined to the larger of [`PEAK_F_TOL`] (relative) and `bracket_tol` times its grid bracket
+/// ([`FIGURE_PEAK_BRACKET_TOL`] for the figures).
 pub fn ext_sweep_peaks(
     r: &ExtendedResponse,
     modes: &[ExtMode],
     input: &Input,
     band: Band,
     points: &[ResponsePoint],
+    bracket_tol: f64,
 ) -> Vec<Vec<Peak>> {
     assert!(points.len() <= MAX_POINTS_PER_SOLVE);
     let grid = search_grid(
@@ -447,7 +456,7 @@ pub fn ext_sweep_peaks(
             }
             for i in 1..last {
                 if y[i] > y[i - 1] && y[i] >= y[i + 1] {
-                    let tol = PEAK_F_TOL * grid[i];
+                    let tol = (PEAK_F_TOL * grid[i]).max(bracket_tol * (grid[i + 1] - grid[i - 1]));
                     let (f, v) = brent_minimise(|f| -q(f, p), grid[i - 1], grid[i + 1], tol);
                     let (f, v) = if -v >= y[i] { (f, -v) } else { (grid[i], y[i]) };
                     out.push(Peak {
@@ -477,12 +486,15 @@ fn swept(car: &ExtendedCar, sweep: &Sweep, x: f64) -> ExtendedCar {
 }
 
 /// Figs. 4–6 and 9 for the extended car: every peak of `input`'s response at
-/// [`ResponsePoint::MAIN`] (as [`ext_locations`]) as `sweep` varies, at the input's speed.
+/// [`ResponsePoint::MAIN`] (as [`ext_locations`]) as `sweep` varies, at the input's speed, each
+/// peak located to `bracket_tol` of its grid bracket (see [`ext_sweep_peaks`]; the minimisers
+/// are refined at the full [`PEAK_F_TOL`]).
 pub fn ext_peak_sweep(
     car: &ExtendedCar,
     input: &Input,
     band: Band,
     sweep: &Sweep,
+    bracket_tol: f64,
 ) -> Result<PeakSweep, InputError> {
     let car = match input {
         Input::Random(r) => ext_car_for_input(car, r),
@@ -494,7 +506,14 @@ pub fn ext_peak_sweep(
         .iter()
         .map(|&x| {
             let r = ExtendedResponse::new(&swept(&car, sweep, x))?;
-            Ok(ext_sweep_peaks(&r, &r.modes(), input, band, &points))
+            Ok(ext_sweep_peaks(
+                &r,
+                &r.modes(),
+                input,
+                band,
+                &points,
+                bracket_tol,
+            ))
         })
         .collect::<Result<_, InputError>>()?;
     let locations = ext_locations(&car)
@@ -506,7 +525,7 @@ pub fn ext_peak_sweep(
             let (maximum, maximum_curve) = maximum_function(&curves, &per_value);
             let objective = |x: f64| {
                 ExtendedResponse::new(&swept(&car, sweep, x)).map_or(f64::INFINITY, |r| {
-                    ext_sweep_peaks(&r, &r.modes(), input, band, &points[li..=li])[0]
+                    ext_sweep_peaks(&r, &r.modes(), input, band, &points[li..=li], 0.0)[0]
                         .iter()
                         .map(Peak::magnitude)
                         .fold(0.0, f64::max)
@@ -849,8 +868,8 @@ mod tests {
             let r = ExtendedResponse::new(&car).unwrap();
             for input in [Input::Sine, Input::Random(PowerLawSpectrum::HIGH.into())] {
                 let want = ext_peaks(&r, &input, Band::PEAKS, &ResponsePoint::MAIN);
-                let got =
-                    ext_sweep_peaks(&r, &r.modes(), &input, Band::PEAKS, &ResponsePoint::MAIN);
+                let points = ResponsePoint::MAIN;
+                let got = ext_sweep_peaks(&r, &r.modes(), &input, Band::PEAKS, &points, 0.0);
                 assert_eq!(got, want);
             }
         }

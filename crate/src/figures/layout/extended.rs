@@ -21,7 +21,8 @@ use crate::figures::plot::{fmt_tick, Marker, Plot, Series};
 use crate::study::{
     ext_comfort_speed_figure, ext_figure_transfer_curves, ext_peak_sweep, ext_rms_sweep,
     ext_seat_profile, ext_speed_figure, geometric_filters, mode_figure, ExtSeatProfile,
-    FigureSettings, SeatQuantity, Sweep, EXT_COMFORT_POINTS, FIGURE_REL_TOL,
+    FigureSettings, SeatQuantity, Sweep, EXT_COMFORT_POINTS, FIGURE_PEAK_BRACKET_TOL,
+    FIGURE_REL_TOL,
 };
 use crate::units::{Quantity, Units, M_S2_PER_G};
 use serde::{Deserialize, Serialize};
@@ -108,7 +109,7 @@ pub fn extended_plot(
                 FigureInput::Sine => Input::Sine,
                 _ => Input::Random(s.spectrum.clone()),
             };
-            let d = ext_peak_sweep(car, &input, s.peak_band, &sweep())?;
+            let d = ext_peak_sweep(car, &input, s.peak_band, &sweep(), FIGURE_PEAK_BRACKET_TOL)?;
             with_speed(peak_plot(spec, &d, &car.car, units, &EXT_LOOKS), car, units)
         }
         Layout::Rms => {
