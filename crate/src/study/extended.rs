@@ -25,6 +25,7 @@ use crate::car::{mode_shape, Location};
 use crate::error::InputError;
 use crate::excitation::{Band, Input, RandomInput, TrackInput};
 use crate::numeric::{brent_minimise, lin_space};
+use crate::study::fast::PointEvaluator;
 use crate::study::sweeps::{maximum_function, refine_minimum, trace_curves};
 use crate::study::{
     FigureSettings, LocationPeaks, LocationRms, PeakSweep, RmsSweep, SeatQuantity, Sweep,
@@ -324,6 +325,7 @@ fn breaks_of(modes: &[ExtMode], band: Band) -> Vec<f64> {
 /// not depend on the delay); `None` where an undamped mode in the band moves the point.
 pub fn ext_mean_squares(
     r: &ExtendedResponse,
+    car: &ExtendedCar,
     modes: &[ExtMode],
     spectrum: &RandomInput,
     band: Band,
@@ -355,9 +357,10 @@ pub fn ext_mean_squares(
                 // Every point unbounded: no integral to take (it would not converge).
                 return vec![None; chunk.len()];
             }
+            let e = PointEvaluator::new(r, car, chunk);
             let integrand = |f: f64| {
                 let mut h = [Complex64::new(0.0, 0.0); CHUNK];
-                r.accelerations(f, chunk, &mut h[..chunk.len()]);
+                e.accelerations(f, &mut h[..chunk.len()]);
                 let w = spectrum.spectral_weight(f) * weighting(f).powi(2);
                 let mut out = h.map(|v| v.norm_sqr() * w);
                 // An unbounded point's pole must not drive the refinement of the others.
@@ -382,15 +385,25 @@ pub fn ext_mean_squares(
 /// A_rms (g) at each point to `rel_tol`: √ of [`ext_mean_squares`] with unit weighting.
 pub fn ext_rms_at_tol(
     r: &ExtendedResponse,
+    car: &ExtendedCar,
     spectrum: &RandomInput,
     band: Band,
     points: &[ResponsePoint],
     rel_tol: f64,
 ) -> Vec<Option<f64>> {
-    ext_mean_squares(r, &r.modes(), spectrum, band, points, &|_| 1.0, rel_tol)
-        .into_iter()
-        .map(|v| v.map(f64::sqrt))
-        .collect()
+    ext_mean_squares(
+        r,
+        car,
+        &r.modes(),
+        spectrum,
+        band,
+        points,
+        &|_| 1.0,
+        rel_tol,
+    )
+    .into_iter()
+    .map(|v| v.map(f64::sqrt))
+    .collect()
 }
 
 /// The response quantity of `input` at `f_hz` from the acceleration `h`: |H| (g/ft) for sine
@@ -416,6 +429,7 @@ pub const FIGURE_PEAK_BRACKET_TOL: f64 = 1e-4;
 /// ([`FIGURE_PEAK_BRACKET_TOL`] for the figures).
 pub fn ext_sweep_peaks(
     r: &ExtendedResponse,
+    car: &ExtendedCar,
     modes: &[ExtMode],
     input: &Input,
     band: Band,
@@ -430,20 +444,20 @@ pub fn ext_sweep_peaks(
             .map(|m| (m.f_hz, m.damping_ratio)),
         band,
     );
+    let e = PointEvaluator::new(r, car, points);
     let mut ys = vec![Vec::with_capacity(grid.len()); points.len()];
     let mut h = [Complex64::new(0.0, 0.0); MAX_POINTS_PER_SOLVE];
     for &f in &grid {
         let phi = input.spectral_weight(f);
-        r.accelerations(f, points, &mut h[..points.len()]);
+        e.accelerations(f, &mut h[..points.len()]);
         for (y, v) in ys.iter_mut().zip(&h) {
             y.push(quantity_of(*v, phi));
         }
     }
-    let q = |f: f64, p: ResponsePoint| quantity_of(r.acceleration(f, p), input.spectral_weight(f));
-    points
-        .iter()
-        .zip(&ys)
-        .map(|(&p, y)| {
+    let q = |f: f64, k: usize| quantity_of(e.acceleration(f, k), input.spectral_weight(f));
+    ys.iter()
+        .enumerate()
+        .map(|(p, y)| {
             let last = grid.len() - 1;
             let mut out = Vec::new();
             let edge = |i: usize| Peak {
@@ -505,9 +519,11 @@ pub fn ext_peak_sweep(
     let all: Vec<Vec<Vec<Peak>>> = values
         .iter()
         .map(|&x| {
-            let r = ExtendedResponse::new(&swept(&car, sweep, x))?;
+            let c = swept(&car, sweep, x);
+            let r = ExtendedResponse::new(&c)?;
             Ok(ext_sweep_peaks(
                 &r,
+                &c,
                 &r.modes(),
                 input,
                 band,
@@ -524,8 +540,9 @@ pub fn ext_peak_sweep(
             let curves = trace_curves(&per_value);
             let (maximum, maximum_curve) = maximum_function(&curves, &per_value);
             let objective = |x: f64| {
-                ExtendedResponse::new(&swept(&car, sweep, x)).map_or(f64::INFINITY, |r| {
-                    ext_sweep_peaks(&r, &r.modes(), input, band, &points[li..=li], 0.0)[0]
+                let c = swept(&car, sweep, x);
+                ExtendedResponse::new(&c).map_or(f64::INFINITY, |r| {
+                    ext_sweep_peaks(&r, &c, &r.modes(), input, band, &points[li..=li], 0.0)[0]
                         .iter()
                         .map(Peak::magnitude)
                         .fold(0.0, f64::max)
@@ -563,8 +580,9 @@ pub fn ext_rms_sweep(
     let values = sweep.values();
     let points = ResponsePoint::MAIN;
     let rms_of = |x: f64, pts: &[ResponsePoint]| -> Result<Vec<Option<f64>>, InputError> {
-        let r = ExtendedResponse::new(&swept(&car, sweep, x))?;
-        Ok(ext_rms_at_tol(&r, spectrum, band, pts, rel_tol))
+        let c = swept(&car, sweep, x);
+        let r = ExtendedResponse::new(&c)?;
+        Ok(ext_rms_at_tol(&r, &c, spectrum, band, pts, rel_tol))
     };
     let all: Vec<Vec<Option<f64>>> = values
         .iter()
@@ -611,7 +629,8 @@ pub struct ExtSpeedFigure {
 
 /// What a speed sweep evaluates at one speed: one value per point (`None` if unbounded), from
 /// the car at that speed, its modes and the track input at that speed.
-type PerSpeed<'a> = dyn Fn(&ExtendedResponse, &[ExtMode], &RandomInput) -> Vec<Option<f64>> + 'a;
+type PerSpeed<'a> =
+    dyn Fn(&ExtendedResponse, &ExtendedCar, &[ExtMode], &RandomInput) -> Vec<Option<f64>> + 'a;
 
 /// `value` of the car at each speed on `track` (the delay of that speed when on), one
 /// number per point, regrouped per point. The modes are computed once.
@@ -629,8 +648,9 @@ fn ext_across_speeds(
                 spectrum: track.clone(),
                 speed_mph: v,
             });
-            let r = ExtendedResponse::new(&ext_car_at_speed(car, v))?;
-            Ok(value(&r, &modes, &input))
+            let c = ext_car_at_speed(car, v);
+            let r = ExtendedResponse::new(&c)?;
+            Ok(value(&r, &c, &modes, &input))
         })
         .collect::<Result<_, InputError>>()?;
     let n = per_speed.first().map_or(0, Vec::len);
@@ -649,9 +669,10 @@ pub fn ext_speed_figure(
     let count = (s.points / 3).max(11);
     let speeds = lin_space(SPEED_RANGE_MPH[0], SPEED_RANGE_MPH[1], count);
     let band = s.rms_band;
-    let rms = |r: &ExtendedResponse, modes: &[ExtMode], input: &RandomInput| {
+    let rms = |r: &ExtendedResponse, c: &ExtendedCar, modes: &[ExtMode], input: &RandomInput| {
         ext_mean_squares(
             r,
+            c,
             modes,
             input,
             band,
@@ -669,7 +690,7 @@ pub fn ext_speed_figure(
     Ok(ExtSpeedFigure {
         speeds_mph: speeds,
         rms_g,
-        at_input: rms(&r, &r.modes(), &s.spectrum),
+        at_input: rms(&r, &at, &r.modes(), &s.spectrum),
     })
 }
 
@@ -713,6 +734,7 @@ pub fn ext_seat_profile(
     points.push(ResponsePoint::Transformer);
     let ms: Vec<f64> = ext_mean_squares(
         &r,
+        &car,
         &r.modes(),
         &input,
         s.rms_band,
@@ -797,9 +819,10 @@ pub fn ext_comfort_speed_figure(
     let count = (s.points / 8).max(11);
     let speeds = lin_space(SPEED_RANGE_MPH[0], SPEED_RANGE_MPH[1], count);
     let band = s.rms_band;
-    let aw = |r: &ExtendedResponse, modes: &[ExtMode], i: &RandomInput| {
+    let aw = |r: &ExtendedResponse, c: &ExtendedCar, modes: &[ExtMode], i: &RandomInput| {
         ext_mean_squares(
             r,
+            c,
             modes,
             i,
             band,
@@ -820,7 +843,7 @@ pub fn ext_comfort_speed_figure(
             Ok(ExtCarComfort {
                 car: c,
                 aw_m_s2: ext_across_speeds(&c, &input.spectrum, &speeds, &aw)?,
-                at_input_m_s2: aw(&r, &r.modes(), &random),
+                at_input_m_s2: aw(&r, &at, &r.modes(), &random),
             })
         })
         .collect::<Result<_, InputError>>()?;
@@ -869,8 +892,21 @@ mod tests {
             for input in [Input::Sine, Input::Random(PowerLawSpectrum::HIGH.into())] {
                 let want = ext_peaks(&r, &input, Band::PEAKS, &ResponsePoint::MAIN);
                 let points = ResponsePoint::MAIN;
-                let got = ext_sweep_peaks(&r, &r.modes(), &input, Band::PEAKS, &points, 0.0);
-                assert_eq!(got, want);
+                let got = ext_sweep_peaks(&r, &car, &r.modes(), &input, Band::PEAKS, &points, 0.0);
+                // The fast evaluator agrees to rounding: the same peaks, to 1e-9.
+                assert_eq!(got.len(), want.len());
+                for (g, w) in got.iter().zip(&want) {
+                    assert_eq!(g.len(), w.len());
+                    for (a, b) in g.iter().zip(w) {
+                        assert_eq!(a.at_band_edge, b.at_band_edge);
+                        assert!(
+                            (a.f_hz - b.f_hz).abs() <= 1e-6 * b.f_hz.max(1.0),
+                            "{a:?} {b:?}"
+                        );
+                        let (x, y) = (a.value.unwrap(), b.value.unwrap());
+                        assert!((x - y).abs() <= 1e-9 * y.abs(), "{a:?} vs {b:?}");
+                    }
+                }
             }
         }
     }

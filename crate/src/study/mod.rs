@@ -2,11 +2,13 @@
 //! its published optima.
 
 mod extended;
+mod fast;
 mod figure_data;
 mod reproduce;
 mod sweeps;
 
 pub use extended::*;
+pub use fast::PointEvaluator;
 pub use figure_data::*;
 pub use reproduce::*;
 pub use sweeps::*;
