@@ -323,6 +323,7 @@ fn breaks_of(modes: &[ExtMode], band: Band) -> Vec<f64> {
 /// Mean squares ∫_band w(f)² |H(f)|² φ(f) df at each point, g² (per unit K for the paper's
 /// input), to the relative tolerance `rel_tol`, from the car's `modes` (computed once: they do
 /// not depend on the delay); `None` where an undamped mode in the band moves the point.
+#[allow(clippy::too_many_arguments)] // the car, its response and modes, and the integral's five
 pub fn ext_mean_squares(
     r: &ExtendedResponse,
     car: &ExtendedCar,

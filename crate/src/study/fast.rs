@@ -3,6 +3,7 @@
 //! weights on the coordinates (no sine per call), and one small complex elimination per
 //! frequency with partial pivoting on |re| + |im| (no square roots). It gives
 //! [`ExtendedResponse::accelerations`] to rounding (a test).
+#![allow(clippy::needless_range_loop)] // dense n × n elimination on fixed-size arrays
 
 use crate::car::extended::{Dof, ExtendedCar, ExtendedResponse, ResponsePoint, MAX_AXLES, MAX_DOF};
 use crate::car::mode_shape;
