@@ -55,7 +55,7 @@ pub fn draw_plot<DB: DrawingBackend>(
     plot: &Plot,
 ) -> Result<Frame, FigureError> {
     root.fill(&WHITE).map_err(err)?;
-    let (w, _) = root.dim_in_pixel();
+    let (w, h) = root.dim_in_pixel();
     let scale = (w as f64 / 640.0).clamp(0.5, 4.0);
     let px = |v: f64| (v * scale).round().max(1.0) as u32;
     let area = root.titled(&plot.title, (FONT, px(16.0))).map_err(err)?;
@@ -87,6 +87,14 @@ pub fn draw_plot<DB: DrawingBackend>(
         };
         let bottom = y.start.min(0.0);
         y = bottom..top + 0.06 * (top - bottom);
+        if plot.id == FigureId::Modes {
+            // Room above the stacked shapes for the legend (one line per mode).
+            let lines = plot.series.iter().filter(|s| !s.faint).count() as f64;
+            let legend_px = (14.0 * lines + 12.0) * scale;
+            let plot_px = (h as f64 - 90.0 * scale).max(1.0);
+            let free = (1.0 - legend_px / plot_px).clamp(0.4, 1.0);
+            y = y.start..y.start + (y.end - y.start) / free;
+        }
     }
     let frame = Frame {
         area_px: [0; 4],
