@@ -59,6 +59,16 @@ pub use excitation::{
 pub use figures::figure_sweep;
 pub use numeric::{integrate, lin_space, log_space, Integral, Minimum1d, FLAT_TOLERANCE};
 pub use study::{
+    bounce_filter, comfort_speed_figure, ext_car_at_speed, ext_car_for_input,
+    ext_comfort_speed_figure, ext_figure_transfer_curves, ext_locations, ext_mean_squares,
+    ext_peak_sweep, ext_rms_at_tol, ext_rms_sweep, ext_seat_profile, ext_speed_figure,
+    ext_transfer_curves, figure_curve_points, figure_transfer_curves, filter_zeros_hz,
+    geometric_filters, mode_figure, pitch_filter, rms_sweep_at_tol, seat_profile, speed_figure,
+    CarComfort, ComfortSpeedFigure, ExtCarComfort, ExtComfortSpeedFigure, ExtSeatProfile,
+    ExtSpeedFigure, ExtTransferCurves, GeometricFilters, ModeFigure, ModeLine, SeatProfile,
+    SeatQuantity, SpeedFigure, EXT_COMFORT_POINTS, FIGURE_PEAK_BRACKET_TOL, FIGURE_REL_TOL,
+};
+pub use study::{
     check_points, comfort_speed_sweep, input_spectra, peak_sweep, reproduce_paper, rms_sweep,
     roughness_curves, seat_curve, speed_sweep, transfer_curves, Case, FigureSettings, InputSpectra,
     LocationPeaks, LocationRms, PeakCurve, PeakSweep, Reproduction, RmsSweep, RoughnessCurves,
@@ -66,6 +76,7 @@ pub use study::{
     FIGURE7_PSD_REF, FIGURE7_SLOPES, MAX_POINTS, MAX_SWEEP_POINTS, PAPER_SPEEDS_MPH,
     SPEED_RANGE_MPH,
 };
+pub use study::{ext_sweep_peaks, PointEvaluator};
 pub use units::{
     Quantity, Units, FT_PER_MILE, FT_S_PER_MPH, GRAVITY_FT_S2, KG_PER_LB, KMH_PER_MPH, M_PER_FT,
     M_PER_IN, M_S2_PER_G, STANDARD_GRAVITY_M_S2, S_PER_HOUR,

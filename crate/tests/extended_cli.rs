@@ -349,7 +349,7 @@ fn bad_extended_flags_exit_2_with_one_line_naming_the_flag() {
             ],
             "/nonexistent.json",
         ),
-        // optimise and pareto take --model extended; sine input then needs the speed.
+        // optimise, pareto and figure take --model extended; sine input then needs the speed.
         (
             vec!["--model", "extended", "optimise", "--input", "sine"],
             "--speed",
@@ -358,7 +358,7 @@ fn bad_extended_flags_exit_2_with_one_line_naming_the_flag() {
             vec!["--model", "extended", "pareto", "--input", "sine"],
             "--speed",
         ),
-        (vec!["--model", "extended", "figure", "3"], "--model"),
+        (vec!["--model", "extended", "figure", "3"], "--speed"),
         (vec!["--model", "bogus", "tf"], "--model"),
         (
             vec!["--model", "extended", "--preset", "bogus", "tf"],
