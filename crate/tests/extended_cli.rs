@@ -619,122 +619,60 @@ fn pareto_extended_with_pitch_and_delay_takes_the_worse_end() {
 
 #[test]
 fn bad_extended_design_flags_exit_2_naming_the_flag_and_its_range() {
-    let base = ["--model", "extended", "--preset", "paper_pitch"];
+    let base = "--model extended --preset paper_pitch";
+    // The flags after `base` (split at spaces), and what the one-line message must contain.
     for (args, needles) in [
         (
-            vec![
-                "optimise",
-                "--input",
-                "sine",
-                "--speed",
-                "110",
-                "--location",
-                "transformer",
-            ],
-            vec!["--location", "not a seat"],
+            "optimise --input sine --speed 110 --location transformer",
+            &["--location", "not a seat"][..],
         ),
         (
-            vec![
-                "optimise",
-                "--input",
-                "sine",
-                "--speed",
-                "110",
-                "--location",
-                "90",
-            ],
-            vec!["--location", "0 ≤ value ≤ 85"],
+            "optimise --input sine --speed 110 --location 90",
+            &["--location", "0 ≤ value ≤ 85"][..],
         ),
         (
-            vec![
-                "optimise",
-                "--input",
-                "sine",
-                "--speed",
-                "110",
-                "--location",
-                "nowhere",
-            ],
-            vec!["--location", "rear_end"],
+            "optimise --input sine --speed 110 --location nowhere",
+            &["--location", "rear_end"][..],
         ),
         (
-            vec![
-                "optimise", "--input", "sine", "--speed", "110", "--seats", "90:1",
-            ],
-            vec!["--seats", "0 ≤ value ≤ 85"],
+            "optimise --input sine --speed 110 --seats 90:1",
+            &["--seats", "0 ≤ value ≤ 85"][..],
         ),
         (
-            vec![
-                "optimise",
-                "--input",
-                "sine",
-                "--speed",
-                "110",
-                "--seats-xl",
-                "1.5:1",
-            ],
-            vec!["--seats-xl", "0 … 1"],
+            "optimise --input sine --speed 110 --seats-xl 1.5:1",
+            &["--seats-xl", "0 … 1"][..],
         ),
         (
-            vec![
-                "optimise", "--input", "sine", "--speed", "110", "--order", "fg,zz",
-            ],
-            vec!["--order", "fg, ng, ns"],
+            "optimise --input sine --speed 110 --order fg,zz",
+            &["--order", "fg, ng, ns"][..],
         ),
         (
-            vec![
-                "optimise",
-                "--input",
-                "sine",
-                "--speed",
-                "110",
-                "--criterion",
-                "aw",
-            ],
-            vec!["--criterion", "track"],
+            "optimise --input sine --speed 110 --criterion aw",
+            &["--criterion", "track"][..],
         ),
         (
-            vec!["optimise", "--input", "sine", "--speed", "0"],
-            vec!["--speed", "0 < value ≤ 300"],
+            "optimise --input sine --speed 0",
+            &["--speed", "0 < value ≤ 300"][..],
         ),
         (
-            vec![
-                "pareto", "--input", "sine", "--speed", "110", "--vary", "xx",
-            ],
-            vec!["--vary", "fg, ng, ns"],
+            "pareto --input sine --speed 110 --vary xx",
+            &["--vary", "fg, ng, ns"][..],
         ),
         (
-            vec![
-                "pareto", "--input", "sine", "--speed", "110", "--points", "2",
-            ],
-            vec!["--points", "3–101"],
+            "pareto --input sine --speed 110 --points 2",
+            &["--points", "3–101"][..],
         ),
         (
-            vec![
-                "--nb", "11", "optimise", "--input", "sine", "--speed", "110",
-            ],
-            vec!["--nb", "0 ≤ value ≤ 10"],
+            "--nb 11 optimise --input sine --speed 110",
+            &["--nb", "0 ≤ value ≤ 10"][..],
         ),
         (
-            vec![
-                "--transformer-x",
-                "90",
-                "pareto",
-                "--input",
-                "sine",
-                "--speed",
-                "110",
-            ],
-            vec!["--transformer-x", "0 ≤ value ≤ 85"],
+            "--transformer-x 90 pareto --input sine --speed 110",
+            &["--transformer-x", "0 ≤ value ≤ 85"][..],
         ),
-        (
-            vec![
-                "--fg", "-1", "optimise", "--input", "sine", "--speed", "110",
-            ],
-            vec!["--fg"],
-        ),
+        ("--fg -1 optimise --input sine --speed 110", &["--fg"][..]),
     ] {
-        let args = [&base[..], &args].concat();
+        let args: Vec<&str> = base.split(' ').chain(args.split(' ')).collect();
         let (code, out, err) = railcar(&args);
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(out.is_empty(), "{args:?}: {out}");

@@ -67,11 +67,7 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
             cycles,
             joint,
         } => {
-            let seats = match (seats, seats_xl) {
-                (Some(s), _) => Some((s.as_str(), SeatAxis::Feet)),
-                (None, Some(s)) => Some((s.as_str(), SeatAxis::FractionOfLength)),
-                (None, None) => None,
-            };
+            let seats = SeatAxis::of_flags(seats, seats_xl);
             optimise(
                 &p, input, *criterion, location, seats, order, *cycles, *joint,
             )

@@ -55,6 +55,19 @@ pub enum SeatAxis {
 }
 
 impl SeatAxis {
+    /// The seats of `--seats` (ft) or `--seats-xl` (x/L), whichever was given (clap makes them
+    /// exclusive), with the axis they are measured on.
+    pub fn of_flags<'a>(
+        seats_ft: &'a Option<String>,
+        seats_xl: &'a Option<String>,
+    ) -> Option<(&'a str, SeatAxis)> {
+        match (seats_ft, seats_xl) {
+            (Some(s), _) => Some((s.as_str(), SeatAxis::Feet)),
+            (None, Some(s)) => Some((s.as_str(), SeatAxis::FractionOfLength)),
+            (None, None) => None,
+        }
+    }
+
     pub fn flag(self) -> &'static str {
         match self {
             SeatAxis::Feet => "--seats",
