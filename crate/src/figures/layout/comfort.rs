@@ -5,7 +5,7 @@ use super::{fmt, location_name, speed_text, x_label, y_axis, LOCATION_COLOURS, P
 use crate::analysis::{comfort_reaction, sperling_scale};
 use crate::car::CarParameters;
 use crate::error::InputError;
-use crate::excitation::RandomInput;
+use crate::excitation::{RandomInput, TrackInput};
 use crate::figures::catalogue::{FigureSpec, Layout};
 use crate::figures::plot::{fmt_tick, Marker, Plot, Series};
 use crate::study::{
@@ -213,22 +213,76 @@ pub(super) fn comfort_speed_plot(
     units: Units,
 ) -> Plot {
     let d = comfort_speed_figure(p, s);
-    let input = &d.input;
+    let names = COMFORT_SPEED_LOCATIONS.map(location_name);
+    comfort_speed_layout(
+        spec,
+        s,
+        units,
+        &ComfortSpeedCurves {
+            input: &d.input,
+            speeds_mph: &d.speeds_mph,
+            cars: d
+                .cars
+                .iter()
+                .map(|c| (c.aw_m_s2.as_slice(), c.at_input_m_s2.as_slice()))
+                .collect(),
+            names: &names,
+            colours: [
+                &[LOCATION_COLOURS[0], LOCATION_COLOURS[1]],
+                &[[120, 30, 10], [10, 40, 120]],
+            ],
+            short_names: &["end", "centre"],
+            places: "the car end and centre",
+            car_text: None,
+            no_optimum: " Run the joint optimisation to compare the optimised car.",
+        },
+    )
+}
+
+/// What Fig. 14 draws, of either car model: a_w in m/s² at each point against train speed, for
+/// the current car and, when there is one, the optimised car.
+pub(super) struct ComfortSpeedCurves<'a> {
+    pub input: &'a TrackInput,
+    pub speeds_mph: &'a [f64],
+    /// Per car (the current one first): a_w per point at each speed, and at the input's speed.
+    pub cars: Vec<(&'a [Vec<Option<f64>>], &'a [Option<f64>])>,
+    /// The points' names in the legend.
+    pub names: &'a [String],
+    /// Line colours per point, of the current car and of the optimised one.
+    pub colours: [&'a [[u8; 3]]; 2],
+    /// The points' names in the description's values.
+    pub short_names: &'a [&'a str],
+    /// The points in words, for the description.
+    pub places: &'a str,
+    /// The car's own words in the description (the extended car's delay), if any.
+    pub car_text: Option<String>,
+    /// What the description ends with when there is no optimised car.
+    pub no_optimum: &'a str,
+}
+
+/// Fig. 14's plot: the a_w curves and the ISO 2631-1 Annex C boundaries below 1.3 times the
+/// highest curve.
+pub(super) fn comfort_speed_layout(
+    spec: &FigureSpec,
+    s: &FigureSettings,
+    units: Units,
+    d: &ComfortSpeedCurves,
+) -> Plot {
+    let input = d.input;
     let (kx, ka) = (units.factor(Quantity::Speed), units.factor(Quantity::Rms));
     let x: Vec<f64> = d.speeds_mph.iter().map(|v| v * kx).collect();
     let to_display = |v: &Option<f64>| v.map(|v| v / M_S2_PER_G * ka);
-    let looks = [
-        ("current", 2.5, [LOCATION_COLOURS[0], LOCATION_COLOURS[1]]),
-        ("optimised", 2.0, [[120, 30, 10], [10, 40, 120]]),
-    ];
+    let looks = [("current", 2.5), ("optimised", 2.0)];
     let mut series = Vec::new();
     let mut top = 0.0f64;
-    for (car, (what, width, colours)) in d.cars.iter().zip(looks) {
-        for (i, v) in car.aw_m_s2.iter().enumerate() {
+    for ((aw_m_s2, _), ((what, width), colours)) in
+        d.cars.iter().zip(looks.into_iter().zip(d.colours))
+    {
+        for (i, v) in aw_m_s2.iter().enumerate() {
             let y: Vec<Option<f64>> = v.iter().map(to_display).collect();
             top = y.iter().flatten().fold(top, |a, b| a.max(*b));
             series.push(Series {
-                name: format!("{}, {what}", location_name(COMFORT_SPEED_LOCATIONS[i])),
+                name: format!("{}, {what}", d.names[i]),
                 colour: colours[i],
                 width,
                 faint: false,
@@ -256,19 +310,29 @@ pub(super) fn comfort_speed_plot(
                 format!("{} m/s² ({})", fmt_tick(a), comfort_reaction(a))
             })
         };
-        format!("end {}, centre {}", one(v[0]), one(v[1]))
+        d.short_names
+            .iter()
+            .zip(v)
+            .map(|(name, a)| format!("{name} {}", one(*a)))
+            .collect::<Vec<_>>()
+            .join(", ")
     };
+    let for_car = d
+        .car_text
+        .as_ref()
+        .map_or(String::new(), |t| format!(", for {t}"));
     let mut description = format!(
-        "ISO 2631-1 weighted acceleration a_w at the car end and centre against train speed on {} over {}–{} Hz. At {}: current car {}",
+        "ISO 2631-1 weighted acceleration a_w at {} against train speed on {} over {}–{} Hz{for_car}. At {}: current car {}",
+        d.places,
         input.spectrum.label(),
         s.rms_band.lo_hz,
         s.rms_band.hi_hz,
         speed_text(input.speed_mph, units),
-        at_speed(&d.cars[0].at_input_m_s2)
+        at_speed(d.cars[0].1)
     );
     match d.cars.get(1) {
-        Some(o) => description += &format!("; optimised car {}.", at_speed(&o.at_input_m_s2)),
-        None => description += ". Run the joint optimisation to compare the optimised car.",
+        Some((_, o)) => description += &format!("; optimised car {}.", at_speed(o)),
+        None => description += &format!(".{}", d.no_optimum),
     }
     Plot {
         id: spec.id,

@@ -5,7 +5,7 @@
 //! ([`ExtendedCar::is_paper_model`]) is drawn by the paper model's fast 3-DOF path: its
 //! figures are then the paper model's, to the last digit.
 
-use super::comfort::comfort_input_text;
+use super::comfort::{comfort_input_text, comfort_speed_layout, ComfortSpeedCurves};
 use super::spectra::{input_plot, roughness_plot};
 use super::sweeps::{peak_plot, rms_plot};
 use super::{
@@ -579,9 +579,6 @@ fn seat_plot(
     })
 }
 
-/// ISO 2631-1 Annex C's first comfort boundaries, m/s², drawn on Fig. 14 when in range.
-const COMFORT_LINES_M_S2: [f64; 3] = [0.315, 0.63, 1.0];
-
 /// Fig. 14: a_w at the front end, centre and rear end against train speed (the delay of each
 /// speed), for the car and, when there is one, the optimised paper parameters in it.
 fn comfort_speed_plot(
@@ -591,87 +588,28 @@ fn comfort_speed_plot(
     units: Units,
 ) -> Result<Plot, InputError> {
     let d = ext_comfort_speed_figure(car, s, FIGURE_REL_TOL)?;
-    let input = &d.input;
-    let (kx, ka) = (units.factor(Quantity::Speed), units.factor(Quantity::Rms));
-    let x: Vec<f64> = d.speeds_mph.iter().map(|v| v * kx).collect();
-    let to_display = |v: &Option<f64>| v.map(|v| v / M_S2_PER_G * ka);
-    let looks = [
-        (
-            "current",
-            2.5,
-            [EXT_COLOURS[0], EXT_COLOURS[1], EXT_COLOURS[2]],
-        ),
-        (
-            "optimised",
-            2.0,
-            [[120, 30, 10], [10, 40, 120], [90, 30, 100]],
-        ),
-    ];
-    let mut series = Vec::new();
-    let mut top = 0.0f64;
-    for (c, (what, width, colours)) in d.cars.iter().zip(looks) {
-        for (i, v) in c.aw_m_s2.iter().enumerate() {
-            let y: Vec<Option<f64>> = v.iter().map(to_display).collect();
-            top = y.iter().flatten().fold(top, |a, b| a.max(*b));
-            series.push(Series {
-                name: format!("{}, {what}", point_name(EXT_COMFORT_POINTS[i])),
-                colour: colours[i],
-                width,
-                faint: false,
-                x: x.clone(),
-                y,
-            });
-        }
-    }
-    for v in COMFORT_LINES_M_S2 {
-        let y = v / M_S2_PER_G * ka;
-        if y < 1.3 * top {
-            series.push(Series {
-                name: format!("ISO 2631: {} m/s²", fmt_tick(v)),
-                colour: [150, 150, 150],
-                width: 1.0,
-                faint: false,
-                x: vec![x[0], x[x.len() - 1]],
-                y: vec![Some(y), Some(y)],
-            });
-        }
-    }
-    let at_speed = |v: &[Option<f64>]| {
-        let one = |a: Option<f64>| {
-            a.map_or("unbounded".to_string(), |a| {
-                format!("{} m/s² ({})", fmt_tick(a), comfort_reaction(a))
-            })
-        };
-        format!(
-            "front end {}, centre {}, rear end {}",
-            one(v[0]),
-            one(v[1]),
-            one(v[2])
-        )
-    };
-    let mut description = format!(
-        "ISO 2631-1 weighted acceleration a_w at the front end, centre and rear end against train speed on {} over {}–{} Hz, for {}. At {}: current car {}",
-        input.spectrum.label(),
-        s.rms_band.lo_hz,
-        s.rms_band.hi_hz,
-        delay_text(car, units),
-        speed_text(input.speed_mph, units),
-        at_speed(&d.cars[0].at_input_m_s2)
-    );
-    match d.cars.get(1) {
-        Some(o) => description += &format!("; optimised car {}.", at_speed(&o.at_input_m_s2)),
-        None => description += ".",
-    }
-    Ok(Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label: y_axis(spec, true, units).0,
-        log_axes: false,
-        series,
-        markers: vec![],
-        current_x: Some(input.speed_mph * kx),
-        description,
-        reciprocal_x_label: None,
-    })
+    let names = EXT_COMFORT_POINTS.map(point_name);
+    Ok(comfort_speed_layout(
+        spec,
+        s,
+        units,
+        &ComfortSpeedCurves {
+            input: &d.input,
+            speeds_mph: &d.speeds_mph,
+            cars: d
+                .cars
+                .iter()
+                .map(|c| (c.aw_m_s2.as_slice(), c.at_input_m_s2.as_slice()))
+                .collect(),
+            names: &names,
+            colours: [
+                &[EXT_COLOURS[0], EXT_COLOURS[1], EXT_COLOURS[2]],
+                &[[120, 30, 10], [10, 40, 120], [90, 30, 100]],
+            ],
+            short_names: &["front end", "centre", "rear end"],
+            places: "the front end, centre and rear end",
+            car_text: Some(delay_text(car, units)),
+            no_optimum: "",
+        },
+    ))
 }
