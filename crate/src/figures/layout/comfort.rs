@@ -1,7 +1,9 @@
 //! The figures against train speed and along the car: rms acceleration against speed
 //! (Fig. 12), rms, a_w and W_z at every seat (Figs. 13a–b), a_w against speed (Fig. 14).
 
-use super::{fmt, location_name, speed_text, x_label, y_axis, LOCATION_COLOURS, PALETTE};
+use super::{
+    fmt, linear_plot, location_name, speed_text, x_label, y_axis, LOCATION_COLOURS, PALETTE,
+};
 use crate::analysis::{comfort_reaction, sperling_scale};
 use crate::car::CarParameters;
 use crate::error::InputError;
@@ -68,18 +70,15 @@ pub(super) fn speed_plot(
             s.rms_band.lo_hz, s.rms_band.hi_hz
         ),
     };
-    Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
+    linear_plot(
+        spec,
+        x_label(spec, None, units),
         y_label,
-        log_axes: false,
         series,
-        markers: vec![],
-        current_x: current.map(|v| v * kx),
-        description: head,
-        reciprocal_x_label: None,
-    }
+        vec![],
+        current.map(|v| v * kx),
+        head,
+    )
 }
 
 /// The comfort figures' input named for a description, with why it was chosen.
@@ -187,18 +186,15 @@ pub(super) fn seat_plot(
             ),
         )
     };
-    Ok(Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
+    Ok(linear_plot(
+        spec,
+        x_label(spec, None, units),
         y_label,
-        log_axes: false,
         series,
         markers,
-        current_x: None,
+        None,
         description,
-        reciprocal_x_label: None,
-    })
+    ))
 }
 
 /// ISO 2631-1 Annex C's first comfort boundaries, m/s², drawn on Fig. 14 when in range.
@@ -334,16 +330,13 @@ pub(super) fn comfort_speed_layout(
         Some((_, o)) => description += &format!("; optimised car {}.", at_speed(o)),
         None => description += &format!(".{}", d.no_optimum),
     }
-    Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label: y_axis(spec, true, units).0,
-        log_axes: false,
+    linear_plot(
+        spec,
+        x_label(spec, None, units),
+        y_axis(spec, true, units).0,
         series,
-        markers: vec![],
-        current_x: Some(input.speed_mph * kx),
+        vec![],
+        Some(input.speed_mph * kx),
         description,
-        reciprocal_x_label: None,
-    }
+    )
 }

@@ -9,7 +9,8 @@ use super::comfort::{comfort_input_text, comfort_speed_layout, ComfortSpeedCurve
 use super::spectra::{input_plot, roughness_plot};
 use super::sweeps::{peak_plot, rms_plot};
 use super::{
-    fmt, plot_figure, scaled, speed_text, x_label, y_axis, EXT_COLOURS, EXT_LOOKS, PALETTE,
+    fmt, linear_plot, plot_figure, speed_text, transfer_layout, x_label, y_axis, EXT_COLOURS,
+    EXT_LOOKS, PALETTE,
 };
 use crate::analysis::{comfort_reaction, sperling_scale};
 use crate::car::extended::{Dof, ExtendedCar, ResponsePoint};
@@ -147,42 +148,23 @@ fn transfer_plot(
     units: Units,
 ) -> Result<Plot, InputError> {
     let d = ext_figure_transfer_curves(car, s)?;
-    let k = units.factor(Quantity::TransferFunction);
-    let series = [
-        ("front end", &d.front_end),
-        ("car centre", &d.centre),
-        ("rear end", &d.rear_end),
-        ("transformer", &d.transformer),
-    ]
-    .into_iter()
-    .enumerate()
-    .map(|(i, (name, y))| Series {
-        name: name.into(),
-        colour: EXT_COLOURS[i],
-        width: 2.0,
-        faint: false,
-        x: d.f_hz.clone(),
-        y: scaled(y, k),
-    })
-    .collect();
-    let description = format!(
-        "Acceleration per unit track displacement against frequency, {}–{} Hz, at the front end, car centre, rear end and transformer, for {}.",
-        s.peak_band.lo_hz,
-        s.peak_band.hi_hz,
-        delay_text(car, units)
-    );
-    Ok(Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label: y_axis(spec, true, units).0,
-        log_axes: false,
-        series,
-        markers: vec![],
-        current_x: None,
-        description,
-        reciprocal_x_label: None,
-    })
+    Ok(transfer_layout(
+        spec,
+        s,
+        units,
+        &d.f_hz,
+        &[
+            ("front end", &d.front_end),
+            ("car centre", &d.centre),
+            ("rear end", &d.rear_end),
+            ("transformer", &d.transformer),
+        ],
+        &EXT_COLOURS,
+        &format!(
+            "the front end, car centre, rear end and transformer, for {}",
+            delay_text(car, units)
+        ),
+    ))
 }
 
 /// Colours of the filters: bounce, pitch, wheelbase.
@@ -383,18 +365,15 @@ fn modes_plot(spec: &FigureSpec, car: &ExtendedCar, units: Units) -> Result<Plot
         d.modes.len(),
         said.join("; ")
     );
-    Ok(Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label: y_axis(spec, true, units).0,
-        log_axes: false,
+    Ok(linear_plot(
+        spec,
+        x_label(spec, None, units),
+        y_axis(spec, true, units).0,
         series,
         markers,
-        current_x: None,
+        None,
         description,
-        reciprocal_x_label: None,
-    })
+    ))
 }
 
 fn point_name(p: ResponsePoint) -> String {
@@ -460,18 +439,15 @@ fn speed_plot(
     } else {
         " The axles' delay is off (every axle in phase)."
     };
-    Ok(Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
+    Ok(linear_plot(
+        spec,
+        x_label(spec, None, units),
         y_label,
-        log_axes: false,
         series,
-        markers: vec![],
-        current_x: current.map(|v| v * kx),
-        description: head + delay,
-        reciprocal_x_label: None,
-    })
+        vec![],
+        current.map(|v| v * kx),
+        head + delay,
+    ))
 }
 
 /// Figs. 13a (rms and a_w) and 13b (W_z) along the extended car, its four points marked (the
@@ -565,18 +541,15 @@ fn seat_plot(
             ),
         )
     };
-    Ok(Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label: y_axis(spec, true, units).0,
-        log_axes: false,
+    Ok(linear_plot(
+        spec,
+        x_label(spec, None, units),
+        y_axis(spec, true, units).0,
         series,
         markers,
-        current_x: None,
+        None,
         description,
-        reciprocal_x_label: None,
-    })
+    ))
 }
 
 /// Fig. 14: a_w at the front end, centre and rear end against train speed (the delay of each

@@ -160,39 +160,59 @@ pub fn all_plots(
 /// Fig. 3: the transfer functions at the end, the centre and the transformer.
 fn transfer_plot(spec: &FigureSpec, p: &CarParameters, s: &FigureSettings, units: Units) -> Plot {
     let d = figure_transfer_curves(p, s);
+    transfer_layout(
+        spec,
+        s,
+        units,
+        &d.f_hz,
+        &[
+            ("car end", &d.end),
+            ("car centre", &d.centre),
+            ("transformer", &d.transformer),
+        ],
+        &LOCATION_COLOURS,
+        "the car end, car centre and transformer",
+    )
+}
+
+/// Fig. 3's plot, of either car model: |H(f)|, acceleration per unit track displacement, of
+/// each named curve against frequency over the peak band, coloured in turn from `colours`;
+/// `places` ends the description's sentence.
+fn transfer_layout(
+    spec: &FigureSpec,
+    s: &FigureSettings,
+    units: Units,
+    f_hz: &[f64],
+    curves: &[(&str, &[f64])],
+    colours: &[[u8; 3]],
+    places: &str,
+) -> Plot {
     let k = units.factor(Quantity::TransferFunction);
-    let series = [
-        ("car end", &d.end),
-        ("car centre", &d.centre),
-        ("transformer", &d.transformer),
-    ]
-    .into_iter()
-    .enumerate()
-    .map(|(i, (name, y))| Series {
-        name: name.into(),
-        colour: LOCATION_COLOURS[i],
-        width: 2.0,
-        faint: false,
-        x: d.f_hz.clone(),
-        y: scaled(y, k),
-    })
-    .collect();
+    let series = curves
+        .iter()
+        .zip(colours)
+        .map(|(&(name, y), &colour)| Series {
+            name: name.into(),
+            colour,
+            width: 2.0,
+            faint: false,
+            x: f_hz.to_vec(),
+            y: scaled(y, k),
+        })
+        .collect();
     let description = format!(
-        "Acceleration per unit track displacement against frequency, {}–{} Hz, at the car end, car centre and transformer.",
+        "Acceleration per unit track displacement against frequency, {}–{} Hz, at {places}.",
         s.peak_band.lo_hz, s.peak_band.hi_hz
     );
-    Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label: y_axis(spec, true, units).0,
-        log_axes: false,
+    linear_plot(
+        spec,
+        x_label(spec, None, units),
+        y_axis(spec, true, units).0,
         series,
-        markers: vec![],
-        current_x: None,
+        vec![],
+        None,
         description,
-        reciprocal_x_label: None,
-    }
+    )
 }
 
 /// The horizontal axis's label of a figure (`swept` for a sweep figure).
@@ -214,6 +234,31 @@ fn y_axis(spec: &FigureSpec, absolute: bool, units: Units) -> (String, Quantity)
         .of(absolute)
         .unwrap_or_else(|| unreachable!("figure {}: no label for its y axis", spec.id));
     (axis(label, units, q), q)
+}
+
+/// A figure of the catalogue entry `spec` on linear axes, its axes' labels from [`x_label`] and
+/// [`y_axis`], with no wavelength axis.
+fn linear_plot(
+    spec: &FigureSpec,
+    x_label: String,
+    y_label: String,
+    series: Vec<Series>,
+    markers: Vec<Marker>,
+    current_x: Option<f64>,
+    description: String,
+) -> Plot {
+    Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label,
+        y_label,
+        log_axes: false,
+        series,
+        markers,
+        current_x,
+        description,
+        reciprocal_x_label: None,
+    }
 }
 
 fn location_name(l: Location) -> String {

@@ -1,7 +1,7 @@
 //! The spectra figures: track roughness against spatial frequency (Fig. 7, with a measured
 //! spectrum's band, fit and peaks) and the input spectra in time (Fig. 8).
 
-use super::{scaled, speed_text, x_label, y_axis, PALETTE};
+use super::{linear_plot, scaled, speed_text, x_label, y_axis, PALETTE};
 use crate::excitation::{MeasuredSpectrum, RandomInput, TrackInput, TrackSpectrum};
 use crate::figures::catalogue::FigureSpec;
 use crate::figures::plot::{Marker, Plot, Series};
@@ -45,16 +45,17 @@ pub(super) fn roughness_plot(spec: &FigureSpec, s: &FigureSettings, units: Units
             ),
     };
     Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label,
         log_axes: true,
-        series,
-        markers,
-        current_x: None,
-        description,
         reciprocal_x_label: Some(format!("wavelength 1/ν ({wl})")),
+        ..linear_plot(
+            spec,
+            x_label(spec, None, units),
+            y_label,
+            series,
+            markers,
+            None,
+            description,
+        )
     }
 }
 
@@ -74,16 +75,16 @@ pub(super) fn input_plot(spec: &FigureSpec, s: &FigureSettings, units: Units) ->
         ),
     };
     Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label,
         log_axes: true,
-        series,
-        markers: vec![],
-        current_x: None,
-        description,
-        reciprocal_x_label: None,
+        ..linear_plot(
+            spec,
+            x_label(spec, None, units),
+            y_label,
+            series,
+            vec![],
+            None,
+            description,
+        )
     }
 }
 

@@ -1,14 +1,17 @@
 //! The sweep figures: every peak and the maximum function (Figs. 4–6, 9), rms acceleration
 //! (Figs. 10a, 10b, 11), against one car parameter.
 
-use super::{minimiser, random_label, x_label, y_axis, Looks};
-use crate::car::CarParameters;
+use super::{linear_plot, minimiser, random_label, x_label, y_axis, Looks};
+use crate::car::{CarParameters, Location};
 use crate::excitation::Input;
 use crate::figures::catalogue::FigureSpec;
-use crate::figures::plot::{Plot, Series};
+use crate::figures::plot::{Marker, Plot, Series};
+use crate::numeric::Minimum1d;
 use crate::study::{PeakSweep, RmsSweep};
 use crate::units::Units;
 
+/// Figs. 4–6, 9: every peak (thin) and the maximum function (thick) at each location against
+/// the swept parameter, each location's minimiser marked.
 pub(super) fn peak_plot(
     spec: &FigureSpec,
     d: &PeakSweep,
@@ -22,58 +25,52 @@ pub(super) fn peak_plot(
     };
     let (y_label, q) = y_axis(spec, absolute, units);
     let k = units.factor(q);
-    let mut series = Vec::new();
-    let mut markers = Vec::new();
-    let mut summary = Vec::new();
-    for (i, l) in d.locations.iter().enumerate() {
-        let colour = looks.colours[i % looks.colours.len()];
-        for c in l.curves.iter().filter(|c| !c.at_band_edge) {
+    let scaled = |v: &[Option<f64>]| v.iter().map(|v| v.map(|v| v * k)).collect();
+    let (series, markers, summary) = sweep_curves(
+        &d.locations,
+        |l| (l.location, &l.minimum),
+        |l, name, colour, series| {
+            for c in l.curves.iter().filter(|c| !c.at_band_edge) {
+                series.push(Series {
+                    name: format!("{name} peak near {:.1} Hz", c.near_hz),
+                    colour,
+                    width: 1.0,
+                    faint: true,
+                    x: d.values.clone(),
+                    y: scaled(&c.value),
+                });
+            }
             series.push(Series {
-                name: format!("{} peak near {:.1} Hz", (looks.name)(l.location), c.near_hz),
+                name: format!("{name} maximum function"),
                 colour,
-                width: 1.0,
-                faint: true,
+                width: 3.0,
+                faint: false,
                 x: d.values.clone(),
-                y: c.value.iter().map(|v| v.map(|v| v * k)).collect(),
+                y: scaled(&l.maximum),
             });
-        }
-        series.push(Series {
-            name: format!("{} maximum function", (looks.name)(l.location)),
-            colour,
-            width: 3.0,
-            faint: false,
-            x: d.values.clone(),
-            y: l.maximum.iter().map(|v| v.map(|v| v * k)).collect(),
-        });
-        let (marker, text) = minimiser(
-            &(looks.name)(l.location),
-            &l.minimum,
-            k,
-            colour,
-            d.sweep.parameter.key(),
-        );
-        markers.extend(marker);
-        summary.push(text);
-    }
-    Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, Some(d.sweep.parameter), units),
+        },
+        k,
+        d.sweep.parameter.key(),
+        looks,
+    );
+    linear_plot(
+        spec,
+        x_label(spec, Some(d.sweep.parameter), units),
         y_label,
-        log_axes: false,
         series,
         markers,
-        current_x: Some(d.sweep.parameter.get(p)),
-        description: format!(
+        Some(d.sweep.parameter.get(p)),
+        format!(
             "Every peak of the response (thin) and the maximum function (thick) at {} against {}. {}.",
             looks.places,
             d.sweep.parameter.label(),
             summary.join("; ")
         ),
-        reciprocal_x_label: None,
-    }
+    )
 }
 
+/// Figs. 10a, 10b, 11: rms acceleration at each location against the swept parameter, each
+/// location's minimiser marked.
 pub(super) fn rms_plot(
     spec: &FigureSpec,
     d: &RmsSweep,
@@ -83,39 +80,31 @@ pub(super) fn rms_plot(
 ) -> Plot {
     let (y_label, q) = y_axis(spec, d.spectrum.is_absolute(), units);
     let k = units.factor(q);
-    let mut series = Vec::new();
-    let mut markers = Vec::new();
-    let mut summary = Vec::new();
-    for (i, l) in d.locations.iter().enumerate() {
-        let colour = looks.colours[i % looks.colours.len()];
-        series.push(Series {
-            name: (looks.name)(l.location),
-            colour,
-            width: 2.5,
-            faint: false,
-            x: d.values.clone(),
-            y: l.rms_g.iter().map(|v| v.map(|v| v * k)).collect(),
-        });
-        let (marker, text) = minimiser(
-            &(looks.name)(l.location),
-            &l.minimum,
-            k,
-            colour,
-            d.sweep.parameter.key(),
-        );
-        markers.extend(marker);
-        summary.push(text);
-    }
-    Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, Some(d.sweep.parameter), units),
+    let (series, markers, summary) = sweep_curves(
+        &d.locations,
+        |l| (l.location, &l.minimum),
+        |l, name, colour, series| {
+            series.push(Series {
+                name: name.to_string(),
+                colour,
+                width: 2.5,
+                faint: false,
+                x: d.values.clone(),
+                y: l.rms_g.iter().map(|v| v.map(|v| v * k)).collect(),
+            });
+        },
+        k,
+        d.sweep.parameter.key(),
+        looks,
+    );
+    linear_plot(
+        spec,
+        x_label(spec, Some(d.sweep.parameter), units),
         y_label,
-        log_axes: false,
         series,
         markers,
-        current_x: Some(d.sweep.parameter.get(p)),
-        description: format!(
+        Some(d.sweep.parameter.get(p)),
+        format!(
             "rms acceleration over {}–{} Hz for random input {} at {} against {}. {}.",
             d.band.lo_hz,
             d.band.hi_hz,
@@ -124,6 +113,31 @@ pub(super) fn rms_plot(
             d.sweep.parameter.label(),
             summary.join("; ")
         ),
-        reciprocal_x_label: None,
+    )
+}
+
+/// The curves of a sweep figure, location by location: `curves` pushes a location's series
+/// (given its name and colour from `looks`), then its minimiser (`minimum`, scaled by `k`) is
+/// marked and summarised for the description.
+fn sweep_curves<L>(
+    locations: &[L],
+    minimum: impl Fn(&L) -> (Location, &Minimum1d),
+    mut curves: impl FnMut(&L, &str, [u8; 3], &mut Vec<Series>),
+    k: f64,
+    key: &str,
+    looks: &Looks,
+) -> (Vec<Series>, Vec<Marker>, Vec<String>) {
+    let mut series = Vec::new();
+    let mut markers = Vec::new();
+    let mut summary = Vec::new();
+    for (i, l) in locations.iter().enumerate() {
+        let colour = looks.colours[i % looks.colours.len()];
+        let (location, m) = minimum(l);
+        let name = (looks.name)(location);
+        curves(l, &name, colour, &mut series);
+        let (marker, text) = minimiser(&name, m, k, colour, key);
+        markers.extend(marker);
+        summary.push(text);
     }
+    (series, markers, summary)
 }
