@@ -28,8 +28,8 @@ use crate::numeric::{brent_minimise, lin_space};
 use crate::study::fast::PointEvaluator;
 use crate::study::sweeps::{maximum_function, refine_minimum, trace_curves};
 use crate::study::{
-    FigureSettings, LocationPeaks, LocationRms, PeakSweep, RmsSweep, SeatQuantity, Sweep,
-    SPEED_RANGE_MPH,
+    CarComfort, ComfortSpeedFigure, FigureSettings, LocationPeaks, LocationRms, PeakSweep,
+    RmsSweep, SeatQuantity, Sweep, SPEED_RANGE_MPH,
 };
 use crate::units::{FT_S_PER_MPH, M_S2_PER_G};
 use num_complex::Complex64;
@@ -791,23 +791,10 @@ pub const EXT_COMFORT_POINTS: [ResponsePoint; 3] = [
 ];
 
 /// One car's a_w on the extended car's Fig. 14.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ExtCarComfort {
-    pub car: ExtendedCar,
-    /// Per point of [`EXT_COMFORT_POINTS`], a_w in m/s² at each speed.
-    pub aw_m_s2: Vec<Vec<Option<f64>>>,
-    /// a_w in m/s² at the comfort input's own speed, per point.
-    pub at_input_m_s2: Vec<Option<f64>>,
-}
+pub type ExtCarComfort = CarComfort<ExtendedCar>;
 
 /// Fig. 14's data for the extended car.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ExtComfortSpeedFigure {
-    pub input: TrackInput,
-    pub speeds_mph: Vec<f64>,
-    /// The current car, then [`FigureSettings::optimum`]'s paper parameters in it, if any.
-    pub cars: Vec<ExtCarComfort>,
-}
+pub type ExtComfortSpeedFigure = ComfortSpeedFigure<ExtendedCar>;
 
 /// Fig. 14: a_w at [`EXT_COMFORT_POINTS`] against speed over [`SPEED_RANGE_MPH`] on the
 /// comfort input's track (the delay re-evaluated at each speed), each integral to `rel_tol`.

@@ -112,23 +112,27 @@ pub fn seat_profile(
 /// The locations of Fig. 14: the car end and the car centre.
 pub const COMFORT_SPEED_LOCATIONS: [Location; 2] = [Location::End, Location::Centre];
 
-/// One car's a_w on Fig. 14.
+/// One car's a_w on Fig. 14, of either car model: `C` is [`CarParameters`] for the paper's car,
+/// [`crate::car::extended::ExtendedCar`] for the extended car ([`crate::study::ExtCarComfort`]).
 #[derive(Clone, Debug, PartialEq)]
-pub struct CarComfort {
-    pub car: CarParameters,
-    /// Per location of [`COMFORT_SPEED_LOCATIONS`], a_w in m/s² at each speed.
+pub struct CarComfort<C = CarParameters> {
+    pub car: C,
+    /// Per location of [`COMFORT_SPEED_LOCATIONS`] (the extended car: per point of
+    /// [`crate::study::EXT_COMFORT_POINTS`]), a_w in m/s² at each speed.
     pub aw_m_s2: Vec<Vec<Option<f64>>>,
     /// a_w in m/s² at the comfort input's own speed, per location.
     pub at_input_m_s2: Vec<Option<f64>>,
 }
 
-/// Fig. 14's data: a_w against train speed on the comfort input's track.
+/// Fig. 14's data: a_w against train speed on the comfort input's track, of either car model
+/// (the extended car's: [`crate::study::ExtComfortSpeedFigure`]).
 #[derive(Clone, Debug, PartialEq)]
-pub struct ComfortSpeedFigure {
+pub struct ComfortSpeedFigure<C = CarParameters> {
     pub input: TrackInput,
     pub speeds_mph: Vec<f64>,
-    /// The current car, then the optimised car when there is one.
-    pub cars: Vec<CarComfort>,
+    /// The current car, then the optimised car when there is one (the extended car:
+    /// [`FigureSettings::optimum`]'s paper parameters in it).
+    pub cars: Vec<CarComfort<C>>,
 }
 
 /// Fig. 14: a_w at the car end and centre against speed over [`SPEED_RANGE_MPH`], for the car

@@ -7,12 +7,12 @@ use super::{
 use crate::analysis::{comfort_reaction, sperling_scale};
 use crate::car::CarParameters;
 use crate::error::InputError;
-use crate::excitation::{RandomInput, TrackInput};
+use crate::excitation::RandomInput;
 use crate::figures::catalogue::{FigureSpec, Layout};
 use crate::figures::plot::{fmt_tick, Marker, Plot, Series};
 use crate::study::{
-    comfort_speed_figure, seat_profile, speed_figure, FigureSettings, SeatProfile, SeatQuantity,
-    COMFORT_SPEED_LOCATIONS,
+    comfort_speed_figure, seat_profile, speed_figure, ComfortSpeedFigure, FigureSettings,
+    SeatProfile, SeatQuantity, COMFORT_SPEED_LOCATIONS,
 };
 use crate::units::{Quantity, Units, M_S2_PER_G};
 
@@ -214,14 +214,8 @@ pub(super) fn comfort_speed_plot(
         spec,
         s,
         units,
-        &ComfortSpeedCurves {
-            input: &d.input,
-            speeds_mph: &d.speeds_mph,
-            cars: d
-                .cars
-                .iter()
-                .map(|c| (c.aw_m_s2.as_slice(), c.at_input_m_s2.as_slice()))
-                .collect(),
+        &d,
+        &ComfortLooks {
             names: &names,
             colours: [
                 &[LOCATION_COLOURS[0], LOCATION_COLOURS[1]],
@@ -235,13 +229,8 @@ pub(super) fn comfort_speed_plot(
     )
 }
 
-/// What Fig. 14 draws, of either car model: a_w in m/s² at each point against train speed, for
-/// the current car and, when there is one, the optimised car.
-pub(super) struct ComfortSpeedCurves<'a> {
-    pub input: &'a TrackInput,
-    pub speeds_mph: &'a [f64],
-    /// Per car (the current one first): a_w per point at each speed, and at the input's speed.
-    pub cars: Vec<(&'a [Vec<Option<f64>>], &'a [Option<f64>])>,
+/// How Fig. 14 names and colours a car model's points, and describes them.
+pub(super) struct ComfortLooks<'a> {
     /// The points' names in the legend.
     pub names: &'a [String],
     /// Line colours per point, of the current car and of the optimised one.
@@ -258,27 +247,26 @@ pub(super) struct ComfortSpeedCurves<'a> {
 
 /// Fig. 14's plot: the a_w curves and the ISO 2631-1 Annex C boundaries below 1.3 times the
 /// highest curve.
-pub(super) fn comfort_speed_layout(
+pub(super) fn comfort_speed_layout<C>(
     spec: &FigureSpec,
     s: &FigureSettings,
     units: Units,
-    d: &ComfortSpeedCurves,
+    d: &ComfortSpeedFigure<C>,
+    looks: &ComfortLooks,
 ) -> Plot {
-    let input = d.input;
+    let input = &d.input;
     let (kx, ka) = (units.factor(Quantity::Speed), units.factor(Quantity::Rms));
     let x: Vec<f64> = d.speeds_mph.iter().map(|v| v * kx).collect();
     let to_display = |v: &Option<f64>| v.map(|v| v / M_S2_PER_G * ka);
-    let looks = [("current", 2.5), ("optimised", 2.0)];
+    let widths = [("current", 2.5), ("optimised", 2.0)];
     let mut series = Vec::new();
     let mut top = 0.0f64;
-    for ((aw_m_s2, _), ((what, width), colours)) in
-        d.cars.iter().zip(looks.into_iter().zip(d.colours))
-    {
-        for (i, v) in aw_m_s2.iter().enumerate() {
+    for ((car, colours), (what, width)) in d.cars.iter().zip(looks.colours).zip(widths) {
+        for (i, v) in car.aw_m_s2.iter().enumerate() {
             let y: Vec<Option<f64>> = v.iter().map(to_display).collect();
             top = y.iter().flatten().fold(top, |a, b| a.max(*b));
             series.push(Series {
-                name: format!("{}, {what}", d.names[i]),
+                name: format!("{}, {what}", looks.names[i]),
                 colour: colours[i],
                 width,
                 faint: false,
@@ -306,29 +294,30 @@ pub(super) fn comfort_speed_layout(
                 format!("{} m/s² ({})", fmt_tick(a), comfort_reaction(a))
             })
         };
-        d.short_names
+        looks
+            .short_names
             .iter()
             .zip(v)
             .map(|(name, a)| format!("{name} {}", one(*a)))
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let for_car = d
+    let for_car = looks
         .car_text
         .as_ref()
         .map_or(String::new(), |t| format!(", for {t}"));
     let mut description = format!(
         "ISO 2631-1 weighted acceleration a_w at {} against train speed on {} over {}–{} Hz{for_car}. At {}: current car {}",
-        d.places,
+        looks.places,
         input.spectrum.label(),
         s.rms_band.lo_hz,
         s.rms_band.hi_hz,
         speed_text(input.speed_mph, units),
-        at_speed(d.cars[0].1)
+        at_speed(&d.cars[0].at_input_m_s2)
     );
     match d.cars.get(1) {
-        Some((_, o)) => description += &format!("; optimised car {}.", at_speed(o)),
-        None => description += &format!(".{}", d.no_optimum),
+        Some(o) => description += &format!("; optimised car {}.", at_speed(&o.at_input_m_s2)),
+        None => description += &format!(".{}", looks.no_optimum),
     }
     linear_plot(
         spec,

@@ -5,7 +5,7 @@
 //! ([`ExtendedCar::is_paper_model`]) is drawn by the paper model's fast 3-DOF path: its
 //! figures are then the paper model's, to the last digit.
 
-use super::comfort::{comfort_input_text, comfort_speed_layout, ComfortSpeedCurves};
+use super::comfort::{comfort_input_text, comfort_speed_layout, ComfortLooks};
 use super::spectra::{input_plot, roughness_plot};
 use super::sweeps::{peak_plot, rms_plot};
 use super::{
@@ -566,14 +566,8 @@ fn comfort_speed_plot(
         spec,
         s,
         units,
-        &ComfortSpeedCurves {
-            input: &d.input,
-            speeds_mph: &d.speeds_mph,
-            cars: d
-                .cars
-                .iter()
-                .map(|c| (c.aw_m_s2.as_slice(), c.at_input_m_s2.as_slice()))
-                .collect(),
+        &d,
+        &ComfortLooks {
             names: &names,
             colours: [
                 &[EXT_COLOURS[0], EXT_COLOURS[1], EXT_COLOURS[2]],
