@@ -26,10 +26,10 @@ use crate::error::InputError;
 use crate::excitation::{Band, Input, RandomInput, TrackInput};
 use crate::numeric::{brent_minimise, lin_space};
 use crate::study::fast::PointEvaluator;
-use crate::study::sweeps::{maximum_function, refine_minimum, trace_curves};
+use crate::study::sweeps::{peak_sweep_of, rms_sweep_of};
 use crate::study::{
-    CarComfort, ComfortSpeedFigure, FigureSettings, LocationPeaks, LocationRms, PeakSweep,
-    RmsSweep, SeatQuantity, Sweep, SPEED_RANGE_MPH,
+    CarComfort, ComfortSpeedFigure, FigureSettings, PeakSweep, RmsSweep, SeatQuantity, Sweep,
+    SPEED_RANGE_MPH,
 };
 use crate::units::{FT_S_PER_MPH, M_S2_PER_G};
 use num_complex::Complex64;
@@ -533,14 +533,15 @@ pub fn ext_peak_sweep(
             ))
         })
         .collect::<Result<_, InputError>>()?;
-    let locations = ext_locations(&car)
-        .iter()
-        .enumerate()
-        .map(|(li, &location)| {
-            let per_value: Vec<&[Peak]> = all.iter().map(|v| v[li].as_slice()).collect();
-            let curves = trace_curves(&per_value);
-            let (maximum, maximum_curve) = maximum_function(&curves, &per_value);
-            let objective = |x: f64| {
+    Ok(peak_sweep_of(
+        input,
+        band,
+        sweep,
+        values,
+        &ext_locations(&car),
+        &all,
+        |li, _| {
+            move |x: f64| {
                 let c = swept(&car, sweep, x);
                 ExtendedResponse::new(&c).map_or(f64::INFINITY, |r| {
                     ext_sweep_peaks(&r, &c, &r.modes(), input, band, &points[li..=li], 0.0)[0]
@@ -548,24 +549,9 @@ pub fn ext_peak_sweep(
                         .map(Peak::magnitude)
                         .fold(0.0, f64::max)
                 })
-            };
-            let minimum = refine_minimum(objective, &values, &maximum, sweep.refine_minimum);
-            LocationPeaks {
-                location,
-                curves,
-                maximum,
-                maximum_curve,
-                minimum,
             }
-        })
-        .collect();
-    Ok(PeakSweep {
-        sweep: *sweep,
-        input: input.clone(),
-        band,
-        values,
-        locations,
-    })
+        },
+    ))
 }
 
 /// Figs. 10a, 10b and 11 for the extended car: A_rms at [`ResponsePoint::MAIN`] (as
@@ -589,32 +575,22 @@ pub fn ext_rms_sweep(
         .iter()
         .map(|&x| rms_of(x, &points))
         .collect::<Result<_, _>>()?;
-    let locations = ext_locations(&car)
-        .iter()
-        .enumerate()
-        .map(|(li, &location)| {
-            let rms_g: Vec<Option<f64>> = all.iter().map(|v| v[li]).collect();
-            let objective = |x: f64| {
+    Ok(rms_sweep_of(
+        spectrum,
+        band,
+        sweep,
+        values,
+        &ext_locations(&car),
+        &all,
+        |li, _| {
+            move |x: f64| {
                 rms_of(x, &points[li..=li])
                     .ok()
                     .and_then(|v| v[0])
                     .unwrap_or(f64::INFINITY)
-            };
-            let minimum = refine_minimum(objective, &values, &rms_g, sweep.refine_minimum);
-            LocationRms {
-                location,
-                rms_g,
-                minimum,
             }
-        })
-        .collect();
-    Ok(RmsSweep {
-        sweep: *sweep,
-        spectrum: spectrum.clone(),
-        band,
-        values,
-        locations,
-    })
+        },
+    ))
 }
 
 /// Fig. 12 of the extended car: A_rms at [`ResponsePoint::MAIN`] against train speed, the

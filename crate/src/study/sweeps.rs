@@ -155,13 +155,14 @@ pub fn peak_sweep(
             )
         })
         .collect();
-    let locations = locations
-        .iter()
-        .enumerate()
-        .map(|(li, &location)| {
-            let per_value: Vec<&[Peak]> = all.iter().map(|v| v[li].as_slice()).collect();
-            let curves = trace_curves(&per_value);
-            let (maximum, maximum_curve) = maximum_function(&curves, &per_value);
+    peak_sweep_of(
+        input,
+        band,
+        sweep,
+        values,
+        locations,
+        &all,
+        |_, location| {
             let obj = Objective {
                 input: input.clone(),
                 criterion: Criterion::Peak,
@@ -169,8 +170,37 @@ pub fn peak_sweep(
                 band,
                 seats: Vec::new(),
             };
-            let objective = |x: f64| obj.evaluate(&sweep.parameter.with(base, x));
-            let minimum = refine_minimum(objective, &values, &maximum, sweep.refine_minimum);
+            move |x: f64| obj.evaluate(&sweep.parameter.with(base, x))
+        },
+    )
+}
+
+/// A peak sweep from the peaks found at each sweep value (`all[value][location]`), of either
+/// car model: per location, the peaks joined into curves ([`trace_curves`]), the maximum
+/// function ([`maximum_function`]) and its minimiser ([`refine_minimum`]) of the largest peak
+/// `objective(location index, location)(x)`.
+pub(super) fn peak_sweep_of<F: FnMut(f64) -> f64>(
+    input: &Input,
+    band: Band,
+    sweep: &Sweep,
+    values: Vec<f64>,
+    locations: &[Location],
+    all: &[Vec<Vec<Peak>>],
+    objective: impl Fn(usize, Location) -> F,
+) -> PeakSweep {
+    let locations = locations
+        .iter()
+        .enumerate()
+        .map(|(li, &location)| {
+            let per_value: Vec<&[Peak]> = all.iter().map(|v| v[li].as_slice()).collect();
+            let curves = trace_curves(&per_value);
+            let (maximum, maximum_curve) = maximum_function(&curves, &per_value);
+            let minimum = refine_minimum(
+                objective(li, location),
+                &values,
+                &maximum,
+                sweep.refine_minimum,
+            );
             LocationPeaks {
                 location,
                 curves,
@@ -328,11 +358,14 @@ pub fn rms_sweep_at_tol(
                 .collect()
         })
         .collect();
-    let locations = locations
-        .iter()
-        .enumerate()
-        .map(|(li, &location)| {
-            let rms_g: Vec<Option<f64>> = all.iter().map(|v| v[li]).collect();
+    rms_sweep_of(
+        spectrum,
+        band,
+        sweep,
+        values,
+        locations,
+        &all,
+        |_, location| {
             let obj = Objective {
                 input: Input::Random(spectrum.clone()),
                 criterion: Criterion::Rms,
@@ -340,8 +373,34 @@ pub fn rms_sweep_at_tol(
                 band,
                 seats: Vec::new(),
             };
-            let objective = |x: f64| obj.evaluate(&sweep.parameter.with(base, x));
-            let minimum = refine_minimum(objective, &values, &rms_g, sweep.refine_minimum);
+            move |x: f64| obj.evaluate(&sweep.parameter.with(base, x))
+        },
+    )
+}
+
+/// An rms sweep from the A_rms found at each sweep value (`all[value][location]`), of either
+/// car model: per location, its curve and the minimiser ([`refine_minimum`]) of
+/// `objective(location index, location)(x)`.
+pub(super) fn rms_sweep_of<F: FnMut(f64) -> f64>(
+    spectrum: &RandomInput,
+    band: Band,
+    sweep: &Sweep,
+    values: Vec<f64>,
+    locations: &[Location],
+    all: &[Vec<Option<f64>>],
+    objective: impl Fn(usize, Location) -> F,
+) -> RmsSweep {
+    let locations = locations
+        .iter()
+        .enumerate()
+        .map(|(li, &location)| {
+            let rms_g: Vec<Option<f64>> = all.iter().map(|v| v[li]).collect();
+            let minimum = refine_minimum(
+                objective(li, location),
+                &values,
+                &rms_g,
+                sweep.refine_minimum,
+            );
             LocationRms {
                 location,
                 rms_g,
