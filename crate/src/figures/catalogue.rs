@@ -379,25 +379,18 @@ impl FigureId {
     ];
 
     /// The figures of the extended car (issue 11), in the page's order: Fig. 3, the geometric
-    /// filters, the modes, then Figs. 4–14.
-    pub const EXTENDED: [FigureId; 16] = [
-        FigureId::Fig3,
-        FigureId::Filters,
-        FigureId::Modes,
-        FigureId::Fig4,
-        FigureId::Fig5,
-        FigureId::Fig6,
-        FigureId::Fig7,
-        FigureId::Fig8,
-        FigureId::Fig9,
-        FigureId::Fig10a,
-        FigureId::Fig10b,
-        FigureId::Fig11,
-        FigureId::Fig12,
-        FigureId::Fig13a,
-        FigureId::Fig13b,
-        FigureId::Fig14,
-    ];
+    /// filters, the modes, then Figs. 4–14 (the rest of [`FigureId::ALL`]).
+    pub const EXTENDED: [FigureId; 16] = {
+        let mut ids = [FigureId::Fig3; 16];
+        ids[1] = FigureId::Filters;
+        ids[2] = FigureId::Modes;
+        let mut i = 1;
+        while i < FigureId::ALL.len() {
+            ids[i + 2] = FigureId::ALL[i];
+            i += 1;
+        }
+        ids
+    };
 
     /// Whether the figure is only defined for the extended car.
     pub const fn extended_only(self) -> bool {

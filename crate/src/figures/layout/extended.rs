@@ -9,21 +9,20 @@ use super::comfort::{comfort_input_text, comfort_speed_layout, ComfortLooks};
 use super::spectra::{input_plot, roughness_plot};
 use super::sweeps::{peak_plot, rms_plot};
 use super::{
-    fmt, linear_plot, plot_figure, speed_text, transfer_layout, x_label, y_axis, EXT_COLOURS,
-    EXT_LOOKS, PALETTE,
+    figure_settings_sweep, fmt, front_refused, linear_plot, peak_input, plot_figure, speed_text,
+    transfer_layout, x_label, y_axis, EXT_COLOURS, EXT_LOOKS, PALETTE,
 };
 use crate::analysis::{comfort_reaction, sperling_scale};
 use crate::car::extended::{Dof, ExtendedCar, ResponsePoint};
 use crate::car::CarParameters;
 use crate::error::InputError;
-use crate::excitation::{Input, RandomInput};
-use crate::figures::catalogue::{FigureId, FigureInput, FigureSpec, Layout};
+use crate::excitation::RandomInput;
+use crate::figures::catalogue::{FigureId, FigureSpec, Layout};
 use crate::figures::plot::{fmt_tick, Marker, Plot, Series};
 use crate::study::{
     ext_comfort_speed_figure, ext_figure_transfer_curves, ext_peak_sweep, ext_rms_sweep,
     ext_seat_profile, ext_speed_figure, geometric_filters, mode_figure, ExtSeatProfile,
-    FigureSettings, SeatQuantity, Sweep, EXT_COMFORT_POINTS, FIGURE_PEAK_BRACKET_TOL,
-    FIGURE_REL_TOL,
+    FigureSettings, SeatQuantity, EXT_COMFORT_POINTS, FIGURE_PEAK_BRACKET_TOL, FIGURE_REL_TOL,
 };
 use crate::units::{Quantity, Units, M_S2_PER_G};
 use serde::{Deserialize, Serialize};
@@ -85,20 +84,9 @@ pub fn extended_plot(
     car.validate()?;
     s.validate()?;
     let spec = id.spec();
-    let sweep = || Sweep {
-        refine_minimum: !s.draft,
-        ..spec
-            .sweep_at(s.points)
-            .expect("a sweep figure has its range in the catalogue")
-    };
     let paper_model = car.is_paper_model();
     Ok(match spec.layout {
-        Layout::Front => {
-            return Err(InputError::new(
-                "figure",
-                "the Pareto front is laid out from a design search's result, not from a car",
-            ))
-        }
+        Layout::Front => return Err(front_refused()),
         Layout::Filters => filters_plot(spec, car, s, units)?,
         Layout::Modes => modes_plot(spec, car, units)?,
         Layout::Roughness => roughness_plot(spec, s, units),
@@ -106,15 +94,24 @@ pub fn extended_plot(
         _ if paper_model => plot_figure(id, &car.car, s, units)?,
         Layout::Transfer => transfer_plot(spec, car, s, units)?,
         Layout::Peaks => {
-            let input = match spec.input {
-                FigureInput::Sine => Input::Sine,
-                _ => Input::Random(s.spectrum.clone()),
-            };
-            let d = ext_peak_sweep(car, &input, s.peak_band, &sweep(), FIGURE_PEAK_BRACKET_TOL)?;
+            let input = peak_input(spec, s);
+            let d = ext_peak_sweep(
+                car,
+                &input,
+                s.peak_band,
+                &figure_settings_sweep(spec, s),
+                FIGURE_PEAK_BRACKET_TOL,
+            )?;
             with_speed(peak_plot(spec, &d, &car.car, units, &EXT_LOOKS), car, units)
         }
         Layout::Rms => {
-            let d = ext_rms_sweep(car, &s.spectrum, s.rms_band, &sweep(), FIGURE_REL_TOL)?;
+            let d = ext_rms_sweep(
+                car,
+                &s.spectrum,
+                s.rms_band,
+                &figure_settings_sweep(spec, s),
+                FIGURE_REL_TOL,
+            )?;
             with_speed(rms_plot(spec, &d, &car.car, units, &EXT_LOOKS), car, units)
         }
         Layout::Speed => speed_plot(spec, car, s, units)?,

@@ -99,26 +99,30 @@ pub fn plot_figure(
     p.validate()?;
     s.validate()?;
     let spec = id.spec();
-    let sweep = || Sweep {
-        refine_minimum: !s.draft,
-        ..spec
-            .sweep_at(s.points)
-            .expect("a sweep figure has its range in the catalogue")
-    };
     let locs = &Location::PAPER;
     let plot = match spec.layout {
         Layout::Transfer => transfer_plot(spec, p, s, units),
         Layout::Peaks => {
-            let input = match spec.input {
-                FigureInput::Sine => Input::Sine,
-                _ => Input::Random(s.spectrum.clone()),
-            };
-            let d = peak_sweep(p, &input, s.peak_band, &sweep(), locs);
+            let input = peak_input(spec, s);
+            let d = peak_sweep(
+                p,
+                &input,
+                s.peak_band,
+                &figure_settings_sweep(spec, s),
+                locs,
+            );
             sweeps::peak_plot(spec, &d, p, units, &PAPER_LOOKS)
         }
         Layout::Rms => {
             // A figure needs 1e-6 on the rms, not the reproduction's 1e-9.
-            let d = rms_sweep_at_tol(p, &s.spectrum, s.rms_band, &sweep(), locs, FIGURE_REL_TOL);
+            let d = rms_sweep_at_tol(
+                p,
+                &s.spectrum,
+                s.rms_band,
+                &figure_settings_sweep(spec, s),
+                locs,
+                FIGURE_REL_TOL,
+            );
             sweeps::rms_plot(spec, &d, p, units, &PAPER_LOOKS)
         }
         Layout::Roughness => spectra::roughness_plot(spec, s, units),
@@ -126,12 +130,7 @@ pub fn plot_figure(
         Layout::Speed => comfort::speed_plot(spec, p, s, units),
         Layout::SeatsAw | Layout::SeatsWz => comfort::seat_plot(spec, p, s, units)?,
         Layout::ComfortSpeed => comfort::comfort_speed_plot(spec, p, s, units),
-        Layout::Front => {
-            return Err(InputError::new(
-                "figure",
-                "the Pareto front is laid out from a design search's result, not from a car",
-            ))
-        }
+        Layout::Front => return Err(front_refused()),
         Layout::Filters | Layout::Modes => {
             return Err(InputError::new(
                 "figure",
@@ -143,6 +142,33 @@ pub fn plot_figure(
         }
     };
     Ok(plot)
+}
+
+/// A sweep figure's sweep, of either car model: the catalogue's range at the settings' points,
+/// the minimisers refined unless the settings ask for a draft.
+fn figure_settings_sweep(spec: &FigureSpec, s: &FigureSettings) -> Sweep {
+    Sweep {
+        refine_minimum: !s.draft,
+        ..spec
+            .sweep_at(s.points)
+            .expect("a sweep figure has its range in the catalogue")
+    }
+}
+
+/// A peak figure's input: the sine of Figs. 4–6, or the settings' random input (Fig. 9).
+fn peak_input(spec: &FigureSpec, s: &FigureSettings) -> Input {
+    match spec.input {
+        FigureInput::Sine => Input::Sine,
+        _ => Input::Random(s.spectrum.clone()),
+    }
+}
+
+/// Why the Pareto front is not computed from a car, of either car model.
+fn front_refused() -> InputError {
+    InputError::new(
+        "figure",
+        "the Pareto front is laid out from a design search's result, not from a car",
+    )
 }
 
 /// Every figure of the study for one car, laid out in `units`.
