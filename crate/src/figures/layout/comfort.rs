@@ -97,6 +97,51 @@ pub(super) fn comfort_input_text(s: &FigureSettings, units: Units) -> String {
     }
 }
 
+/// The seat figures' input and band, for a description.
+pub(super) fn seat_input_text(s: &FigureSettings, units: Units) -> String {
+    format!(
+        "{} over {}–{} Hz",
+        comfort_input_text(s, units),
+        s.rms_band.lo_hz,
+        s.rms_band.hi_hz
+    )
+}
+
+/// One curve of Figs. 13a–b: `value` at each seat `x_ft` along the car, drawn as `to(value)`
+/// against x in the display's length (`kx` per ft).
+pub(super) fn seat_series(
+    name: &str,
+    colour: [u8; 3],
+    x_ft: &[f64],
+    value: &[f64],
+    kx: f64,
+    to: &dyn Fn(f64) -> f64,
+) -> Series {
+    Series {
+        name: name.into(),
+        colour,
+        width: 2.5,
+        faint: false,
+        x: x_ft.iter().map(|v| v * kx).collect(),
+        y: value.iter().map(|&v| Some(to(v))).collect(),
+    }
+}
+
+/// A marked a_w (m/s²) in words, with its ISO 2631-1 Annex C reaction.
+pub(super) fn aw_said(m: &Marker) -> String {
+    format!(
+        "{} {} m/s² ({})",
+        m.label,
+        fmt_tick(m.y),
+        comfort_reaction(m.y)
+    )
+}
+
+/// A marked W_z in words, with Sperling's ride-index scale.
+pub(super) fn wz_said(m: &Marker) -> String {
+    format!("{} {} ({})", m.label, fmt_tick(m.y), sperling_scale(m.y))
+}
+
 /// Figs. 13a (rms and a_w) and 13b (W_z) along the car, the paper's three locations marked
 /// (the transformer's value at its place under the centre).
 pub(super) fn seat_plot(
@@ -107,12 +152,7 @@ pub(super) fn seat_plot(
 ) -> Result<Plot, InputError> {
     let kx = units.factor(Quantity::Length);
     let ka = units.factor(Quantity::Rms);
-    let at = format!(
-        "{} over {}–{} Hz",
-        comfort_input_text(s, units),
-        s.rms_band.lo_hz,
-        s.rms_band.hi_hz
-    );
+    let at = seat_input_text(s, units);
     // The paper's three locations: the end, the centre and the transformer under it.
     let marked = |c: &SeatProfile, to: &dyn Fn(f64) -> f64| {
         let half = 0.5 * p.length_ft * kx;
@@ -132,13 +172,8 @@ pub(super) fn seat_plot(
         })
         .collect::<Vec<_>>()
     };
-    let series = |name: &str, colour: [u8; 3], c: &SeatProfile, to: &dyn Fn(f64) -> f64| Series {
-        name: name.into(),
-        colour,
-        width: 2.5,
-        faint: false,
-        x: c.x_ft.iter().map(|v| v * kx).collect(),
-        y: c.value.iter().map(|&v| Some(to(v))).collect(),
+    let series = |name: &str, colour: [u8; 3], c: &SeatProfile, to: &dyn Fn(f64) -> f64| {
+        seat_series(name, colour, &c.x_ft, &c.value, kx, to)
     };
     let (y_label, series, markers, description) = if spec.layout == Layout::SeatsAw {
         let rms = seat_profile(p, s, SeatQuantity::RmsG)?;
@@ -147,14 +182,7 @@ pub(super) fn seat_plot(
         let markers = marked(&aw, &display);
         let said: Vec<String> = marked(&aw, &|g| g * M_S2_PER_G)
             .iter()
-            .map(|m| {
-                format!(
-                    "{} {} m/s² ({})",
-                    m.label,
-                    fmt_tick(m.y),
-                    comfort_reaction(m.y)
-                )
-            })
+            .map(aw_said)
             .collect();
         (
             y_axis(spec, true, units).0,
@@ -172,10 +200,7 @@ pub(super) fn seat_plot(
         let wz = seat_profile(p, s, SeatQuantity::Wz)?;
         let same = |v: f64| v;
         let markers = marked(&wz, &same);
-        let said: Vec<String> = markers
-            .iter()
-            .map(|m| format!("{} {} ({})", m.label, fmt_tick(m.y), sperling_scale(m.y)))
-            .collect();
+        let said: Vec<String> = markers.iter().map(wz_said).collect();
         (
             y_axis(spec, true, units).0,
             vec![series("W_z", PALETTE[5], &wz, &same)],

@@ -5,14 +5,15 @@
 //! ([`ExtendedCar::is_paper_model`]) is drawn by the paper model's fast 3-DOF path: its
 //! figures are then the paper model's, to the last digit.
 
-use super::comfort::{comfort_input_text, comfort_speed_layout, ComfortLooks};
+use super::comfort::{
+    aw_said, comfort_speed_layout, seat_input_text, seat_series, wz_said, ComfortLooks,
+};
 use super::spectra::{input_plot, roughness_plot};
 use super::sweeps::{peak_plot, rms_plot};
 use super::{
     figure_settings_sweep, fmt, front_refused, linear_plot, peak_input, plot_figure, speed_text,
     transfer_layout, x_label, y_axis, EXT_COLOURS, EXT_LOOKS, PALETTE,
 };
-use crate::analysis::{comfort_reaction, sperling_scale};
 use crate::car::extended::{Dof, ExtendedCar, ResponsePoint};
 use crate::car::CarParameters;
 use crate::error::InputError;
@@ -458,12 +459,7 @@ fn seat_plot(
     let kx = units.factor(Quantity::Length);
     let ka = units.factor(Quantity::Rms);
     let l = car.car.length_ft;
-    let at = format!(
-        "{} over {}–{} Hz",
-        comfort_input_text(s, units),
-        s.rms_band.lo_hz,
-        s.rms_band.hi_hz
-    );
+    let at = seat_input_text(s, units);
     let marked = |c: &ExtSeatProfile, to: &dyn Fn(f64) -> f64| {
         [0.0, 0.5 * l, l, c.transformer_x_ft]
             .into_iter()
@@ -478,29 +474,16 @@ fn seat_plot(
             })
             .collect::<Vec<_>>()
     };
-    let series =
-        |name: &str, colour: [u8; 3], c: &ExtSeatProfile, to: &dyn Fn(f64) -> f64| Series {
-            name: name.into(),
-            colour,
-            width: 2.5,
-            faint: false,
-            x: c.x_ft.iter().map(|v| v * kx).collect(),
-            y: c.value.iter().map(|&v| Some(to(v))).collect(),
-        };
+    let series = |name: &str, colour: [u8; 3], c: &ExtSeatProfile, to: &dyn Fn(f64) -> f64| {
+        seat_series(name, colour, &c.x_ft, &c.value, kx, to)
+    };
     let (series, markers, description) = if spec.layout == Layout::SeatsAw {
         let rms = ext_seat_profile(car, s, SeatQuantity::RmsG, FIGURE_REL_TOL)?;
         let aw = ext_seat_profile(car, s, SeatQuantity::AwG, FIGURE_REL_TOL)?;
         let display = |g: f64| g * ka;
         let said: Vec<String> = marked(&aw, &|g| g * M_S2_PER_G)
             .iter()
-            .map(|m| {
-                format!(
-                    "{} {} m/s² ({})",
-                    m.label,
-                    fmt_tick(m.y),
-                    comfort_reaction(m.y)
-                )
-            })
+            .map(aw_said)
             .collect();
         let rms_said: Vec<String> = marked(&rms, &display)
             .iter()
@@ -524,10 +507,7 @@ fn seat_plot(
         let wz = ext_seat_profile(car, s, SeatQuantity::Wz, FIGURE_REL_TOL)?;
         let same = |v: f64| v;
         let markers = marked(&wz, &same);
-        let said: Vec<String> = markers
-            .iter()
-            .map(|m| format!("{} {} ({})", m.label, fmt_tick(m.y), sperling_scale(m.y)))
-            .collect();
+        let said: Vec<String> = markers.iter().map(wz_said).collect();
         (
             vec![series("W_z", PALETTE[5], &wz, &same)],
             markers,
