@@ -26,6 +26,7 @@ use crate::error::InputError;
 use crate::excitation::{Band, Input, RandomInput, TrackInput};
 use crate::numeric::{brent_minimise, lin_space};
 use crate::study::fast::PointEvaluator;
+use crate::study::figure_data::comfort_speeds_mph;
 use crate::study::sweeps::{peak_sweep_of, rms_sweep_of};
 use crate::study::{
     CarComfort, ComfortSpeedFigure, FigureSettings, PeakSweep, RmsSweep, SeatQuantity, Sweep,
@@ -780,8 +781,7 @@ pub fn ext_comfort_speed_figure(
     rel_tol: f64,
 ) -> Result<ExtComfortSpeedFigure, InputError> {
     let input = s.comfort_input();
-    let count = (s.points / 8).max(11);
-    let speeds = lin_space(SPEED_RANGE_MPH[0], SPEED_RANGE_MPH[1], count);
+    let speeds = comfort_speeds_mph(s);
     let band = s.rms_band;
     let aw = |r: &ExtendedResponse, c: &ExtendedCar, modes: &[ExtMode], i: &RandomInput| {
         ext_mean_squares(

@@ -135,13 +135,19 @@ pub struct ComfortSpeedFigure<C = CarParameters> {
     pub cars: Vec<CarComfort<C>>,
 }
 
+/// Fig. 14's train speeds, of either car model: over [`SPEED_RANGE_MPH`], an eighth of the
+/// settings' points but at least 11 (a_w is smooth in the speed: a curve needs few speeds, and
+/// each is an integral per car).
+pub(super) fn comfort_speeds_mph(s: &FigureSettings) -> Vec<f64> {
+    let count = (s.points / 8).max(11);
+    lin_space(SPEED_RANGE_MPH[0], SPEED_RANGE_MPH[1], count)
+}
+
 /// Fig. 14: a_w at the car end and centre against speed over [`SPEED_RANGE_MPH`], for the car
 /// `p` and [`FigureSettings::optimum`].
 pub fn comfort_speed_figure(p: &CarParameters, s: &FigureSettings) -> ComfortSpeedFigure {
     let input = s.comfort_input();
-    // a_w is smooth in the speed: a curve needs few speeds (each is an integral per car).
-    let count = (s.points / 8).max(11);
-    let speeds = lin_space(SPEED_RANGE_MPH[0], SPEED_RANGE_MPH[1], count);
+    let speeds = comfort_speeds_mph(s);
     let cars = std::iter::once(*p)
         .chain(s.optimum)
         .map(|car| CarComfort {
