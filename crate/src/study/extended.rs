@@ -26,9 +26,10 @@ use crate::error::InputError;
 use crate::excitation::{Band, Input, RandomInput, TrackInput};
 use crate::numeric::{brent_minimise, lin_space};
 use crate::study::fast::PointEvaluator;
-use crate::study::sweeps::{maximum_function, refine_minimum, trace_curves};
+use crate::study::figure_data::comfort_speeds_mph;
+use crate::study::sweeps::{peak_sweep_of, rms_sweep_of};
 use crate::study::{
-    FigureSettings, LocationPeaks, LocationRms, PeakSweep, RmsSweep, SeatQuantity, Sweep,
+    CarComfort, ComfortSpeedFigure, FigureSettings, PeakSweep, RmsSweep, SeatQuantity, Sweep,
     SPEED_RANGE_MPH,
 };
 use crate::units::{FT_S_PER_MPH, M_S2_PER_G};
@@ -533,14 +534,15 @@ pub fn ext_peak_sweep(
             ))
         })
         .collect::<Result<_, InputError>>()?;
-    let locations = ext_locations(&car)
-        .iter()
-        .enumerate()
-        .map(|(li, &location)| {
-            let per_value: Vec<&[Peak]> = all.iter().map(|v| v[li].as_slice()).collect();
-            let curves = trace_curves(&per_value);
-            let (maximum, maximum_curve) = maximum_function(&curves, &per_value);
-            let objective = |x: f64| {
+    Ok(peak_sweep_of(
+        input,
+        band,
+        sweep,
+        values,
+        &ext_locations(&car),
+        &all,
+        |li, _| {
+            move |x: f64| {
                 let c = swept(&car, sweep, x);
                 ExtendedResponse::new(&c).map_or(f64::INFINITY, |r| {
                     ext_sweep_peaks(&r, &c, &r.modes(), input, band, &points[li..=li], 0.0)[0]
@@ -548,24 +550,9 @@ pub fn ext_peak_sweep(
                         .map(Peak::magnitude)
                         .fold(0.0, f64::max)
                 })
-            };
-            let minimum = refine_minimum(objective, &values, &maximum, sweep.refine_minimum);
-            LocationPeaks {
-                location,
-                curves,
-                maximum,
-                maximum_curve,
-                minimum,
             }
-        })
-        .collect();
-    Ok(PeakSweep {
-        sweep: *sweep,
-        input: input.clone(),
-        band,
-        values,
-        locations,
-    })
+        },
+    ))
 }
 
 /// Figs. 10a, 10b and 11 for the extended car: A_rms at [`ResponsePoint::MAIN`] (as
@@ -589,32 +576,22 @@ pub fn ext_rms_sweep(
         .iter()
         .map(|&x| rms_of(x, &points))
         .collect::<Result<_, _>>()?;
-    let locations = ext_locations(&car)
-        .iter()
-        .enumerate()
-        .map(|(li, &location)| {
-            let rms_g: Vec<Option<f64>> = all.iter().map(|v| v[li]).collect();
-            let objective = |x: f64| {
+    Ok(rms_sweep_of(
+        spectrum,
+        band,
+        sweep,
+        values,
+        &ext_locations(&car),
+        &all,
+        |li, _| {
+            move |x: f64| {
                 rms_of(x, &points[li..=li])
                     .ok()
                     .and_then(|v| v[0])
                     .unwrap_or(f64::INFINITY)
-            };
-            let minimum = refine_minimum(objective, &values, &rms_g, sweep.refine_minimum);
-            LocationRms {
-                location,
-                rms_g,
-                minimum,
             }
-        })
-        .collect();
-    Ok(RmsSweep {
-        sweep: *sweep,
-        spectrum: spectrum.clone(),
-        band,
-        values,
-        locations,
-    })
+        },
+    ))
 }
 
 /// Fig. 12 of the extended car: A_rms at [`ResponsePoint::MAIN`] against train speed, the
@@ -791,23 +768,10 @@ pub const EXT_COMFORT_POINTS: [ResponsePoint; 3] = [
 ];
 
 /// One car's a_w on the extended car's Fig. 14.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ExtCarComfort {
-    pub car: ExtendedCar,
-    /// Per point of [`EXT_COMFORT_POINTS`], a_w in m/s² at each speed.
-    pub aw_m_s2: Vec<Vec<Option<f64>>>,
-    /// a_w in m/s² at the comfort input's own speed, per point.
-    pub at_input_m_s2: Vec<Option<f64>>,
-}
+pub type ExtCarComfort = CarComfort<ExtendedCar>;
 
 /// Fig. 14's data for the extended car.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ExtComfortSpeedFigure {
-    pub input: TrackInput,
-    pub speeds_mph: Vec<f64>,
-    /// The current car, then [`FigureSettings::optimum`]'s paper parameters in it, if any.
-    pub cars: Vec<ExtCarComfort>,
-}
+pub type ExtComfortSpeedFigure = ComfortSpeedFigure<ExtendedCar>;
 
 /// Fig. 14: a_w at [`EXT_COMFORT_POINTS`] against speed over [`SPEED_RANGE_MPH`] on the
 /// comfort input's track (the delay re-evaluated at each speed), each integral to `rel_tol`.
@@ -817,8 +781,7 @@ pub fn ext_comfort_speed_figure(
     rel_tol: f64,
 ) -> Result<ExtComfortSpeedFigure, InputError> {
     let input = s.comfort_input();
-    let count = (s.points / 8).max(11);
-    let speeds = lin_space(SPEED_RANGE_MPH[0], SPEED_RANGE_MPH[1], count);
+    let speeds = comfort_speeds_mph(s);
     let band = s.rms_band;
     let aw = |r: &ExtendedResponse, c: &ExtendedCar, modes: &[ExtMode], i: &RandomInput| {
         ext_mean_squares(

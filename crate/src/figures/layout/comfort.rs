@@ -1,7 +1,9 @@
 //! The figures against train speed and along the car: rms acceleration against speed
 //! (Fig. 12), rms, a_w and W_z at every seat (Figs. 13a–b), a_w against speed (Fig. 14).
 
-use super::{fmt, location_name, speed_text, x_label, y_axis, LOCATION_COLOURS, PALETTE};
+use super::{
+    fmt, linear_plot, location_name, speed_text, x_label, y_axis, LOCATION_COLOURS, PALETTE,
+};
 use crate::analysis::{comfort_reaction, sperling_scale};
 use crate::car::CarParameters;
 use crate::error::InputError;
@@ -9,8 +11,8 @@ use crate::excitation::RandomInput;
 use crate::figures::catalogue::{FigureSpec, Layout};
 use crate::figures::plot::{fmt_tick, Marker, Plot, Series};
 use crate::study::{
-    comfort_speed_figure, seat_profile, speed_figure, FigureSettings, SeatProfile, SeatQuantity,
-    COMFORT_SPEED_LOCATIONS,
+    comfort_speed_figure, seat_profile, speed_figure, ComfortSpeedFigure, FigureSettings,
+    SeatProfile, SeatQuantity, COMFORT_SPEED_LOCATIONS,
 };
 use crate::units::{Quantity, Units, M_S2_PER_G};
 
@@ -68,18 +70,15 @@ pub(super) fn speed_plot(
             s.rms_band.lo_hz, s.rms_band.hi_hz
         ),
     };
-    Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
+    linear_plot(
+        spec,
+        x_label(spec, None, units),
         y_label,
-        log_axes: false,
         series,
-        markers: vec![],
-        current_x: current.map(|v| v * kx),
-        description: head,
-        reciprocal_x_label: None,
-    }
+        vec![],
+        current.map(|v| v * kx),
+        head,
+    )
 }
 
 /// The comfort figures' input named for a description, with why it was chosen.
@@ -98,6 +97,51 @@ pub(super) fn comfort_input_text(s: &FigureSettings, units: Units) -> String {
     }
 }
 
+/// The seat figures' input and band, for a description.
+pub(super) fn seat_input_text(s: &FigureSettings, units: Units) -> String {
+    format!(
+        "{} over {}–{} Hz",
+        comfort_input_text(s, units),
+        s.rms_band.lo_hz,
+        s.rms_band.hi_hz
+    )
+}
+
+/// One curve of Figs. 13a–b: `value` at each seat `x_ft` along the car, drawn as `to(value)`
+/// against x in the display's length (`kx` per ft).
+pub(super) fn seat_series(
+    name: &str,
+    colour: [u8; 3],
+    x_ft: &[f64],
+    value: &[f64],
+    kx: f64,
+    to: &dyn Fn(f64) -> f64,
+) -> Series {
+    Series {
+        name: name.into(),
+        colour,
+        width: 2.5,
+        faint: false,
+        x: x_ft.iter().map(|v| v * kx).collect(),
+        y: value.iter().map(|&v| Some(to(v))).collect(),
+    }
+}
+
+/// A marked a_w (m/s²) in words, with its ISO 2631-1 Annex C reaction.
+pub(super) fn aw_said(m: &Marker) -> String {
+    format!(
+        "{} {} m/s² ({})",
+        m.label,
+        fmt_tick(m.y),
+        comfort_reaction(m.y)
+    )
+}
+
+/// A marked W_z in words, with Sperling's ride-index scale.
+pub(super) fn wz_said(m: &Marker) -> String {
+    format!("{} {} ({})", m.label, fmt_tick(m.y), sperling_scale(m.y))
+}
+
 /// Figs. 13a (rms and a_w) and 13b (W_z) along the car, the paper's three locations marked
 /// (the transformer's value at its place under the centre).
 pub(super) fn seat_plot(
@@ -108,12 +152,7 @@ pub(super) fn seat_plot(
 ) -> Result<Plot, InputError> {
     let kx = units.factor(Quantity::Length);
     let ka = units.factor(Quantity::Rms);
-    let at = format!(
-        "{} over {}–{} Hz",
-        comfort_input_text(s, units),
-        s.rms_band.lo_hz,
-        s.rms_band.hi_hz
-    );
+    let at = seat_input_text(s, units);
     // The paper's three locations: the end, the centre and the transformer under it.
     let marked = |c: &SeatProfile, to: &dyn Fn(f64) -> f64| {
         let half = 0.5 * p.length_ft * kx;
@@ -133,13 +172,8 @@ pub(super) fn seat_plot(
         })
         .collect::<Vec<_>>()
     };
-    let series = |name: &str, colour: [u8; 3], c: &SeatProfile, to: &dyn Fn(f64) -> f64| Series {
-        name: name.into(),
-        colour,
-        width: 2.5,
-        faint: false,
-        x: c.x_ft.iter().map(|v| v * kx).collect(),
-        y: c.value.iter().map(|&v| Some(to(v))).collect(),
+    let series = |name: &str, colour: [u8; 3], c: &SeatProfile, to: &dyn Fn(f64) -> f64| {
+        seat_series(name, colour, &c.x_ft, &c.value, kx, to)
     };
     let (y_label, series, markers, description) = if spec.layout == Layout::SeatsAw {
         let rms = seat_profile(p, s, SeatQuantity::RmsG)?;
@@ -148,14 +182,7 @@ pub(super) fn seat_plot(
         let markers = marked(&aw, &display);
         let said: Vec<String> = marked(&aw, &|g| g * M_S2_PER_G)
             .iter()
-            .map(|m| {
-                format!(
-                    "{} {} m/s² ({})",
-                    m.label,
-                    fmt_tick(m.y),
-                    comfort_reaction(m.y)
-                )
-            })
+            .map(aw_said)
             .collect();
         (
             y_axis(spec, true, units).0,
@@ -173,10 +200,7 @@ pub(super) fn seat_plot(
         let wz = seat_profile(p, s, SeatQuantity::Wz)?;
         let same = |v: f64| v;
         let markers = marked(&wz, &same);
-        let said: Vec<String> = markers
-            .iter()
-            .map(|m| format!("{} {} ({})", m.label, fmt_tick(m.y), sperling_scale(m.y)))
-            .collect();
+        let said: Vec<String> = markers.iter().map(wz_said).collect();
         (
             y_axis(spec, true, units).0,
             vec![series("W_z", PALETTE[5], &wz, &same)],
@@ -187,18 +211,15 @@ pub(super) fn seat_plot(
             ),
         )
     };
-    Ok(Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
+    Ok(linear_plot(
+        spec,
+        x_label(spec, None, units),
         y_label,
-        log_axes: false,
         series,
         markers,
-        current_x: None,
+        None,
         description,
-        reciprocal_x_label: None,
-    })
+    ))
 }
 
 /// ISO 2631-1 Annex C's first comfort boundaries, m/s², drawn on Fig. 14 when in range.
@@ -213,22 +234,64 @@ pub(super) fn comfort_speed_plot(
     units: Units,
 ) -> Plot {
     let d = comfort_speed_figure(p, s);
+    let names = COMFORT_SPEED_LOCATIONS.map(location_name);
+    comfort_speed_layout(
+        spec,
+        s,
+        units,
+        &d,
+        &ComfortLooks {
+            names: &names,
+            colours: [
+                &[LOCATION_COLOURS[0], LOCATION_COLOURS[1]],
+                &[[120, 30, 10], [10, 40, 120]],
+            ],
+            short_names: &["end", "centre"],
+            places: "the car end and centre",
+            car_text: None,
+            no_optimum: " Run the joint optimisation to compare the optimised car.",
+        },
+    )
+}
+
+/// How Fig. 14 names and colours a car model's points, and describes them.
+pub(super) struct ComfortLooks<'a> {
+    /// The points' names in the legend.
+    pub names: &'a [String],
+    /// Line colours per point, of the current car and of the optimised one.
+    pub colours: [&'a [[u8; 3]]; 2],
+    /// The points' names in the description's values.
+    pub short_names: &'a [&'a str],
+    /// The points in words, for the description.
+    pub places: &'a str,
+    /// The car's own words in the description (the extended car's delay), if any.
+    pub car_text: Option<String>,
+    /// What the description ends with when there is no optimised car.
+    pub no_optimum: &'a str,
+}
+
+/// Fig. 14's plot: the a_w curves and the ISO 2631-1 Annex C boundaries below 1.3 times the
+/// highest curve.
+pub(super) fn comfort_speed_layout<C>(
+    spec: &FigureSpec,
+    s: &FigureSettings,
+    units: Units,
+    d: &ComfortSpeedFigure<C>,
+    looks: &ComfortLooks,
+) -> Plot {
     let input = &d.input;
     let (kx, ka) = (units.factor(Quantity::Speed), units.factor(Quantity::Rms));
     let x: Vec<f64> = d.speeds_mph.iter().map(|v| v * kx).collect();
     let to_display = |v: &Option<f64>| v.map(|v| v / M_S2_PER_G * ka);
-    let looks = [
-        ("current", 2.5, [LOCATION_COLOURS[0], LOCATION_COLOURS[1]]),
-        ("optimised", 2.0, [[120, 30, 10], [10, 40, 120]]),
-    ];
+    let widths = [("current", 2.5), ("optimised", 2.0)];
     let mut series = Vec::new();
     let mut top = 0.0f64;
-    for (car, (what, width, colours)) in d.cars.iter().zip(looks) {
+    for ((car, colours), (what, width)) in d.cars.iter().zip(looks.colours).zip(widths) {
         for (i, v) in car.aw_m_s2.iter().enumerate() {
             let y: Vec<Option<f64>> = v.iter().map(to_display).collect();
             top = y.iter().flatten().fold(top, |a, b| a.max(*b));
             series.push(Series {
-                name: format!("{}, {what}", location_name(COMFORT_SPEED_LOCATIONS[i])),
+                name: format!("{}, {what}", looks.names[i]),
                 colour: colours[i],
                 width,
                 faint: false,
@@ -256,10 +319,21 @@ pub(super) fn comfort_speed_plot(
                 format!("{} m/s² ({})", fmt_tick(a), comfort_reaction(a))
             })
         };
-        format!("end {}, centre {}", one(v[0]), one(v[1]))
+        looks
+            .short_names
+            .iter()
+            .zip(v)
+            .map(|(name, a)| format!("{name} {}", one(*a)))
+            .collect::<Vec<_>>()
+            .join(", ")
     };
+    let for_car = looks
+        .car_text
+        .as_ref()
+        .map_or(String::new(), |t| format!(", for {t}"));
     let mut description = format!(
-        "ISO 2631-1 weighted acceleration a_w at the car end and centre against train speed on {} over {}–{} Hz. At {}: current car {}",
+        "ISO 2631-1 weighted acceleration a_w at {} against train speed on {} over {}–{} Hz{for_car}. At {}: current car {}",
+        looks.places,
         input.spectrum.label(),
         s.rms_band.lo_hz,
         s.rms_band.hi_hz,
@@ -268,18 +342,15 @@ pub(super) fn comfort_speed_plot(
     );
     match d.cars.get(1) {
         Some(o) => description += &format!("; optimised car {}.", at_speed(&o.at_input_m_s2)),
-        None => description += ". Run the joint optimisation to compare the optimised car.",
+        None => description += &format!(".{}", looks.no_optimum),
     }
-    Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label: y_axis(spec, true, units).0,
-        log_axes: false,
+    linear_plot(
+        spec,
+        x_label(spec, None, units),
+        y_axis(spec, true, units).0,
         series,
-        markers: vec![],
-        current_x: Some(input.speed_mph * kx),
+        vec![],
+        Some(input.speed_mph * kx),
         description,
-        reciprocal_x_label: None,
-    }
+    )
 }

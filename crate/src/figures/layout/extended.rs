@@ -5,24 +5,25 @@
 //! ([`ExtendedCar::is_paper_model`]) is drawn by the paper model's fast 3-DOF path: its
 //! figures are then the paper model's, to the last digit.
 
-use super::comfort::comfort_input_text;
+use super::comfort::{
+    aw_said, comfort_speed_layout, seat_input_text, seat_series, wz_said, ComfortLooks,
+};
 use super::spectra::{input_plot, roughness_plot};
 use super::sweeps::{peak_plot, rms_plot};
 use super::{
-    fmt, plot_figure, scaled, speed_text, x_label, y_axis, EXT_COLOURS, EXT_LOOKS, PALETTE,
+    figure_settings_sweep, fmt, front_refused, linear_plot, peak_input, plot_figure, speed_text,
+    transfer_layout, x_label, y_axis, EXT_COLOURS, EXT_LOOKS, PALETTE,
 };
-use crate::analysis::{comfort_reaction, sperling_scale};
 use crate::car::extended::{Dof, ExtendedCar, ResponsePoint};
 use crate::car::CarParameters;
 use crate::error::InputError;
-use crate::excitation::{Input, RandomInput};
-use crate::figures::catalogue::{FigureId, FigureInput, FigureSpec, Layout};
+use crate::excitation::RandomInput;
+use crate::figures::catalogue::{FigureId, FigureSpec, Layout};
 use crate::figures::plot::{fmt_tick, Marker, Plot, Series};
 use crate::study::{
     ext_comfort_speed_figure, ext_figure_transfer_curves, ext_peak_sweep, ext_rms_sweep,
     ext_seat_profile, ext_speed_figure, geometric_filters, mode_figure, ExtSeatProfile,
-    FigureSettings, SeatQuantity, Sweep, EXT_COMFORT_POINTS, FIGURE_PEAK_BRACKET_TOL,
-    FIGURE_REL_TOL,
+    FigureSettings, SeatQuantity, EXT_COMFORT_POINTS, FIGURE_PEAK_BRACKET_TOL, FIGURE_REL_TOL,
 };
 use crate::units::{Quantity, Units, M_S2_PER_G};
 use serde::{Deserialize, Serialize};
@@ -84,20 +85,9 @@ pub fn extended_plot(
     car.validate()?;
     s.validate()?;
     let spec = id.spec();
-    let sweep = || Sweep {
-        refine_minimum: !s.draft,
-        ..spec
-            .sweep_at(s.points)
-            .expect("a sweep figure has its range in the catalogue")
-    };
     let paper_model = car.is_paper_model();
     Ok(match spec.layout {
-        Layout::Front => {
-            return Err(InputError::new(
-                "figure",
-                "the Pareto front is laid out from a design search's result, not from a car",
-            ))
-        }
+        Layout::Front => return Err(front_refused()),
         Layout::Filters => filters_plot(spec, car, s, units)?,
         Layout::Modes => modes_plot(spec, car, units)?,
         Layout::Roughness => roughness_plot(spec, s, units),
@@ -105,15 +95,24 @@ pub fn extended_plot(
         _ if paper_model => plot_figure(id, &car.car, s, units)?,
         Layout::Transfer => transfer_plot(spec, car, s, units)?,
         Layout::Peaks => {
-            let input = match spec.input {
-                FigureInput::Sine => Input::Sine,
-                _ => Input::Random(s.spectrum.clone()),
-            };
-            let d = ext_peak_sweep(car, &input, s.peak_band, &sweep(), FIGURE_PEAK_BRACKET_TOL)?;
+            let input = peak_input(spec, s);
+            let d = ext_peak_sweep(
+                car,
+                &input,
+                s.peak_band,
+                &figure_settings_sweep(spec, s),
+                FIGURE_PEAK_BRACKET_TOL,
+            )?;
             with_speed(peak_plot(spec, &d, &car.car, units, &EXT_LOOKS), car, units)
         }
         Layout::Rms => {
-            let d = ext_rms_sweep(car, &s.spectrum, s.rms_band, &sweep(), FIGURE_REL_TOL)?;
+            let d = ext_rms_sweep(
+                car,
+                &s.spectrum,
+                s.rms_band,
+                &figure_settings_sweep(spec, s),
+                FIGURE_REL_TOL,
+            )?;
             with_speed(rms_plot(spec, &d, &car.car, units, &EXT_LOOKS), car, units)
         }
         Layout::Speed => speed_plot(spec, car, s, units)?,
@@ -147,42 +146,23 @@ fn transfer_plot(
     units: Units,
 ) -> Result<Plot, InputError> {
     let d = ext_figure_transfer_curves(car, s)?;
-    let k = units.factor(Quantity::TransferFunction);
-    let series = [
-        ("front end", &d.front_end),
-        ("car centre", &d.centre),
-        ("rear end", &d.rear_end),
-        ("transformer", &d.transformer),
-    ]
-    .into_iter()
-    .enumerate()
-    .map(|(i, (name, y))| Series {
-        name: name.into(),
-        colour: EXT_COLOURS[i],
-        width: 2.0,
-        faint: false,
-        x: d.f_hz.clone(),
-        y: scaled(y, k),
-    })
-    .collect();
-    let description = format!(
-        "Acceleration per unit track displacement against frequency, {}–{} Hz, at the front end, car centre, rear end and transformer, for {}.",
-        s.peak_band.lo_hz,
-        s.peak_band.hi_hz,
-        delay_text(car, units)
-    );
-    Ok(Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label: y_axis(spec, true, units).0,
-        log_axes: false,
-        series,
-        markers: vec![],
-        current_x: None,
-        description,
-        reciprocal_x_label: None,
-    })
+    Ok(transfer_layout(
+        spec,
+        s,
+        units,
+        &d.f_hz,
+        &[
+            ("front end", &d.front_end),
+            ("car centre", &d.centre),
+            ("rear end", &d.rear_end),
+            ("transformer", &d.transformer),
+        ],
+        &EXT_COLOURS,
+        &format!(
+            "the front end, car centre, rear end and transformer, for {}",
+            delay_text(car, units)
+        ),
+    ))
 }
 
 /// Colours of the filters: bounce, pitch, wheelbase.
@@ -383,18 +363,15 @@ fn modes_plot(spec: &FigureSpec, car: &ExtendedCar, units: Units) -> Result<Plot
         d.modes.len(),
         said.join("; ")
     );
-    Ok(Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label: y_axis(spec, true, units).0,
-        log_axes: false,
+    Ok(linear_plot(
+        spec,
+        x_label(spec, None, units),
+        y_axis(spec, true, units).0,
         series,
         markers,
-        current_x: None,
+        None,
         description,
-        reciprocal_x_label: None,
-    })
+    ))
 }
 
 fn point_name(p: ResponsePoint) -> String {
@@ -460,18 +437,15 @@ fn speed_plot(
     } else {
         " The axles' delay is off (every axle in phase)."
     };
-    Ok(Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
+    Ok(linear_plot(
+        spec,
+        x_label(spec, None, units),
         y_label,
-        log_axes: false,
         series,
-        markers: vec![],
-        current_x: current.map(|v| v * kx),
-        description: head + delay,
-        reciprocal_x_label: None,
-    })
+        vec![],
+        current.map(|v| v * kx),
+        head + delay,
+    ))
 }
 
 /// Figs. 13a (rms and a_w) and 13b (W_z) along the extended car, its four points marked (the
@@ -485,12 +459,7 @@ fn seat_plot(
     let kx = units.factor(Quantity::Length);
     let ka = units.factor(Quantity::Rms);
     let l = car.car.length_ft;
-    let at = format!(
-        "{} over {}–{} Hz",
-        comfort_input_text(s, units),
-        s.rms_band.lo_hz,
-        s.rms_band.hi_hz
-    );
+    let at = seat_input_text(s, units);
     let marked = |c: &ExtSeatProfile, to: &dyn Fn(f64) -> f64| {
         [0.0, 0.5 * l, l, c.transformer_x_ft]
             .into_iter()
@@ -505,29 +474,16 @@ fn seat_plot(
             })
             .collect::<Vec<_>>()
     };
-    let series =
-        |name: &str, colour: [u8; 3], c: &ExtSeatProfile, to: &dyn Fn(f64) -> f64| Series {
-            name: name.into(),
-            colour,
-            width: 2.5,
-            faint: false,
-            x: c.x_ft.iter().map(|v| v * kx).collect(),
-            y: c.value.iter().map(|&v| Some(to(v))).collect(),
-        };
+    let series = |name: &str, colour: [u8; 3], c: &ExtSeatProfile, to: &dyn Fn(f64) -> f64| {
+        seat_series(name, colour, &c.x_ft, &c.value, kx, to)
+    };
     let (series, markers, description) = if spec.layout == Layout::SeatsAw {
         let rms = ext_seat_profile(car, s, SeatQuantity::RmsG, FIGURE_REL_TOL)?;
         let aw = ext_seat_profile(car, s, SeatQuantity::AwG, FIGURE_REL_TOL)?;
         let display = |g: f64| g * ka;
         let said: Vec<String> = marked(&aw, &|g| g * M_S2_PER_G)
             .iter()
-            .map(|m| {
-                format!(
-                    "{} {} m/s² ({})",
-                    m.label,
-                    fmt_tick(m.y),
-                    comfort_reaction(m.y)
-                )
-            })
+            .map(aw_said)
             .collect();
         let rms_said: Vec<String> = marked(&rms, &display)
             .iter()
@@ -551,10 +507,7 @@ fn seat_plot(
         let wz = ext_seat_profile(car, s, SeatQuantity::Wz, FIGURE_REL_TOL)?;
         let same = |v: f64| v;
         let markers = marked(&wz, &same);
-        let said: Vec<String> = markers
-            .iter()
-            .map(|m| format!("{} {} ({})", m.label, fmt_tick(m.y), sperling_scale(m.y)))
-            .collect();
+        let said: Vec<String> = markers.iter().map(wz_said).collect();
         (
             vec![series("W_z", PALETTE[5], &wz, &same)],
             markers,
@@ -565,22 +518,16 @@ fn seat_plot(
             ),
         )
     };
-    Ok(Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label: y_axis(spec, true, units).0,
-        log_axes: false,
+    Ok(linear_plot(
+        spec,
+        x_label(spec, None, units),
+        y_axis(spec, true, units).0,
         series,
         markers,
-        current_x: None,
+        None,
         description,
-        reciprocal_x_label: None,
-    })
+    ))
 }
-
-/// ISO 2631-1 Annex C's first comfort boundaries, m/s², drawn on Fig. 14 when in range.
-const COMFORT_LINES_M_S2: [f64; 3] = [0.315, 0.63, 1.0];
 
 /// Fig. 14: a_w at the front end, centre and rear end against train speed (the delay of each
 /// speed), for the car and, when there is one, the optimised paper parameters in it.
@@ -591,87 +538,22 @@ fn comfort_speed_plot(
     units: Units,
 ) -> Result<Plot, InputError> {
     let d = ext_comfort_speed_figure(car, s, FIGURE_REL_TOL)?;
-    let input = &d.input;
-    let (kx, ka) = (units.factor(Quantity::Speed), units.factor(Quantity::Rms));
-    let x: Vec<f64> = d.speeds_mph.iter().map(|v| v * kx).collect();
-    let to_display = |v: &Option<f64>| v.map(|v| v / M_S2_PER_G * ka);
-    let looks = [
-        (
-            "current",
-            2.5,
-            [EXT_COLOURS[0], EXT_COLOURS[1], EXT_COLOURS[2]],
-        ),
-        (
-            "optimised",
-            2.0,
-            [[120, 30, 10], [10, 40, 120], [90, 30, 100]],
-        ),
-    ];
-    let mut series = Vec::new();
-    let mut top = 0.0f64;
-    for (c, (what, width, colours)) in d.cars.iter().zip(looks) {
-        for (i, v) in c.aw_m_s2.iter().enumerate() {
-            let y: Vec<Option<f64>> = v.iter().map(to_display).collect();
-            top = y.iter().flatten().fold(top, |a, b| a.max(*b));
-            series.push(Series {
-                name: format!("{}, {what}", point_name(EXT_COMFORT_POINTS[i])),
-                colour: colours[i],
-                width,
-                faint: false,
-                x: x.clone(),
-                y,
-            });
-        }
-    }
-    for v in COMFORT_LINES_M_S2 {
-        let y = v / M_S2_PER_G * ka;
-        if y < 1.3 * top {
-            series.push(Series {
-                name: format!("ISO 2631: {} m/s²", fmt_tick(v)),
-                colour: [150, 150, 150],
-                width: 1.0,
-                faint: false,
-                x: vec![x[0], x[x.len() - 1]],
-                y: vec![Some(y), Some(y)],
-            });
-        }
-    }
-    let at_speed = |v: &[Option<f64>]| {
-        let one = |a: Option<f64>| {
-            a.map_or("unbounded".to_string(), |a| {
-                format!("{} m/s² ({})", fmt_tick(a), comfort_reaction(a))
-            })
-        };
-        format!(
-            "front end {}, centre {}, rear end {}",
-            one(v[0]),
-            one(v[1]),
-            one(v[2])
-        )
-    };
-    let mut description = format!(
-        "ISO 2631-1 weighted acceleration a_w at the front end, centre and rear end against train speed on {} over {}–{} Hz, for {}. At {}: current car {}",
-        input.spectrum.label(),
-        s.rms_band.lo_hz,
-        s.rms_band.hi_hz,
-        delay_text(car, units),
-        speed_text(input.speed_mph, units),
-        at_speed(&d.cars[0].at_input_m_s2)
-    );
-    match d.cars.get(1) {
-        Some(o) => description += &format!("; optimised car {}.", at_speed(&o.at_input_m_s2)),
-        None => description += ".",
-    }
-    Ok(Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label: y_axis(spec, true, units).0,
-        log_axes: false,
-        series,
-        markers: vec![],
-        current_x: Some(input.speed_mph * kx),
-        description,
-        reciprocal_x_label: None,
-    })
+    let names = EXT_COMFORT_POINTS.map(point_name);
+    Ok(comfort_speed_layout(
+        spec,
+        s,
+        units,
+        &d,
+        &ComfortLooks {
+            names: &names,
+            colours: [
+                &[EXT_COLOURS[0], EXT_COLOURS[1], EXT_COLOURS[2]],
+                &[[120, 30, 10], [10, 40, 120], [90, 30, 100]],
+            ],
+            short_names: &["front end", "centre", "rear end"],
+            places: "the front end, centre and rear end",
+            car_text: Some(delay_text(car, units)),
+            no_optimum: "",
+        },
+    ))
 }

@@ -99,26 +99,30 @@ pub fn plot_figure(
     p.validate()?;
     s.validate()?;
     let spec = id.spec();
-    let sweep = || Sweep {
-        refine_minimum: !s.draft,
-        ..spec
-            .sweep_at(s.points)
-            .expect("a sweep figure has its range in the catalogue")
-    };
     let locs = &Location::PAPER;
     let plot = match spec.layout {
         Layout::Transfer => transfer_plot(spec, p, s, units),
         Layout::Peaks => {
-            let input = match spec.input {
-                FigureInput::Sine => Input::Sine,
-                _ => Input::Random(s.spectrum.clone()),
-            };
-            let d = peak_sweep(p, &input, s.peak_band, &sweep(), locs);
+            let input = peak_input(spec, s);
+            let d = peak_sweep(
+                p,
+                &input,
+                s.peak_band,
+                &figure_settings_sweep(spec, s),
+                locs,
+            );
             sweeps::peak_plot(spec, &d, p, units, &PAPER_LOOKS)
         }
         Layout::Rms => {
             // A figure needs 1e-6 on the rms, not the reproduction's 1e-9.
-            let d = rms_sweep_at_tol(p, &s.spectrum, s.rms_band, &sweep(), locs, FIGURE_REL_TOL);
+            let d = rms_sweep_at_tol(
+                p,
+                &s.spectrum,
+                s.rms_band,
+                &figure_settings_sweep(spec, s),
+                locs,
+                FIGURE_REL_TOL,
+            );
             sweeps::rms_plot(spec, &d, p, units, &PAPER_LOOKS)
         }
         Layout::Roughness => spectra::roughness_plot(spec, s, units),
@@ -126,12 +130,7 @@ pub fn plot_figure(
         Layout::Speed => comfort::speed_plot(spec, p, s, units),
         Layout::SeatsAw | Layout::SeatsWz => comfort::seat_plot(spec, p, s, units)?,
         Layout::ComfortSpeed => comfort::comfort_speed_plot(spec, p, s, units),
-        Layout::Front => {
-            return Err(InputError::new(
-                "figure",
-                "the Pareto front is laid out from a design search's result, not from a car",
-            ))
-        }
+        Layout::Front => return Err(front_refused()),
         Layout::Filters | Layout::Modes => {
             return Err(InputError::new(
                 "figure",
@@ -143,6 +142,33 @@ pub fn plot_figure(
         }
     };
     Ok(plot)
+}
+
+/// A sweep figure's sweep, of either car model: the catalogue's range at the settings' points,
+/// the minimisers refined unless the settings ask for a draft.
+fn figure_settings_sweep(spec: &FigureSpec, s: &FigureSettings) -> Sweep {
+    Sweep {
+        refine_minimum: !s.draft,
+        ..spec
+            .sweep_at(s.points)
+            .expect("a sweep figure has its range in the catalogue")
+    }
+}
+
+/// A peak figure's input: the sine of Figs. 4–6, or the settings' random input (Fig. 9).
+fn peak_input(spec: &FigureSpec, s: &FigureSettings) -> Input {
+    match spec.input {
+        FigureInput::Sine => Input::Sine,
+        _ => Input::Random(s.spectrum.clone()),
+    }
+}
+
+/// Why the Pareto front is not computed from a car, of either car model.
+fn front_refused() -> InputError {
+    InputError::new(
+        "figure",
+        "the Pareto front is laid out from a design search's result, not from a car",
+    )
 }
 
 /// Every figure of the study for one car, laid out in `units`.
@@ -160,39 +186,59 @@ pub fn all_plots(
 /// Fig. 3: the transfer functions at the end, the centre and the transformer.
 fn transfer_plot(spec: &FigureSpec, p: &CarParameters, s: &FigureSettings, units: Units) -> Plot {
     let d = figure_transfer_curves(p, s);
+    transfer_layout(
+        spec,
+        s,
+        units,
+        &d.f_hz,
+        &[
+            ("car end", &d.end),
+            ("car centre", &d.centre),
+            ("transformer", &d.transformer),
+        ],
+        &LOCATION_COLOURS,
+        "the car end, car centre and transformer",
+    )
+}
+
+/// Fig. 3's plot, of either car model: |H(f)|, acceleration per unit track displacement, of
+/// each named curve against frequency over the peak band, coloured in turn from `colours`;
+/// `places` ends the description's sentence.
+fn transfer_layout(
+    spec: &FigureSpec,
+    s: &FigureSettings,
+    units: Units,
+    f_hz: &[f64],
+    curves: &[(&str, &[f64])],
+    colours: &[[u8; 3]],
+    places: &str,
+) -> Plot {
     let k = units.factor(Quantity::TransferFunction);
-    let series = [
-        ("car end", &d.end),
-        ("car centre", &d.centre),
-        ("transformer", &d.transformer),
-    ]
-    .into_iter()
-    .enumerate()
-    .map(|(i, (name, y))| Series {
-        name: name.into(),
-        colour: LOCATION_COLOURS[i],
-        width: 2.0,
-        faint: false,
-        x: d.f_hz.clone(),
-        y: scaled(y, k),
-    })
-    .collect();
+    let series = curves
+        .iter()
+        .zip(colours)
+        .map(|(&(name, y), &colour)| Series {
+            name: name.into(),
+            colour,
+            width: 2.0,
+            faint: false,
+            x: f_hz.to_vec(),
+            y: scaled(y, k),
+        })
+        .collect();
     let description = format!(
-        "Acceleration per unit track displacement against frequency, {}–{} Hz, at the car end, car centre and transformer.",
+        "Acceleration per unit track displacement against frequency, {}–{} Hz, at {places}.",
         s.peak_band.lo_hz, s.peak_band.hi_hz
     );
-    Plot {
-        id: spec.id,
-        title: spec.title.into(),
-        x_label: x_label(spec, None, units),
-        y_label: y_axis(spec, true, units).0,
-        log_axes: false,
+    linear_plot(
+        spec,
+        x_label(spec, None, units),
+        y_axis(spec, true, units).0,
         series,
-        markers: vec![],
-        current_x: None,
+        vec![],
+        None,
         description,
-        reciprocal_x_label: None,
-    }
+    )
 }
 
 /// The horizontal axis's label of a figure (`swept` for a sweep figure).
@@ -214,6 +260,31 @@ fn y_axis(spec: &FigureSpec, absolute: bool, units: Units) -> (String, Quantity)
         .of(absolute)
         .unwrap_or_else(|| unreachable!("figure {}: no label for its y axis", spec.id));
     (axis(label, units, q), q)
+}
+
+/// A figure of the catalogue entry `spec` on linear axes, its axes' labels from [`x_label`] and
+/// [`y_axis`], with no wavelength axis.
+fn linear_plot(
+    spec: &FigureSpec,
+    x_label: String,
+    y_label: String,
+    series: Vec<Series>,
+    markers: Vec<Marker>,
+    current_x: Option<f64>,
+    description: String,
+) -> Plot {
+    Plot {
+        id: spec.id,
+        title: spec.title.into(),
+        x_label,
+        y_label,
+        log_axes: false,
+        series,
+        markers,
+        current_x,
+        description,
+        reciprocal_x_label: None,
+    }
 }
 
 fn location_name(l: Location) -> String {
