@@ -860,3 +860,237 @@ mod binding {
         assert!(state_encode(bad.into()).is_err());
     }
 }
+
+// --- the extended car (issue 11) ------------------------------------------------------------
+
+use railcar::extended::{ExtParameter, ExtendedCar};
+use railcar::state::{DelayChoice, ModelChoice, EXT_PARAMS};
+
+/// A non-default value of every key of the extended car, valid together (the model extended).
+const EXTENDED_KEYS: [(&str, &str); 10] = [
+    ("model", "extended"),
+    ("delay", "off"),
+    ("pitch_radius_ft", "20"),
+    ("nb", "0.015"),
+    ("transformer_x_ft", "30"),
+    ("bogie_lb", "5765"),
+    ("bogie_radius_ft", "2.5"),
+    ("axle_spacing_ft", "8.4"),
+    ("fp", "6.2"),
+    ("np", "0.1"),
+];
+
+#[test]
+fn extended_keys_are_the_cores_and_default_to_the_paper_with_pitch_and_delay() {
+    // The link keys are the core's ExtParameter keys, in its order, after the paper's.
+    let ext: Vec<&str> = ExtParameter::ALL.iter().map(|p| p.key()).collect();
+    assert_eq!(LINK_KEYS[35..], ext[..]);
+    assert_eq!(LINK_KEYS[33..35], ["model", "delay"]);
+    assert_eq!(schema().extended_params, ext);
+    assert_eq!(
+        schema().presets,
+        ["paper", "paper_pitch_delay", "manchester1"]
+    );
+    assert_eq!(
+        schema().extended_figures,
+        railcar::figures::extended_figure_ids()
+    );
+    let d = PageState::default();
+    assert_eq!((d.model, d.delay), (ModelChoice::Paper, DelayChoice::On));
+    assert_eq!(
+        d.extended_car(),
+        ExtendedCar::paper_with_pitch_and_delay(d.speed)
+    );
+    // Off: the paper's model exactly.
+    let mut s = d.clone();
+    set(&mut s, "delay", "off");
+    assert_eq!(s.extended_car(), ExtendedCar::paper());
+    assert!(s.extended_car().is_paper_model());
+    // Each control's field is the core's serde name, its range the core's where it is fixed.
+    let car = serde_json::to_value(ExtendedCar::paper()).unwrap();
+    for p in EXT_PARAMS {
+        let k = schema()
+            .keys
+            .into_iter()
+            .find(|k| k.key == p.parameter.key())
+            .unwrap();
+        assert_eq!(
+            car[k.field.unwrap()].as_f64(),
+            Some(p.parameter.get(&ExtendedCar::paper()))
+        );
+        assert_eq!(k.quantity, Some(p.quantity));
+        if let Some(r) = k.range {
+            let (lo, inclusive, hi) = ExtendedCar::paper().range(p.parameter);
+            assert_eq!((r.min, r.min_inclusive, r.max), (lo, inclusive, hi));
+        }
+    }
+}
+
+#[test]
+fn every_extended_key_round_trips_and_old_links_read_as_before() {
+    let mut all = PageState::default();
+    for (key, raw) in EXTENDED_KEYS {
+        let mut s = PageState::default();
+        set(&mut s, key, raw);
+        assert_ne!(s, PageState::default(), "{key}");
+        let link = encode(&s);
+        assert_eq!(link, format!("{key}={raw}"), "{key}");
+        let d = decode(&link, None);
+        assert_eq!((&d.state, &d.problems), (&s, &vec![]), "{link}");
+        set(&mut all, key, raw);
+    }
+    let link = encode(&all);
+    assert!(
+        link.starts_with("model=extended&delay=off&pitch_radius_ft=20&"),
+        "{link}"
+    );
+    let d = decode(&format!("#{link}"), None);
+    assert_eq!((&d.state, d.problems), (&all, vec![]));
+    let e = all.extended_car();
+    assert_eq!(
+        (
+            e.pitch_radius_ft,
+            e.nb,
+            e.transformer_x_ft,
+            e.bogie_weight_lb
+        ),
+        (20.0, 0.015, 30.0, 5765.0)
+    );
+    assert_eq!(
+        (
+            e.bogie_radius_ft,
+            e.axle_spacing_ft,
+            e.fp_hz,
+            e.np,
+            e.speed_mph
+        ),
+        (2.5, 8.4, 6.2, 0.1, None)
+    );
+    e.validate().unwrap();
+    // With every paper key too, in any order: the extended keys need not come first.
+    let mut both = all.clone();
+    for (key, raw) in EVERY_KEY {
+        set(&mut both, key, raw);
+    }
+    let link = encode(&both);
+    let mut pairs: Vec<&str> = link.split('&').collect();
+    pairs.reverse();
+    let d = decode(&pairs.join("&"), Some(FIT));
+    assert_eq!((d.state, d.problems), (both, vec![]));
+    // An old link (no model key) reads as the paper's model with every extended key at its
+    // default, and writes the same link back.
+    for (key, raw) in EVERY_KEY {
+        let mut s = PageState::default();
+        set(&mut s, key, raw);
+        let link = encode(&s);
+        let d = decode(&link, None);
+        assert_eq!(d.state.model, ModelChoice::Paper);
+        for (k, _) in EXTENDED_KEYS {
+            assert_eq!(d.state.get(k), PageState::default().get(k), "{link}: {k}");
+        }
+        assert_eq!(encode(&d.state), link);
+    }
+}
+
+#[test]
+fn bad_extended_values_are_refused_naming_the_key_and_range() {
+    assert_eq!(
+        refused("model", "bogie"),
+        "model must be one of paper, extended"
+    );
+    assert_eq!(refused("delay", "yes"), "delay must be one of on, off");
+    for (key, raw, range) in [
+        ("nb", "-0.1", "0 ≤ value ≤ 10"),
+        ("np", "11", "0 ≤ value ≤ 10"),
+        ("fp", "0", "0 < value ≤ 1000"),
+        ("bogie_lb", "-5", "0 ≤ value ≤"),
+        ("pitch_radius_ft", "0", "0 < value ≤ 85"),
+        ("pitch_radius_ft", "86", "0 < value ≤ 85"),
+        ("transformer_x_ft", "90", "0 ≤ value ≤ 85"),
+        ("axle_spacing_ft", "26", "0 ≤ value ≤ 25"),
+        ("bogie_radius_ft", "-1", "0 ≤ value ≤"),
+    ] {
+        let m = refused(key, raw);
+        assert!(m.starts_with(&format!("{key}: ")), "{key}={raw}: {m}");
+        assert!(m.contains(range), "{key}={raw}: {m}");
+        assert!(
+            m.ends_with(&format!("got {}", js_number(raw))),
+            "{key}={raw}: {m}"
+        );
+    }
+    assert_eq!(refused("nb", "x"), "nb: not a number");
+    // The paper's model needs a transformer; the extended one allows none.
+    assert!(refused("tr_lb", "0").starts_with("tr_lb: "));
+    let mut s = PageState::default();
+    set(&mut s, "model", "extended");
+    set(&mut s, "tr_lb", "0");
+    let e = s
+        .check("model", &Value::Text("paper".into()), None)
+        .unwrap_err();
+    assert_eq!(e.key, "model");
+    assert!(e.message.starts_with("tr_lb: "), "{}", e.message);
+    // A shorter car in the extended model: x_g = 42.5 ft no longer fits.
+    let e = s
+        .check("length_ft", &Value::Number(60.0), None)
+        .unwrap_err();
+    assert!(e.message.starts_with("transformer_x_ft: "), "{}", e.message);
+    assert!(e.message.contains("0 ≤ value ≤ 60"), "{}", e.message);
+    // A link with both reads them in an order where each passes.
+    let d = decode(
+        "model=extended&tr_lb=0&transformer_x_ft=30&length_ft=60",
+        None,
+    );
+    assert_eq!(d.problems, Vec::<String>::new());
+    assert_eq!(
+        (d.state.tr_lb, d.state.length_ft, d.state.transformer_x_ft),
+        (0.0, 60.0, 30.0)
+    );
+    let d = decode("nb=7&model=car", None);
+    assert_eq!(d.problems.len(), 2, "{:?}", d.problems);
+    assert!(
+        d.problems[0].starts_with("model=car ignored: model must be one of"),
+        "{:?}",
+        d.problems
+    );
+    assert!(
+        d.problems[1].starts_with("nb=7 ignored: nb: "),
+        "{:?}",
+        d.problems
+    );
+}
+
+#[test]
+fn a_preset_or_vehicle_sets_the_state_of_its_car() {
+    for (name, car) in ExtendedCar::presets(125.0) {
+        let mut s = PageState::default();
+        s.apply_extended(&car);
+        assert_eq!(s.model, ModelChoice::Extended, "{name}");
+        let back = s.extended_car();
+        // The measured free-free bending frequency becomes the paper's f_B of that stiffness.
+        assert!(
+            (back.free_free_bending_hz() - car.free_free_bending_hz()).abs() < 1e-12,
+            "{name}"
+        );
+        assert_eq!(
+            back,
+            ExtendedCar {
+                car: CarParameters {
+                    fb_hz: back.car.fb_hz,
+                    ..car.car
+                },
+                fb_free_free_hz: None,
+                ..car
+            },
+            "{name}"
+        );
+        // Every value passes the page's own checks, and the link carries it.
+        for (key, value) in PageState::extended_patch(&car) {
+            s.check(key, &value, None)
+                .unwrap_or_else(|e| panic!("{name} {key}: {e}"));
+        }
+        // The link carries 10 significant digits: it reads back to the same link.
+        let d = decode(&encode(&s), None);
+        assert_eq!(d.problems, Vec::<String>::new(), "{name}");
+        assert_eq!(encode(&d.state), encode(&s), "{name}");
+    }
+}

@@ -15,11 +15,12 @@ pub use codec::{
     decode, encode, form_pairs, js_number, js_number_string, to_precision_10, Decoded,
 };
 pub use schema::{
-    schema, KeyKind, KeySchema, Param, Range, Schema, Slider, LINK_KEYS, PARAMS, SCHEMA_JSON,
-    SPEED_SLIDER_MPH, TEXT_KEYS,
+    schema, ExtParam, KeyKind, KeySchema, Param, Range, Schema, Slider, EXT_PARAMS, LINK_KEYS,
+    PARAMS, SCHEMA_JSON, SPEED_SLIDER_MPH, TEXT_KEYS,
 };
 pub use seats::{parse_seats, SeatPosition};
 
+use crate::car::extended::{ExtParameter, ExtendedCar};
 use crate::car::{CarParameters, Location, Parameter};
 use crate::design::{Bands, Bounds, Criterion, Objective, Seat};
 use crate::excitation::{Band, Input, PowerLawSpectrum, RandomInput};
@@ -79,6 +80,16 @@ choice!(
 choice!(
     /// Which design result a link re-opens: none, the joint optimum or the Pareto front.
     RunChoice { None = "", Joint = "joint", Front = "front" }
+);
+choice!(
+    /// The car model: the paper's 3-DOF car, or the extended car of issue 11 (pitch, the axles'
+    /// delay, bogies, bending damping, the transformer anywhere).
+    ModelChoice { Paper = "paper", Extended = "extended" }
+);
+choice!(
+    /// The extended car's axle delays at the train speed: on, or off (every axle in phase, the
+    /// paper's input).
+    DelayChoice { On = "on", Off = "off" }
 );
 
 impl TrackChoice {
@@ -199,14 +210,38 @@ pub struct PageState {
     pub run: RunChoice,
     /// f_g, n_g, n_s the open result started from, comma separated.
     pub run_from: String,
+    /// The car model (the keys below are the extended car's, unused by the paper's).
+    pub model: ModelChoice,
+    /// The axles' delays at [`speed`](Self::speed) (the extended car).
+    pub delay: DelayChoice,
+    /// Body pitch radius of gyration r, ft.
+    pub pitch_radius_ft: f64,
+    /// Body bending damping ratio n_B.
+    pub nb: f64,
+    /// Transformer position x_g from the front end, ft.
+    pub transformer_x_ft: f64,
+    /// One bogie's weight W_t, lb (0 = massless, rigid primary).
+    pub bogie_lb: f64,
+    /// Bogie pitch radius of gyration r_t, ft.
+    pub bogie_radius_ft: f64,
+    /// Axle spacing 2a, ft (0 = one input per truck).
+    pub axle_spacing_ft: f64,
+    /// Primary frequency f_p, Hz.
+    pub fp: f64,
+    /// Primary damping ratio n_p.
+    pub np: f64,
 }
 
 impl Default for PageState {
     /// The paper's car at its sine optimum, the paper's bands and slopes, the design search
-    /// over [`Bounds::PAPER`].
+    /// over [`Bounds::PAPER`]; the paper's model. The extended car's keys default to the preset
+    /// "the paper's car with pitch and delay" ([`ExtendedCar::paper_with_pitch_and_delay`]:
+    /// r = L/√12, n_B = 0, x_g = L/2, massless rigid bogies on one input per truck, the delay
+    /// on), so that choosing the extended model shows what pitch and the trucks' delay change.
     fn default() -> Self {
         let p = CarParameters::PAPER;
         let b = Bounds::PAPER;
+        let e = ExtendedCar::paper_with_pitch_and_delay(COMFORT_FALLBACK.speed_mph);
         PageState {
             car_lb: p.car_weight_lb,
             tr_lb: p.transformer_weight_lb,
@@ -244,6 +279,16 @@ impl Default for PageState {
             ns_hi: b.ns[1],
             run: RunChoice::None,
             run_from: String::new(),
+            model: ModelChoice::Paper,
+            delay: DelayChoice::On,
+            pitch_radius_ft: e.pitch_radius_ft,
+            nb: e.nb,
+            transformer_x_ft: e.transformer_x_ft,
+            bogie_lb: e.bogie_weight_lb,
+            bogie_radius_ft: e.bogie_radius_ft,
+            axle_spacing_ft: e.axle_spacing_ft,
+            fp: e.fp_hz,
+            np: e.np,
         }
     }
 }
@@ -339,6 +384,8 @@ impl PageState {
                 "vary" => &self.vary,
                 "run" => self.run.as_str(),
                 "run_from" => &self.run_from,
+                "model" => self.model.as_str(),
+                "delay" => self.delay.as_str(),
                 _ => return None,
             }
             .to_string(),
@@ -370,6 +417,14 @@ impl PageState {
             "ng_hi" => self.ng_hi,
             "ns_lo" => self.ns_lo,
             "ns_hi" => self.ns_hi,
+            "pitch_radius_ft" => self.pitch_radius_ft,
+            "nb" => self.nb,
+            "transformer_x_ft" => self.transformer_x_ft,
+            "bogie_lb" => self.bogie_lb,
+            "bogie_radius_ft" => self.bogie_radius_ft,
+            "axle_spacing_ft" => self.axle_spacing_ft,
+            "fp" => self.fp,
+            "np" => self.np,
             _ => return None,
         })
     }
@@ -398,6 +453,14 @@ impl PageState {
             "ng_hi" => &mut self.ng_hi,
             "ns_lo" => &mut self.ns_lo,
             "ns_hi" => &mut self.ns_hi,
+            "pitch_radius_ft" => &mut self.pitch_radius_ft,
+            "nb" => &mut self.nb,
+            "transformer_x_ft" => &mut self.transformer_x_ft,
+            "bogie_lb" => &mut self.bogie_lb,
+            "bogie_radius_ft" => &mut self.bogie_radius_ft,
+            "axle_spacing_ft" => &mut self.axle_spacing_ft,
+            "fp" => &mut self.fp,
+            "np" => &mut self.np,
             _ => return None,
         })
     }
@@ -418,6 +481,8 @@ impl PageState {
                 "crit" => self.crit = CritChoice::parse(&t).unwrap_or(self.crit),
                 "loc" => self.loc = LocChoice::parse(&t).unwrap_or(self.loc),
                 "run" => self.run = RunChoice::parse(&t).unwrap_or(self.run),
+                "model" => self.model = ModelChoice::parse(&t).unwrap_or(self.model),
+                "delay" => self.delay = DelayChoice::parse(&t).unwrap_or(self.delay),
                 "view" => self.view = t,
                 "seats" => self.seats = t,
                 "vary" => self.vary = t,
@@ -448,6 +513,8 @@ impl PageState {
                     "crit" => CritChoice::parse(t).is_some(),
                     "loc" => LocChoice::parse(t).is_some(),
                     "run" => RunChoice::parse(t).is_some(),
+                    "model" => ModelChoice::parse(t).is_some(),
+                    "delay" => DelayChoice::parse(t).is_some(),
                     _ => true,
                 }
             }
@@ -457,7 +524,9 @@ impl PageState {
                 _ if !text && self.number(key).is_none() => "a key of the link",
                 "points" => "a whole number of values per sweep",
                 _ if !text => "a number",
-                "input" | "track" | "units" | "crit" | "loc" | "run" => "one of its choices",
+                "input" | "track" | "units" | "crit" | "loc" | "run" | "model" | "delay" => {
+                    "one of its choices"
+                }
                 _ => "a text",
             };
             return Err(format!("{}: {what} expected", codec::js_slice(key, 40)));
@@ -573,6 +642,25 @@ impl PageState {
                     "run must be joint or front".into(),
                 )
             }
+            "delay" => {
+                return one_of(
+                    text.and_then(DelayChoice::parse).is_some(),
+                    format!("delay must be one of {}", list(DelayChoice::names())),
+                )
+            }
+            "model" => {
+                let Some(m) = text.and_then(ModelChoice::parse) else {
+                    return Err(format!(
+                        "model must be one of {}",
+                        list(ModelChoice::names())
+                    ));
+                };
+                let next = PageState {
+                    model: m,
+                    ..self.clone()
+                };
+                return next.check_car();
+            }
             "seats" | "vary" | "run_from" => {
                 let Some(t) = text else {
                     return Err(format!("{key}: not text"));
@@ -587,8 +675,11 @@ impl PageState {
             }
             _ => {}
         }
-        let numeric =
-            parameter(key).is_some() || BOUND_KEYS.contains(&key) || SETTINGS_KEYS.contains(&key);
+        let extended = ExtParameter::from_key(key);
+        let numeric = parameter(key).is_some()
+            || extended.is_some()
+            || BOUND_KEYS.contains(&key)
+            || SETTINGS_KEYS.contains(&key);
         if !numeric {
             return Err(format!("unknown key “{}”", codec::js_slice(key, 40)));
         }
@@ -597,8 +688,14 @@ impl PageState {
             _ => return Err(format!("{key}: not a number")),
         };
         let mut next = self.clone();
-        if let Some(p) = parameter(key) {
-            return p.with(&next.car(), v).validate().map_err(|e| e.to_string());
+        if extended.is_some() {
+            // Checked whatever the model (it applies once the model changes).
+            next.put(key, Value::Number(v));
+            return next.extended_car().validate().map_err(|e| e.to_string());
+        }
+        if parameter(key).is_some() {
+            next.put(key, Value::Number(v));
+            return next.check_car();
         }
         if BOUND_KEYS.contains(&key) {
             next.put(key, Value::Number(v));
@@ -651,7 +748,84 @@ impl PageState {
         car.validate().map_err(|e| format!("run_from: {e}"))
     }
 
+    /// The car of the chosen model checked: the paper's, or the extended one (which also
+    /// allows no transformer, W_g = 0).
+    fn check_car(&self) -> Result<(), String> {
+        match self.model {
+            ModelChoice::Paper => self.car().validate(),
+            ModelChoice::Extended => self.extended_car().validate(),
+        }
+        .map_err(|e| e.to_string())
+    }
+
     // --- conversions to the core's types -------------------------------------------------
+
+    /// The extended car: the paper's parameters, the extended ones, and the axles' delay at
+    /// the train speed when `delay` is on (not checked, as [`car`](Self::car)). The page has no
+    /// key of its own for a measured free-free bending frequency: a vehicle file's is read as
+    /// the paper's f_B of the same stiffness ([`ExtendedCar::paper_fb_hz`]).
+    pub fn extended_car(&self) -> ExtendedCar {
+        ExtendedCar {
+            car: self.car(),
+            pitch_radius_ft: self.pitch_radius_ft,
+            nb: self.nb,
+            transformer_x_ft: self.transformer_x_ft,
+            bogie_weight_lb: self.bogie_lb,
+            bogie_radius_ft: self.bogie_radius_ft,
+            axle_spacing_ft: self.axle_spacing_ft,
+            fp_hz: self.fp,
+            np: self.np,
+            speed_mph: match self.delay {
+                DelayChoice::On => Some(self.speed),
+                DelayChoice::Off => None,
+            },
+            fb_free_free_hz: None,
+        }
+    }
+
+    /// The state's keys of an extended car (`model` extended, every car key, `delay`, and the
+    /// speed when the car has one; a measured free-free bending frequency as the paper's f_B
+    /// of the same stiffness): what a preset or a vehicle file sets.
+    pub fn extended_patch(car: &ExtendedCar) -> Vec<(&'static str, Value)> {
+        let c = &car.car;
+        let n = Value::Number;
+        let mut out = vec![
+            ("model", Value::Text(ModelChoice::Extended.as_str().into())),
+            (
+                "delay",
+                Value::Text(
+                    match car.speed_mph {
+                        Some(_) => DelayChoice::On,
+                        None => DelayChoice::Off,
+                    }
+                    .as_str()
+                    .into(),
+                ),
+            ),
+        ];
+        for p in Parameter::ALL {
+            let v = if p == Parameter::Fb {
+                car.paper_fb_hz()
+            } else {
+                p.get(c)
+            };
+            out.push((p.key(), n(v)));
+        }
+        for p in ExtParameter::ALL {
+            out.push((p.key(), n(p.get(car))));
+        }
+        if let Some(v) = car.speed_mph {
+            out.push(("speed", n(v)));
+        }
+        out
+    }
+
+    /// Sets every key of [`extended_patch`](Self::extended_patch) of `car` (a checked car).
+    pub fn apply_extended(&mut self, car: &ExtendedCar) {
+        for (key, value) in Self::extended_patch(car) {
+            self.put(key, value);
+        }
+    }
 
     /// The car (not checked: a state built by [`set`](Self::set) and [`decode`] holds a valid
     /// one).

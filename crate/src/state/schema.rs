@@ -3,9 +3,10 @@
 //! criteria, …), each taken from the core where the core has it.
 
 use super::{
-    CritChoice, InputChoice, LocChoice, PageState, RunChoice, TrackChoice, UnitsChoice, Value,
-    DEFAULT_K, DRAFT_POINTS, FRONT, FRONT_POINTS, REPRODUCE,
+    CritChoice, DelayChoice, InputChoice, LocChoice, ModelChoice, PageState, RunChoice,
+    TrackChoice, UnitsChoice, Value, DEFAULT_K, DRAFT_POINTS, FRONT, FRONT_POINTS, REPRODUCE,
 };
+use crate::car::extended::{ExtParameter, ExtendedCar};
 use crate::car::{CarParameters, Parameter};
 use crate::design::MAX_SEATS;
 use crate::excitation::{PowerLawSpectrum, MAX_BAND_HZ, MAX_RANDOM_SLOPE};
@@ -17,7 +18,7 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 
 /// Every share-link key, in the link's order.
-pub const LINK_KEYS: [&str; 33] = [
+pub const LINK_KEYS: [&str; 43] = [
     "car_lb",
     "tr_lb",
     "length_ft",
@@ -51,11 +52,23 @@ pub const LINK_KEYS: [&str; 33] = [
     "ns_hi",
     "run",
     "run_from",
+    // The extended car (issue 11): after the paper's keys, so that old links read as before.
+    "model",
+    "delay",
+    "pitch_radius_ft",
+    "nb",
+    "transformer_x_ft",
+    "bogie_lb",
+    "bogie_radius_ft",
+    "axle_spacing_ft",
+    "fp",
+    "np",
 ];
 
 /// The keys whose values are texts (the rest are numbers).
-pub const TEXT_KEYS: [&str; 10] = [
-    "input", "track", "units", "view", "crit", "loc", "seats", "vary", "run", "run_from",
+pub const TEXT_KEYS: [&str; 12] = [
+    "input", "track", "units", "view", "crit", "loc", "seats", "vary", "run", "run_from", "model",
+    "delay",
 ];
 
 pub fn is_text_key(key: &str) -> bool {
@@ -165,6 +178,114 @@ pub const PARAMS: [Param; 9] = [
     param(Parameter::Ns, "Car damping n_s", "ratio", 0.0, 1.0, 0.005),
 ];
 
+/// One extended-car parameter's control (its own group on the page): the core's
+/// [`ExtParameter`] (whose key is the link's), the label shown, its quantity and the slider's
+/// range in the paper's units.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ExtParam {
+    pub parameter: ExtParameter,
+    pub label: &'static str,
+    pub quantity: &'static str,
+    pub slider: Slider,
+    /// The field of the core's ExtendedCar it is.
+    pub field: &'static str,
+}
+
+const fn ext(
+    parameter: ExtParameter,
+    label: &'static str,
+    quantity: &'static str,
+    field: &'static str,
+    min: f64,
+    max: f64,
+    step: f64,
+) -> ExtParam {
+    ExtParam {
+        parameter,
+        label,
+        quantity,
+        slider: Slider { min, max, step },
+        field,
+    }
+}
+
+/// The extended car's parameter controls, in [`ExtParameter::ALL`]'s order (the sliders' ranges
+/// are the page's choice; the allowed ranges are the core's, [`ExtendedCar::range`]).
+pub const EXT_PARAMS: [ExtParam; 8] = [
+    ext(
+        ExtParameter::PitchRadius,
+        "Body pitch radius of gyration r",
+        "length",
+        "pitch_radius_ft",
+        5.0,
+        60.0,
+        0.1,
+    ),
+    ext(
+        ExtParameter::Nb,
+        "Body bending damping n_B",
+        "ratio",
+        "nb",
+        0.0,
+        0.1,
+        0.001,
+    ),
+    ext(
+        ExtParameter::TransformerX,
+        "Transformer position x_g (from the front end)",
+        "length",
+        "transformer_x_ft",
+        0.0,
+        120.0,
+        0.5,
+    ),
+    ext(
+        ExtParameter::BogieWeight,
+        "Bogie weight W_t (0: massless, rigid primary)",
+        "weight",
+        "bogie_weight_lb",
+        0.0,
+        20000.0,
+        50.0,
+    ),
+    ext(
+        ExtParameter::BogieRadius,
+        "Bogie pitch radius of gyration r_t",
+        "length",
+        "bogie_radius_ft",
+        0.5,
+        5.0,
+        0.01,
+    ),
+    ext(
+        ExtParameter::AxleSpacing,
+        "Axle spacing 2a (0: one input per truck)",
+        "length",
+        "axle_spacing_ft",
+        0.0,
+        15.0,
+        0.05,
+    ),
+    ext(
+        ExtParameter::Fp,
+        "Primary frequency f_p",
+        "frequency",
+        "fp_hz",
+        2.0,
+        20.0,
+        0.05,
+    ),
+    ext(
+        ExtParameter::Np,
+        "Primary damping n_p",
+        "ratio",
+        "np",
+        0.0,
+        1.0,
+        0.005,
+    ),
+];
+
 /// The speed slider, mph (the field takes up to [`MAX_SPEED_MPH`]).
 pub const SPEED_SLIDER_MPH: Slider = Slider {
     min: 10.0,
@@ -226,6 +347,13 @@ pub struct Schema {
     pub text_keys: Vec<&'static str>,
     /// The paper's figures, by id, in the page's order.
     pub figures: Vec<&'static str>,
+    /// The extended car's figures, by id, in the page's order (the core's
+    /// [`crate::figures::FigureId::EXTENDED`]).
+    pub extended_figures: Vec<&'static str>,
+    /// The extended car's parameter keys, in the order of their group on the page.
+    pub extended_params: Vec<&'static str>,
+    /// The extended car's presets (the core's [`ExtendedCar::presets`]), by name.
+    pub presets: Vec<&'static str>,
     pub front: &'static str,
     pub reproduce: &'static str,
     pub tracks: Vec<&'static str>,
@@ -293,6 +421,18 @@ fn range(key: &str) -> Option<Range> {
         let (lo, inclusive, hi) = CarParameters::PAPER.range(p);
         return r(lo, inclusive, hi, true);
     }
+    if let Some(p) = ExtParameter::from_key(key) {
+        return match p {
+            // They depend on L and x_t.
+            ExtParameter::PitchRadius | ExtParameter::TransformerX | ExtParameter::AxleSpacing => {
+                None
+            }
+            _ => {
+                let (lo, inclusive, hi) = ExtendedCar::paper().range(p);
+                r(lo, inclusive, hi, true)
+            }
+        };
+    }
     match key {
         "n" => r(0.0, true, MAX_RANDOM_SLOPE, false),
         "speed" => r(0.0, false, MAX_SPEED_MPH, true),
@@ -312,7 +452,9 @@ pub const SCHEMA_JSON: &str = include_str!("schema.json");
 pub fn schema() -> Schema {
     let d = PageState::default();
     let figures: Vec<&'static str> = crate::figures::figure_ids();
+    let extended_figures = crate::figures::extended_figure_ids();
     let mut views = figures.clone();
+    views.extend(extended_figures.iter().filter(|id| !figures.contains(id)));
     views.extend([FRONT, REPRODUCE]);
     let keys = LINK_KEYS
         .iter()
@@ -325,6 +467,8 @@ pub fn schema() -> Schema {
                 "crit" => CritChoice::names(),
                 "loc" => LocChoice::names(),
                 "run" => RunChoice::names(),
+                "model" => ModelChoice::names(),
+                "delay" => DelayChoice::names(),
                 _ => Vec::new(),
             };
             let kind = if !choices.is_empty() {
@@ -335,25 +479,28 @@ pub fn schema() -> Schema {
                 KeyKind::Number
             };
             let p = PARAMS.iter().position(|p| p.parameter.key() == key);
+            let e = EXT_PARAMS.iter().find(|p| p.parameter.key() == key);
             KeySchema {
                 key,
                 kind,
                 default: d.get(key).unwrap_or(Value::Number(f64::NAN)),
                 choices,
                 range: range(key),
-                slider: match p {
-                    Some(i) => Some(PARAMS[i].slider),
-                    None if key == "speed" => Some(SPEED_SLIDER_MPH),
-                    None => None,
-                },
-                label: p.map(|i| PARAMS[i].label),
-                quantity: match (p, key) {
-                    (Some(i), _) => Some(PARAMS[i].quantity),
-                    (None, "speed") => Some("speed"),
-                    (None, "k") => Some("k"),
+                slider: match (p, e) {
+                    (Some(i), _) => Some(PARAMS[i].slider),
+                    (None, Some(e)) => Some(e.slider),
+                    _ if key == "speed" => Some(SPEED_SLIDER_MPH),
                     _ => None,
                 },
-                field: p.map(|i| CAR_FIELDS[i]),
+                label: p.map(|i| PARAMS[i].label).or(e.map(|e| e.label)),
+                quantity: match (p, e, key) {
+                    (Some(i), _, _) => Some(PARAMS[i].quantity),
+                    (None, Some(e), _) => Some(e.quantity),
+                    (None, None, "speed") => Some("speed"),
+                    (None, None, "k") => Some("k"),
+                    _ => None,
+                },
+                field: p.map(|i| CAR_FIELDS[i]).or(e.map(|e| e.field)),
             }
         })
         .collect();
@@ -362,6 +509,9 @@ pub fn schema() -> Schema {
         link_keys: LINK_KEYS.to_vec(),
         text_keys: TEXT_KEYS.to_vec(),
         figures,
+        extended_figures,
+        extended_params: EXT_PARAMS.iter().map(|p| p.parameter.key()).collect(),
+        presets: ExtendedCar::presets(d.speed).iter().map(|p| p.0).collect(),
         front: FRONT,
         reproduce: REPRODUCE,
         tracks: TrackChoice::names(),
@@ -399,6 +549,9 @@ pub fn schema() -> Schema {
             ("ng_hi", "ng_lo"),
             ("ns_lo", "ns_hi"),
             ("ns_hi", "ns_lo"),
+            ("transformer_x_ft", "length_ft"),
+            ("pitch_radius_ft", "length_ft"),
+            ("axle_spacing_ft", "truck_ft"),
         ]),
     }
 }
