@@ -1029,23 +1029,23 @@ fn bad_extended_values_are_refused_naming_the_key_and_range() {
         .unwrap_err();
     assert_eq!(e.key, "model");
     assert!(e.message.starts_with("tr_lb: "), "{}", e.message);
-    // A shorter car in the extended model: x_g = 42.5 ft no longer fits.
+    // A shorter car in the extended model: x_g = 42.5 ft no longer fits (the paper model ignores it).
     let e = s
-        .check("length_ft", &Value::Number(60.0), None)
+        .check("length_ft", &Value::Number(40.0), None)
         .unwrap_err();
     assert!(e.message.starts_with("transformer_x_ft: "), "{}", e.message);
-    assert!(e.message.contains("0 ≤ value ≤ 60"), "{}", e.message);
+    assert!(e.message.contains("0 ≤ value ≤ 40"), "{}", e.message);
     // A link with both reads them in an order where each passes.
     let d = decode(
-        "model=extended&tr_lb=0&transformer_x_ft=30&length_ft=60",
+        "model=extended&tr_lb=0&transformer_x_ft=30&length_ft=40",
         None,
     );
     assert_eq!(d.problems, Vec::<String>::new());
     assert_eq!(
         (d.state.tr_lb, d.state.length_ft, d.state.transformer_x_ft),
-        (0.0, 60.0, 30.0)
+        (0.0, 40.0, 30.0)
     );
-    let d = decode("nb=7&model=car", None);
+    let d = decode("nb=11&model=car", None);
     assert_eq!(d.problems.len(), 2, "{:?}", d.problems);
     assert!(
         d.problems[0].starts_with("model=car ignored: model must be one of"),
@@ -1053,7 +1053,7 @@ fn bad_extended_values_are_refused_naming_the_key_and_range() {
         d.problems
     );
     assert!(
-        d.problems[1].starts_with("nb=7 ignored: nb: "),
+        d.problems[1].starts_with("nb=11 ignored: nb: "),
         "{:?}",
         d.problems
     );
