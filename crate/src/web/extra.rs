@@ -4,6 +4,8 @@
 //! a figure (a second drawing backend). Keeping them out of railcar.wasm keeps the page's first
 //! load small.
 
+use crate::car::extended::ExtendedCar;
+use crate::car::vehicle::{write_vehicle_json, VehicleFile, VehicleUnits, FILE_KEY};
 use crate::car::Parameter;
 use crate::car::{den_hartog, TunedAbsorber};
 use crate::design::{cyclic_optimise, validate_request, Bands, Bounds, Objective};
@@ -14,9 +16,11 @@ use crate::design::{
 use crate::excitation::{MeasuredSpectrum, TrackSpectrum};
 use crate::figures::{self, Plot};
 use crate::profile::{analyse_profile, ProfileAnalysis, ProfileOptions};
+use crate::state::PageState;
 use crate::study;
 use crate::units::Units;
-use crate::web::js::{car, draw_on_canvas, from_js, js_error, message_error, plot, to_js};
+use crate::web::js::{car, draw_on_canvas, figure_settings, from_js, js_error, message_error};
+use crate::web::js::{plot, state, state_object, to_js};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -259,4 +263,121 @@ pub fn validate_design(
 #[wasm_bindgen]
 pub fn figure_csv(id: &str, params: JsValue, settings: JsValue) -> Result<String, JsValue> {
     Ok(figures::plot_csv(&plot(id, params, settings)?))
+}
+
+// --- the extended car (issue 11), drawn when the page's model is "extended" --------------------
+
+/// The checked extended car of a page state (`{car_lb, …, model, delay, pitch_radius_ft, …}`).
+fn extended_car(state_: JsValue) -> Result<(PageState, ExtendedCar), JsValue> {
+    let s = state(state_)?;
+    let car = s.extended_car();
+    car.validate().map_err(js_error)?;
+    Ok((s, car))
+}
+
+fn extended_plot(id: &str, state_: JsValue, settings: JsValue) -> Result<Plot, JsValue> {
+    let (_, car) = extended_car(state_)?;
+    let (s, units) = figure_settings(settings)?;
+    figures::extended_figure_plot(id, &car, &s, units).map_err(js_error)
+}
+
+/// Draws the extended car's figure `id` (one of the schema's `extended_figures`) of the page
+/// state `state` with `settings` (what `state_settings` gives) on `canvas`: `{plot, frame}`.
+/// Throws naming the field (or the figure, e.g. the filters with the delay off).
+#[wasm_bindgen]
+pub fn extended_draw_figure(
+    canvas: web_sys::HtmlCanvasElement,
+    id: &str,
+    state_: JsValue,
+    settings: JsValue,
+) -> Result<JsValue, JsValue> {
+    console_error_panic_hook::set_once();
+    let plot = extended_plot(id, state_, settings)?;
+    let frame = draw_on_canvas(canvas, &plot)?;
+    #[derive(Serialize)]
+    struct Drawn {
+        plot: Plot,
+        frame: crate::figures::Frame,
+    }
+    to_js(&Drawn { plot, frame })
+}
+
+/// The extended car's figure `id` as an SVG document.
+#[wasm_bindgen]
+pub fn extended_figure_svg(
+    id: &str,
+    state_: JsValue,
+    settings: JsValue,
+    width: u32,
+    height: u32,
+) -> Result<String, JsValue> {
+    svg_of(&extended_plot(id, state_, settings)?, width, height)
+}
+
+/// The extended car's figure `id`'s series as CSV.
+#[wasm_bindgen]
+pub fn extended_figure_csv(
+    id: &str,
+    state_: JsValue,
+    settings: JsValue,
+) -> Result<String, JsValue> {
+    Ok(figures::plot_csv(&extended_plot(id, state_, settings)?))
+}
+
+/// The page state with the preset `name` (one of the schema's `presets`, the core's
+/// [`ExtendedCar::presets`] at the state's speed) applied: the model extended, every car key.
+#[wasm_bindgen]
+pub fn extended_preset(name: &str, state_: JsValue) -> Result<JsValue, JsValue> {
+    let mut s = state(state_)?;
+    let presets = ExtendedCar::presets(s.speed);
+    let Some((_, car)) = presets.iter().find(|(n, _)| *n == name) else {
+        let names: Vec<&str> = presets.iter().map(|p| p.0).collect();
+        return Err(message_error(&format!(
+            "preset must be one of {}",
+            names.join(", ")
+        )));
+    };
+    s.apply_extended(car);
+    Ok(state_object(&s))
+}
+
+/// The vehicle file (JSON text, the CLI's `--vehicle` format) of the page state's extended car
+/// in `units` ("us" or "si"), named `name` (may be empty).
+#[wasm_bindgen]
+pub fn vehicle_export(state_: JsValue, units: &str, name: &str) -> Result<String, JsValue> {
+    let (_, car) = extended_car(state_)?;
+    let units = match units {
+        "us" => VehicleUnits::Us,
+        "si" => VehicleUnits::Si,
+        _ => return Err(message_error("units must be us or si")),
+    };
+    Ok(write_vehicle_json(
+        &car,
+        units,
+        (!name.is_empty()).then_some(name),
+    ))
+}
+
+/// Reads a vehicle file (the parsed JSON object of the CLI's `--vehicle` format) into the page
+/// state `state`: `{state, name, units}`, the model extended and every car key the file's (its
+/// speed, if it gives one, the train speed; its measured free-free bending frequency as the
+/// paper's f_B of the same stiffness). Throws `key: message` (with the range, in the file's
+/// units) for the first bad key.
+#[wasm_bindgen]
+pub fn vehicle_import(file: JsValue, state_: JsValue) -> Result<JsValue, JsValue> {
+    console_error_panic_hook::set_once();
+    let mut s = state(state_)?;
+    let file: VehicleFile = serde_wasm_bindgen::from_value(file)
+        .map_err(|e| message_error(&format!("{FILE_KEY}: {e}")))?;
+    let (units, name, car) = file.read().map_err(js_error)?;
+    s.apply_extended(&car);
+    let o = js_sys::Object::new();
+    let _ = js_sys::Reflect::set(&o, &"state".into(), &state_object(&s));
+    let _ = js_sys::Reflect::set(
+        &o,
+        &"name".into(),
+        &name.map_or(JsValue::NULL, |n| JsValue::from_str(&n)),
+    );
+    let _ = js_sys::Reflect::set(&o, &"units".into(), &JsValue::from_str(units.key()));
+    Ok(o.into())
 }

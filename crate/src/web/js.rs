@@ -4,8 +4,10 @@
 use crate::car::CarParameters;
 use crate::excitation::{Band, RandomInput};
 use crate::figures::{self, Frame, Plot};
+use crate::state::{PageState, Value, LINK_KEYS, TEXT_KEYS};
 use crate::study::FigureSettings;
 use crate::units::Units;
+use js_sys::{Object, Reflect};
 use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
 use serde::de::DeserializeOwned;
@@ -108,4 +110,60 @@ pub fn draw_on_canvas(canvas: HtmlCanvasElement, plot: &Plot) -> Result<Frame, J
     let backend = CanvasBackend::with_canvas_object(canvas)
         .ok_or_else(|| message_error("canvas: no 2D context"))?;
     figures::draw_plot(&backend.into_drawing_area(), plot).map_err(|e| message_error(&e))
+}
+
+// --- the page's state object (both modules read it) --------------------------------------
+
+/// `what: message`, as an exception.
+#[inline(never)]
+pub fn refused(what: &str, message: &str) -> JsValue {
+    message_error(&format!("{what}: {message}"))
+}
+
+/// `object[key]` (undefined when absent; a getter that throws, or a non-object, throws).
+pub fn field(object: &JsValue, key: &str) -> Result<JsValue, JsValue> {
+    Reflect::get(object, &JsValue::from_str(key))
+}
+
+/// A state object: every link key, no other, each a number or a text as its kind is.
+pub fn state(v: JsValue) -> Result<PageState, JsValue> {
+    let error = |m: &str| refused("state", m);
+    if !v.is_object() {
+        return Err(error("an object of the link's keys expected"));
+    }
+    for key in Object::keys(v.unchecked_ref::<Object>()).iter() {
+        let name = key.as_string().unwrap_or_default();
+        if !LINK_KEYS.contains(&name.as_str()) {
+            return Err(error(&format!("unknown field `{name}`")));
+        }
+    }
+    let mut s = PageState::default();
+    for key in LINK_KEYS {
+        let x = field(&v, key)?;
+        let value = match (x.as_f64(), x.as_string()) {
+            (Some(n), _) => Value::Number(n),
+            (None, Some(t)) => Value::Text(t),
+            _ if x.is_undefined() => return Err(error(&format!("missing field `{key}`"))),
+            // Neither: the other kind, which `assign` refuses with the message of this key's.
+            _ if TEXT_KEYS.contains(&key) => Value::Number(f64::NAN),
+            _ => Value::Text(String::new()),
+        };
+        s.assign(key, value).map_err(|m| error(&m))?;
+    }
+    Ok(s)
+}
+
+/// The state as the page holds it: `{car_lb, …, run_from}`.
+pub fn state_object(s: &PageState) -> JsValue {
+    let o = Object::new();
+    for key in LINK_KEYS {
+        let v = match s.get(key) {
+            Some(Value::Number(x)) => JsValue::from_f64(x),
+            Some(Value::Text(t)) => JsValue::from_str(&t),
+            None => continue,
+        };
+        // Setting a data property on a fresh plain object cannot fail.
+        let _ = Reflect::set(&o, &JsValue::from_str(key), &v);
+    }
+    o.into()
 }

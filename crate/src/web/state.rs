@@ -12,70 +12,15 @@
 //! the fit and the profile are read key by key with `Reflect` (the state written back the same
 //! way) rather than through serde's derived code for 33 fields.
 
-use super::js::{js_error, message_error, to_js};
+use super::js::{field, js_error, refused, state, state_object, to_js};
 use crate::car::CarParameters;
 use crate::design::validate_request;
 use crate::excitation::TrackSpectrum;
-use crate::state::{decode, encode, PageState, ProfileFit, ProfileSpectra, Value, LINK_KEYS};
-use crate::state::{SCHEMA_JSON, TEXT_KEYS};
+use crate::state::{decode, encode, PageState, ProfileFit, ProfileSpectra, Value, SCHEMA_JSON};
 use js_sys::{Array, Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
-
-/// `what: message`, as an exception.
-#[inline(never)]
-fn refused(what: &str, message: &str) -> JsValue {
-    message_error(&format!("{what}: {message}"))
-}
-
-/// `object[key]` (undefined when absent; a getter that throws, or a non-object, throws).
-fn field(object: &JsValue, key: &str) -> Result<JsValue, JsValue> {
-    Reflect::get(object, &JsValue::from_str(key))
-}
-
-/// A state object: every link key, no other, each a number or a text as its kind is.
-fn state(v: JsValue) -> Result<PageState, JsValue> {
-    let error = |m: &str| refused("state", m);
-    if !v.is_object() {
-        return Err(error("an object of the link's keys expected"));
-    }
-    for key in Object::keys(v.unchecked_ref::<Object>()).iter() {
-        let name = key.as_string().unwrap_or_default();
-        if !LINK_KEYS.contains(&name.as_str()) {
-            return Err(error(&format!("unknown field `{name}`")));
-        }
-    }
-    let mut s = PageState::default();
-    for key in LINK_KEYS {
-        let x = field(&v, key)?;
-        let value = match (x.as_f64(), x.as_string()) {
-            (Some(n), _) => Value::Number(n),
-            (None, Some(t)) => Value::Text(t),
-            _ if x.is_undefined() => return Err(error(&format!("missing field `{key}`"))),
-            // Neither: the other kind, which `assign` refuses with the message of this key's.
-            _ if TEXT_KEYS.contains(&key) => Value::Number(f64::NAN),
-            _ => Value::Text(String::new()),
-        };
-        s.assign(key, value).map_err(|m| error(&m))?;
-    }
-    Ok(s)
-}
-
-/// The state as the page holds it: `{car_lb, …, run_from}`.
-fn state_object(s: &PageState) -> JsValue {
-    let o = Object::new();
-    for key in LINK_KEYS {
-        let v = match s.get(key) {
-            Some(Value::Number(x)) => JsValue::from_f64(x),
-            Some(Value::Text(t)) => JsValue::from_str(&t),
-            None => continue,
-        };
-        // Setting a data property on a fresh plain object cannot fail.
-        let _ = Reflect::set(&o, &JsValue::from_str(key), &v);
-    }
-    o.into()
-}
 
 fn absent(v: &JsValue) -> bool {
     v.is_null() || v.is_undefined()
