@@ -11,7 +11,8 @@ import { getDefaults, getState, initState, onStateChange, replaceState, schema, 
 import { errorText, session } from './session.js';
 import { dom, lookupDom } from './dom.js';
 import { buildParameterFields, renderControls, wireControls } from './controls.js';
-import { buildFigures, drawFigure, figureElement, onScreen } from './figures.js';
+import { buildFigures, drawFigure, figureElement, figureIds, onScreen } from './figures.js';
+import { wireExtended } from './extended.js';
 import { dropResult, reopenRun, wireDesign } from './design.js';
 import { renderProfile, showProfileOptions, wireProfile } from './profile-panel.js';
 import { wireReproduce } from './reproduce.js';
@@ -61,6 +62,7 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
     buildParameterFields();
     buildFigures();
     wireControls();
+    wireExtended();
     wireDesign();
     wireReproduce();
     session.importer = new ProfileImporter(makeWorker, workerWasm?.() ?? null);
@@ -81,7 +83,7 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
     // scroll into view: the page is ready (every figure drawn) sooner.
     const target = viewTarget();
     if (getState().view !== getDefaults().view) target?.scrollIntoView();
-    for (const id of schema().figures) drawFigure(id, !onScreen(id));
+    for (const id of figureIds()) if (id !== schema().front) drawFigure(id, !onScreen(id));
     renderSummary();
     if (getState().view !== getDefaults().view) target?.scrollIntoView(); // again, now that the text above is laid out
     performance.mark('railcar:ready');

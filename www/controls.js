@@ -3,7 +3,7 @@
 // the bands, the units; their rendering from the state and their events, each a setState().
 
 import { dom, el, fieldError, fieldInput } from './dom.js';
-import { check, getDefaults, getState, isMeasured, params, quantityOf, schema, setState } from './state.js';
+import { allParams, check, extParams, getDefaults, getState, isExtended, isMeasured, params, quantityOf, schema, setState } from './state.js';
 import { session, shown, unitOf, unshown } from './session.js';
 import { fmtNum, parseNumber } from './units.js';
 import { changed, update } from './update.js';
@@ -17,18 +17,8 @@ const paramInputs = new Map();
 let unitSpans = [];
 
 export function buildParameterFields() {
-  const box = dom.parameterFields;
-  for (const p of params()) {
-    const f = el('div', { class: 'field', 'data-key': p.key });
-    const label = el('label', { for: `field-${p.key}` });
-    label.append(document.createTextNode(p.label + ' '), el('span', { class: 'unit', 'data-q': p.quantity }));
-    const slider = el('input', { type: 'range', 'data-key': p.key, 'aria-label': `${p.label} slider` });
-    const number = el('input', { type: 'number', id: `field-${p.key}`, name: p.key, inputmode: 'decimal' });
-    const reset = el('button', { type: 'button', class: 'reset', 'data-key': p.key, title: `paper value of ${p.label}`, 'aria-label': `reset ${p.label} to the paper value` }, 'paper');
-    f.append(label, slider, number, reset, el('span', { class: 'field-error', role: 'alert' }));
-    box.append(f);
-    paramInputs.set(p.key, { slider, number });
-  }
+  buildFields(dom.parameterFields, params(), 'paper');
+  buildFields(dom.extended.fields, extParams(), 'default');
   unitSpans = /** @type {HTMLElement[]} */ ([...document.querySelectorAll('.unit')]);
   // The paper's slopes (Fig. 8), high then middle, as the core has them.
   const { high, middle } = schema().slopes;
@@ -38,6 +28,24 @@ export function buildParameterFields() {
     b.dataset.slope = String(n);
     b.textContent = `${name} ${n}`;
   });
+}
+
+/**
+ * One slider, number field and reset button per parameter.
+ * @param {HTMLElement} box @param {import('./state.js').Param[]} list @param {string} resetText
+ */
+function buildFields(box, list, resetText) {
+  for (const p of list) {
+    const f = el('div', { class: 'field', 'data-key': p.key });
+    const label = el('label', { for: `field-${p.key}` });
+    label.append(document.createTextNode(p.label + ' '), el('span', { class: 'unit', 'data-q': p.quantity }));
+    const slider = el('input', { type: 'range', 'data-key': p.key, 'aria-label': `${p.label} slider` });
+    const number = el('input', { type: 'number', id: `field-${p.key}`, name: p.key, inputmode: 'decimal' });
+    const reset = el('button', { type: 'button', class: 'reset', 'data-key': p.key, title: `${resetText} value of ${p.label}`, 'aria-label': `reset ${p.label} to the ${resetText} value` }, resetText);
+    f.append(label, slider, number, reset, el('span', { class: 'field-error', role: 'alert' }));
+    box.append(f);
+    paramInputs.set(p.key, { slider, number });
+  }
 }
 
 /** @param {import('./state.js').Param} p */
@@ -60,7 +68,7 @@ export function renderControls() {
     const s = unitOf(span.dataset.q ?? '');
     span.textContent = s ? `(${s})` : '';
   }
-  for (const p of params()) {
+  for (const p of allParams()) {
     const { slider, number } = /** @type {{ slider: HTMLInputElement, number: HTMLInputElement }} */ (paramInputs.get(p.key));
     const r = sliderRange(p);
     Object.assign(slider, { min: r.min, max: r.max, step: r.step });
@@ -83,7 +91,22 @@ export function renderControls() {
   for (const k of ['n', 'k', 'speed', ...Object.keys(dom.bands)]) fieldError(k, '');
   renderTrack();
   dom.units.value = state.units;
+  renderModel();
   renderDesignControls();
+}
+
+/** The model choice and the extended car's group (shown for the extended model). */
+export function renderModel() {
+  const state = getState();
+  const x = dom.extended;
+  x.model.value = state.model;
+  x.delay.value = state.delay;
+  x.group.hidden = !isExtended(state);
+  x.modelError.textContent = '';
+  fieldError('delay', '');
+  // The paper's f_B is not the free-free bending frequency (issue 11): show both.
+  const ratio = schema().free_free_bending_ratio;
+  x.bendingNote.textContent = `The paper’s f_B = ${fmtNum(state.fb, 4)} Hz is a parameter: with its stiffness M ω_B²/4 and modal mass (π²/8 − 1) M the body’s free-free bending frequency is ${fmtNum(ratio, 4)} f_B = ${fmtNum(ratio * state.fb, 4)} Hz. The modes figure shows every mode’s frequency and damping.`;
 }
 
 function renderDesignControls() {
@@ -127,7 +150,7 @@ export function renderTrack() {
  * @returns {boolean} whether it was taken
  */
 function setValue(key, displayValue, event) {
-  const p = params().find((x) => x.key === key);
+  const p = allParams().find((x) => x.key === key);
   const q = quantityOf(key);
   const value = q ? unshown(q, displayValue) : displayValue;
   let problem = check(key, value, getState(), session.profile);
@@ -157,6 +180,7 @@ function setValue(key, displayValue, event) {
     if (target !== dom.speedSlider) dom.speedSlider.value = displayValue;
     if (target !== dom.fieldSpeed) dom.fieldSpeed.value = shownText(displayValue);
   }
+  if (key === 'model' || key === 'delay' || key === 'fb') renderModel();
   if (key === 'track') {
     if (isMeasured(value)) {
       dom.fieldN.value = getState().n;
@@ -194,6 +218,11 @@ export function wireControls() {
   form.addEventListener('change', (e) => {
     const t = /** @type {HTMLSelectElement} */ (e.target);
     if (t.id === 'input') setValue('input', t.value, e);
+    if (t.id === 'model' && !setValue('model', t.value, e)) {
+      dom.extended.modelError.textContent = /** @type {string} */ (check('model', t.value, getState(), session.profile));
+      t.value = getState().model;
+    }
+    if (t.id === 'delay' && !setValue('delay', t.value, e)) t.value = getState().delay;
     if (t.id === 'track') {
       if (!setValue('track', t.value, e)) t.value = getState().track;
       else toRandom(e);
@@ -203,7 +232,7 @@ export function wireControls() {
     const t = /** @type {HTMLElement} */ (e.target).closest('button');
     if (!t) return;
     if (t.classList.contains('reset')) {
-      const p = /** @type {import('./state.js').Param} */ (params().find((x) => x.key === t.dataset.key));
+      const p = /** @type {import('./state.js').Param} */ (allParams().find((x) => x.key === t.dataset.key));
       setValue(p.key, shown(p.quantity, getDefaults()[p.key]), e);
     } else if (t.dataset.slope) {
       dom.fieldN.value = t.dataset.slope;

@@ -3,7 +3,7 @@
 // while a control moves, the hover and keyboard readout, and the SVG / PNG / CSV exports.
 
 import { dom, el } from './dom.js';
-import { carParameters, getState, schema, setState, settings } from './state.js';
+import { carParameters, getState, isExtended, schema, setState, settings } from './state.js';
 import { errorText, extraModule, session } from './session.js';
 import { fmtNum } from './units.js';
 import { pickOnFront } from './design.js';
@@ -34,15 +34,40 @@ export const metricsLog = [];
 /** @param {string} id */
 const figure = (id) => /** @type {Figure} */ (figures.get(id));
 
+/**
+ * Every figure's id in the page's order: the extended car's list (the paper's figures and the
+ * extended car's own: the geometric filters, the modes), the paper's not in it, then the front.
+ */
+export function figureIds() {
+  const { figures: paper, extended_figures: ext, front } = schema();
+  return [...ext, ...paper.filter((id) => !ext.includes(id)), front];
+}
+
+/** Whether a figure is drawn for the extended car only. @param {string} id */
+const extendedOnly = (id) => !schema().figures.includes(id) && id !== schema().front;
+
+/** The on-demand module once loaded (the extended car's figures are drawn by it). @type {any} */
+let extra = null;
+
+/** The on-demand module, loaded now if need be; the figures are drawn again once it is there. */
+function needExtra() {
+  extraModule().then((m) => {
+    if (extra) return;
+    extra = m;
+    markAllDirty();
+    scheduleDraw(false);
+  }).catch((e) => dom.messages.replaceChildren(el('p', {}, `The extended car’s module failed to load: ${errorText(e)}`)));
+}
+
 /** A figure's <figure> element (undefined for an id that is none). @param {string} id */
 export const figureElement = (id) => figures.get(id)?.element;
 
 export function buildFigures() {
   const list = dom.figureList;
   const observer = new IntersectionObserver(onVisibility, { threshold: [0, 0.1, 0.25, 0.5, 0.75, 1] });
-  for (const id of [...schema().figures, schema().front]) {
+  for (const id of figureIds()) {
     const fig = el('figure', { id: `fig-${id}`, class: 'figure' });
-    if (id === schema().front) fig.hidden = true;
+    if (id === schema().front || extendedOnly(id)) fig.hidden = true;
     const canvas = el('canvas', { 'data-figure': id, role: 'img', tabindex: '0', 'aria-label': `Figure ${id}` });
     const readout = el('output', { class: 'readout', 'aria-live': 'off' }, ' ');
     const caption = el('figcaption');
@@ -128,14 +153,46 @@ export function currentSettings(draft) {
 /** @param {string} id @param {boolean} draft */
 export function drawFigure(id, draft) {
   const f = figure(id);
+  const ext = isExtended(getState());
+  if (id !== schema().front) f.element.hidden = extendedOnly(id) && !ext;
+  if (f.element.hidden) return;
   sizeCanvas(f.canvas);
-  const res = id === schema().front ? drawFront(f) : session.rc.draw_figure(f.canvas, id, carParameters(getState()), currentSettings(draft));
+  let res;
+  if (id === schema().front) res = drawFront(f);
+  else if (!ext) res = session.rc.draw_figure(f.canvas, id, carParameters(getState()), currentSettings(draft));
+  else if (!extra) {
+    needExtra();
+    f.desc.textContent = 'The extended car’s figures are loading…';
+    return;
+  } else res = drawExtended(f, draft);
   if (!res) return;
+  delete f.element.dataset.note;
   f.plot = res.plot;
   f.frame = res.frame;
   f.dirty = draft;
   f.canvas.setAttribute('aria-label', `${res.plot.title}. ${res.plot.description}`);
   f.desc.textContent = res.plot.description;
+}
+
+/**
+ * An extended car's figure, drawn by the on-demand module; one it cannot draw for this car (the
+ * filters with the delay off) is cleared and says why.
+ * @param {Figure} f @param {boolean} draft
+ */
+function drawExtended(f, draft) {
+  try {
+    return extra.extended_draw_figure(f.canvas, f.id, getState(), currentSettings(draft));
+  } catch (e) {
+    f.canvas.getContext('2d')?.clearRect(0, 0, f.canvas.width, f.canvas.height);
+    f.plot = null;
+    f.frame = null;
+    f.dirty = draft;
+    const note = `Not drawn for this car: ${errorText(e)}`;
+    f.element.dataset.note = note;
+    f.desc.textContent = note;
+    f.canvas.setAttribute('aria-label', note);
+    return null;
+  }
 }
 
 /**
@@ -176,7 +233,7 @@ export function scheduleDraw(draft, event) {
     drawQueued = false;
     const t0 = pendingEvent?.timeStamp;
     pendingEvent = null;
-    for (const id of [...schema().figures, schema().front]) {
+    for (const id of figureIds()) {
       const f = figure(id);
       const inView = visible.has(id) && (!draft || (visibleRatio.get(id) ?? 0) >= DRAFT_MIN_RATIO);
       if (inView && (f.dirty || draft)) drawFigure(id, draft);
@@ -265,7 +322,13 @@ function download(name, blob) {
 async function exportFigure(id, kind) {
   const name = `railcar-fig${id}`;
   if (id === schema().front) return exportFront(name, kind);
-  if (kind === 'svg') {
+  if (isExtended(getState()) && kind !== 'png') {
+    const m = await extraModule();
+    const text = kind === 'svg'
+      ? m.extended_figure_svg(id, getState(), currentSettings(false), 1280, 794)
+      : m.extended_figure_csv(id, getState(), currentSettings(false));
+    download(`${name}.${kind}`, new Blob([text], { type: kind === 'svg' ? 'image/svg+xml' : 'text/csv' }));
+  } else if (kind === 'svg') {
     // The SVG backend and the CSV writer live in the on-demand module, loaded on the first export.
     const svg = (await extraModule()).figure_svg(id, carParameters(getState()), currentSettings(false), 1280, 794);
     download(`${name}.svg`, new Blob([svg], { type: 'image/svg+xml' }));

@@ -16,6 +16,7 @@
  *   slider: Slider | null, label: string | null, quantity: string | null, field: string | null }} KeySchema
  * @typedef {{ key: string, field: string, label: string, quantity: string, slider: Slider }} Param a car parameter's control
  * @typedef {{ keys: KeySchema[], link_keys: string[], text_keys: string[], figures: string[], front: string,
+ *   extended_figures: string[], extended_params: string[], presets: string[], free_free_bending_ratio: number,
  *   reproduce: string, tracks: string[], measured: string[], track_sources: Record<string, string>,
  *   slopes: { high: number, middle: number }, max_seats: number, front_points: number, figure_points: number,
  *   draft_points: number, criteria: string[], locations: string[], varied: string[], runs: string[], units: string[],
@@ -36,6 +37,8 @@ let core = /** @type {any} */ (null);
 let currentSchema = /** @type {any} */ (null);
 /** @type {Param[]} */
 let paramList = [];
+/** @type {Param[]} */
+let extParamList = [];
 
 // --- the store ----------------------------------------------------------------------------------
 
@@ -54,7 +57,10 @@ const listeners = new Set();
 export function initState(binding) {
   core = binding;
   currentSchema = binding.state_schema();
-  paramList = /** @type {Param[]} */ (currentSchema.keys.filter((k) => k.field !== null));
+  const withField = /** @type {Param[]} */ (currentSchema.keys.filter((k) => k.field !== null));
+  const ext = new Set(currentSchema.extended_params);
+  paramList = withField.filter((k) => !ext.has(k.key));
+  extParamList = withField.filter((k) => ext.has(k.key));
   defaultState = { ...binding.state_defaults() };
   current = { ...defaultState };
 }
@@ -89,8 +95,17 @@ export function onStateChange(f) {
 /** The core's schema of the state (after initState). */
 export const schema = () => currentSchema;
 
-/** The car parameters' controls, in the core's order. */
+/** The paper's car parameters' controls, in the core's order. */
 export const params = () => paramList;
+
+/** The extended car's own parameters' controls (their own group), in the core's order. */
+export const extParams = () => extParamList;
+
+/** Every car parameter's control: the paper's, then the extended car's. */
+export const allParams = () => [...paramList, ...extParamList];
+
+/** Whether the state's model is the extended car. @param {State} s */
+export const isExtended = (s) => s.model === 'extended';
 
 /** @param {string} key */
 export const keySchema = (key) => currentSchema.keys.find((k) => k.key === key);

@@ -2,13 +2,17 @@
 // The line above the figures: each body's largest peak over the peak band, and the rms.
 
 import { dom } from './dom.js';
-import { absolute, bandsOf, carParameters, getState, inputOf } from './state.js';
+import { absolute, bandsOf, carParameters, getState, inputOf, isExtended } from './state.js';
 import { errorText, session, shown, unitOf } from './session.js';
 import { fmtNum } from './units.js';
 
 export function renderSummary() {
   const state = getState();
   const { rc, profile } = session;
+  if (isExtended(state)) {
+    dom.summary.textContent = 'Extended car: its transfer functions, geometric filters, modes, rms and comfort are the figures below (this line and the design search are the paper model’s).';
+    return;
+  }
   let text;
   try {
     const input = inputOf(state, profile);

@@ -354,6 +354,8 @@ pub struct Schema {
     pub extended_params: Vec<&'static str>,
     /// The extended car's presets (the core's [`ExtendedCar::presets`]), by name.
     pub presets: Vec<&'static str>,
+    /// The body's free-free bending frequency over the paper's f_B (1.034).
+    pub free_free_bending_ratio: f64,
     pub front: &'static str,
     pub reproduce: &'static str,
     pub tracks: Vec<&'static str>,
@@ -512,6 +514,7 @@ pub fn schema() -> Schema {
         extended_figures,
         extended_params: EXT_PARAMS.iter().map(|p| p.parameter.key()).collect(),
         presets: ExtendedCar::presets(d.speed).iter().map(|p| p.0).collect(),
+        free_free_bending_ratio: crate::car::extended::free_free_bending_ratio(),
         front: FRONT,
         reproduce: REPRODUCE,
         tracks: TrackChoice::names(),
