@@ -54,8 +54,9 @@ function needExtra() {
   extraModule().then((m) => {
     if (extra) return;
     extra = m;
-    markAllDirty();
-    scheduleDraw(false);
+    // Every figure at once, as the page's first draw does: those out of view as drafts.
+    for (const id of figureIds()) if (id !== schema().front) drawFigure(id, !onScreen(id));
+    document.body.dataset.extended = 'ready';
   }).catch((e) => dom.messages.replaceChildren(el('p', {}, `The extended car’s module failed to load: ${errorText(e)}`)));
 }
 

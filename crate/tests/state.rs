@@ -1066,23 +1066,25 @@ fn a_preset_or_vehicle_sets_the_state_of_its_car() {
         s.apply_extended(&car);
         assert_eq!(s.model, ModelChoice::Extended, "{name}");
         let back = s.extended_car();
-        // The measured free-free bending frequency becomes the paper's f_B of that stiffness.
+        // The measured free-free bending frequency becomes the paper's f_B of that stiffness;
+        // every value is the car's to the link's 10 significant digits.
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs();
         assert!(
-            (back.free_free_bending_hz() - car.free_free_bending_hz()).abs() < 1e-12,
+            close(back.free_free_bending_hz(), car.free_free_bending_hz()),
             "{name}"
         );
-        assert_eq!(
-            back,
-            ExtendedCar {
-                car: CarParameters {
-                    fb_hz: back.car.fb_hz,
-                    ..car.car
-                },
-                fb_free_free_hz: None,
-                ..car
-            },
-            "{name}"
-        );
+        assert_eq!(back.fb_free_free_hz, None);
+        assert_eq!(back.speed_mph, car.speed_mph, "{name}");
+        for p in Parameter::ALL {
+            assert!(
+                close(p.get(&back.car), p.get(&car.car)) || p == Parameter::Fb,
+                "{name} {p:?}"
+            );
+        }
+        for p in ExtParameter::ALL {
+            assert!(close(p.get(&back), p.get(&car)), "{name} {p:?}");
+        }
+        back.validate().unwrap();
         // Every value passes the page's own checks, and the link carries it.
         for (key, value) in PageState::extended_patch(&car) {
             s.check(key, &value, None)

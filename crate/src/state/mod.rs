@@ -820,9 +820,16 @@ impl PageState {
         out
     }
 
-    /// Sets every key of [`extended_patch`](Self::extended_patch) of `car` (a checked car).
+    /// Sets every key of [`extended_patch`](Self::extended_patch) of `car` (a checked car),
+    /// each number to the 10 significant digits a link carries, so that the link restores
+    /// the state exactly (an SI file's values read back to the paper's units would otherwise
+    /// differ from the defaults in the last bit).
     pub fn apply_extended(&mut self, car: &ExtendedCar) {
         for (key, value) in Self::extended_patch(car) {
+            let value = match value {
+                Value::Number(v) => Value::Number(to_precision_10(v)),
+                text => text,
+            };
             self.put(key, value);
         }
     }

@@ -1,0 +1,170 @@
+// @ts-check
+// Browser tests (headless Chromium, playwright-core) of the built page: the extended car (issue 11):
+// the model choice, its figures drawn by the on-demand module, the presets, share links and the
+// vehicle files.
+//   node --test tests/browser/extended.test.mjs   (needs ./build.sh build; see helpers.mjs)
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { SETTLE_WAIT_MS, base, openPage, waitReady, canvasStats, assertDrawn, hashParams, fieldValue, alertsText, near, setup } from './helpers.mjs';
+
+setup();
+
+/** The figures the page built (from the Rust schema's lists), the front left out. @param {import('playwright-core').Page} page */
+async function figureLists(page) {
+  return page.evaluate(() => [...document.querySelectorAll('canvas[data-figure]')]
+    .map((c) => /** @type {HTMLElement} */ (c).dataset.figure ?? '')
+    .filter((id) => id !== 'front'));
+}
+
+/** @param {import('playwright-core').Page} page */
+async function waitExtended(page) {
+  await page.waitForFunction(() => document.body.dataset.extended === 'ready', null, { timeout: 30000 });
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+}
+
+test('E1. choosing the extended model draws every extended figure, the filters and modes only for it', { timeout: 90000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(base);
+  await waitReady(page);
+  const ids = await figureLists(page);
+  for (const id of ['3', 'filters', 'modes', '12', '13a', '13b', '14']) assert.ok(ids.includes(id), `no canvas for ${id}`);
+  assert.equal(await page.locator('#fig-filters').isHidden(), true, 'filters shown for the paper model');
+  assert.equal(await page.locator('#fig-modes').isHidden(), true, 'modes shown for the paper model');
+  assert.equal(await page.locator('#extended-group').isHidden(), true);
+  await page.selectOption('#model', 'extended');
+  await waitExtended(page);
+  assert.equal(await page.locator('#extended-group').isVisible(), true);
+  assert.equal(await page.locator('#fig-filters').isVisible(), true);
+  assertDrawn(await canvasStats(page, ids), ids);
+  const h = await hashParams(page);
+  assert.equal(h.model, 'extended');
+  // Fig. 3 of the extended car names its four points; the modes their frequencies.
+  const desc = await page.evaluate(() => ({
+    fig3: document.querySelector('canvas[data-figure="3"]')?.getAttribute('aria-label') ?? '',
+    modes: document.querySelector('canvas[data-figure="modes"]')?.getAttribute('aria-label') ?? '',
+  }));
+  assert.match(desc.fig3, /front end/i, desc.fig3);
+  assert.match(desc.modes, /Hz/, desc.modes);
+  assert.match(await page.locator('#summary').textContent() ?? '', /Extended car/);
+  // The delay off: the filters are not defined, and say so.
+  await page.selectOption('#delay', 'off');
+  await page.locator('#fig-filters').scrollIntoViewIfNeeded();
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const note = await page.evaluate(() => /** @type {HTMLElement} */ (document.querySelector('#fig-filters')).dataset.note ?? '');
+  assert.match(note, /Not drawn for this car/, note);
+  // Back to the paper model: its figures, without the extended ones.
+  await page.selectOption('#model', 'paper');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.equal(await page.locator('#fig-filters').isHidden(), true);
+  assert.equal((await hashParams(page)).model, undefined);
+  const a = await alertsText(page);
+  assert.equal(a.messages, '');
+  assert.deepEqual(a.fieldErrors, []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('E2. a preset sets the car and changes the figures; its link restores it', { timeout: 90000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(`${base}#model=extended`);
+  await waitReady(page);
+  await waitExtended(page);
+  const before = (await canvasStats(page, ['3']))['3'];
+  await page.selectOption('#preset', 'manchester1');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  near(await fieldValue(page, 'bogie_lb'), 2615 / 0.45359237, 1e-3, 'bogie weight (lb) of the Manchester coach');
+  assert.equal((await hashParams(page)).bogie_lb, String(Number((2615 / 0.45359237).toPrecision(10))));
+  near(await fieldValue(page, 'tr_lb'), 0, 0, 'no transformer');
+  near(await fieldValue(page, 'nb'), 0.015, 1e-12, 'n_B');
+  const after = (await canvasStats(page, ['3']))['3'];
+  assert.notEqual(after.hash, before.hash, 'Fig. 3 did not change with the preset');
+  assertDrawn({ 3: after }, ['3']);
+  assert.match(await page.locator('#vehicle-status').textContent() ?? '', /Preset: Manchester/);
+  const h = await hashParams(page);
+  assert.equal(h.model, 'extended');
+  assert.equal(h.tr_lb, '0');
+  // The link in a new page restores the same state (and link).
+  const link = await page.evaluate(() => location.hash);
+  const p2 = await context.newPage();
+  await p2.goto(`${base}${link}`);
+  await waitReady(p2);
+  await waitExtended(p2);
+  assert.equal(await p2.evaluate(() => location.hash), link);
+  assert.equal(await p2.locator('#model').inputValue(), 'extended');
+  near(await fieldValue(p2, 'bogie_lb'), Number(h.bogie_lb), 1e-3, 'bogie weight restored (shown to 8 digits)');
+  assert.equal((await alertsText(p2)).messages, '');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('E3. a share link with model=extended and parameters restores exactly; bad values are named', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(`${base}#model=extended&nb=0.02&axle_spacing_ft=8.5&bogie_lb=6000&delay=on&speed=160`);
+  await waitReady(page);
+  await waitExtended(page);
+  assert.equal(await page.locator('#model').inputValue(), 'extended');
+  near(await fieldValue(page, 'nb'), 0.02, 0, 'n_B');
+  near(await fieldValue(page, 'axle_spacing_ft'), 8.5, 0, 'axle spacing');
+  near(await fieldValue(page, 'bogie_lb'), 6000, 0, 'bogie weight');
+  assert.equal((await alertsText(page)).messages, '');
+  assert.deepEqual(await hashParams(page), { model: 'extended', nb: '0.02', axle_spacing_ft: '8.5', bogie_lb: '6000', delay: 'on', speed: '160' });
+  // Once the page writes it: the same values, in the page's order, the default delay left out.
+  await page.fill('[name="nb"]', '0.02');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.equal(await page.evaluate(() => location.hash), '#speed=160&model=extended&nb=0.02&bogie_lb=6000&axle_spacing_ft=8.5');
+  assertDrawn(await canvasStats(page, ['3', 'filters', 'modes']), ['3', 'filters', 'modes']);
+  // A bad value in a field: refused with the key and the range.
+  await page.fill('[name="np"]', '20');
+  await page.waitForTimeout(100);
+  const a = await alertsText(page);
+  assert.ok(a.fieldErrors.some((e) => /^np: .*0 ≤ value ≤ 10/.test(e)), JSON.stringify(a.fieldErrors));
+  // A bad value in a link: listed, the rest applied.
+  await page.goto(`${base}#model=extended&nb=11&fp=7`);
+  await page.reload();
+  await waitReady(page);
+  const m = (await alertsText(page)).messages;
+  assert.match(m, /nb=11 ignored: nb: .*0 ≤ value ≤ 10/, m);
+  near(await fieldValue(page, 'fp'), 7, 0, 'f_p');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('E4. vehicle export then import round-trips; a bad vehicle file shows its key and range', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openPage({ context: { acceptDownloads: true } });
+  await page.goto(`${base}#model=extended&nb=0.02&bogie_lb=6000&axle_spacing_ft=8.5&units=si`);
+  await waitReady(page);
+  await waitExtended(page);
+  const link = await page.evaluate(() => location.hash);
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#vehicle-export')]);
+  const path = await download.path();
+  const text = await readFile(path, 'utf8');
+  const file = JSON.parse(text);
+  assert.equal(file.units, 'si');
+  near(file.bogie_mass_kg, 6000 * 0.45359237, 1e-9, 'bogie mass in the file');
+  near(file.nb, 0.02, 0, 'n_B in the file');
+  near(file.speed_km_h, 110 * 1.609344, 1e-9, 'speed in the file');
+  // Change the car, then import the file: the state (and its link) come back.
+  await page.fill('[name="nb"]', '0.05');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.notEqual(await page.evaluate(() => location.hash), link);
+  await page.setInputFiles('#vehicle-file', { name: 'coach.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+  await page.waitForFunction(() => /Imported/.test(document.querySelector('#vehicle-status')?.textContent ?? ''), null, { timeout: 10000 });
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.equal(await page.evaluate(() => location.hash), link);
+  near(await fieldValue(page, 'nb'), 0.02, 0, 'n_B after the import');
+  // A bad file: its key and range, in the file's units; the state unchanged.
+  const bad = { ...file, pitch_radius_m: 40 };
+  await page.setInputFiles('#vehicle-file', { name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(bad)) });
+  await page.waitForFunction(() => /refused/.test(document.querySelector('#vehicle-status')?.textContent ?? ''), null, { timeout: 10000 });
+  const s = await page.locator('#vehicle-status').textContent() ?? '';
+  assert.match(s, /pitch_radius_m: must be a number with 0 < value ≤ 25\.9/, s);
+  const unknown = { ...file, wheel_m: 1 };
+  await page.setInputFiles('#vehicle-file', { name: 'bad2.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(unknown)) });
+  await page.waitForFunction(() => /wheel_m: unknown key/.test(document.querySelector('#vehicle-status')?.textContent ?? ''), null, { timeout: 10000 });
+  await page.setInputFiles('#vehicle-file', { name: 'bad3.json', mimeType: 'application/json', buffer: Buffer.from('{units: si') });
+  await page.waitForFunction(() => /vehicle: not JSON/.test(document.querySelector('#vehicle-status')?.textContent ?? ''), null, { timeout: 10000 });
+  assert.equal(await page.evaluate(() => location.hash), link);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
