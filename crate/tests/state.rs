@@ -1085,6 +1085,10 @@ fn a_preset_or_vehicle_sets_the_state_of_its_car() {
             assert!(close(p.get(&back), p.get(&car)), "{name} {p:?}");
         }
         back.validate().unwrap();
+        if name == "paper_pitch_delay" {
+            // The default extended car: nothing to write but the model.
+            assert_eq!(encode(&s), "speed=125&model=extended", "{name}");
+        }
         // Every value passes the page's own checks, and the link carries it.
         for (key, value) in PageState::extended_patch(&car) {
             s.check(key, &value, None)

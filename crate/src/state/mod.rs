@@ -824,11 +824,16 @@ impl PageState {
     /// each number to the 10 significant digits a link carries, so that the link restores
     /// the state exactly (an SI file's values read back to the paper's units would otherwise
     /// differ from the defaults in the last bit).
+    /// A value the link cannot tell from the default is the default.
     pub fn apply_extended(&mut self, car: &ExtendedCar) {
+        let d = PageState::default();
         for (key, value) in Self::extended_patch(car) {
-            let value = match value {
-                Value::Number(v) => Value::Number(to_precision_10(v)),
-                text => text,
+            let value = match (value, d.number(key)) {
+                (Value::Number(v), Some(dv)) if to_precision_10(v) == to_precision_10(dv) => {
+                    Value::Number(dv)
+                }
+                (Value::Number(v), _) => Value::Number(to_precision_10(v)),
+                (text, _) => text,
             };
             self.put(key, value);
         }
