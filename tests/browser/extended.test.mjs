@@ -132,7 +132,7 @@ test('E3. a share link with model=extended and parameters restores exactly; bad 
 
 test('E4. vehicle export then import round-trips; a bad vehicle file shows its key and range', { timeout: 60000 }, async () => {
   const { context, page, errors } = await openPage({ context: { acceptDownloads: true } });
-  await page.goto(`${base}#model=extended&nb=0.02&bogie_lb=6000&axle_spacing_ft=8.5&units=si`);
+  await page.goto(`${base}#units=si&model=extended&nb=0.02&bogie_lb=6000&axle_spacing_ft=8.5`);
   await waitReady(page);
   await waitExtended(page);
   const link = await page.evaluate(() => location.hash);

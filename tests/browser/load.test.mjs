@@ -14,9 +14,12 @@ test('1. loads with no console error, no banner, every figure drawn (desktop and
   await page.goto(base);
   await waitReady(page);
   const canvases = await page.$$eval('canvas[data-figure]', (cs) => cs.map((c) => c.dataset.figure));
-  // The Pareto front's canvas waits, hidden, for a front to be computed.
-  assert.deepEqual(canvases, [...FIGURE_IDS, 'front']);
+  // The Pareto front's canvas waits, hidden, for a front to be computed; the extended car's own
+  // figures (the geometric filters, the modes, after Fig. 3) wait, hidden, for that model.
+  assert.deepEqual(canvases, [FIGURE_IDS[0], 'filters', 'modes', ...FIGURE_IDS.slice(1), 'front']);
   assert.equal(await page.locator('#fig-front').isHidden(), true);
+  assert.equal(await page.locator('#fig-filters').isHidden(), true);
+  assert.equal(await page.locator('#fig-modes').isHidden(), true);
   assertDrawn(await canvasStats(page));
   const a = await alertsText(page);
   assert.equal(a.bannerHidden, true, `banner shown: ${a.banner}`);

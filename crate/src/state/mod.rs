@@ -675,9 +675,11 @@ impl PageState {
             }
             _ => {}
         }
-        let extended = ExtParameter::from_key(key);
+        // The extended car's keys close the link (a test checks they are ExtParameter's keys);
+        // looked up there, not through ExtParameter::from_key, to keep the page's module small.
+        let extended = LINK_KEYS[LINK_KEYS.len() - ExtParameter::ALL.len()..].contains(&key);
         let numeric = parameter(key).is_some()
-            || extended.is_some()
+            || extended
             || BOUND_KEYS.contains(&key)
             || SETTINGS_KEYS.contains(&key);
         if !numeric {
@@ -688,7 +690,7 @@ impl PageState {
             _ => return Err(format!("{key}: not a number")),
         };
         let mut next = self.clone();
-        if extended.is_some() {
+        if extended {
             // Checked whatever the model (it applies once the model changes).
             next.put(key, Value::Number(v));
             return next.extended_car().validate().map_err(|e| e.to_string());
