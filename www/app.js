@@ -12,7 +12,6 @@ import { errorText, session } from './session.js';
 import { dom, lookupDom } from './dom.js';
 import { buildParameterFields, renderControls, wireControls } from './controls.js';
 import { buildFigures, drawFigure, figureElement, figureIds, onScreen } from './figures.js';
-import { wireExtended } from './extended.js';
 import { dropResult, reopenRun, wireDesign } from './design.js';
 import { renderProfile, showProfileOptions, wireProfile } from './profile-panel.js';
 import { wireReproduce } from './reproduce.js';
@@ -62,7 +61,6 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
     buildParameterFields();
     buildFigures();
     wireControls();
-    wireExtended();
     wireDesign();
     wireReproduce();
     session.importer = new ProfileImporter(makeWorker, workerWasm?.() ?? null);

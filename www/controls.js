@@ -95,10 +95,18 @@ export function renderControls() {
   renderDesignControls();
 }
 
+/** Whether the extended car's presets and vehicle files are wired (extended.js, loaded on first use). */
+let extendedWired = false;
+
 /** The model choice and the extended car's group (shown for the extended model). */
 export function renderModel() {
   const state = getState();
   const x = dom.extended;
+  if (isExtended(state) && !extendedWired) {
+    extendedWired = true;
+    import('./extended.js').then((m) => m.wireExtended())
+      .catch((e) => { x.status.textContent = `The extended car’s controls failed to load: ${e?.message ?? e}`; });
+  }
   x.model.value = state.model;
   x.delay.value = state.delay;
   x.group.hidden = !isExtended(state);
