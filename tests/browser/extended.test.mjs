@@ -24,7 +24,7 @@ async function waitExtended(page) {
 }
 
 test('E1. choosing the extended model draws every extended figure, the filters and modes only for it', { timeout: 90000 }, async () => {
-  const { context, page, errors } = await openPage();
+  const { context, page, errors } = await openPage({ context: { acceptDownloads: true } });
   await page.goto(base);
   await waitReady(page);
   const ids = await figureLists(page);
@@ -47,6 +47,17 @@ test('E1. choosing the extended model draws every extended figure, the filters a
   assert.match(desc.fig3, /front end/i, desc.fig3);
   assert.match(desc.modes, /Hz/, desc.modes);
   assert.match(await page.locator('#summary').textContent() ?? '', /Extended car/);
+  // Its exports are the extended car's too (the on-demand module's SVG and CSV).
+  /** @param {string} id @param {string} kind */
+  const exported = async (id, kind) => {
+    const [d] = await Promise.all([page.waitForEvent('download'), page.click(`button[data-export="${kind}"][data-figure-id="${id}"]`)]);
+    return { name: d.suggestedFilename(), text: await readFile(await d.path(), 'utf8') };
+  };
+  const csv = await exported('modes', 'csv');
+  assert.equal(csv.name, 'railcar-figmodes.csv');
+  assert.match(csv.text.split('\n')[0], /mode 1/, csv.text.slice(0, 200));
+  const svg = await exported('filters', 'svg');
+  assert.match(svg.text, /<svg[\s\S]*Geometric filters/, svg.text.slice(0, 200));
   // The delay off: the filters are not defined, and say so.
   await page.selectOption('#delay', 'off');
   await page.locator('#fig-filters').scrollIntoViewIfNeeded();
