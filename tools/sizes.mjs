@@ -1,7 +1,8 @@
 // The built files' raw and gzipped sizes, and what a visit loads in total.
 //   node tools/sizes.mjs [DIST]            (./build.sh build runs it; DIST defaults to dist)
 // Groups: "page" (what a visit loads), "import" (fetched on demand: the profile worker and the
-// module of import and SVG export, the extended car's controls) and the self-contained railcar.html,
+// module of import and SVG export, the extended car's controls, the reproduction's tables) and the
+// self-contained railcar.html,
 // reported on its own line.
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
@@ -19,7 +20,7 @@ const files = [];
 
 const kib = (n) => (n / 1024).toFixed(1).padStart(9) + ' KiB';
 // www/extended.js (the extended car's presets and vehicle files) is imported on first use.
-const group = (f) => (/railcar_extra|worker|www\/extended\.js/.test(f) ? 'import' : f.endsWith('railcar.html') ? 'standalone' : 'page');
+const group = (f) => (/railcar_extra|worker|www\/extended\.js|www\/reproduce\.js/.test(f) ? 'import' : f.endsWith('railcar.html') ? 'standalone' : 'page');
 const sums = { page: [0, 0], import: [0, 0], standalone: [0, 0] };
 console.log('    ' + 'file'.padEnd(36) + 'raw'.padStart(13) + 'gzip'.padStart(13));
 for (const f of files) {

@@ -2,7 +2,7 @@
 // The page: wires the DOM to the Rust core. All numerics and all drawing happen in wasm
 // (plotters on each canvas); the modules here own events, the device pixel ratio, the URL hash
 // and the text of the page: state.js (the state and its link), dom.js (the elements), controls.js,
-// figures.js, design.js, profile-panel.js, reproduce.js, summary.js; update.js is the one path
+// figures.js, design.js, profile-panel.js, reproduce.js (loaded on first use), summary.js; update.js is the one path
 // from a setState() to the page.
 
 import { WorkerJobs } from './jobs.js';
@@ -14,7 +14,6 @@ import { buildParameterFields, renderControls, wireControls } from './controls.j
 import { buildFigures, drawFigure, figureElement, figureIds, onScreen } from './figures.js';
 import { dropResult, reopenRun, wireDesign } from './design.js';
 import { renderProfile, showProfileOptions, wireProfile } from './profile-panel.js';
-import { wireReproduce } from './reproduce.js';
 import { renderSummary } from './summary.js';
 import { changed } from './update.js';
 import { currentHash, scheduleHash, showMessages } from './links.js';
@@ -62,7 +61,8 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
     buildFigures();
     wireControls();
     wireDesign();
-    wireReproduce();
+    // The reproduction's module is fetched on the first click.
+    dom.reproduce.run.addEventListener('click', () => import('./reproduce.js').then((m) => m.runReproduce()));
     session.importer = new ProfileImporter(makeWorker, workerWasm?.() ?? null);
     session.designJobs = new WorkerJobs(makeWorker, workerWasm?.() ?? null);
     session.studyJobs = new WorkerJobs(makeWorker, workerWasm?.() ?? null);

@@ -1,5 +1,6 @@
 // @ts-check
 // "Reproduce the paper": the published values computed in the worker, as the paper's tables.
+// Loaded on the first click of its button (app.js), so a visit does not fetch it.
 
 import { dom, el } from './dom.js';
 import { errorText, session } from './session.js';
@@ -41,7 +42,7 @@ export function cell(c) {
   return `${fmtNum(c.computed, 4)} (paper ${c.paper}, ${d >= 0 ? '+' : '−'}${fmtNum(Math.abs(d), 2)})`;
 }
 
-async function runReproduce() {
+export async function runReproduce() {
   const status = dom.reproduce.status;
   status.textContent = 'Reproducing the paper’s study…';
   /** @type {{ cases: Case[] }} */
@@ -70,8 +71,4 @@ async function runReproduce() {
   );
   const all = r.cases.every((c) => Math.abs(c.computed - c.paper) <= c.tolerance);
   status.textContent = `${r.cases.length} published values computed in ${fmtNum(ms, 3)} ms; ${all ? 'all agree within their tolerances' : 'some differ beyond their tolerances'}.`;
-}
-
-export function wireReproduce() {
-  dom.reproduce.run.addEventListener('click', runReproduce);
 }
