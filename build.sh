@@ -289,6 +289,7 @@ wasm_module() {
 $(node_modules/.bin/wasm-opt --version) $opt ${WASM_OPT_FEATURES[*]}"
     if [ -f "$cache/key" ] && [ "$(cat "$cache/key")" = "$key" ] \
         && [ -f "$cache/$name.js" ] && [ -f "$cache/${name}_bg.wasm" ]; then
+        mkdir -p "$DIST"
         cp "$cache/$name.js" "$cache/${name}_bg.wasm" "$DIST/"
         echo "    $name: cargo's output unchanged, wasm-bindgen and wasm-opt output reused ($cache)"
     else
