@@ -188,6 +188,13 @@ fn every_key_round_trips_alone_and_together() {
     );
     let d = decode(&format!("#{link}"), None);
     assert_eq!((d.state, d.problems), (all, vec![]));
+    // The extended car's own figures are views too (a link reopens them).
+    for view in ["filters", "modes"] {
+        let link = format!("view={view}&model=extended");
+        let d = decode(&link, None);
+        assert_eq!(d.problems, Vec::<String>::new(), "{link}");
+        assert_eq!(encode(&d.state), link);
+    }
     // A measured track round-trips with the profile it was made with.
     let mut m = PageState::default();
     m.apply_profile(FIT);
@@ -199,7 +206,8 @@ fn every_key_round_trips_alone_and_together() {
 fn every_bad_value_is_refused_with_the_pages_message() {
     let tracks = "paper, power_law, fra1, fra2, fra3, fra4, fra5, fra6, erri_low, erri_high, \
                   measured, measured_fit";
-    let views = "3, 4, 5, 6, 7, 8, 9, 10a, 10b, 11, 12, 13a, 13b, 14, front or reproduce";
+    let views =
+        "3, 4, 5, 6, 7, 8, 9, 10a, 10b, 11, 12, 13a, 13b, 14, filters, modes, front or reproduce";
     let exact = [
         ("input", "Sine", "input must be sine or random".to_string()),
         ("track", "fra7", format!("track must be one of {tracks}")),

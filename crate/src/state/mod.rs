@@ -614,7 +614,11 @@ impl PageState {
                 )
             }
             "view" => {
-                let ids = crate::figures::figure_ids();
+                // The paper's figures, then the extended car's own (filters, modes).
+                let paper = crate::figures::figure_ids();
+                let extended = crate::figures::extended_figure_ids();
+                let mut ids = paper.clone();
+                ids.extend(extended.into_iter().filter(|id| !paper.contains(id)));
                 let ok = text.is_some_and(|t| ids.contains(&t) || t == FRONT || t == REPRODUCE);
                 return one_of(
                     ok,
