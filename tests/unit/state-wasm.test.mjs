@@ -146,7 +146,7 @@ test('check names the field and its allowed values', { skip }, () => {
   const s = d();
   assert.equal(check('input', 'square', s, null), 'input must be sine or random');
   assert.equal(check('track', 'measured', s, null), 'track: import a measured profile first');
-  assert.equal(check('view', '99', s, null), 'view must be one of 3, 4, 5, 6, 7, 8, 9, 10a, 10b, 11, 12, 13a, 13b, 14, front or reproduce');
+  assert.equal(check('view', '99', s, null), 'view must be one of 3, 4, 5, 6, 7, 8, 9, 10a, 10b, 11, 12, 13a, 13b, 14, filters, modes, front or reproduce');
   assert.equal(check('points', 20.5, s, null), 'points: values per sweep must be a whole number');
   assert.equal(check('fg', NaN, s, null), 'fg: not a number');
   assert.equal(check('crit', 'max', s, null), 'crit must be one of peak, rms, aw, wz');
