@@ -167,40 +167,53 @@ pub fn ext_peaks(
         .iter()
         .map(|&p| {
             let y: Vec<f64> = grid.iter().map(|&f| quantity(r, input, f, p)).collect();
-            let last = grid.len() - 1;
-            let mut out = Vec::new();
-            let edge = |i: usize| Peak {
-                f_hz: grid[i],
-                value: Some(y[i]),
-                at_band_edge: true,
-            };
-            if y[0] > y[1] {
-                out.push(edge(0));
-            }
-            for i in 1..last {
-                if y[i] > y[i - 1] && y[i] >= y[i + 1] {
-                    let tol = PEAK_F_TOL * grid[i];
-                    let (f, v) = brent_minimise(
-                        |f| -quantity(r, input, f, p),
-                        grid[i - 1],
-                        grid[i + 1],
-                        tol,
-                    );
-                    let (f, v) = if -v >= y[i] { (f, -v) } else { (grid[i], y[i]) };
-                    let value = v.is_finite().then_some(v);
-                    out.push(Peak {
-                        f_hz: f,
-                        value,
-                        at_band_edge: false,
-                    });
-                }
-            }
-            if y[last] > y[last - 1] {
-                out.push(edge(last));
-            }
-            out
+            peaks_of_samples(
+                &grid,
+                &y,
+                |i| PEAK_F_TOL * grid[i],
+                |f| quantity(r, input, f, p),
+            )
         })
         .collect()
+}
+
+/// The peaks of a response sampled at `y[i]` on `grid` (ascending frequencies, at least two):
+/// an end of the band when the response rises towards it, and every interior local maximum
+/// refined by Brent's method on `quantity` within its grid bracket to the frequency tolerance
+/// `tol(i)` (the refined value kept only if it is not below the sample's); a value that is not
+/// finite (an undamped mode) becomes `None`. Shared by [`ext_peaks`] and the extended car's
+/// peak sweeps (`study::extended`).
+pub(crate) fn peaks_of_samples(
+    grid: &[f64],
+    y: &[f64],
+    tol: impl Fn(usize) -> f64,
+    quantity: impl Fn(f64) -> f64,
+) -> Vec<Peak> {
+    let last = grid.len() - 1;
+    let mut out = Vec::new();
+    let edge = |i: usize| Peak {
+        f_hz: grid[i],
+        value: Some(y[i]),
+        at_band_edge: true,
+    };
+    if y[0] > y[1] {
+        out.push(edge(0));
+    }
+    for i in 1..last {
+        if y[i] > y[i - 1] && y[i] >= y[i + 1] {
+            let (f, v) = brent_minimise(|f| -quantity(f), grid[i - 1], grid[i + 1], tol(i));
+            let (f, v) = if -v >= y[i] { (f, -v) } else { (grid[i], y[i]) };
+            out.push(Peak {
+                f_hz: f,
+                value: v.is_finite().then_some(v),
+                at_band_edge: false,
+            });
+        }
+    }
+    if y[last] > y[last - 1] {
+        out.push(edge(last));
+    }
+    out
 }
 
 /// The largest peak over `band` at each point (+∞ when unbounded).

@@ -13,6 +13,7 @@
 //! the rms), the same adaptive Gauss–Kronrod quadrature as [`crate::rms_acceleration`] started
 //! from pieces cut at f_k (1 ± 3ζ_k) around every mode.
 
+use crate::analysis::extended::peaks_of_samples;
 use crate::analysis::{
     integrate_pieces_at_tol, search_grid, sperling_from_weighted_ms, sperling_weighting,
     wk_weighting, Peak, PEAK_F_TOL,
@@ -24,7 +25,7 @@ use crate::car::extended::{
 use crate::car::{mode_shape, Location};
 use crate::error::InputError;
 use crate::excitation::{Band, Input, RandomInput, TrackInput};
-use crate::numeric::{brent_minimise, lin_space};
+use crate::numeric::lin_space;
 use crate::study::fast::PointEvaluator;
 use crate::study::figure_data::comfort_speeds_mph;
 use crate::study::sweeps::{peak_sweep_of, rms_sweep_of};
@@ -460,32 +461,9 @@ pub fn ext_sweep_peaks(
     ys.iter()
         .enumerate()
         .map(|(p, y)| {
-            let last = grid.len() - 1;
-            let mut out = Vec::new();
-            let edge = |i: usize| Peak {
-                f_hz: grid[i],
-                value: Some(y[i]),
-                at_band_edge: true,
-            };
-            if y[0] > y[1] {
-                out.push(edge(0));
-            }
-            for i in 1..last {
-                if y[i] > y[i - 1] && y[i] >= y[i + 1] {
-                    let tol = (PEAK_F_TOL * grid[i]).max(bracket_tol * (grid[i + 1] - grid[i - 1]));
-                    let (f, v) = brent_minimise(|f| -q(f, p), grid[i - 1], grid[i + 1], tol);
-                    let (f, v) = if -v >= y[i] { (f, -v) } else { (grid[i], y[i]) };
-                    out.push(Peak {
-                        f_hz: f,
-                        value: v.is_finite().then_some(v),
-                        at_band_edge: false,
-                    });
-                }
-            }
-            if y[last] > y[last - 1] {
-                out.push(edge(last));
-            }
-            out
+            let tol =
+                |i: usize| (PEAK_F_TOL * grid[i]).max(bracket_tol * (grid[i + 1] - grid[i - 1]));
+            peaks_of_samples(&grid, y, tol, |f| q(f, p))
         })
         .collect()
 }
