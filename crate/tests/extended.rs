@@ -635,8 +635,11 @@ fn dominated_by<'a>(
     modes
         .iter()
         .filter(|m| {
+            // Near ties count for both: a symmetric car's bogie-bounce modes share their energy
+            // equally between the two bogies (to 2e-8 in the computed shapes of the Manchester
+            // coach, whose two bogie-bounce modes are 0.3 % apart).
             let energy = |k: usize| mat.mass[(k, k)] * m.shape[k].norm_sqr();
-            (0..r.dof_count()).all(|k| energy(k) <= energy(i))
+            (0..r.dof_count()).all(|k| energy(k) <= energy(i) * (1.0 + 1e-6))
         })
         .collect()
 }

@@ -507,6 +507,59 @@ fn the_figures_peak_tolerance_agrees_with_the_analysis() {
 }
 
 #[test]
+fn a_drafts_tolerances_keep_it_within_a_pixel() {
+    // A draft (drawn while a control moves, redrawn in full when it stops) integrates to
+    // DRAFT_REL_TOL and locates peaks to DRAFT_PEAK_BRACKET_TOL of their bracket: every value
+    // of Figs. 4, 5, 6, 9, 10a, 10b and 11 within 1e-4 of the reproduction's (a pixel of a
+    // 500-px plot is 2e-3 of its axis), for the extended car with the delay and the
+    // Manchester coach on the paper's spectrum and FRA class 4.
+    let high = RandomInput::Paper(railcar::PowerLawSpectrum::HIGH);
+    for car in [
+        ExtendedCar::paper_with_pitch_and_delay(110.0),
+        ExtendedCar::manchester_benchmark_1(110.0),
+    ] {
+        for (id, input) in [
+            ("4", Input::Sine),
+            ("5", Input::Sine),
+            ("6", Input::Sine),
+            ("9", Input::Random(high.clone())),
+        ] {
+            let sweep = figure_sweep(id, 11).unwrap();
+            let tight = ext_peak_sweep(&car, &input, Band::PEAKS, &sweep, 0.0).unwrap();
+            let draft = ext_peak_sweep(
+                &car,
+                &input,
+                Band::PEAKS,
+                &sweep,
+                railcar::DRAFT_PEAK_BRACKET_TOL,
+            )
+            .unwrap();
+            for (t, l) in tight.locations.iter().zip(&draft.locations) {
+                for (a, b) in l.maximum.iter().zip(&t.maximum) {
+                    assert!(opt_rel(*a, *b) <= 1e-4, "draft {id}: {a:?} vs {b:?}");
+                }
+            }
+        }
+        for spectrum in [high.clone(), fra4(110.0)] {
+            for id in ["10a", "10b", "11"] {
+                let sweep = figure_sweep(id, 21).unwrap();
+                let tight = ext_rms_sweep(&car, &spectrum, Band::RMS, &sweep, RMS_REL_TOL).unwrap();
+                let draft =
+                    ext_rms_sweep(&car, &spectrum, Band::RMS, &sweep, railcar::DRAFT_REL_TOL)
+                        .unwrap();
+                for (t, l) in tight.locations.iter().zip(&draft.locations) {
+                    for (a, b) in l.rms_g.iter().zip(&t.rms_g) {
+                        if a.is_some() || b.is_some() {
+                            assert!(opt_rel(*a, *b) <= 1e-4, "draft {id}: {a:?} vs {b:?}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
 fn every_extended_figure_is_laid_out_and_exports_csv() {
     for car in [
         ExtendedCar::paper_with_pitch_and_delay(110.0),

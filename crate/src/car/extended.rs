@@ -64,6 +64,11 @@ use std::f64::consts::PI;
 /// Most coordinates the extended car has: body bounce, pitch, bending, transformer, and
 /// bounce and pitch of each of two bogies.
 pub const MAX_DOF: usize = 8;
+/// Couplings smaller than this fraction of √(a_ii a_jj) (in K or C) count as none: the
+/// rounding left where the car's symmetry cancels a term exactly (the body's pitch against its
+/// bending with the trucks placed symmetrically: 7e-10 against 1.5e7 for the paper's car).
+pub const COUPLING_REL: f64 = 1e-13;
+
 /// Most axles (track inputs): two bogies of two axles.
 pub const MAX_AXLES: usize = 4;
 
@@ -1044,10 +1049,71 @@ impl ExtendedResponse {
     }
 
     /// Every eigenvalue of the state matrix (2n, in conjugate pairs or real), 1/s, from
-    /// nalgebra's real Schur decomposition; `None` if it does not converge.
+    /// nalgebra's real Schur decomposition of each uncoupled group's own state matrix
+    /// ([`Self::coupled_groups`]: the state matrix is block diagonal in them, so its
+    /// eigenvalues are theirs, at a fraction of the cost); `None` if one does not converge.
     pub fn eigenvalues(&self) -> Option<Vec<Complex64>> {
-        let schur = Schur::try_new(self.state_matrix(), f64::EPSILON, 10_000)?;
-        Some(schur.complex_eigenvalues().iter().copied().collect())
+        let mut out = Vec::with_capacity(2 * self.n);
+        for g in self.coupled_groups() {
+            let n = g.len();
+            let a = DMatrix::from_fn(2 * n, 2 * n, |i, j| {
+                if i < n {
+                    if j == i + n {
+                        1.0
+                    } else {
+                        0.0
+                    }
+                } else {
+                    let r = g[i - n];
+                    if j < n {
+                        -self.stiffness[r][g[j]] / self.mass[r]
+                    } else {
+                        -self.damping[r][g[j - n]] / self.mass[r]
+                    }
+                }
+            });
+            let schur = Schur::try_new(a, f64::EPSILON, 10_000)?;
+            out.extend(schur.complex_eigenvalues().iter().copied());
+        }
+        Some(out)
+    }
+
+    /// The groups of coordinates coupled (directly or through others) by K or C (M is
+    /// diagonal), each ascending, in order of their first coordinate: a coupling smaller than
+    /// [`COUPLING_REL`] of √(a_ii a_jj) counts as none.
+    pub fn coupled_groups(&self) -> Vec<Vec<usize>> {
+        let n = self.n;
+        let mut group: Vec<usize> = (0..n).collect();
+        let couples = |a: &[[f64; MAX_DOF]; MAX_DOF], i: usize, j: usize| {
+            a[i][j].abs().max(a[j][i].abs()) > COUPLING_REL * (a[i][i] * a[j][j]).abs().sqrt()
+        };
+        // Merge until nothing changes (n ≤ 8: a few passes).
+        let mut changed = true;
+        while changed {
+            changed = false;
+            for i in 0..n {
+                for j in 0..n {
+                    if i != j
+                        && group[i] != group[j]
+                        && (couples(&self.stiffness, i, j) || couples(&self.damping, i, j))
+                    {
+                        let (keep, drop) = (group[i].min(group[j]), group[i].max(group[j]));
+                        for g in group.iter_mut().filter(|g| **g == drop) {
+                            *g = keep;
+                        }
+                        changed = true;
+                    }
+                }
+            }
+        }
+        let mut out: Vec<Vec<usize>> = Vec::new();
+        for i in 0..n {
+            match out.iter_mut().find(|c| group[c[0]] == group[i]) {
+                Some(c) => c.push(i),
+                None => out.push(vec![i]),
+            }
+        }
+        out
     }
 
     /// Every mode, ascending in natural frequency: one per conjugate pair of eigenvalues

@@ -40,12 +40,20 @@ use serde::{Deserialize, Serialize};
 /// Relative tolerance of the figures' mean-square integrals, on the quadrature's error
 /// *estimate*. A figure needs its values to 1e-6, not the reproduction's
 /// [`crate::RMS_REL_TOL`] = 1e-9; QUADPACK's estimate ((200 |K − G| / s)^1.5, see
-/// [`crate::integrate`]) is conservative by more than two orders on these smooth integrands:
-/// at this estimate the figures' rms values agree with the 1e-9 ones to 3e-9 or better
-/// (`the_figures_looser_tolerance_agrees_with_the_reproductions` in tests/extended_figures.rs
-/// asserts 1e-6 for the paper's car, the extended car with the delay and the Manchester coach,
-/// on the paper's spectrum and FRA class 4).
-pub const FIGURE_REL_TOL: f64 = 1e-4;
+/// [`crate::integrate`]) is conservative by orders of magnitude on these smooth integrands: at
+/// 1e-3 the rms values of Figs. 10a, 10b and 11 (41 values each) agree with the 1e-9 ones to
+/// 1.2e-8 or better for the extended car with the delay and the Manchester coach on the
+/// paper's spectrum and FRA class 4 (to 3e-9 at 1e-4, which took 8 % more work for the
+/// extended car's figures). `the_figures_looser_tolerance_agrees_with_the_reproductions` in
+/// tests/extended_figures.rs asserts 1e-6 for the paper's car and those two.
+pub const FIGURE_REL_TOL: f64 = 1e-3;
+
+/// Relative tolerance of a draft's mean-square integrals (a figure drawn while a control moves
+/// and redrawn at [`FIGURE_REL_TOL`] when it stops), on the error estimate: a draft needs its
+/// values to a fraction of a pixel, 1e-4 of the axis (a pixel of a 500-px plot is 2e-3). At
+/// this estimate the values agree with the 1e-9 ones to 1e-6 or better
+/// (`a_drafts_tolerances_keep_it_within_a_pixel` in tests/extended_figures.rs asserts 1e-4).
+pub const DRAFT_REL_TOL: f64 = 1e-2;
 
 /// The paper's [`Location`]s standing for the extended car's [`ResponsePoint::MAIN`] in the
 /// sweep figures' data: the car end for the front end, a point at x = L for the rear end.
@@ -430,6 +438,10 @@ fn quantity_of(h: Complex64, phi: Option<f64>) -> f64 {
 /// (the grid clusters around each mode at half its bandwidth), so the peak's value is found to
 /// about this fraction squared, ≤ 1e-6 relative, as a figure needs.
 pub const FIGURE_PEAK_BRACKET_TOL: f64 = 1e-4;
+
+/// How finely a draft locates a peak (see [`DRAFT_REL_TOL`]): a hundredth of its grid
+/// bracket, so that its value is found to about 1e-4 relative.
+pub const DRAFT_PEAK_BRACKET_TOL: f64 = 1e-2;
 
 /// Every local maximum of `input`'s response quantity over `band` at each point (at most
 /// [`MAX_POINTS_PER_SOLVE`]), as [`crate::extended_analysis::ext_peaks`] finds them (the same

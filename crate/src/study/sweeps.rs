@@ -701,6 +701,28 @@ impl Default for FigureSettings {
 }
 
 impl FigureSettings {
+    /// The relative tolerance of the figures' mean-square integrals (on the quadrature's error
+    /// estimate): [`crate::study::FIGURE_REL_TOL`], or for a draft
+    /// [`crate::study::DRAFT_REL_TOL`].
+    pub fn rms_rel_tol(&self) -> f64 {
+        if self.draft {
+            crate::study::DRAFT_REL_TOL
+        } else {
+            crate::study::FIGURE_REL_TOL
+        }
+    }
+
+    /// The fraction of its grid bracket to which the extended car's figures locate a peak:
+    /// [`crate::study::FIGURE_PEAK_BRACKET_TOL`], or for a draft
+    /// [`crate::study::DRAFT_PEAK_BRACKET_TOL`].
+    pub fn peak_bracket_tol(&self) -> f64 {
+        if self.draft {
+            crate::study::DRAFT_PEAK_BRACKET_TOL
+        } else {
+            crate::study::FIGURE_PEAK_BRACKET_TOL
+        }
+    }
+
     /// The track spectrum of Fig. 12: the chosen track, or for the paper's K f^(−n) the
     /// spatial K ν^(−n) of the same K and n (results then per unit K).
     pub fn speed_track(&self) -> TrackSpectrum {

@@ -23,7 +23,7 @@ use crate::figures::plot::{fmt_tick, note_off_scale, Marker, Plot, Series, Style
 use crate::study::{
     ext_comfort_speed_figure, ext_figure_transfer_curves, ext_peak_sweep, ext_rms_sweep,
     ext_seat_profile, ext_speed_figure, geometric_filters, mode_figure, ExtSeatProfile,
-    FigureSettings, SeatQuantity, EXT_COMFORT_POINTS, FIGURE_PEAK_BRACKET_TOL, FIGURE_REL_TOL,
+    FigureSettings, SeatQuantity, EXT_COMFORT_POINTS,
 };
 use crate::units::{Quantity, Units, M_S2_PER_G};
 use serde::{Deserialize, Serialize};
@@ -102,7 +102,7 @@ pub fn extended_plot(
                 &input,
                 s.peak_band,
                 &figure_settings_sweep(spec, s),
-                FIGURE_PEAK_BRACKET_TOL,
+                s.peak_bracket_tol(),
             )?;
             with_speed(peak_plot(spec, &d, &car.car, units, &EXT_LOOKS), car, units)
         }
@@ -112,7 +112,7 @@ pub fn extended_plot(
                 &s.spectrum,
                 s.rms_band,
                 &figure_settings_sweep(spec, s),
-                FIGURE_REL_TOL,
+                s.rms_rel_tol(),
             )?;
             with_speed(rms_plot(spec, &d, &car.car, units, &EXT_LOOKS), car, units)
         }
@@ -401,7 +401,7 @@ fn speed_plot(
     s: &FigureSettings,
     units: Units,
 ) -> Result<Plot, InputError> {
-    let d = ext_speed_figure(car, s, FIGURE_REL_TOL)?;
+    let d = ext_speed_figure(car, s, s.rms_rel_tol())?;
     let (y_label, q) = y_axis(spec, s.spectrum.is_absolute(), units);
     let (kx, ky) = (units.factor(Quantity::Speed), units.factor(q));
     let x: Vec<f64> = d.speeds_mph.iter().map(|v| v * kx).collect();
@@ -489,8 +489,8 @@ fn seat_plot(
         seat_series(name, colour, &c.x_ft, &c.value, kx, to)
     };
     let (series, markers, description) = if spec.layout == Layout::SeatsAw {
-        let rms = ext_seat_profile(car, s, SeatQuantity::RmsG, FIGURE_REL_TOL)?;
-        let aw = ext_seat_profile(car, s, SeatQuantity::AwG, FIGURE_REL_TOL)?;
+        let rms = ext_seat_profile(car, s, SeatQuantity::RmsG, s.rms_rel_tol())?;
+        let aw = ext_seat_profile(car, s, SeatQuantity::AwG, s.rms_rel_tol())?;
         let display = |g: f64| g * ka;
         let said: Vec<String> = marked(&aw, &|g| g * M_S2_PER_G)
             .iter()
@@ -515,7 +515,7 @@ fn seat_plot(
             ),
         )
     } else {
-        let wz = ext_seat_profile(car, s, SeatQuantity::Wz, FIGURE_REL_TOL)?;
+        let wz = ext_seat_profile(car, s, SeatQuantity::Wz, s.rms_rel_tol())?;
         let same = |v: f64| v;
         let markers = marked(&wz, &same);
         let said: Vec<String> = markers.iter().map(wz_said).collect();
@@ -549,7 +549,7 @@ fn comfort_speed_plot(
     s: &FigureSettings,
     units: Units,
 ) -> Result<Plot, InputError> {
-    let d = ext_comfort_speed_figure(car, s, FIGURE_REL_TOL)?;
+    let d = ext_comfort_speed_figure(car, s, s.rms_rel_tol())?;
     let names = EXT_COMFORT_POINTS.map(point_name);
     Ok(comfort_speed_layout(
         spec,

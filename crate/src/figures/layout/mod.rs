@@ -20,9 +20,7 @@ use crate::excitation::{Input, RandomInput};
 use crate::figures::catalogue::{FigureId, FigureInput, FigureSpec, Layout, XAxis};
 use crate::figures::plot::{fmt_tick, note_off_scale, Marker, Plot, Series, Style};
 use crate::numeric::Minimum1d;
-use crate::study::{
-    figure_transfer_curves, peak_sweep, rms_sweep_at_tol, FigureSettings, Sweep, FIGURE_REL_TOL,
-};
+use crate::study::{figure_transfer_curves, peak_sweep, rms_sweep_at_tol, FigureSettings, Sweep};
 use crate::units::{Quantity, Units};
 
 /// Line colours of the paper's three locations: end, centre, transformer.
@@ -128,14 +126,14 @@ pub fn plot_figure(
             sweeps::peak_plot(spec, &d, p, units, &PAPER_LOOKS)
         }
         Layout::Rms => {
-            // A figure needs 1e-6 on the rms, not the reproduction's 1e-9.
+            // A figure needs 1e-6 on the rms (a draft 1e-4), not the reproduction's 1e-9.
             let d = rms_sweep_at_tol(
                 p,
                 &s.spectrum,
                 s.rms_band,
                 &figure_settings_sweep(spec, s),
                 locs,
-                FIGURE_REL_TOL,
+                s.rms_rel_tol(),
             );
             sweeps::rms_plot(spec, &d, p, units, &PAPER_LOOKS)
         }
