@@ -74,8 +74,8 @@ pub use study::{
     geometric_filters, mode_figure, pitch_filter, rms_sweep_at_tol, seat_profile, speed_figure,
     CarComfort, ComfortSpeedFigure, ExtCarComfort, ExtComfortSpeedFigure, ExtSeatProfile,
     ExtSpeedFigure, ExtTransferCurves, GeometricFilters, ModeFigure, ModeLine, SeatProfile,
-    SeatQuantity, SpeedFigure, DRAFT_PEAK_BRACKET_TOL, DRAFT_REL_TOL, EXT_COMFORT_POINTS,
-    FIGURE_PEAK_BRACKET_TOL, FIGURE_REL_TOL,
+    SeatQuantity, SpeedFigure, DRAFT_PEAK_TOL, DRAFT_REL_TOL, EXT_COMFORT_POINTS, FIGURE_PEAK_TOL,
+    FIGURE_REL_TOL,
 };
 pub use study::{
     check_points, comfort_speed_sweep, input_spectra, peak_sweep, reproduce_paper, rms_sweep,

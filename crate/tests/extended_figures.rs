@@ -463,8 +463,8 @@ fn the_figures_looser_tolerance_agrees_with_the_reproductions() {
 
 #[test]
 fn the_figures_peak_tolerance_agrees_with_the_analysis() {
-    // Figs. 4, 5, 6 and 9 with each peak located to a ten-thousandth of its grid bracket
-    // against the analysis's 1e-7 in frequency: every peak and maximum to 1e-6.
+    // Figs. 4, 5, 6 and 9 with each peak's value refined by parabolas to FIGURE_PEAK_TOL
+    // against the analysis's Brent to 1e-7 in frequency: every peak and maximum to 1e-6.
     let high = RandomInput::Paper(railcar::PowerLawSpectrum::HIGH);
     for car in [
         ExtendedCar::paper_with_pitch_and_delay(110.0),
@@ -478,14 +478,8 @@ fn the_figures_peak_tolerance_agrees_with_the_analysis() {
         ] {
             let sweep = figure_sweep(id, 11).unwrap();
             let tight = ext_peak_sweep(&car, &input, Band::PEAKS, &sweep, 0.0).unwrap();
-            let loose = ext_peak_sweep(
-                &car,
-                &input,
-                Band::PEAKS,
-                &sweep,
-                railcar::FIGURE_PEAK_BRACKET_TOL,
-            )
-            .unwrap();
+            let loose = ext_peak_sweep(&car, &input, Band::PEAKS, &sweep, railcar::FIGURE_PEAK_TOL)
+                .unwrap();
             for (t, l) in tight.locations.iter().zip(&loose.locations) {
                 assert_eq!(t.curves.len(), l.curves.len(), "{id}");
                 for (a, b) in l.maximum.iter().zip(&t.maximum) {
@@ -509,7 +503,7 @@ fn the_figures_peak_tolerance_agrees_with_the_analysis() {
 #[test]
 fn a_drafts_tolerances_keep_it_within_a_pixel() {
     // A draft (drawn while a control moves, redrawn in full when it stops) integrates to
-    // DRAFT_REL_TOL and locates peaks to DRAFT_PEAK_BRACKET_TOL of their bracket: every value
+    // DRAFT_REL_TOL and refines peaks to DRAFT_PEAK_TOL: every value
     // of Figs. 4, 5, 6, 9, 10a, 10b and 11 within 1e-4 of the reproduction's (a pixel of a
     // 500-px plot is 2e-3 of its axis), for the extended car with the delay and the
     // Manchester coach on the paper's spectrum and FRA class 4.
@@ -526,14 +520,8 @@ fn a_drafts_tolerances_keep_it_within_a_pixel() {
         ] {
             let sweep = figure_sweep(id, 11).unwrap();
             let tight = ext_peak_sweep(&car, &input, Band::PEAKS, &sweep, 0.0).unwrap();
-            let draft = ext_peak_sweep(
-                &car,
-                &input,
-                Band::PEAKS,
-                &sweep,
-                railcar::DRAFT_PEAK_BRACKET_TOL,
-            )
-            .unwrap();
+            let draft =
+                ext_peak_sweep(&car, &input, Band::PEAKS, &sweep, railcar::DRAFT_PEAK_TOL).unwrap();
             for (t, l) in tight.locations.iter().zip(&draft.locations) {
                 for (a, b) in l.maximum.iter().zip(&t.maximum) {
                     assert!(opt_rel(*a, *b) <= 1e-4, "draft {id}: {a:?} vs {b:?}");

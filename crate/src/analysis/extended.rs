@@ -16,7 +16,7 @@ use crate::analysis::{
 };
 use crate::car::extended::{ExtendedCar, ExtendedResponse, ResponsePoint};
 use crate::excitation::{Band, Input, RandomInput};
-use crate::numeric::{brent_minimise_bracketed, Integral};
+use crate::numeric::{brent_minimise_bracketed, parabolic_peak, Integral};
 use crate::units::M_S2_PER_G;
 use num_complex::Complex64;
 
@@ -171,6 +171,7 @@ pub fn ext_peaks(
                 &grid,
                 &y,
                 |i| PEAK_F_TOL * grid[i],
+                0.0,
                 |f| quantity(r, input, f, p),
             )
         })
@@ -179,15 +180,18 @@ pub fn ext_peaks(
 
 /// The peaks of a response sampled at `y[i]` on `grid` (ascending frequencies, at least two):
 /// an end of the band when the response rises towards it, and every interior local maximum
-/// refined by Brent's method on `quantity` within its grid bracket (started from the three
-/// samples, [`brent_minimise_bracketed`]) to the frequency tolerance
-/// `tol(i)` (the refined value kept only if it is not below the sample's); a value that is not
+/// refined on `quantity` within its grid bracket, started from the three samples: with
+/// `value_tol` 0 by Brent's method ([`brent_minimise_bracketed`]) to the frequency tolerance
+/// `tol(i)`, else by successive parabolic interpolation ([`parabolic_peak`]) until a step
+/// raises the value by at most `value_tol` of it (Brent's method to `tol(i)` where a parabola
+/// fails). The refined value is kept only if it is not below the sample's; a value that is not
 /// finite (an undamped mode) becomes `None`. Shared by [`ext_peaks`] and the extended car's
 /// peak sweeps (`study::extended`).
 pub(crate) fn peaks_of_samples(
     grid: &[f64],
     y: &[f64],
     tol: impl Fn(usize) -> f64,
+    value_tol: f64,
     quantity: impl Fn(f64) -> f64,
 ) -> Vec<Peak> {
     let last = grid.len() - 1;
@@ -202,14 +206,26 @@ pub(crate) fn peaks_of_samples(
     }
     for i in 1..last {
         if y[i] > y[i - 1] && y[i] >= y[i + 1] {
-            let (f, v) = brent_minimise_bracketed(
-                |f| -quantity(f),
-                (grid[i - 1], -y[i - 1]),
-                (grid[i], -y[i]),
-                (grid[i + 1], -y[i + 1]),
-                tol(i),
-            );
-            let (f, v) = if -v >= y[i] { (f, -v) } else { (grid[i], y[i]) };
+            let (f, v) = if value_tol > 0.0 {
+                parabolic_peak(
+                    &quantity,
+                    (grid[i - 1], y[i - 1]),
+                    (grid[i], y[i]),
+                    (grid[i + 1], y[i + 1]),
+                    value_tol,
+                    tol(i),
+                )
+            } else {
+                let (f, v) = brent_minimise_bracketed(
+                    |f| -quantity(f),
+                    (grid[i - 1], -y[i - 1]),
+                    (grid[i], -y[i]),
+                    (grid[i + 1], -y[i + 1]),
+                    tol(i),
+                );
+                (f, -v)
+            };
+            let (f, v) = if v >= y[i] { (f, v) } else { (grid[i], y[i]) };
             out.push(Peak {
                 f_hz: f,
                 value: v.is_finite().then_some(v),

@@ -4,6 +4,7 @@
 mod brent;
 mod grid;
 mod nelder_mead;
+mod parabolic;
 mod quadrature;
 mod sort;
 mod special;
@@ -11,6 +12,7 @@ mod special;
 pub use brent::*;
 pub use grid::*;
 pub use nelder_mead::*;
+pub use parabolic::*;
 pub use quadrature::*;
 pub use sort::*;
 pub use special::*;

@@ -433,22 +433,23 @@ fn quantity_of(h: Complex64, phi: Option<f64>) -> f64 {
     }
 }
 
-/// How finely the figures locate a peak: Brent's method stops at this fraction of the grid
-/// bracket around it (or at [`PEAK_F_TOL`] if finer). The bracket is about the peak's width
-/// (the grid clusters around each mode at half its bandwidth), so the peak's value is found to
-/// about this fraction squared, ≤ 1e-6 relative, as a figure needs.
-pub const FIGURE_PEAK_BRACKET_TOL: f64 = 1e-4;
+/// How finely the figures find a peak's value: each is refined from its grid bracket by
+/// successive parabolic interpolation on 1/|H| ([`crate::numeric::parabolic_peak`]) until a
+/// step raises it by at most this fraction of it (a figure needs 1e-6). Figs. 4, 5, 6 and 9
+/// then agree with the analysis's peaks (Brent's method to [`PEAK_F_TOL`] in frequency) to
+/// 1e-6 or better (`the_figures_peak_tolerance_agrees_with_the_analysis`).
+pub const FIGURE_PEAK_TOL: f64 = 1e-9;
 
-/// How finely a draft locates a peak (see [`DRAFT_REL_TOL`]): a hundredth of its grid
-/// bracket, so that its value is found to about 1e-4 relative.
-pub const DRAFT_PEAK_BRACKET_TOL: f64 = 1e-2;
+/// How finely a draft finds a peak's value (see [`DRAFT_REL_TOL`]: a draft needs 1e-4).
+pub const DRAFT_PEAK_TOL: f64 = 1e-5;
 
 /// Every local maximum of `input`'s response quantity over `band` at each point (at most
 /// [`MAX_POINTS_PER_SOLVE`]), as [`crate::extended_analysis::ext_peaks`] finds them (the same
-/// grid, the same refinement, the same values when `bracket_tol` is 0) but with one solve of
-/// the car per grid frequency for all the points, from `modes` computed once. Each maximum is
-/// refined to the larger of [`PEAK_F_TOL`] (relative) and `bracket_tol` times its grid bracket
-/// ([`FIGURE_PEAK_BRACKET_TOL`] for the figures).
+/// grid, the same refinement, the same values when `peak_tol` is 0) but with one solve of the
+/// car per grid frequency for all the points, from `modes` computed once. With `peak_tol` > 0
+/// each maximum's value is refined to that relative tolerance by successive parabolic
+/// interpolation ([`FIGURE_PEAK_TOL`] for the figures; see
+/// [`crate::analysis::extended::peaks_of_samples`]), else by Brent's method to [`PEAK_F_TOL`].
 pub fn ext_sweep_peaks(
     r: &ExtendedResponse,
     car: &ExtendedCar,
@@ -456,7 +457,7 @@ pub fn ext_sweep_peaks(
     input: &Input,
     band: Band,
     points: &[ResponsePoint],
-    bracket_tol: f64,
+    peak_tol: f64,
 ) -> Vec<Vec<Peak>> {
     assert!(points.len() <= MAX_POINTS_PER_SOLVE);
     let grid = search_grid(
@@ -479,11 +480,7 @@ pub fn ext_sweep_peaks(
     let q = |f: f64, k: usize| quantity_of(e.acceleration(f, k), input.spectral_weight(f));
     ys.iter()
         .enumerate()
-        .map(|(p, y)| {
-            let tol =
-                |i: usize| (PEAK_F_TOL * grid[i]).max(bracket_tol * (grid[i + 1] - grid[i - 1]));
-            peaks_of_samples(&grid, y, tol, |f| q(f, p))
-        })
+        .map(|(p, y)| peaks_of_samples(&grid, y, |i| PEAK_F_TOL * grid[i], peak_tol, |f| q(f, p)))
         .collect()
 }
 
@@ -500,14 +497,14 @@ fn swept(car: &ExtendedCar, sweep: &Sweep, x: f64) -> ExtendedCar {
 
 /// Figs. 4–6 and 9 for the extended car: every peak of `input`'s response at
 /// [`ResponsePoint::MAIN`] (as [`ext_locations`]) as `sweep` varies, at the input's speed, each
-/// peak located to `bracket_tol` of its grid bracket (see [`ext_sweep_peaks`]; the minimisers
+/// peak's value refined to `peak_tol` (see [`ext_sweep_peaks`]; the minimisers
 /// are refined at the full [`PEAK_F_TOL`]).
 pub fn ext_peak_sweep(
     car: &ExtendedCar,
     input: &Input,
     band: Band,
     sweep: &Sweep,
-    bracket_tol: f64,
+    peak_tol: f64,
 ) -> Result<PeakSweep, InputError> {
     let car = match input {
         Input::Random(r) => ext_car_for_input(car, r),
@@ -527,7 +524,7 @@ pub fn ext_peak_sweep(
                 input,
                 band,
                 &points,
-                bracket_tol,
+                peak_tol,
             ))
         })
         .collect::<Result<_, InputError>>()?;

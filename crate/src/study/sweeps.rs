@@ -712,14 +712,13 @@ impl FigureSettings {
         }
     }
 
-    /// The fraction of its grid bracket to which the extended car's figures locate a peak:
-    /// [`crate::study::FIGURE_PEAK_BRACKET_TOL`], or for a draft
-    /// [`crate::study::DRAFT_PEAK_BRACKET_TOL`].
-    pub fn peak_bracket_tol(&self) -> f64 {
+    /// The relative tolerance to which the extended car's figures refine a peak's value:
+    /// [`crate::study::FIGURE_PEAK_TOL`], or for a draft [`crate::study::DRAFT_PEAK_TOL`].
+    pub fn peak_tol(&self) -> f64 {
         if self.draft {
-            crate::study::DRAFT_PEAK_BRACKET_TOL
+            crate::study::DRAFT_PEAK_TOL
         } else {
-            crate::study::FIGURE_PEAK_BRACKET_TOL
+            crate::study::FIGURE_PEAK_TOL
         }
     }
 

@@ -102,7 +102,7 @@ pub fn extended_plot(
                 &input,
                 s.peak_band,
                 &figure_settings_sweep(spec, s),
-                s.peak_bracket_tol(),
+                s.peak_tol(),
             )?;
             with_speed(peak_plot(spec, &d, &car.car, units, &EXT_LOOKS), car, units)
         }
