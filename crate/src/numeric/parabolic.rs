@@ -30,7 +30,7 @@ pub fn parabolic_peak(
         if !best.1.is_finite() {
             return best;
         }
-        if !(lo.1 > 0.0 && best.1 > 0.0 && hi.1 > 0.0) {
+        if [lo.1, best.1, hi.1].iter().any(|v| v.is_nan() || *v <= 0.0) {
             break;
         }
         // The parabola through (t, 1/f(t)) at lo, best, hi: g2 + s (t − x) + c (t − x)².
@@ -39,11 +39,12 @@ pub fn parabolic_peak(
         let c = (right - left) / (hi.0 - lo.0);
         let slope = right - c * (hi.0 - best.0);
         // Convex (a minimum of 1/f) with its vertex strictly inside the bracket.
-        if !(c > 0.0) {
+        // (NaN from equal abscissae fails too.)
+        if c.is_nan() || c <= 0.0 {
             break;
         }
         let u = best.0 - slope / (2.0 * c);
-        if !(u > lo.0 && u < hi.0) {
+        if u.is_nan() || u <= lo.0 || u >= hi.0 {
             break;
         }
         if (u - best.0).abs() <= x_tol {
