@@ -42,10 +42,13 @@ function bench(name, fn, { warmup = 3, reps, minReps = 5, budgetMs = 30000 }) {
 }
 
 const params = rc.paper_parameters();
-const car = new rc.Car(params);
+// The transfer functions and every figure's data are the on-demand module's bindings since
+// session 8 (the page's module keeps what its first picture needs): railcar_extra.wasm, built
+// with wasm-opt -O3 where the page's is -Oz, the same core code.
+const car = new extra.CarResponse(params);
 
 // tf_eval: one frequency, three locations, inside wasm: a batch of 100000 frequencies over
-// 0.1–15 Hz through Car.transfer_functions_at (one boundary crossing per batch), per frequency.
+// 0.1–15 Hz through CarResponse.transfer_functions_at (one boundary crossing per batch), per frequency.
 const CALLS = 100000;
 const freqs = new Float64Array(CALLS);
 for (let i = 0; i < CALLS; i++) freqs[i] = 0.1 + (14.9 * (i % 1024)) / 1023;
@@ -70,7 +73,7 @@ const figure3Ms = bench(
 const allFiguresMs = bench(
   'all_figures (201 points)',
   () => {
-    const figs = rc.all_figures(params, { points: 201 });
+    const figs = extra.all_figures(params, { points: 201 });
     sink += Object.keys(figs).length;
   },
   { warmup: 2, reps: 20 },

@@ -10,6 +10,10 @@
 // or not), so that an older checkout's dist/ is measured the same way.
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, normalize, relative, sep } from 'node:path';
+import { gzipSync } from 'node:zlib';
+
+/** The first load's budget, KiB gzipped (issue 12; docs/benchmarks.md). */
+export const FIRST_LOAD_BUDGET_KIB = 200;
 
 /** Every file under `dir`, as paths relative to it with '/' separators, sorted. @param {string} dir */
 export function listFiles(dir) {
@@ -75,4 +79,24 @@ export function classify(dist) {
     else groups.set(f, 'import');
   }
   return groups;
+}
+
+/**
+ * The raw and gzipped (level 9) bytes of what a visit loads: the 'page' group of `classify`.
+ * @param {string} dist
+ * @returns {{ raw: number, gzip: number, files: string[] }}
+ */
+export function pageSizes(dist) {
+  let raw = 0;
+  let gzip = 0;
+  /** @type {string[]} */
+  const files = [];
+  for (const [f, group] of classify(dist)) {
+    if (group !== 'page') continue;
+    const b = readFileSync(join(dist, f));
+    raw += b.length;
+    gzip += gzipSync(b, { level: 9 }).length;
+    files.push(f);
+  }
+  return { raw, gzip, files };
 }

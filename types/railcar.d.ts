@@ -4,8 +4,6 @@ export default function init(options?: { module_or_path: URL | string | BufferSo
 export function initSync(options: { module: BufferSource }): unknown;
 export function paper_parameters(): Record<string, number>;
 export function units_table(units: string): Record<string, { factor: number, symbol: string }>;
-export function validate_parameters(car: object): void;
-export function validate_settings(settings: object): void;
 // The page's state (crate/src/web/state.rs): schema, defaults, check, link codec, conversions.
 export function state_schema(): import('../www/state.js').Schema;
 export function state_defaults(): Record<string, any>;
@@ -15,14 +13,10 @@ export function state_encode(state: object): string;
 export function state_car(state: object): Record<string, number>;
 export function state_settings(state: object, draft: boolean, profile: object | null, optimum: object | null): any;
 export function state_input(state: object, profile: object | null): any;
-export function state_request(state: object, profile: object | null): { car: Record<string, number>, objective: any, free: string[], bounds: any };
 export function state_run_from(state: object): number[] | null;
 export function draw_figure(canvas: HTMLCanvasElement, id: string, car: object, settings: object): any;
-export function all_figures(car: object, settings: object): any;
 export class Car {
   constructor(car: object);
   metrics(input: object, band: object): any;
   free(): void;
-  /** the rest of the core's Car (the benchmarks call more of it) */
-  [method: string]: any;
 }

@@ -88,12 +88,15 @@ function objectiveUnits(crit = getState().crit) {
 }
 
 /**
- * The design request of the current state: the core builds and checks it (a bad field throws
- * its message before any worker starts), in the state's model; with the extended model the
+ * The design request of the current state: the core builds and checks it (a bad field rejects
+ * with its message before any worker starts), in the state's model; with the extended model the
  * state goes along, so that the worker searches its extended car (its pitch, delays, bogies,
  * bending damping and transformer position held while f_g, n_g and n_s vary).
  */
-const request = () => ({ ...stateRequest(getState(), session.profile), state: isExtended(getState()) ? getState() : null });
+const request = async () => {
+  const extra = await extraModule(); // the request is the on-demand module's (the first load's budget)
+  return { ...stateRequest(extra, getState(), session.profile), state: isExtended(getState()) ? getState() : null };
+};
 
 /**
  * Which car a result is of, in the page's words: on the extended car the location "car end" is
@@ -131,10 +134,9 @@ export function clearDesign() {
   if (getState().run) setState({ run: '', run_from: '' });
 }
 
-/** @param {string[]} keys the varied parameters that ended at a bound */
-function onBoundNote(keys) {
+/** @param {string[]} keys the varied parameters that ended at a bound @param {any} b the request's bounds */
+function onBoundNote(keys, b) {
   if (!keys.length) return '';
-  const b = request().bounds;
   /** @type {Record<string, string>} */
   const range = { fg: `${b.fg_hz[0]}–${b.fg_hz[1]} Hz`, ng: `${b.ng[0]}–${b.ng[1]}`, ns: `${b.ns[0]}–${b.ns[1]}` };
   return ` ${keys.join(', ')} stopped at a bound (${keys.map((k) => `${k} ${range[k]}`).join(', ')}): the optimum may lie beyond it.`;
@@ -145,7 +147,7 @@ async function runCyclic() {
   const out = dom.design.result;
   let q;
   try {
-    q = request();
+    q = await request();
   } catch (e) {
     out.textContent = errorText(e);
     return;
@@ -163,7 +165,7 @@ async function runCyclic() {
   session.lastOptimum = r.optimum;
   dom.design.apply.disabled = false;
   const u = objectiveUnits();
-  const note = r.at_bound.length ? `${onBoundNote(r.at_bound)} A local optimum of the one-at-a-time procedure is likely: try the joint optimum.` : '';
+  const note = r.at_bound.length ? `${onBoundNote(r.at_bound, q.bounds)} A local optimum of the one-at-a-time procedure is likely: try the joint optimum.` : '';
   out.textContent = `Cyclic optimum${modelText(q.state ? 'extended' : 'paper')} after ${r.history.at(-1)?.cycle ?? 0} cycle(s)${r.converged ? '' : ' (not yet converged)'}: ${fmtCar(r.optimum)}; ${CRITERION_NAMES[getState().crit]} = ${u.show(r.value)} ${u.unit}.${note}`;
   renderHistory(r.history, u);
 }
@@ -194,7 +196,7 @@ async function runDesign(kind, from = null) {
   const out = d.result;
   let q;
   try {
-    q = request();
+    q = await request();
     if (from) q.car = { ...q.car, fg_hz: from[0], ng: from[1], ns: from[2] };
   } catch (e) {
     out.textContent = errorText(e);
@@ -214,10 +216,10 @@ async function runDesign(kind, from = null) {
     const { result, ms } = await /** @type {WorkerJobs} */ (session.designJobs).run(kind, args, (p) => (bar.value = p));
     const drawer = kind === 'front' ? await extraModule() : null;
     if (seq !== runSeq) return; // a newer run, or a change of the inputs, took over
-    session.design = { kind, result, ms, drawer };
+    session.design = { kind, result, ms, drawer, bounds: q.bounds };
     setState({ run: kind, run_from: [q.car.fg_hz, q.car.ng, q.car.ns].map((v) => Number(v.toPrecision(10))).join(',') });
     writeHash();
-    if (kind === 'joint') renderJoint(result, ms);
+    if (kind === 'joint') renderJoint(result, ms, q.bounds);
     else renderFront(result, ms);
     document.body.dataset.design = 'done';
   } catch (e) {
@@ -230,8 +232,8 @@ async function runDesign(kind, from = null) {
   }
 }
 
-/** @param {any} r @param {number} ms */
-function renderJoint(r, ms) {
+/** @param {any} r @param {number} ms @param {any} bounds the request's bounds */
+function renderJoint(r, ms, bounds) {
   const d = dom.design;
   const j = r.joint;
   const u = objectiveUnits(j.objective.criterion);
@@ -240,7 +242,7 @@ function renderJoint(r, ms) {
   const better = j.improvement > 5e-5
     ? `${fmtNum(100 * j.improvement, 3)} % lower than the cyclic procedure’s ${u.show(j.cyclic.value)}`
     : `the same as the cyclic procedure’s (it found this optimum too)`;
-  d.result.textContent = `Joint optimum${modelText(r.model)}: ${fmtCar(j.optimum)}; ${CRITERION_NAMES[j.objective.criterion]} = ${u.show(j.value)} ${u.unit}, ${better}. ${j.starts.length} starts, ${j.evaluations} evaluations, ${fmtNum(ms, 3)} ms.${onBoundNote(j.at_bound)}`;
+  d.result.textContent = `Joint optimum${modelText(r.model)}: ${fmtCar(j.optimum)}; ${CRITERION_NAMES[j.objective.criterion]} = ${u.show(j.value)} ${u.unit}, ${better}. ${j.starts.length} starts, ${j.evaluations} evaluations, ${fmtNum(ms, 3)} ms.${onBoundNote(j.at_bound, bounds)}`;
   const a = r.absorber;
   const t = d.jointTable;
   t.tBodies[0].replaceChildren(
@@ -309,7 +311,7 @@ function renderFront(r, ms, scroll = true) {
 /** The open result shown again (in new units). */
 export function rerenderDesign() {
   const design = session.design;
-  if (design?.kind === 'joint') renderJoint(design.result, design.ms);
+  if (design?.kind === 'joint') renderJoint(design.result, design.ms, design.bounds);
   if (design?.kind === 'front') {
     renderFront(design.result, design.ms, false);
     if (design.picked) showPicked();

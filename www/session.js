@@ -8,7 +8,7 @@ import { toDisplay, fromDisplay, symbol } from './units.js';
 
 /**
  * @typedef {{ name: string | undefined, file: Blob & { name?: string }, options: any, result: any }} Profile
- * @typedef {{ kind: 'joint' | 'front', result: any, ms: number, drawer: any, picked?: any }} Design
+ * @typedef {{ kind: 'joint' | 'front', result: any, ms: number, drawer: any, picked?: any, bounds?: any }} Design
  * @typedef {import('./jobs.js').WorkerJobs} WorkerJobs
  * @typedef {import('./profile.js').ProfileImporter} ProfileImporter
  */

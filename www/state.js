@@ -31,7 +31,6 @@
  *   state_encode(s: State): string, state_car(s: State): Record<string, number>,
  *   state_settings(s: State, draft: boolean, profile: object | null, optimum: object | null): any,
  *   state_input(s: State, profile: object | null): any,
- *   state_request(s: State, profile: object | null): { car: Record<string, number>, objective: any, free: string[], bounds: any },
  *   state_run_from(s: State): number[] | null }} StateBinding the page module's state functions
  */
 
@@ -156,10 +155,11 @@ export function bandsOf(s, profile) {
 }
 
 /**
- * The design request: `{car, objective, free, bounds}` (seats in ft from the car end).
- * @param {State} s @param {ProfileLike | null} profile
+ * The design request: `{car, objective, free, bounds}` (seats in ft from the car end). Built by
+ * the on-demand module (`extra`, railcar_extra.js), not the page's: only a search needs it.
+ * @param {{ state_request: (s: State, p: object | null) => any }} extra @param {State} s @param {ProfileLike | null} profile
  */
-export const request = (s, profile) => core.state_request(s, spectraOf(profile));
+export const request = (extra, s, profile) => extra.state_request(s, spectraOf(profile));
 
 /** f_g, n_g, n_s the open result started from, or null. @param {State} s */
 export const runFrom = (s) => core.state_run_from(s);

@@ -2,7 +2,8 @@
 //! input a thrown Error naming the field, never a panic.
 #![cfg(all(target_arch = "wasm32", feature = "page", feature = "extra"))]
 
-use railcar::web::bindings::{all_figures, paper_parameters, validate_parameters, Car};
+use railcar::web::bindings::{paper_parameters, Car};
+use railcar::web::extra::{all_figures, validate_parameters, CarResponse};
 use railcar::web::extra::{analyse_profile_csv, figure_svg, optimise, reproduce_paper};
 use serde_json::Value;
 use wasm_bindgen::{JsCast, JsValue};
@@ -40,11 +41,13 @@ fn reproduction_through_the_bindings_matches_the_paper() {
 
 #[wasm_bindgen_test]
 fn car_gives_model_md_values_and_rejects_bad_input() {
-    let car = Car::new(js(paper())).unwrap();
+    let car = CarResponse::new(js(paper())).unwrap();
     let tf = car.transfer_function_at(4.5).unwrap();
     assert!((tf[0] - 10.1823).abs() < 1e-3 && (tf[2] - 15.0731).abs() < 1e-3);
     let mut bad = paper();
     bad["ng"] = (-0.5).into();
+    let e = message(CarResponse::new(js(bad.clone())).err().expect("refused"));
+    assert!(e.starts_with("ng:") && e.contains("0 ≤ value ≤ 10"), "{e}");
     let e = message(Car::new(js(bad)).err().expect("refused"));
     assert!(e.starts_with("ng:") && e.contains("0 ≤ value ≤ 10"), "{e}");
     let mut bad = paper();
@@ -289,8 +292,9 @@ fn pareto_front_through_the_bindings_is_non_dominated() {
 fn an_extended_states_design_search_and_summary_are_the_extended_cars() {
     use railcar::extended::{ExtendedCar, ExtendedResponse, ResponsePoint};
     use railcar::extended_analysis::ext_rms_acceleration;
+    use railcar::web::extra::state_request;
     use railcar::web::extra::{design_optimise, extended_summary};
-    use railcar::web::state::{state_defaults, state_request, state_settings};
+    use railcar::web::state::{state_defaults, state_settings};
     use railcar::{joint_optimise_on, Band, Bounds, CarModel, CarParameters, Criterion};
     use railcar::{Input, Location, Objective, Parameter, RandomInput, TrackInput, TrackSpectrum};
     let s = state_defaults().unwrap();

@@ -834,7 +834,7 @@ mod binding {
     use super::*;
     // Explicit, so that it wins over the prelude's #[test] that the glob import also brings.
     use railcar::web::state::{
-        state_check, state_decode, state_defaults, state_encode, state_request, state_schema,
+        state_check, state_decode, state_defaults, state_encode, state_schema,
     };
     use wasm_bindgen::JsValue;
     use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -865,7 +865,8 @@ mod binding {
         assert_eq!(state_encode(s.clone()).unwrap(), "ns=0.1");
         let problems = js_sys::Reflect::get(&r, &"problems".into()).unwrap();
         assert_eq!(js_sys::Array::from(&problems).length(), 1);
-        assert!(state_request(s, JsValue::NULL).is_ok());
+        #[cfg(feature = "extra")]
+        assert!(railcar::web::extra::state_request(s, JsValue::NULL).is_ok());
         assert!(state_schema().is_ok());
         // A malformed state throws, naming the field.
         let bad = js_sys::Object::new();

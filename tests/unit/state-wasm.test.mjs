@@ -171,7 +171,7 @@ test('the core\'s inputs from a state', { skip }, () => {
   assert.deepEqual(inputOf({ ...s, input: 'random' }, null), { kind: 'random', k: 1, n: 2.07 });
   assert.deepEqual(inputOf({ ...s, input: 'random', track: 'fra4' }, null), { kind: 'random', spectrum: { kind: 'fra', class: 4 }, speed_mph: 110 });
   assert.deepEqual(inputOf({ ...s, input: 'random', track: 'erri_low' }, null), { kind: 'random', spectrum: { kind: 'erri', level: 'low' }, speed_mph: 110 });
-  const q = request({ ...s, input: 'random', loc: 'seats', seats: '0.5:2', crit: 'rms' }, null);
+  const q = request(extra, { ...s, input: 'random', loc: 'seats', seats: '0.5:2', crit: 'rms' }, null);
   assert.deepEqual(q.bounds, { fg_hz: [3, 7], ng: [0, 0.6], ns: [0, 1] });
   assert.deepEqual(q.objective.seats, [{ location: { kind: 'point', x_ft: 42.5 }, weight: 2 }]);
   assert.deepEqual(q.objective.location, { kind: 'end' });

@@ -108,7 +108,7 @@ test('the conversions hand the profile’s analysis (or null) to the binding', (
   assert.deepEqual(inputOf(s, profile), { kind: 'sine' });
   settings(true, s, null, { fg_hz: 4 });
   assert.deepEqual(bandsOf(s, profile), { peak: { lo_hz: 0, hi_hz: 15 }, rms: { lo_hz: 0, hi_hz: 10 } });
-  assert.deepEqual(request(s, null).free, ['fg']);
+  assert.deepEqual(request(binding, s, null).free, ['fg']);
   assert.equal(runFrom(s), null);
   assert.deepEqual(calls.map((c) => [c.fn, ...c.args.slice(1)]), [
     ['state_car'],

@@ -5,10 +5,8 @@ use crate::analysis::{peaks, rms_acceleration};
 use crate::car::Response;
 use crate::car::{CarParameters, Location};
 use crate::excitation::{Band, Input};
-use crate::figures;
-use crate::study::{self, check_points};
 use crate::units::Units;
-use crate::web::js::{car, drawn, figure_settings, from_js, js_error, message_error, plot, to_js};
+use crate::web::js::{car, drawn, from_js, js_error, plot, to_js};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -23,12 +21,6 @@ pub fn start() {
 #[wasm_bindgen]
 pub fn paper_parameters() -> Result<JsValue, JsValue> {
     to_js(&CarParameters::PAPER)
-}
-
-/// Checks figure settings (`points`, bands, `spectrum`, `units`); throws naming the field.
-#[wasm_bindgen]
-pub fn validate_settings(settings: JsValue) -> Result<(), JsValue> {
-    figure_settings(settings).map(|_| ())
 }
 
 /// Display factors and symbols of each quantity in `units` ("us" or "si"): a value in the
@@ -77,16 +69,12 @@ pub fn units_table(units: JsValue) -> Result<JsValue, JsValue> {
     })
 }
 
-/// Checks car parameters; throws with the field and its allowed range.
-#[wasm_bindgen]
-pub fn validate_parameters(params: JsValue) -> Result<(), JsValue> {
-    car(params).map(|_| ())
-}
-
-/// A validated car, prepared for repeated evaluation.
+/// A validated car, prepared for repeated evaluation: the summary line's peaks and rms. Its
+/// transfer functions, one figure's data, every figure and the checks of parameters and settings
+/// alone are the on-demand module's (`CarResponse`, `figure`, `all_figures`, `validate_*`): the
+/// page does not call them, and they cost its first load 2.6 KiB gzipped.
 #[wasm_bindgen]
 pub struct Car {
-    params: CarParameters,
     response: Response,
 }
 
@@ -94,46 +82,9 @@ pub struct Car {
 impl Car {
     #[wasm_bindgen(constructor)]
     pub fn new(params: JsValue) -> Result<Car, JsValue> {
-        let params = car(params)?;
         Ok(Car {
-            response: Response::new(&params),
-            params,
+            response: Response::new(&car(params)?),
         })
-    }
-
-    /// Transfer functions (end, centre, transformer) at one frequency, g per ft.
-    pub fn transfer_function_at(&self, f_hz: f64) -> Result<Vec<f64>, JsValue> {
-        if !(f_hz.is_finite() && f_hz >= 0.0) {
-            return Err(message_error("f_hz: frequency must be a number ≥ 0"));
-        }
-        Ok(self.response.transfer_functions3(f_hz).to_vec())
-    }
-
-    /// Transfer functions at many frequencies, flattened: (end, centre, transformer) for each.
-    pub fn transfer_functions_at(&self, f_hz: &[f64]) -> Result<Vec<f64>, JsValue> {
-        if f_hz.len() > 10 * study::MAX_POINTS {
-            return Err(message_error("f_hz: at most 200000 frequencies at once"));
-        }
-        let mut out = Vec::with_capacity(3 * f_hz.len());
-        for &f in f_hz {
-            if !(f.is_finite() && f >= 0.0) {
-                return Err(message_error("f_hz: every frequency must be a number ≥ 0"));
-            }
-            out.extend(self.response.transfer_functions3(f));
-        }
-        Ok(out)
-    }
-
-    /// Fig. 3 data: {f_hz, end, centre, transformer} over [fmin, fmax] at `points` frequencies.
-    pub fn transfer_functions(
-        &self,
-        fmin_hz: f64,
-        fmax_hz: f64,
-        points: usize,
-    ) -> Result<JsValue, JsValue> {
-        let band = Band::new(fmin_hz, fmax_hz).map_err(js_error)?;
-        check_points("points", points).map_err(js_error)?;
-        to_js(&study::transfer_curves(&self.params, band, points))
     }
 
     /// Peaks of the input's response over a band at the three locations (and rms for random).
@@ -154,31 +105,6 @@ impl Car {
         }
         to_js(&Out { peaks, rms })
     }
-}
-
-/// The ids of the study's figures, in the page's order ("3" … "14", "10a", "13b"): the
-/// catalogue's [`figures::FigureId::ALL`], so that the page copies no list of its own.
-#[wasm_bindgen]
-pub fn figure_ids() -> Vec<String> {
-    figures::figure_ids()
-        .into_iter()
-        .map(String::from)
-        .collect()
-}
-
-/// Figure `id` (one of [`figure_ids`]) computed and laid out: title, axes, named series,
-/// markers and a text description.
-#[wasm_bindgen]
-pub fn figure(id: &str, params: JsValue, settings: JsValue) -> Result<JsValue, JsValue> {
-    to_js(&plot(id, params, settings)?)
-}
-
-/// Every figure of the study, computed and laid out (what the page shows).
-#[wasm_bindgen]
-pub fn all_figures(params: JsValue, settings: JsValue) -> Result<JsValue, JsValue> {
-    let p = car(params)?;
-    let (s, units) = figure_settings(settings)?;
-    to_js(&figures::all_plots(&p, &s, units).map_err(js_error)?)
 }
 
 /// Computes figure `id` and draws it on `canvas` at the canvas's own pixel size (the page sets

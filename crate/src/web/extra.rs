@@ -15,17 +15,17 @@ use crate::design::{
     joint_optimise_on, pareto_front_on, sensitivity_on, JointResult, ParetoFront, Sensitivity,
     CYCLES, SENSITIVITY_STEP,
 };
-use crate::excitation::Input;
+use crate::excitation::{Band, Input};
 use crate::excitation::{MeasuredSpectrum, TrackSpectrum};
 use crate::figures::{self, Plot};
 use crate::profile::{analyse_profile, ProfileAnalysis, ProfileOptions};
-use crate::state::{InputChoice, PageState};
-use crate::study;
+use crate::state::{InputChoice, ModelChoice, PageState};
+use crate::study::{self, check_points};
 use crate::units::Units;
 use crate::web::js::{
     car, draw_on_canvas, drawn, figure_settings, from_js, js_error, message_error,
 };
-use crate::web::js::{plot, state, state_object, text_scale_percent, to_js};
+use crate::web::js::{plot, profile_spectra, state, state_object, text_scale_percent, to_js};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -732,4 +732,118 @@ pub fn model_svg(state_: JsValue, width: u32, height: u32) -> Result<String, JsV
         ));
     }
     figures::diagram_svg(&d, (width, height)).map_err(|e| message_error(&e))
+}
+
+// --- moved out of the page's module (session 8: its first load back within 200 KiB) ------------
+// The page never calls these before its first picture: the design request (a search needs it,
+// and the search runs in this module's worker anyway), and the bindings only the tests and the
+// benchmarks call (one figure's data, every figure, the transfer functions, the checks alone).
+
+/// The design request of `state`: `{car, objective, free, bounds}`, seats in ft. With the
+/// paper's model checked as the search will check it (`validate_request`), so that a bad field
+/// is named before any worker starts; the extended car's request is checked by the worker's
+/// search in its model (`validate_request_on`: no transformer allowed, the transformer not a
+/// seat). Here, not in the page's module, since only a design search needs it (the page awaits
+/// this module before a search; 3.8 KiB gzipped off its first load).
+#[wasm_bindgen]
+pub fn state_request(state_: JsValue, profile_: JsValue) -> Result<JsValue, JsValue> {
+    let profile = profile_spectra(profile_)?;
+    let s = state(state_)?;
+    let r = s.request(profile.as_ref()).map_err(js_error)?;
+    if s.model == ModelChoice::Paper {
+        validate_request(&r.objective, &r.car, &r.free, &r.bounds).map_err(js_error)?;
+    }
+    to_js(&r)
+}
+
+/// Checks figure settings (`points`, bands, `spectrum`, `units`); throws naming the field.
+#[wasm_bindgen]
+pub fn validate_settings(settings: JsValue) -> Result<(), JsValue> {
+    figure_settings(settings).map(|_| ())
+}
+
+/// Checks car parameters; throws with the field and its allowed range.
+#[wasm_bindgen]
+pub fn validate_parameters(params: JsValue) -> Result<(), JsValue> {
+    car(params).map(|_| ())
+}
+
+/// A validated car's response for repeated evaluation: its transfer functions (the tests and
+/// the benchmarks; the page's summary uses railcar.wasm's `Car`).
+#[wasm_bindgen]
+pub struct CarResponse {
+    params: CarParameters,
+    response: crate::car::Response,
+}
+
+#[wasm_bindgen]
+impl CarResponse {
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: JsValue) -> Result<CarResponse, JsValue> {
+        let params = car(params)?;
+        Ok(CarResponse {
+            response: crate::car::Response::new(&params),
+            params,
+        })
+    }
+
+    /// Transfer functions (end, centre, transformer) at one frequency, g per ft.
+    pub fn transfer_function_at(&self, f_hz: f64) -> Result<Vec<f64>, JsValue> {
+        if !(f_hz.is_finite() && f_hz >= 0.0) {
+            return Err(message_error("f_hz: frequency must be a number ≥ 0"));
+        }
+        Ok(self.response.transfer_functions3(f_hz).to_vec())
+    }
+
+    /// Transfer functions at many frequencies, flattened: (end, centre, transformer) for each.
+    pub fn transfer_functions_at(&self, f_hz: &[f64]) -> Result<Vec<f64>, JsValue> {
+        if f_hz.len() > 10 * study::MAX_POINTS {
+            return Err(message_error("f_hz: at most 200000 frequencies at once"));
+        }
+        let mut out = Vec::with_capacity(3 * f_hz.len());
+        for &f in f_hz {
+            if !(f.is_finite() && f >= 0.0) {
+                return Err(message_error("f_hz: every frequency must be a number ≥ 0"));
+            }
+            out.extend(self.response.transfer_functions3(f));
+        }
+        Ok(out)
+    }
+
+    /// Fig. 3 data: {f_hz, end, centre, transformer} over [fmin, fmax] at `points` frequencies.
+    pub fn transfer_functions(
+        &self,
+        fmin_hz: f64,
+        fmax_hz: f64,
+        points: usize,
+    ) -> Result<JsValue, JsValue> {
+        let band = Band::new(fmin_hz, fmax_hz).map_err(js_error)?;
+        check_points("points", points).map_err(js_error)?;
+        to_js(&study::transfer_curves(&self.params, band, points))
+    }
+}
+
+/// The ids of the study's figures, in the page's order ("3" … "14", "10a", "13b"): the
+/// catalogue's [`figures::FigureId::ALL`], so that the page copies no list of its own.
+#[wasm_bindgen]
+pub fn figure_ids() -> Vec<String> {
+    figures::figure_ids()
+        .into_iter()
+        .map(String::from)
+        .collect()
+}
+
+/// Figure `id` (one of [`figure_ids`]) computed and laid out: title, axes, named series,
+/// markers and a text description.
+#[wasm_bindgen]
+pub fn figure(id: &str, params: JsValue, settings: JsValue) -> Result<JsValue, JsValue> {
+    to_js(&plot(id, params, settings)?)
+}
+
+/// Every figure of the study, computed and laid out (what the page shows).
+#[wasm_bindgen]
+pub fn all_figures(params: JsValue, settings: JsValue) -> Result<JsValue, JsValue> {
+    let p = car(params)?;
+    let (s, units) = figure_settings(settings)?;
+    to_js(&figures::all_plots(&p, &s, units).map_err(js_error)?)
 }

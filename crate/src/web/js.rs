@@ -2,9 +2,10 @@
 //! types and back through serde-wasm-bindgen, every error a JavaScript exception.
 
 use crate::car::CarParameters;
+use crate::excitation::TrackSpectrum;
 use crate::excitation::{Band, RandomInput};
 use crate::figures::{self, Frame, Plot};
-use crate::state::{PageState, Value, LINK_KEYS, TEXT_KEYS};
+use crate::state::{PageState, ProfileSpectra, Value, LINK_KEYS, TEXT_KEYS};
 use crate::study::FigureSettings;
 use crate::units::Units;
 use js_sys::{Object, Reflect};
@@ -195,4 +196,37 @@ pub fn state_object(s: &PageState) -> JsValue {
         let _ = Reflect::set(&o, &JsValue::from_str(key), &v);
     }
     o.into()
+}
+
+/// Null or undefined.
+pub fn absent(v: &JsValue) -> bool {
+    v.is_null() || v.is_undefined()
+}
+
+/// The profile's `fit_us` (a track spectrum) and `measured` (its smoothed spectrum), other
+/// fields ignored, or None for null or undefined. `measured` is read as the core's measured
+/// track spectrum (`{kind: 'measured', …}`), whose reader the page's module holds anyway.
+pub fn profile_spectra(v: JsValue) -> Result<Option<ProfileSpectra>, JsValue> {
+    if absent(&v) {
+        return Ok(None);
+    }
+    let spectrum = |key: &str, x: JsValue| -> Result<TrackSpectrum, JsValue> {
+        if x.is_undefined() {
+            return Err(refused("profile", &format!("missing field `{key}`")));
+        }
+        serde_wasm_bindgen::from_value(x).map_err(|e| refused("profile", &format!("{key}: {e}")))
+    };
+    let fit_us = spectrum("fit_us", field(&v, "fit_us")?)?;
+    let measured = field(&v, "measured")?;
+    let measured = if measured.is_object() {
+        let flat = Object::assign(&Object::new(), measured.unchecked_ref());
+        let _ = Reflect::set(&flat, &"kind".into(), &"measured".into());
+        flat.into()
+    } else {
+        measured
+    };
+    let TrackSpectrum::Measured(measured) = spectrum("measured", measured)? else {
+        return Err(refused("profile", "measured: a measured spectrum expected"));
+    };
+    Ok(Some(ProfileSpectra { fit_us, measured }))
 }

@@ -12,20 +12,13 @@
 //! the fit and the profile are read key by key with `Reflect` (the state written back the same
 //! way) rather than through serde's derived code for 33 fields.
 
-use super::js::{field, js_error, refused, state, state_object, to_js};
+use super::js::{absent, field, js_error, profile_spectra, refused, state, state_object, to_js};
 use crate::car::CarParameters;
-use crate::design::validate_request;
-use crate::excitation::TrackSpectrum;
 use crate::state::SCHEMA_JSON;
-use crate::state::{decode, encode, ModelChoice, PageState, ProfileFit, ProfileSpectra, Value};
+use crate::state::{decode, encode, PageState, ProfileFit, Value};
 use js_sys::{Array, Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
-
-fn absent(v: &JsValue) -> bool {
-    v.is_null() || v.is_undefined()
-}
 
 /// The fit's `k` and `n` (other fields ignored), or None for null or undefined.
 fn fit(v: JsValue) -> Result<Option<ProfileFit>, JsValue> {
@@ -40,34 +33,6 @@ fn fit(v: JsValue) -> Result<Option<ProfileFit>, JsValue> {
         k: number("k")?,
         n: number("n")?,
     }))
-}
-
-/// The profile's `fit_us` (a track spectrum) and `measured` (its smoothed spectrum), other
-/// fields ignored, or None for null or undefined. `measured` is read as the core's measured
-/// track spectrum (`{kind: 'measured', …}`), whose reader the page's module holds anyway.
-fn profile(v: JsValue) -> Result<Option<ProfileSpectra>, JsValue> {
-    if absent(&v) {
-        return Ok(None);
-    }
-    let spectrum = |key: &str, x: JsValue| -> Result<TrackSpectrum, JsValue> {
-        if x.is_undefined() {
-            return Err(refused("profile", &format!("missing field `{key}`")));
-        }
-        serde_wasm_bindgen::from_value(x).map_err(|e| refused("profile", &format!("{key}: {e}")))
-    };
-    let fit_us = spectrum("fit_us", field(&v, "fit_us")?)?;
-    let measured = field(&v, "measured")?;
-    let measured = if measured.is_object() {
-        let flat = Object::assign(&Object::new(), measured.unchecked_ref());
-        let _ = Reflect::set(&flat, &"kind".into(), &"measured".into());
-        flat.into()
-    } else {
-        measured
-    };
-    let TrackSpectrum::Measured(measured) = spectrum("measured", measured)? else {
-        return Err(refused("profile", "measured: a measured spectrum expected"));
-    };
-    Ok(Some(ProfileSpectra { fit_us, measured }))
 }
 
 /// The schema: `{keys: [{key, kind, default, choices, range, slider, label, quantity,
@@ -151,7 +116,7 @@ pub fn state_settings(
     optimum: JsValue,
 ) -> Result<JsValue, JsValue> {
     let s = state(state_)?;
-    let profile = profile(profile_)?;
+    let profile = profile_spectra(profile_)?;
     // Fields it does not know ignored, as the page passes its result's car as it is.
     let optimum: Option<CarParameters> = if absent(&optimum) {
         None
@@ -178,24 +143,8 @@ pub fn state_settings(
 /// The core's Input of `state` (`{kind: 'sine'}` or `{kind: 'random', …}`).
 #[wasm_bindgen]
 pub fn state_input(state_: JsValue, profile_: JsValue) -> Result<JsValue, JsValue> {
-    let profile = profile(profile_)?;
+    let profile = profile_spectra(profile_)?;
     to_js(&state(state_)?.input(profile.as_ref()).map_err(js_error)?)
-}
-
-/// The design request of `state`: `{car, objective, free, bounds}`, seats in ft. With the
-/// paper's model checked as the search will check it (`validate_request`), so that a bad field
-/// is named before any worker starts; the extended car's request is checked by the worker's
-/// search in its model (`validate_request_on`: no transformer allowed, the transformer not a
-/// seat), which keeps that check out of this module (the page's first load).
-#[wasm_bindgen]
-pub fn state_request(state_: JsValue, profile_: JsValue) -> Result<JsValue, JsValue> {
-    let profile = profile(profile_)?;
-    let s = state(state_)?;
-    let r = s.request(profile.as_ref()).map_err(js_error)?;
-    if s.model == ModelChoice::Paper {
-        validate_request(&r.objective, &r.car, &r.free, &r.bounds).map_err(js_error)?;
-    }
-    to_js(&r)
 }
 
 /// f_g, n_g, n_s the open result started from (`[fg, ng, ns]`), or null.
