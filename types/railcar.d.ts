@@ -13,7 +13,6 @@ export function state_encode(state: object): string;
 export function state_car(state: object): Record<string, number>;
 export function state_settings(state: object, draft: boolean, profile: object | null, optimum: object | null): any;
 export function state_input(state: object, profile: object | null): any;
-export function state_run_from(state: object): number[] | null;
 export function draw_figure(canvas: HTMLCanvasElement, id: string, car: object, settings: object): any;
 export class Car {
   constructor(car: object);

@@ -21,9 +21,11 @@ export function vehicle_import(file: unknown, state: object): { state: Record<st
 /** A ride's plotted history: [min, max] per bucket. */
 export type Envelope = [number, number][];
 export function simulate_ride(state: object, ride: { source: string, seed?: number, duration_s?: number, dt_s?: number, defect_kind?: string, defect_length_ft?: number, defect_depth_in?: number }, buckets: number): { model: string, speed_mph: number, duration_s: number, dt_s: number, samples: number, points: { name: string, comfort: { rms_g: number, a_w_m_s2: number, mtvv_m_s2: number, vdv_m_s1_75: number, crest_factor: number, cc_z_p95_m_s2: number, n_mv_z: number }, iso2631_reaction: string, n_mv_z_rating: string, acceleration_g: Envelope, cc_z_m_s2: Envelope }[] };
-// Moved here from the page's module (session 8: its first load): the design request, and what
+// Moved here from the page's module (session 8: its first load): the design request and the run's
+// start, and what
 // only the tests and the benchmarks call.
 export function state_request(state: object, profile: object | null): { car: Record<string, number>, objective: any, free: string[], bounds: any };
+export function state_run_from(state: object): number[] | null;
 export function validate_parameters(car: object): void;
 export function validate_settings(settings: object): void;
 export function figure_ids(): string[];

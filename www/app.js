@@ -155,6 +155,11 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
     document.body.dataset.ready = 'true';
     reopenRun();
     showPanels();
+    // On a phone the figure in use is docked at the top (www/phone.js, fetched on a narrow screen).
+    const narrow = matchMedia('(max-width: 760px)');
+    const phone = () => narrow.matches && import('./phone.js').then((m) => m.startPhone());
+    narrow.addEventListener('change', phone);
+    phone();
     // The model's diagram is drawn by the on-demand module, after the first picture.
     import('./model.js').then((m) => m.start()).catch((e) => dom.messages.append(el('p', {}, `The model’s drawing failed to load: ${errorText(e)}`)));
     window.addEventListener('hashchange', () => {

@@ -164,13 +164,14 @@ export function renderModel() {
   // The design search's "car end" is the extended car's front end (x = 0, the leading end).
   const end = dom.design.location.querySelector('option[value="end"]');
   if (end) end.textContent = isExtended(state) ? 'car end: the front end (x = 0)' : 'car end';
-  const fbLabel = document.querySelector('label[for="field-fb"]')?.firstChild;
-  const fb = params().find((p) => p.key === 'fb');
-  if (fbLabel && fb) {
-    const extra = !isExtended(state) ? ''
-      : measured ? ' (the paper’s parameter; replaced by the measured free-free frequency)'
-        : ` (the paper’s parameter; free-free ${fmtNum(ratio, 4)} f_B = ${fmtNum(ratio * state.fb, 4)} Hz)`;
-    fbLabel.textContent = `${fb.label}${extra} `;
+  // The note after the label's unit, "f_B (Hz): the paper's parameter; …", so that the unit is
+  // said once, where every label says it.
+  const fbLabel = document.querySelector('label[for="field-fb"]');
+  if (fbLabel) {
+    const note = fbLabel.querySelector('.label-note') ?? fbLabel.appendChild(el('span', { class: 'label-note' }));
+    note.textContent = !isExtended(state) ? ''
+      : measured ? ': the paper’s parameter, replaced by the measured free-free frequency'
+        : `: the paper’s parameter; free-free ${fmtNum(ratio, 4)} f_B = ${fmtNum(ratio * state.fb, 4)} Hz`;
   }
 }
 

@@ -16,7 +16,11 @@ const DRAFT_MIN_RATIO = 0.25; // a figure less in view than this waits for the s
  * @typedef {{ title: string, description: string, x_label: string, y_label: string, series: Series[] }} Plot
  * @typedef {{ area_px: number[], x_range: number[], y_range: number[], log_axes: boolean }} Frame
  * @typedef {{ id: string, element: HTMLElement, canvas: HTMLCanvasElement, readout: HTMLOutputElement, desc: HTMLElement,
- *   plot: Plot | null, frame: Frame | null, dirty: boolean, cursor: number | null }} Figure
+ *   marker: HTMLElement, plot: Plot | null, frame: Frame | null, dirty: boolean, cursor: number | null,
+ *   cursorX: number | null, pointer: { x: number, y: number } | null }} Figure
+ *   `pointer`: where a pointer reads the figure out (CSS px from the canvas's corner), kept while
+ *   it rests there, so that the readout follows a redraw under it; `cursor`: the keyboard's point
+ *   (an index of the first thick series), `cursorX` its x, kept across redraws of other lengths
  */
 
 /** @type {Map<string, Figure>} id → its canvas, readout and what was drawn last */
@@ -115,6 +119,8 @@ export function buildFigures() {
     if (id === schema().front || extendedOnly(id)) fig.hidden = true;
     const canvas = el('canvas', { 'data-figure': id, role: 'img', tabindex: '0', 'aria-label': `Figure ${id}` });
     const readout = el('output', { class: 'readout', 'aria-live': 'off' }, ' ');
+    // The point read out, marked on the figure (the readout says it in words).
+    const marker = el('span', { class: 'marker', 'aria-hidden': 'true', hidden: '' });
     const caption = el('figcaption');
     const desc = el('p', { class: 'desc' });
     const tools = el('div', { class: 'tools', role: 'group', 'aria-label': `export figure ${id}` });
@@ -122,15 +128,20 @@ export function buildFigures() {
       tools.append(el('button', { type: 'button', 'data-export': kind, 'data-figure-id': id }, label));
     }
     caption.append(desc, tools);
-    fig.append(canvas, readout, caption);
+    fig.append(canvas, marker, readout, caption);
     list.append(fig);
-    figures.set(id, { id, element: fig, canvas, readout, desc, plot: null, frame: null, dirty: true, cursor: null });
+    figures.set(id, { id, element: fig, canvas, readout, desc, marker, plot: null, frame: null, dirty: true, cursor: null, cursorX: null, pointer: null });
     observer.observe(fig);
-    canvas.addEventListener('pointermove', (e) => {
+    // Hover with a mouse or pen; a tap (touch, or a click) reads out too, and stays until the next.
+    const point = (/** @type {PointerEvent} */ e) => {
       readout.setAttribute('aria-live', 'off');
       hover(id, e);
+    };
+    canvas.addEventListener('pointermove', point);
+    canvas.addEventListener('pointerdown', point);
+    canvas.addEventListener('pointerleave', (e) => {
+      if (e.pointerType !== 'touch') clearReadout(figure(id));
     });
-    canvas.addEventListener('pointerleave', () => (readout.textContent = ' '));
     canvas.addEventListener('keydown', (e) => keyCursor(id, e));
   }
   // A design picked on the front becomes the result to apply.
@@ -204,7 +215,8 @@ const MIN_TEXT_PRESENTING_CSS_PX = 18; // presentation mode (body[data-presentat
 export function textScalePercent(cssWidth, presenting) {
   const min = presenting ? MIN_TEXT_PRESENTING_CSS_PX : MIN_TEXT_CSS_PX;
   const need = (min * 640) / (10 * Math.max(1, cssWidth));
-  return Math.round(100 * Math.min(4, Math.max(1, need)));
+  // Up, never down: the text the core draws is never below the minimum.
+  return Math.ceil(100 * Math.min(4, Math.max(1, need)) - 1e-9);
 }
 
 /** @param {HTMLCanvasElement} canvas */
@@ -254,6 +266,7 @@ export function drawFigure(id, draft) {
   f.dirty = draft;
   f.canvas.setAttribute('aria-label', `${res.plot.title}. ${res.plot.description}`);
   f.desc.textContent = res.plot.description;
+  followReadout(f);
 }
 
 /**
@@ -321,29 +334,71 @@ export function scheduleDraw(draft, event) {
       if (inView && (f.dirty || draft)) drawFigure(id, draft);
     }
     if (t0 !== undefined) metricsLog.push(performance.now() - t0);
+    if (!draft) refreshHidden();
   });
 }
 
+/** @type {string[] | null} the figures out of view still to refresh, one per idle moment */
+let hiddenQueue = null;
+
 /**
- * Pointer position in data coordinates, and the nearest point of any series.
+ * The figures out of view drawn in full when the page is idle, one at a time: their text
+ * alternatives (and descriptions) then follow every change whether or not they are in view, and
+ * a figure scrolled into view is already drawn. A control moved again takes over (the drafts).
+ */
+function refreshHidden() {
+  const pending = hiddenQueue === null;
+  hiddenQueue = figureIds().filter((id) => id !== schema().front && !visible.has(id) && figure(id).dirty && !figure(id).element.hidden);
+  if (!pending) return;
+  const idle = window.requestIdleCallback ?? ((/** @type {() => void} */ f) => setTimeout(f, 50));
+  const step = () => {
+    if (drawQueued) return idle(step); // a redraw is due first
+    const id = hiddenQueue?.shift();
+    if (id === undefined) {
+      hiddenQueue = null;
+      return;
+    }
+    if (figure(id).dirty && !visible.has(id)) drawFigure(id, false);
+    idle(step);
+  };
+  idle(step);
+}
+
+/**
+ * A frame's data → canvas pixel mapping; a point above the top (its curve cut there) maps to the
+ * frame.
+ * @param {Frame} frame
+ */
+function toPixels(frame) {
+  const { area_px: [l, t, r, b], x_range: [x0, x1], y_range: [y0, y1], log_axes: log } = frame;
+  const tx = (/** @type {number} */ v) => (log ? Math.log(v) : v);
+  return {
+    x: (/** @type {number} */ v) => l + ((tx(v) - tx(x0)) / (tx(x1) - tx(x0))) * (r - l),
+    y: (/** @type {number} */ v) => b - ((tx(Math.min(v, y1)) - tx(y0)) / (tx(y1) - tx(y0))) * (b - t),
+  };
+}
+
+/**
+ * Pointer position in data coordinates, and the nearest point of any series (with its canvas
+ * pixel position `px`, `py`).
  * @param {Figure} f @param {number} px @param {number} py
- * @returns {{ d: number, s: Series, i: number } | null}
+ * @returns {{ d: number, s: Series, i: number, px: number, py: number } | null}
  */
 export function nearestPoint(f, px, py) {
-  const { area_px: [l, t, r, b], x_range: [x0, x1], y_range: [y0, y1], log_axes: log } = /** @type {Frame} */ (f.frame);
-  const tx = (/** @type {number} */ v) => (log ? Math.log(v) : v);
-  const ty = tx;
-  const sx = (/** @type {number} */ v) => l + ((tx(v) - tx(x0)) / (tx(x1) - tx(x0))) * (r - l);
-  const sy = (/** @type {number} */ v) => b - ((ty(v) - ty(y0)) / (ty(y1) - ty(y0))) * (b - t);
-  /** @type {{ d: number, s: Series, i: number } | null} */
+  const frame = /** @type {Frame} */ (f.frame);
+  const { y_range: [y0], log_axes: log } = frame;
+  const at = toPixels(frame);
+  /** @type {{ d: number, s: Series, i: number, px: number, py: number } | null} */
   let best = null;
   for (const s of /** @type {Plot} */ (f.plot).series) {
     for (let i = 0; i < s.x.length; i++) {
       const y = s.y[i];
       if (y === null || (log && y <= 0) || y < y0) continue;
       // A point above the top is where its curve was cut: read out at the frame.
-      const d = Math.hypot(sx(s.x[i]) - px, sy(Math.min(y, y1)) - py);
-      if (!best || d < best.d) best = { d, s, i };
+      const x = at.x(s.x[i]);
+      const yy = at.y(y);
+      const d = Math.hypot(x - px, yy - py);
+      if (!best || d < best.d) best = { d, s, i, px: x, py: yy };
     }
   }
   return best;
@@ -366,22 +421,80 @@ export function describePoint(plot, s, i, frame) {
 }
 
 /**
- * The point of any series nearest the pointer, if within 40 CSS pixels.
- * @param {Figure} f @param {MouseEvent} e
+ * The point of any series nearest a position (CSS px from the canvas's corner), if within 40 CSS
+ * pixels.
+ * @param {Figure} f @param {{ x: number, y: number }} at
  */
-function nearestAt(f, e) {
+function nearestTo(f, at) {
   const dpr = f.canvas.width / f.canvas.clientWidth;
-  const rect = f.canvas.getBoundingClientRect();
-  const hit = nearestPoint(f, (e.clientX - rect.left) * dpr, (e.clientY - rect.top) * dpr);
+  const hit = nearestPoint(f, at.x * dpr, at.y * dpr);
   return hit && hit.d < 40 * dpr ? hit : null;
 }
+
+/** The position of a pointer event on a figure's canvas, CSS px. @param {Figure} f @param {MouseEvent} e */
+function pointerAt(f, e) {
+  const rect = f.canvas.getBoundingClientRect();
+  return { x: e.clientX - rect.left, y: e.clientY - rect.top };
+}
+
+/** The point of any series nearest the pointer, if within 40 CSS pixels. @param {Figure} f @param {MouseEvent} e */
+const nearestAt = (f, e) => nearestTo(f, pointerAt(f, e));
 
 /** @param {string} id @param {MouseEvent} e */
 function hover(id, e) {
   const f = figure(id);
-  if (!f.frame || !f.plot) return;
-  const hit = nearestAt(f, e);
-  f.readout.textContent = hit ? describePoint(f.plot, hit.s, hit.i, f.frame) : ' ';
+  f.pointer = pointerAt(f, e);
+  f.cursor = null;
+  f.cursorX = null;
+  followReadout(f);
+}
+
+/** No point read out: the readout and the marker cleared. @param {Figure} f */
+function clearReadout(f) {
+  f.pointer = null;
+  f.cursor = null;
+  f.cursorX = null;
+  f.readout.textContent = ' ';
+  f.marker.hidden = true;
+}
+
+/**
+ * The readout and its marker for what is read out now (a resting pointer's nearest point, or the
+ * keyboard's point), after a hover, a key or a redraw: a control changed under a still pointer
+ * reads out the new curves there, or clears when no point is near any more.
+ * @param {Figure} f
+ */
+function followReadout(f) {
+  if (!f.plot || !f.frame || (!f.pointer && f.cursor === null)) {
+    if (f.pointer || f.cursor !== null) clearReadout(f);
+    return;
+  }
+  /** @type {{ s: Series, i: number, px: number, py: number } | null} */
+  let hit = null;
+  if (f.pointer) hit = nearestTo(f, f.pointer);
+  else {
+    const s = f.plot.series.find((x) => !x.faint) || f.plot.series[0];
+    let i = Math.min(/** @type {number} */ (f.cursor), s.x.length - 1);
+    // The same x after a redraw at another resolution (a draft, then the full figure).
+    const cx = f.cursorX;
+    if (cx !== null && s.x[i] !== cx) i = s.x.reduce((k, x, j) => (Math.abs(x - cx) < Math.abs(s.x[k] - cx) ? j : k), 0);
+    const y = s.y[i];
+    if (i >= 0 && y !== null) {
+      f.cursor = i;
+      const at = toPixels(f.frame);
+      hit = { s, i, px: at.x(s.x[i]), py: at.y(y) };
+    }
+  }
+  if (!hit) {
+    f.readout.textContent = ' ';
+    f.marker.hidden = true;
+    return;
+  }
+  f.readout.textContent = describePoint(f.plot, hit.s, hit.i, f.frame);
+  const dpr = f.canvas.width / f.canvas.clientWidth;
+  f.marker.style.left = `${f.canvas.offsetLeft + hit.px / dpr}px`;
+  f.marker.style.top = `${f.canvas.offsetTop + hit.py / dpr}px`;
+  f.marker.hidden = false;
 }
 
 /** Arrow keys walk along the figure's first drawn series, for keyboard users. @param {string} id @param {KeyboardEvent} e */
@@ -398,8 +511,10 @@ function keyCursor(id, e) {
   if (e.key === 'Home') i = 0;
   if (e.key === 'End') i = n - 1;
   f.cursor = i;
+  f.cursorX = s.x[i];
+  f.pointer = null;
   f.readout.setAttribute('aria-live', 'polite');
-  f.readout.textContent = describePoint(f.plot, s, i, f.frame);
+  followReadout(f);
 }
 
 /** @param {string} name @param {Blob | null} blob */

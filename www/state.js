@@ -30,8 +30,8 @@
  *   state_decode(hash: string, fit: object | null): { state: State, problems: string[] },
  *   state_encode(s: State): string, state_car(s: State): Record<string, number>,
  *   state_settings(s: State, draft: boolean, profile: object | null, optimum: object | null): any,
- *   state_input(s: State, profile: object | null): any,
- *   state_run_from(s: State): number[] | null }} StateBinding the page module's state functions
+ *   state_input(s: State, profile: object | null): any
+ *   }} StateBinding the page module's state functions
  */
 
 /** @type {StateBinding} */
@@ -161,8 +161,12 @@ export function bandsOf(s, profile) {
  */
 export const request = (extra, s, profile) => extra.state_request(s, spectraOf(profile));
 
-/** f_g, n_g, n_s the open result started from, or null. @param {State} s */
-export const runFrom = (s) => core.state_run_from(s);
+/**
+ * f_g, n_g, n_s the open result started from, or null: the on-demand module's (`extra`), as the
+ * search that needs them is.
+ * @param {{ state_run_from: (s: State) => number[] | null }} extra @param {State} s
+ */
+export const runFrom = (extra, s) => extra.state_run_from(s);
 
 // --- checks and links -----------------------------------------------------------------------------
 

@@ -317,3 +317,88 @@ fn the_svg_draws_a_wheel_at_every_axle_and_every_label() {
         20.0 * per_ft
     );
 }
+
+/// The springs of a diagram (secondaries, the transformer's, and the primaries if drawn).
+fn springs(d: &Diagram) -> usize {
+    d.shapes
+        .iter()
+        .filter(|s| matches!(s, railcar::figures::Shape::Spring { .. }))
+        .count()
+}
+
+#[test]
+fn axle_spacing_zero_is_one_input_per_truck_in_words() {
+    // No wheelbase: the description says one input at each bogie centre, not "two axles 0 ft
+    // either side" (issue 12's review).
+    let mut one = bogie_car();
+    one.axle_spacing_ft = 0.0;
+    let d = model_diagram(&one, true, Units::Us);
+    assert_eq!(d.marks.axles.len(), 2, "one axle (input) per truck");
+    assert!(
+        d.description
+            .contains("each with one input, at its centre (axle spacing 0)"),
+        "{}",
+        d.description
+    );
+    assert!(!d.description.contains("either side"), "{}", d.description);
+    // With a wheelbase it still says two axles at ± a (2a = 8.399 ft: a = 4.199 ft, to 3 decimals).
+    let two = model_diagram(&bogie_car(), true, Units::Us);
+    assert!(
+        two.description.contains(
+            "each with two axles 4.199 ft either side of its centre on a primary suspension"
+        ),
+        "{}",
+        two.description
+    );
+}
+
+#[test]
+fn a_massless_bogie_has_no_primary_spring() {
+    // W_t = 0 is a massless bogie on a rigid primary (docs/model.md §14): two secondary springs
+    // and the transformer's, no primary spring or damper; f_p and n_p labelled unused.
+    let mut rigid = bogie_car();
+    rigid.bogie_weight_lb = 0.0;
+    let d = model_diagram(&rigid, true, Units::Us);
+    assert_eq!(springs(&d), 3, "no primary springs for W_t = 0");
+    let dampers = |d: &Diagram| {
+        d.shapes
+            .iter()
+            .filter(|s| matches!(s, railcar::figures::Shape::Damper { .. }))
+            .count()
+    };
+    assert_eq!(dampers(&d), 3, "no primary dampers for W_t = 0");
+    assert!(text_of(&d, "W_t").starts_with("W_t = 0 lb (massless: rigid primary)"));
+    assert!(
+        text_of(&d, "f_p").ends_with("(unused)"),
+        "{}",
+        text_of(&d, "f_p")
+    );
+    assert!(
+        text_of(&d, "n_p").ends_with("(unused)"),
+        "{}",
+        text_of(&d, "n_p")
+    );
+    assert!(
+        d.description
+            .contains("on a rigid primary (massless bogies, W_t = 0)"),
+        "{}",
+        d.description
+    );
+    // The Manchester coach's bogies (W_t > 0): a primary spring and damper at each of 4 axles.
+    let sprung = model_diagram(&bogie_car(), true, Units::Us);
+    assert!(bogie_car().bogie_weight_lb > 0.0);
+    assert_eq!(springs(&sprung), 3 + 4);
+    assert_eq!(dampers(&sprung), 3 + 4);
+    // The default extended car (the paper's, W_t = 0, no wheelbase): neither.
+    let paper = model_diagram(
+        &ExtendedCar::paper_with_pitch_and_delay(110.0),
+        true,
+        Units::Us,
+    );
+    assert_eq!(springs(&paper), 3);
+    assert!(
+        paper.description.contains("one input, at its centre"),
+        "{}",
+        paper.description
+    );
+}

@@ -266,6 +266,9 @@ test('E6. the measured free-free bending frequency: its link restores the field 
   assert.equal(await fieldValue(page, 'fb_ff'), '', 'none by default: an empty field');
   const label = await page.locator('label[for="field-fb"]').textContent() ?? '';
   assert.match(label, /the paper’s parameter; free-free 1\.034 f_B = 5\.171 Hz/, label);
+  // The unit once, where every label has it, and the note after it (not "… Hz) (Hz)").
+  assert.match(label, /f_B \(Hz\): the paper’s parameter; free-free 1\.034 f_B = 5\.171 Hz$/, label);
+  assert.equal(label.match(/\(Hz\)/g)?.length, 1, label);
   const before = await page.locator('#fig-modes .desc').textContent() ?? '';
   assert.match(before, /5\.722 Hz/, before);
   assert.doesNotMatch(before, /6\.790 Hz/, before);

@@ -182,6 +182,6 @@ test('the core\'s inputs from a state', { skip }, () => {
   assert.equal(settings(true, s, null).points, 21);
   assert.equal(settings(false, s, null).points, 201);
   assert.deepEqual(bandsOf(s, null), { peak: { lo_hz: 0, hi_hz: 15 }, rms: { lo_hz: 0, hi_hz: 10 } });
-  assert.equal(runFrom(s), null);
-  assert.deepEqual(runFrom({ ...s, run_from: '4,0.2,0.3' }), [4, 0.2, 0.3]);
+  assert.equal(runFrom(extra, s), null);
+  assert.deepEqual(runFrom(extra, { ...s, run_from: '4,0.2,0.3' }), [4, 0.2, 0.3]);
 });

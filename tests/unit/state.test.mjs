@@ -109,7 +109,7 @@ test('the conversions hand the profile’s analysis (or null) to the binding', (
   settings(true, s, null, { fg_hz: 4 });
   assert.deepEqual(bandsOf(s, profile), { peak: { lo_hz: 0, hi_hz: 15 }, rms: { lo_hz: 0, hi_hz: 10 } });
   assert.deepEqual(request(binding, s, null).free, ['fg']);
-  assert.equal(runFrom(s), null);
+  assert.equal(runFrom(binding, s), null);
   assert.deepEqual(calls.map((c) => [c.fn, ...c.args.slice(1)]), [
     ['state_car'],
     ['state_input', profile.result],

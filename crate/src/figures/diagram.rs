@@ -251,7 +251,16 @@ pub fn model_diagram(car: &ExtendedCar, extended: bool, units: Units) -> Diagram
         trucks.clone()
     };
     let x_range = [0.0, l.max(1e-9)];
+    // W_t = 0: a massless bogie on a rigid primary, whose f_p and n_p are unused.
+    let rigid_primary = extended && car.bogie_weight_lb == 0.0;
     let t = |symbol, v, q| text(symbol, v, q, units);
+    let unused = |text: String| {
+        if rigid_primary {
+            format!("{text} (unused)")
+        } else {
+            text
+        }
+    };
     let label = |symbol, text, name, key, at: [f64; 2], dx_px, align| Label {
         symbol,
         text,
@@ -304,6 +313,17 @@ pub fn model_diagram(car: &ExtendedCar, extended: bool, units: Units) -> Diagram
         }
         for &x in &axles {
             let y_pri = [y_frame[1], y_wheel - wheel_r + 1.0];
+            if rigid_primary {
+                // A massless bogie on a rigid primary (W_t = 0, docs/model.md §14): no spring or
+                // damper, the frame stands on its axles (a rigid post).
+                shapes.push(Shape::Block {
+                    x: [x, x],
+                    pad_px: 2.0,
+                    y: y_pri,
+                    fill: TRUCK_FILL,
+                });
+                continue;
+            }
             shapes.push(Shape::Spring {
                 x,
                 dx_px: -5.0,
@@ -532,7 +552,11 @@ pub fn model_diagram(car: &ExtendedCar, extended: bool, units: Units) -> Diagram
             ),
             label(
                 "W_t",
-                t("W_t", car.bogie_weight_lb, q_w),
+                if rigid_primary {
+                    format!("{} (massless: rigid primary)", t("W_t", 0.0, q_w))
+                } else {
+                    t("W_t", car.bogie_weight_lb, q_w)
+                },
                 "bogie weight",
                 "bogie_lb",
                 [trucks[0] + a, y_frame_mid],
@@ -541,7 +565,7 @@ pub fn model_diagram(car: &ExtendedCar, extended: bool, units: Units) -> Diagram
             ),
             label(
                 "f_p",
-                t("f_p", car.fp_hz, q_f),
+                unused(t("f_p", car.fp_hz, q_f)),
                 "primary suspension frequency",
                 "fp",
                 [right - a, y_pri_mid - 7.0],
@@ -550,7 +574,7 @@ pub fn model_diagram(car: &ExtendedCar, extended: bool, units: Units) -> Diagram
             ),
             label(
                 "n_p",
-                t("n_p", car.np, q_r),
+                unused(t("n_p", car.np, q_r)),
                 "primary damping, a fraction of critical",
                 "np",
                 [right - a, y_pri_mid + 7.0],
@@ -571,15 +595,27 @@ pub fn model_diagram(car: &ExtendedCar, extended: bool, units: Units) -> Diagram
     let unit = units.symbol(q_len);
     let labels_text: Vec<&str> = labels.iter().map(|l| l.text.as_str()).collect();
     let description = if extended {
+        // Axle spacing 0: the bogie's one input is at its centre (`axle_positions_ft`).
+        let axles_text = if a > 0.0 {
+            format!(
+                "each with two axles {} {unit} either side of its centre",
+                trim(format!("{a:.3}"))
+            )
+        } else {
+            "each with one input, at its centre (axle spacing 0)".to_string()
+        };
+        let primary = if rigid_primary {
+            "on a rigid primary (massless bogies, W_t = 0)"
+        } else {
+            "on a primary suspension"
+        };
         format!(
             "The extended car, drawn to scale along its length: a body of {} pitching and bending \
-             on two bogies centred {} and {} {unit} from its front end, each with two axles {} {unit} \
-             either side of its centre on a primary suspension; the transformer hangs under the body \
-             at {} {unit}. Symbols: {}.",
+             on two bogies centred {} and {} {unit} from its front end, {axles_text} {primary}; \
+             the transformer hangs under the body at {} {unit}. Symbols: {}.",
             shown(c.length_ft, q_len, units) + " " + unit,
             trim(format!("{:.3}", trucks[0])),
             trim(format!("{:.3}", trucks[1])),
-            trim(format!("{a:.3}")),
             trim(format!("{xg:.3}")),
             labels_text.join("; ")
         )

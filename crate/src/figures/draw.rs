@@ -335,7 +335,14 @@ pub fn draw_plot_scaled<DB: DrawingBackend>(
     };
     let tscale = scale * text_scale;
     let tpx = |v: f64| (v * tscale).round().max(1.0) as u32;
-    let area = root.titled(&plot.title, (FONT, tpx(16.0))).map_err(err)?;
+    // The title 16 px scaled, shrunk to the canvas's width where it would run past it (a phone at
+    // its text scale): the same estimate as the axis label's below (0.6 em a character), never
+    // below the legend's 10 px scaled.
+    let title_chars = plot.title.chars().count().max(1) as f64;
+    let title_px = tpx((16.0f64)
+        .min(0.95 * w as f64 / (0.6 * title_chars * tscale))
+        .max(10.0));
+    let area = root.titled(&plot.title, (FONT, title_px)).map_err(err)?;
     let x = data_range(
         plot.series.iter().flat_map(|s| s.x.iter().copied()),
         plot.log_axes,

@@ -756,6 +756,20 @@ pub fn state_request(state_: JsValue, profile_: JsValue) -> Result<JsValue, JsVa
     to_js(&r)
 }
 
+/// f_g, n_g, n_s the open result started from (`[fg, ng, ns]`), or null: what a link with a
+/// result open runs its search from (here with the search, not in the page's module).
+#[wasm_bindgen]
+pub fn state_run_from(state_: JsValue) -> Result<JsValue, JsValue> {
+    Ok(match state(state_)?.run_from() {
+        Some(v) => v
+            .iter()
+            .map(|&x| JsValue::from_f64(x))
+            .collect::<js_sys::Array>()
+            .into(),
+        None => JsValue::NULL,
+    })
+}
+
 /// Checks figure settings (`points`, bands, `spectrum`, `units`); throws naming the field.
 #[wasm_bindgen]
 pub fn validate_settings(settings: JsValue) -> Result<(), JsValue> {

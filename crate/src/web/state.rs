@@ -146,16 +146,3 @@ pub fn state_input(state_: JsValue, profile_: JsValue) -> Result<JsValue, JsValu
     let profile = profile_spectra(profile_)?;
     to_js(&state(state_)?.input(profile.as_ref()).map_err(js_error)?)
 }
-
-/// f_g, n_g, n_s the open result started from (`[fg, ng, ns]`), or null.
-#[wasm_bindgen]
-pub fn state_run_from(state_: JsValue) -> Result<JsValue, JsValue> {
-    Ok(match state(state_)?.run_from() {
-        Some(v) => v
-            .iter()
-            .map(|&x| JsValue::from_f64(x))
-            .collect::<Array>()
-            .into(),
-        None => JsValue::NULL,
-    })
-}

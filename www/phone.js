@@ -1,0 +1,139 @@
+// @ts-check
+// The phone layout (issue 12): on a narrow screen the controls stack above the figures, so the
+// figure in use (the link's `view`) is docked at the top of the viewport (position: sticky) while
+// the controls scroll beneath it, with a picker of which figure is docked. The figure's own
+// element is moved into the dock (its canvas, readout and text alternative go with it) and back
+// to its place in the list when the screen widens, in presentation mode (one figure per screen
+// already) or when "none" is picked. Fetched once the page is ready, only on a narrow screen.
+
+import { el } from './dom.js';
+import { getState, onStateChange, schema, setState } from './state.js';
+import { figureElement, figureIds, figures, markAllDirty, scheduleDraw } from './figures.js';
+import { scheduleHash } from './links.js';
+
+/** The width below which the layout is one column (style.css's breakpoint). */
+export const PHONE_QUERY = '(max-width: 760px)';
+
+const PHONE_CSS = `
+/* --- the phone layout (issue 12): the figure in use docked at the top ---------------------- */
+.dock {
+  position: sticky; top: 0; z-index: 4; background: #fff; border-bottom: 1px solid var(--line);
+  padding: 0.2rem 0.4rem 0; box-shadow: 0 2px 6px rgb(0 0 0 / 10%);
+}
+.dock[hidden] { display: none; }
+.dock-bar { display: flex; gap: 0.4rem; align-items: center; font-size: 0.85rem; }
+.dock-bar select { flex: 1; min-width: 0; font-size: 0.85rem; }
+.dock .figure { border: 0; padding: 0; }
+.dock .figure figcaption { display: none; }
+.dock .readout { min-height: 1.2em; font-size: 0.8rem; }
+.dock-slot { margin: 0; padding: 0.6rem; border: 1px dashed var(--line); border-radius: 6px; color: var(--muted); font-size: 0.85rem; }
+@media print { .dock { position: static; box-shadow: none; } .dock-bar { display: none; } }
+`;
+
+/** @type {HTMLElement | null} */
+let dock = null;
+/** @type {HTMLSelectElement | null} */
+let picker = null;
+/** @type {{ id: string, slot: HTMLElement } | null} the docked figure and its place in the list */
+let docked = null;
+/** Whether "none" was picked: the dock stays empty until a figure is picked again. */
+let off = false;
+const media = window.matchMedia(PHONE_QUERY);
+
+/** The figures that can be docked now (shown, not the front), in the page's order. */
+const dockable = () => figureIds().filter((id) => id !== schema().front && !figureElement(id)?.hidden);
+
+/** The figure the dock should hold now, or null. */
+function wanted() {
+  if (!media.matches || off || document.body.dataset.presentation === 'true') return null;
+  const ids = dockable();
+  const view = getState().view;
+  return ids.includes(view) ? view : null;
+}
+
+/** The picker's options: every dockable figure by its title, and "none". */
+function fillPicker() {
+  const p = /** @type {HTMLSelectElement} */ (picker);
+  const ids = dockable();
+  const options = ids.map((id) => {
+    const title = figures.get(id)?.plot?.title ?? '';
+    return el('option', { value: id }, title ? `Fig. ${id}: ${title.replace(/^Fig(ure|\.)\s*\S+\s*[:.]?\s*/i, '')}` : `Fig. ${id}`);
+  });
+  p.replaceChildren(...options, el('option', { value: '' }, 'none (the figures below)'));
+  p.value = docked?.id ?? '';
+}
+
+/** Puts the docked figure back in its place in the list. */
+function undock() {
+  if (!docked) return;
+  const f = figureElement(docked.id);
+  if (f) docked.slot.replaceWith(f);
+  else docked.slot.remove();
+  docked = null;
+}
+
+/** Docks what the state and the screen ask for (nothing on a wide screen), and redraws. */
+export function syncDock() {
+  if (!dock) return;
+  const id = wanted();
+  const was = docked?.id ?? null;
+  if (id !== was) {
+    undock();
+    if (id) {
+      const f = /** @type {HTMLElement} */ (figureElement(id));
+      const slot = el('p', { class: 'dock-slot', 'data-for': id }, `Fig. ${id} is docked at the top of the screen.`);
+      f.replaceWith(slot);
+      dock.append(f);
+      docked = { id, slot };
+    }
+    // The canvas changed its width: every figure is sized and drawn again.
+    markAllDirty();
+    scheduleDraw(false);
+  }
+  dock.hidden = !media.matches || document.body.dataset.presentation === 'true';
+  document.body.dataset.dock = docked ? 'on' : 'off';
+  fillPicker();
+  padScroll();
+}
+
+/** Focusing a control scrolls it into view below the dock, not under it. */
+function padScroll() {
+  const h = dock && !dock.hidden ? dock.offsetHeight : 0;
+  document.documentElement.style.scrollPaddingTop = h ? `${h + 8}px` : '';
+}
+
+/** Builds the dock before the layout (once) and keeps it in step with the state and the screen. */
+export function startPhone() {
+  if (dock) return syncDock();
+  const sheet = new CSSStyleSheet();
+  sheet.replaceSync(PHONE_CSS);
+  document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
+  dock = el('section', { id: 'dock', class: 'dock', 'aria-label': 'Docked figure' });
+  picker = /** @type {HTMLSelectElement} */ (el('select', { id: 'dock-pick' }));
+  const label = el('label', { for: 'dock-pick' }, 'Docked');
+  const bar = el('div', { class: 'dock-bar' });
+  bar.append(label, picker);
+  dock.append(bar);
+  /** @type {HTMLElement} */ (document.querySelector('.layout')).before(dock);
+  picker.addEventListener('change', () => {
+    const id = /** @type {HTMLSelectElement} */ (picker).value;
+    off = id === '';
+    if (id) {
+      setState({ view: id });
+      scheduleHash();
+    }
+    syncDock();
+  });
+  onStateChange((_, patch) => {
+    if ('view' in patch || 'present' in patch || 'model' in patch) {
+      if ('view' in patch && patch.view && patch.view !== docked?.id) off = false;
+      queueMicrotask(syncDock);
+    }
+  });
+  // A link read (replaceState tells no listener), presentation mode and the screen's width.
+  window.addEventListener('hashchange', () => queueMicrotask(syncDock));
+  new MutationObserver(() => syncDock()).observe(document.body, { attributes: true, attributeFilter: ['data-presentation'] });
+  media.addEventListener('change', syncDock);
+  new ResizeObserver(padScroll).observe(dock);
+  syncDock();
+}
