@@ -349,6 +349,8 @@ let hiddenQueue = null;
 function refreshHidden() {
   const pending = hiddenQueue === null;
   hiddenQueue = figureIds().filter((id) => id !== schema().front && !visible.has(id) && figure(id).dirty && !figure(id).element.hidden);
+  // body[data-offscreen]: "drawing" while figures out of view are refreshed, then "done".
+  document.body.dataset.offscreen = hiddenQueue.length ? 'drawing' : 'done';
   if (!pending) return;
   const idle = window.requestIdleCallback ?? ((/** @type {() => void} */ f) => setTimeout(f, 50));
   const step = () => {
@@ -356,6 +358,7 @@ function refreshHidden() {
     const id = hiddenQueue?.shift();
     if (id === undefined) {
       hiddenQueue = null;
+      document.body.dataset.offscreen = 'done';
       return;
     }
     if (figure(id).dirty && !visible.has(id)) drawFigure(id, false);

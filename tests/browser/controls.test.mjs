@@ -55,6 +55,9 @@ test('5. a typed bad value shows a field error and changes nothing', { timeout: 
   await page.goto(`${base}#ns=0.1`);
   await waitReady(page);
   await page.waitForTimeout(400);
+  // The figures out of view are drawn in full once the page is idle (their text alternatives
+  // follow the state): compared after that, so that only the bad value could change them.
+  await page.waitForFunction(() => document.body.dataset.offscreen === 'done');
   const before = await canvasStats(page);
   const hashBefore = await page.evaluate(() => location.hash);
   await page.fill('input[name=fg]', '-3');

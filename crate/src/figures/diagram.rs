@@ -708,6 +708,7 @@ pub fn diagram_frame(d: &Diagram, size: (u32, u32), text_scale: f64) -> DiagramF
     };
     let font_px = (LABEL_FONT_PX * g.scale * text_scale).round().max(6.0);
     let (w, h) = (f64::from(size.0), f64::from(size.1));
+    let shapes = obstacles(d, &g);
     let mut boxes: Vec<LabelBox> = Vec::with_capacity(d.labels.len());
     for l in &d.labels {
         let bw = (l.text.chars().map(char_em).sum::<f64>() * font_px + font_px * 0.6).round();
@@ -724,16 +725,21 @@ pub fn diagram_frame(d: &Diagram, size: (u32, u32), text_scale: f64) -> DiagramF
             .round();
         // The free place nearest the anchor: rows below and above, then along the row.
         let (max_x, max_y) = ((w - bw).max(0.0), (h - bh).max(0.0));
+        // The free place nearest the anchor, clear of the other labels and, where the drawing
+        // has room, of the springs, dampers, trucks, the transformer and the wheels too (a
+        // phone's larger labels would cover them): a place that covers a shape costs as much as
+        // moving a whole drawing's width away.
         let mut b = [x, y0, bw, bh];
         let mut best: Option<(f64, [f64; 4])> = None;
         let rows = (h / (bh + 1.0)).ceil() as i32;
-        let cols = (w / (bw / 2.0).max(1.0)).ceil() as i32;
+        let cols = (w / (bw / 4.0).max(1.0)).ceil() as i32;
         for k in -rows..=rows {
             let y = (y0 + f64::from(k) * (bh + 1.0)).clamp(0.0, max_y);
             for j in -cols..=cols {
-                let xx = (x + f64::from(j) * bw / 2.0).clamp(0.0, max_x);
+                let xx = (x + f64::from(j) * bw / 4.0).clamp(0.0, max_x);
                 let trial = [xx, y, bw, bh];
-                let cost = (xx - x).abs() + 2.0 * (y - y0).abs();
+                let covered = shapes.iter().filter(|o| overlaps(o, &trial)).count() as f64;
+                let cost = (xx - x).abs() + 2.0 * (y - y0).abs() + covered * (w + h);
                 if best.is_some_and(|(c, _)| c <= cost) {
                     continue;
                 }
@@ -766,6 +772,34 @@ pub fn diagram_frame(d: &Diagram, size: (u32, u32), text_scale: f64) -> DiagramF
         },
         font_px,
     }
+}
+
+/// The boxes (x, y, width, height in pixels) of the shapes a label should not cover: the
+/// springs, dampers, trucks, bogie frames, the transformer and the wheels (not the body, which
+/// carries its own labels, nor the track and the dimension lines).
+fn obstacles(d: &Diagram, g: &Geometry) -> Vec<[f64; 4]> {
+    let strip = |x: f64, dx_px: f64, y: &[f64; 2], half_px: f64| {
+        let cx = g.x(x) + g.px(dx_px);
+        let half = g.px(half_px);
+        [cx - half, g.y(y[0]), 2.0 * half, g.y(y[1]) - g.y(y[0])]
+    };
+    d.shapes
+        .iter()
+        .filter_map(|s| match s {
+            Shape::Spring { x, dx_px, y } => Some(strip(*x, *dx_px, y, 6.0)),
+            Shape::Damper { x, dx_px, y } => Some(strip(*x, *dx_px, y, 5.0)),
+            Shape::Block { x, pad_px, y, fill } if *fill != BODY_FILL => {
+                let pad = g.px(*pad_px);
+                let (x0, x1) = (g.x(x[0]) - pad, g.x(x[1]) + pad);
+                Some([x0, g.y(y[0]), x1 - x0, g.y(y[1]) - g.y(y[0])])
+            }
+            Shape::Wheel { x, y, r_px, .. } => {
+                let r = g.px(*r_px);
+                Some([g.x(*x) - r, g.y(*y) - 2.0 * r, 2.0 * r, 2.0 * r])
+            }
+            _ => None,
+        })
+        .collect()
 }
 
 fn err<E: std::fmt::Display>(e: E) -> FigureError {

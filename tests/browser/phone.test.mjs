@@ -1,0 +1,205 @@
+// @ts-check
+// Browser tests (headless Chromium, playwright-core) of the phone layout and the readouts (issue
+// 12): at 390×844 the figure in use is docked at the top and stays in view while a slider moves
+// (and redraws); its plot text is at least 11 CSS px as the core draws it; a tap reads a point
+// out with the core's numbers and marks it; the readout follows a redraw under a still pointer;
+// an off-screen figure's text alternative follows a change; presentation mode undocks.
+//   node --test tests/browser/phone.test.mjs   (needs ./build.sh build; see helpers.mjs)
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { PHONE, SETTLE_WAIT_MS, base, canvasStats, docScreenshot, hashParams, openPage, setup, waitReady } from './helpers.mjs';
+
+setup();
+
+const MIN_TEXT_CSS_PX = 11; // www/figures.js MIN_TEXT_CSS_PX
+const MOBILE = { deviceScaleFactor: 2, isMobile: true, hasTouch: true };
+
+/** Records the font of every text the core draws on a figure's canvas (plotters' canvas backend). */
+function recordFonts() {
+  const w = /** @type {any} */ (window);
+  w.__fonts = {};
+  const fill = CanvasRenderingContext2D.prototype.fillText;
+  CanvasRenderingContext2D.prototype.fillText = function (...args) {
+    const id = this.canvas.dataset?.figure;
+    const px = Number(/([0-9.]+)px/.exec(this.font)?.[1]);
+    if (id && px) (w.__fonts[id] ??= []).push(px / (this.canvas.width / this.canvas.clientWidth));
+    return fill.apply(this, /** @type {any} */ (args));
+  };
+}
+
+/** @param {import('playwright-core').Page} page */
+const waitDock = (page) => page.waitForFunction(() => document.body.dataset.dock === 'on' && !!document.querySelector('#dock .figure canvas'));
+
+/** A canvas's box in the viewport. @param {import('playwright-core').Page} page @param {string} sel */
+const box = (page, sel) => page.evaluate((sel) => /** @type {HTMLElement} */ (document.querySelector(sel)).getBoundingClientRect().toJSON(), sel);
+
+/**
+ * The client position of point i of a figure's first thick series, and what the page's
+ * describePoint says of it, from the figure as the core laid it out and drew it.
+ * @param {import('playwright-core').Page} page @param {string} id @param {number} fraction where along the series
+ */
+const pointOf = (page, id, fraction) => page.evaluate(async ({ id, fraction }) => {
+  const m = await import('/www/figures.js');
+  const f = /** @type {any} */ (m.figures.get(id));
+  const s = f.plot.series.find((/** @type {any} */ x) => !x.faint);
+  const i = Math.round(fraction * (s.x.length - 1));
+  const { area_px: [l, t, r, b], x_range: [x0, x1], y_range: [y0, y1], log_axes: log } = f.frame;
+  const tx = (/** @type {number} */ v) => (log ? Math.log(v) : v);
+  const dpr = f.canvas.width / f.canvas.clientWidth;
+  const rect = f.canvas.getBoundingClientRect();
+  const px = l + ((tx(s.x[i]) - tx(x0)) / (tx(x1) - tx(x0))) * (r - l);
+  const py = b - ((tx(Math.min(s.y[i], y1)) - tx(y0)) / (tx(y1) - tx(y0))) * (b - t);
+  return { x: rect.left + px / dpr, y: rect.top + py / dpr, text: m.describePoint(f.plot, s, i, f.frame), value: s.y[i], name: s.name };
+}, { id, fraction });
+
+/** The marker's centre and whether it is shown. @param {import('playwright-core').Page} page @param {string} id */
+const markerOf = (page, id) => page.evaluate((id) => {
+  const m = /** @type {HTMLElement} */ (document.querySelector(`#fig-${id} .marker`));
+  const r = m.getBoundingClientRect();
+  return { shown: !m.hidden && r.width > 0, x: r.left + r.width / 2, y: r.top + r.height / 2 };
+}, id);
+
+test('p1. at 390×844 the figure in use is docked: a slider moved keeps it in view and redraws it; the picker and presentation mode', { timeout: 90000 }, async () => {
+  const { context, page, errors } = await openPage({ viewport: PHONE, context: MOBILE });
+  await page.goto(`${base}#view=4`);
+  await waitReady(page);
+  await waitDock(page);
+  assert.equal(await page.evaluate(() => document.querySelector('#dock .figure')?.id), 'fig-4', 'the link’s view is docked');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  // Scroll to the car damping's slider (below the first screen) and move it with the keyboard.
+  const slider = page.locator('input[type=range][data-key="ns"]');
+  await slider.scrollIntoViewIfNeeded();
+  await slider.focus();
+  const before = (await canvasStats(page, ['4']))['4'];
+  for (let k = 0; k < 5; k++) {
+    await page.keyboard.press('ArrowRight');
+    await page.waitForTimeout(60);
+    const c = await box(page, '#fig-4 canvas');
+    assert.ok(c.bottom > 0 && c.top < PHONE.height && c.height > 100, `the docked figure out of view while the slider moves: ${JSON.stringify(c)}`);
+  }
+  const s = await box(page, 'input[type=range][data-key="ns"]');
+  const dock = await box(page, '#dock');
+  assert.ok(s.top >= dock.bottom - 1 && s.bottom <= PHONE.height, `the slider hidden under the dock: slider ${JSON.stringify(s)}, dock ${JSON.stringify(dock)}`);
+  assert.equal(await page.evaluate(() => document.activeElement?.getAttribute('data-key')), 'ns');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const after = (await canvasStats(page, ['4']))['4'];
+  assert.notEqual(after.hash, before.hash, 'the docked figure redrew for the new n_s');
+  assert.ok(after.ink > after.pixels * 0.01, 'and is drawn');
+  await page.screenshot({ path: docScreenshot('phone.png') });
+  // The picker docks another figure, and the link's view follows.
+  await page.selectOption('#dock-pick', '6');
+  await page.waitForFunction(() => document.querySelector('#dock .figure')?.id === 'fig-6');
+  assert.equal(await page.locator('#figure-list .dock-slot[data-for="6"]').count(), 1, 'its place in the list says where it went');
+  assert.equal(await page.locator('#figure-list #fig-4').count(), 1, 'Fig. 4 back in the list');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.equal((await hashParams(page)).view, '6');
+  // Presentation mode shows one figure per screen: nothing docked.
+  await page.click('#toggle-present');
+  await page.waitForFunction(() => document.body.dataset.dock === 'off' && document.querySelector('#figure-list #fig-6') !== null);
+  assert.equal(await page.locator('#dock').isHidden(), true);
+  await page.click('#present-leave');
+  await waitDock(page);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('p2. plot text at least 11 CSS px on the phone, as the core draws it', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openPage({ viewport: PHONE, context: MOBILE });
+  await page.addInitScript(recordFonts);
+  await page.goto(`${base}#view=4`);
+  await waitReady(page);
+  await waitDock(page);
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const fonts = /** @type {Record<string, number[]>} */ (await page.evaluate(() => /** @type {any} */ (window).__fonts));
+  for (const id of ['3', '4', '5']) {
+    const min = Math.min(...(fonts[id] ?? [Infinity]));
+    assert.ok(Number.isFinite(min), `no text recorded on Fig. ${id}`);
+    // Device pixels rounded by the core: within half a device pixel of the CSS size asked for.
+    assert.ok(min >= MIN_TEXT_CSS_PX - 0.25, `Fig. ${id}: smallest plot text ${min.toFixed(2)} CSS px`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('p3. a tap reads the nearest point out with the core’s numbers and marks it', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openPage({ viewport: PHONE, context: MOBILE });
+  await page.goto(`${base}#view=3`);
+  await waitReady(page);
+  await waitDock(page);
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const p = await pointOf(page, '3', 0.3);
+  await page.touchscreen.tap(p.x, p.y);
+  await page.waitForFunction((t) => document.querySelector('#fig-3 .readout')?.textContent === t, p.text);
+  assert.match(p.text, new RegExp(`^${p.name}: `));
+  const m = await markerOf(page, '3');
+  assert.ok(m.shown && Math.hypot(m.x - p.x, m.y - p.y) < 2, `marker at ${m.x},${m.y}, point at ${p.x},${p.y}`);
+  // It stays after the finger lifts (no hover on a touch screen).
+  await page.waitForTimeout(300);
+  assert.equal(await page.locator('#fig-3 .readout').textContent(), p.text);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('p4. the readout follows a redraw under a still pointer, and clears when no point is near', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(`${base}#view=3`);
+  await waitReady(page);
+  await page.locator('#fig-3 canvas').scrollIntoViewIfNeeded();
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const p = await pointOf(page, '3', 0.3);
+  /** What the page reads out at the pointer now, and what the core's figure says is nearest there. */
+  const readAt = () => page.evaluate(async ({ x, y }) => {
+    const m = await import('/www/figures.js');
+    const f = /** @type {any} */ (m.figures.get('3'));
+    const rect = f.canvas.getBoundingClientRect();
+    const dpr = f.canvas.width / f.canvas.clientWidth;
+    const hit = m.nearestPoint(f, (x - rect.left) * dpr, (y - rect.top) * dpr);
+    return { readout: document.querySelector('#fig-3 .readout')?.textContent, want: hit && hit.d < 40 * dpr ? m.describePoint(f.plot, hit.s, hit.i, f.frame) : ' ' };
+  }, p);
+  await page.mouse.move(p.x, p.y);
+  await page.waitForFunction(() => (document.querySelector('#fig-3 .readout')?.textContent ?? ' ') !== ' ');
+  const first = await readAt();
+  assert.equal(first.readout, first.want);
+  assert.notEqual(first.readout, ' ');
+  // A control changed while the pointer rests: the readout is the new curves' at the pointer.
+  await page.fill('#field-fs', '1.3');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const now = await readAt();
+  assert.notEqual(now.readout, first.readout, 'the readout went stale');
+  assert.equal(now.readout, now.want);
+  // Keyboard: the arrow keys move a marked point along the first curve.
+  await page.locator('#fig-3 canvas').focus();
+  await page.keyboard.press('Home');
+  await page.keyboard.press('ArrowRight');
+  const k = await markerOf(page, '3');
+  const c = await box(page, '#fig-3 canvas');
+  assert.ok(k.shown && k.x >= c.left && k.x <= c.right && k.y >= c.top && k.y <= c.bottom, `keyboard marker ${JSON.stringify(k)} in ${JSON.stringify(c)}`);
+  // The pointer off the canvas: cleared.
+  await page.mouse.move(2, 2);
+  await page.waitForFunction(() => document.querySelector('#fig-3 .readout')?.textContent === ' ');
+  assert.equal((await markerOf(page, '3')).shown, false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('p5. an off-screen figure’s text alternative follows a change without being scrolled into view', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(`${base}#view=3`);
+  await waitReady(page);
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const label = () => page.locator('#fig-14 canvas').getAttribute('aria-label');
+  const offScreen = await page.evaluate(() => document.querySelector('#fig-14')?.getBoundingClientRect().top ?? 0);
+  assert.ok(offScreen > 800 * 2, `Fig. 14 is not off screen (${offScreen})`);
+  const before = await label();
+  await page.fill('#field-ns', '0.2');
+  // The settle redraw, then the idle refresh of the figures out of view.
+  await page.waitForFunction((b) => document.querySelector('#fig-14 canvas')?.getAttribute('aria-label') !== b, before, { timeout: 10000 });
+  const changed = await label();
+  assert.equal(await page.evaluate(() => window.scrollY), 0, 'the page did not scroll');
+  // What it says is what the figure says once in view (drawn in full there).
+  await page.locator('#fig-14').scrollIntoViewIfNeeded();
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.equal(await label(), changed);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
