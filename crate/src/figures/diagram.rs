@@ -1026,6 +1026,33 @@ mod tests {
     use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
+    fn labels_keep_clear_of_the_springs_dampers_trucks_and_wheels() {
+        // The page's sizes: a phone (370 CSS px at 2×, text scale 191 %, the drawing stretched
+        // to 0.597 of its width: www/model.js) and a laptop's 1280 × 480 at 100 %.
+        let mut manchester = ExtendedCar::manchester_benchmark_1(100.0);
+        manchester.transformer_x_ft = 0.3 * manchester.car.length_ft;
+        for (car, extended) in [(ExtendedCar::paper(), false), (manchester, true)] {
+            let d = model_diagram(&car, extended, Units::Us);
+            for (size, scale) in [((740, 442), 1.91), ((1280, 480), 1.0)] {
+                let f = diagram_frame(&d, size, scale);
+                let g = Geometry::new(&d, size);
+                let shapes = obstacles(&d, &g);
+                assert!(shapes.len() >= 7, "{} shapes", shapes.len());
+                for l in &f.labels {
+                    for o in &shapes {
+                        assert!(
+                            !overlaps(&l.box_px, o),
+                            "extended {extended}, {size:?}: {} at {:?} covers a shape at {o:?}",
+                            l.text,
+                            l.box_px
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn converted_values_keep_the_digits_they_come_from() {
         assert_eq!(shown(153_600.0, Quantity::Weight, Units::Si), "69670");
         assert_eq!(shown(85.0, Quantity::Length, Units::Si), "25.9");
