@@ -85,7 +85,11 @@ pub use study::{
     SPEED_RANGE_MPH,
 };
 pub use study::{ext_sweep_peaks, PointEvaluator};
+pub use study::{
+    ride_psd, ride_study, Envelope, RideCar, RidePointStudy, RidePsd, RideStudy, RIDE_PSD_MAX_HZ,
+    RIDE_PSD_SEGMENT_S,
+};
 pub use units::{
-    Quantity, Units, FT_PER_MILE, FT_S_PER_MPH, GRAVITY_FT_S2, KG_PER_LB, KMH_PER_MPH, M_PER_FT,
-    M_PER_IN, M_S2_PER_G, STANDARD_GRAVITY_M_S2, S_PER_HOUR,
+    Quantity, Units, FT_PER_MILE, FT_S_PER_MPH, GRAVITY_FT_S2, IN_PER_FT, KG_PER_LB, KMH_PER_MPH,
+    M_PER_FT, M_PER_IN, M_S2_PER_G, STANDARD_GRAVITY_M_S2, S_PER_HOUR,
 };

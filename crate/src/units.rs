@@ -16,6 +16,8 @@ pub const GRAVITY_FT_S2: f64 = 32.2;
 pub const M_PER_FT: f64 = 0.3048;
 /// Metres per inch (exact).
 pub const M_PER_IN: f64 = 0.0254;
+/// Inches per foot.
+pub const IN_PER_FT: f64 = 12.0;
 /// Kilograms per pound (mass).
 pub const KG_PER_LB: f64 = 0.453_592_37;
 /// m/s² per g, for the model's g: the paper's 32.2 ft/s² in metres (9.81456 m/s²). Every SI

@@ -390,7 +390,7 @@ fn a_ride_through_the_bindings_is_the_cores_and_bad_rides_name_their_field() {
         js_sys::Reflect::set(&s, &k.into(), &v.into()).unwrap();
     }
     let ride = serde_json::json!({ "source": "track", "seed": 3, "duration_s": 30.0 });
-    let r = value(simulate_ride(s.clone(), js(ride.clone()), 500).unwrap());
+    let r = value(simulate_ride(s.clone(), js(ride.clone()), 500, None).unwrap());
     assert_eq!(r["model"], "paper");
     let car = SimCar::paper(&railcar::CarParameters::PAPER).unwrap();
     let source = RideSource::Synthetic {
@@ -406,7 +406,7 @@ fn a_ride_through_the_bindings_is_the_cores_and_bad_rides_name_their_field() {
         assert_eq!(p["comfort"]["a_w_m_s2"].as_f64().unwrap(), want.a_w_m_s2);
         assert_eq!(p["comfort"]["n_mv_z"].as_f64().unwrap(), want.n_mv_z);
         // The plotted envelope holds the history's extremes.
-        let env = p["acceleration_g"].as_array().unwrap();
+        let env = p["acceleration_g"]["values"].as_array().unwrap();
         assert!(env.len() <= 500);
         let top = env
             .iter()
@@ -418,20 +418,26 @@ fn a_ride_through_the_bindings_is_the_cores_and_bad_rides_name_their_field() {
     // Refusals name the field: the paper's per-unit-K input, a bad source, speed, duration.
     // (A JsValue's clone is the same object: the track is set back after.)
     js_sys::Reflect::set(&s, &"track".into(), &"paper".into()).unwrap();
-    let e = message(simulate_ride(s.clone(), js(ride.clone()), 500).unwrap_err());
+    let e = message(simulate_ride(s.clone(), js(ride.clone()), 500, None).unwrap_err());
     assert!(e.starts_with("track:"), "{e}");
     js_sys::Reflect::set(&s, &"track".into(), &"fra4".into()).unwrap();
     let e = message(
-        simulate_ride(s.clone(), js(serde_json::json!({"source": "<b>"})), 500).unwrap_err(),
+        simulate_ride(
+            s.clone(),
+            js(serde_json::json!({"source": "<b>"})),
+            500,
+            None,
+        )
+        .unwrap_err(),
     );
     assert!(e.starts_with("source must be track or defect"), "{e}");
     let long = serde_json::json!({ "source": "track", "seed": 1, "duration_s": 1e6 });
-    let e = message(simulate_ride(s.clone(), js(long), 500).unwrap_err());
+    let e = message(simulate_ride(s.clone(), js(long), 500, None).unwrap_err());
     assert!(e.starts_with("duration:") && e.contains("≤ 3600"), "{e}");
     let deep = serde_json::json!({ "source": "defect", "defect_kind": "dip",
         "defect_length_ft": 20.0, "defect_depth_in": 1e3 });
-    let e = message(simulate_ride(s.clone(), js(deep), 500).unwrap_err());
+    let e = message(simulate_ride(s.clone(), js(deep), 500, None).unwrap_err());
     assert!(e.starts_with("defect_depth:"), "{e}");
-    let e = message(simulate_ride(s, js(ride), 0).unwrap_err());
+    let e = message(simulate_ride(s, js(ride), 0, None).unwrap_err());
     assert!(e.starts_with("buckets"), "{e}");
 }

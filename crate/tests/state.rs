@@ -368,8 +368,9 @@ fn every_bad_value_is_refused_with_the_pages_message() {
             assert!(m.starts_with(key), "{key}: {m}");
         } else {
             for raw in ["abc", "", "  ", "NaN", "1,5", "inf"] {
-                // A blank measured free-free bending frequency is none (0), not an error.
-                if key == "fb_ff" && raw.trim().is_empty() {
+                // A blank measured free-free bending frequency is none (0), a blank ride
+                // duration or step the default (0), not an error.
+                if schema().blank_is_none.contains(&key) && raw.trim().is_empty() {
                     continue;
                 }
                 assert_eq!(
@@ -903,8 +904,20 @@ fn extended_keys_are_the_cores_and_default_to_the_paper_with_pitch_and_delay() {
     let mut group = ext.clone();
     group.push("fb_ff");
     assert_eq!(schema().extended_params, group);
-    // Then the page's walkthrough step and presentation mode, closing the link.
-    assert_eq!(LINK_KEYS[44..], ["walk", "present"]);
+    // Then the page's walkthrough step and presentation mode, and the ride's keys.
+    assert_eq!(LINK_KEYS[44..46], ["walk", "present"]);
+    assert_eq!(
+        LINK_KEYS[46..],
+        [
+            "ride",
+            "ride_seed",
+            "defect",
+            "defect_ft",
+            "defect_in",
+            "ride_s",
+            "ride_dt"
+        ]
+    );
     assert_eq!(
         schema().presets,
         ["paper", "paper_pitch_delay", "manchester1"]
@@ -1290,7 +1303,7 @@ fn a_bad_measured_free_free_bending_frequency_is_refused_with_its_range() {
     );
     assert_eq!(k.field, Some("fb_free_free_hz"));
     assert!(k.label.unwrap().contains("replaces f_B’s 1.034 f_B"));
-    assert_eq!(schema().blank_is_none, ["fb_ff"]);
+    assert_eq!(schema().blank_is_none, ["fb_ff", "ride_s", "ride_dt"]);
 }
 
 // --- the design search of the extended car (issue 11) ---------------------------------------------
@@ -1443,4 +1456,117 @@ fn walkthrough_and_presentation_keys_round_trip_and_refuse_bad_values() {
     let dec = decode("walk=9&present=1&ns=0.1", None);
     assert_eq!((dec.state.walk, dec.state.ns), (0.0, 0.1));
     assert_eq!(dec.problems.len(), 2, "{:?}", dec.problems);
+}
+
+/// The ride's keys (issue 13): the source, the seed, the defect's kind, length (ft) and depth
+/// (in), the duration and the step (0 or empty: the core's defaults), after every other key;
+/// each refused by name with the core's range, and the state's defect the core's.
+#[test]
+fn ride_keys_round_trip_and_refuse_bad_values_with_the_cores_ranges() {
+    use railcar::simulation::{
+        DefectKind, MAX_DEFECT_DEPTH_FT, MAX_DEFECT_LENGTH_FT, MAX_DT_S, MAX_DURATION_S, MIN_DT_S,
+    };
+    let d = PageState::default();
+    assert_eq!(
+        (
+            d.ride.as_str(),
+            d.ride_seed,
+            d.defect.as_str(),
+            d.ride_s,
+            d.ride_dt
+        ),
+        ("", 1.0, "dip", 0.0, 0.0)
+    );
+    let keys = schema().keys;
+    let key = |k: &str| keys.iter().find(|s| s.key == k).unwrap().clone();
+    assert_eq!(key("ride").choices, vec!["", "track", "defect"]);
+    assert_eq!(
+        key("defect").choices,
+        DefectKind::ALL.map(|k| k.key()).to_vec()
+    );
+    assert_eq!(key("defect_ft").range.unwrap().max, MAX_DEFECT_LENGTH_FT);
+    assert_eq!(
+        key("defect_in").range.unwrap().max,
+        MAX_DEFECT_DEPTH_FT * 12.0
+    );
+    assert_eq!(key("ride_s").range.unwrap().max, MAX_DURATION_S);
+    assert_eq!(key("ride_dt").range.unwrap().max, MAX_DT_S);
+    assert_eq!(key("defect_in").quantity, Some("depth"));
+    assert!(schema().blank_is_none.contains(&"ride_s"));
+    assert_eq!(schema().m_per_in, railcar::M_PER_IN);
+    // Round trips: a track ride with a seed, duration and step; a defect ride.
+    for link in [
+        "input=random&track=fra4&ride=track&ride_seed=42&ride_s=120&ride_dt=0.004",
+        "ride=defect&defect=cosine&defect_ft=30&defect_in=-0.75",
+        "ride=defect&defect=step&defect_ft=0&defect_in=1",
+        "ride=track&ride_seed=9999999999",
+    ] {
+        let dec = decode(link, None);
+        assert_eq!(dec.problems, Vec::<String>::new(), "{link}");
+        assert_eq!(encode(&dec.state), link);
+    }
+    let dec = decode(
+        "ride=defect&defect=cosine&defect_ft=30&defect_in=-0.75",
+        None,
+    );
+    let defect = dec.state.defect();
+    assert_eq!(defect.kind, DefectKind::Cosine);
+    assert_eq!(defect.length_ft, 30.0);
+    assert!((defect.depth_ft + 0.75 / 12.0).abs() < 1e-15);
+    // An empty duration or step is the default (0), as an empty fb_ff is none.
+    let mut s = PageState::default();
+    set(&mut s, "ride_s", "");
+    set(&mut s, "ride_dt", " ");
+    assert_eq!((s.ride_s, s.ride_dt), (0.0, 0.0));
+    // Refusals: the key, the range, the unit.
+    assert_eq!(
+        refused("ride", "fast"),
+        "ride must be track or defect (or empty: none)"
+    );
+    assert_eq!(
+        refused("defect", "pothole"),
+        "defect must be one of dip, cosine, step"
+    );
+    for raw in ["-1", "2.5", "1e20"] {
+        assert!(
+            refused("ride_seed", raw).starts_with(
+                "ride_seed: the seed must be a whole number from 0 to 9999999999, got"
+            ),
+            "{raw}"
+        );
+    }
+    assert_eq!(
+        refused("defect_ft", "0"),
+        "defect_ft: defect length (ft) must be a number with 0 < value ≤ 1000, got 0"
+    );
+    assert_eq!(
+        refused("defect_ft", "2000"),
+        "defect_ft: defect length (ft) must be a number with 0 < value ≤ 1000, got 2000"
+    );
+    assert_eq!(
+        refused("defect_in", "-30"),
+        "defect_in: defect depth (in; negative: a bump) must be a number with -24 ≤ value ≤ 24, got -30"
+    );
+    assert_eq!(
+        refused("ride_s", "5000"),
+        "ride_s: ride duration (s; 0: the default) must be a number with 0 < value ≤ 3600, got 5000"
+    );
+    assert_eq!(
+        refused("ride_dt", "1"),
+        format!(
+            "ride_dt: time step (s; 0: the default) must be a number with {MIN_DT_S} ≤ value ≤ {MAX_DT_S}, got 1"
+        )
+    );
+    assert_eq!(refused("ride_dt", "x"), "ride_dt: not a number");
+    // A step may be sharp (length 0); the other kinds may not.
+    let mut s = PageState::default();
+    set(&mut s, "defect", "step");
+    set(&mut s, "defect_ft", "0");
+    // A bad value in a link is listed and the rest kept.
+    let dec = decode("ride=track&ride_seed=-3&ns=0.1", None);
+    assert_eq!(
+        (dec.state.ride.as_str(), dec.state.ride_seed, dec.state.ns),
+        ("track", 1.0, 0.1)
+    );
+    assert_eq!(dec.problems.len(), 1, "{:?}", dec.problems);
 }

@@ -244,18 +244,25 @@ pub fn continuous_comfort_z(w: &WeightedHistories, dt_s: f64) -> Vec<f64> {
     running_rms(&w.wb_m_s2, dt_s, COMFORT_WINDOW_S)
 }
 
-/// EN 12299:2009's scale of the mean comfort index N_MV: < 1 very comfortable, 1–2
-/// comfortable, 2–4 medium, 4–5 uncomfortable, ≥ 5 very uncomfortable.
+/// EN 12299:2009's scale of the mean comfort index N_MV: each rating below its upper limit
+/// (< 1 very comfortable, 1–2 comfortable, 2–4 medium, 4–5 uncomfortable), and
+/// [`MEAN_COMFORT_WORST`] from 5 up.
+pub const MEAN_COMFORT_SCALE: [(f64, &str); 4] = [
+    (1.0, "very comfortable"),
+    (2.0, "comfortable"),
+    (4.0, "medium"),
+    (5.0, "uncomfortable"),
+];
+/// The rating of N_MV ≥ 5 on EN 12299:2009's scale.
+pub const MEAN_COMFORT_WORST: &str = "very uncomfortable";
+
+/// The rating of the mean comfort index `n_mv` on EN 12299:2009's scale
+/// ([`MEAN_COMFORT_SCALE`]).
 pub fn mean_comfort_rating(n_mv: f64) -> &'static str {
-    [
-        (1.0, "very comfortable"),
-        (2.0, "comfortable"),
-        (4.0, "medium"),
-        (5.0, "uncomfortable"),
-    ]
-    .iter()
-    .find(|(limit, _)| n_mv < *limit)
-    .map_or("very uncomfortable", |(_, l)| l)
+    MEAN_COMFORT_SCALE
+        .iter()
+        .find(|(limit, _)| n_mv < *limit)
+        .map_or(MEAN_COMFORT_WORST, |(_, l)| l)
 }
 
 /// EN 12299:2009's scale of the continuous comfort C_C (m/s²): < 0.2 very comfortable,

@@ -57,6 +57,17 @@ pub enum FigureId {
     /// labelled (issue 12); laid out by [`crate::figures::model_diagram`], not a plot.
     #[serde(rename = "diagram")]
     Diagram,
+    /// A ride's acceleration history at one point with EN 12299's C_Cz(t) over it (issue 13);
+    /// laid out from a ride ([`crate::figures::ride_history_plot`]), not from a car alone.
+    #[serde(rename = "ride_history")]
+    RideHistory,
+    /// The distribution of a ride's 5-s rms values with their 95th percentile a_ZP95 and EN
+    /// 12299's scale of N_MV (issue 13).
+    #[serde(rename = "ride_rms")]
+    RideRms,
+    /// A ride's simulated acceleration PSD over the frequency-domain PSD (issue 13).
+    #[serde(rename = "ride_psd")]
+    RidePsd,
 }
 
 /// How a figure is laid out (which routine of `layout` draws it up).
@@ -88,6 +99,8 @@ pub enum Layout {
     Modes,
     /// The model's diagram ([`crate::figures::model_diagram`]).
     Diagram,
+    /// A ride's figures ([`crate::figures::ride_history_plot`] and the others).
+    Ride,
 }
 
 /// The input a figure is computed for.
@@ -168,6 +181,7 @@ const fn swept(parameter: Parameter, from: f64, to: f64) -> Option<SweptRange> {
 const FREQUENCY: XAxis = XAxis::Of("frequency", Quantity::Frequency);
 const SPEED: XAxis = XAxis::Of("train speed V", Quantity::Speed);
 const ALONG: XAxis = XAxis::Of("position along the car x", Quantity::Length);
+const TIME: XAxis = XAxis::Of("time t (s)", Quantity::Ratio);
 
 /// A vertical axis the same for every input.
 const fn y(label: &'static str, q: Quantity) -> YAxis {
@@ -187,7 +201,7 @@ const SINE_PEAKS: YAxis = y(
 );
 
 /// Every figure, in [`FigureId`] order: the one table every question about a figure reads.
-pub const FIGURES: [FigureSpec; 18] = {
+pub const FIGURES: [FigureSpec; 21] = {
     use FigureId as F;
     use FigureInput as I;
     use Layout as L;
@@ -370,6 +384,33 @@ pub const FIGURES: [FigureSpec; 18] = {
             x_axis: ALONG,
             y_axis: y("schematic height", Quantity::Ratio),
         },
+        FigureSpec {
+            id: F::RideHistory,
+            title: "Ride: acceleration and continuous comfort C_Cz(t)",
+            layout: L::Ride,
+            input: I::Comfort,
+            sweep: None,
+            x_axis: TIME,
+            y_axis: y("acceleration", Quantity::Ratio),
+        },
+        FigureSpec {
+            id: F::RideRms,
+            title: "Ride: 5-s rms values and their 95th percentile",
+            layout: L::Ride,
+            input: I::Comfort,
+            sweep: None,
+            x_axis: XAxis::Of("5-s rms of the W_b-weighted acceleration", Quantity::Ratio),
+            y_axis: y("number of 5-s blocks", Quantity::Ratio),
+        },
+        FigureSpec {
+            id: F::RidePsd,
+            title: "Ride: simulated acceleration PSD and the frequency domain's",
+            layout: L::Ride,
+            input: I::Comfort,
+            sweep: None,
+            x_axis: FREQUENCY,
+            y_axis: y("acceleration PSD", Quantity::OutputPsd),
+        },
     ]
 };
 
@@ -397,6 +438,9 @@ impl FigureId {
             F::Filters => "the frequencies where the trucks' delay cancels bounce or pitch input (marked): at this speed the car is not excited in that motion there.",
             F::Modes => "each mode's shape along the car with its frequency and damping ratio: bounce, pitch, bending and the transformer's own.",
             F::Diagram => "what each symbol is and where it acts: the trucks at x_t from each end, the transformer under the body at x_g; a label leads to its control.",
+            F::RideHistory => "where the ride is roughest in time, and how the 5-s rms C_Cz(t) (thick) follows the acceleration (grey band, each pixel's lowest to highest).",
+            F::RideRms => "where the 95th percentile a_ZP95 (dashed) falls among EN 12299's ratings of N_MV,z = 6·a_ZP95 (the labelled lines).",
+            F::RidePsd => "the simulated PSD (thin, with its 95 % band dotted) scattering about the frequency domain's (thick): the time domain and the frequency domain agree.",
         }
     }
 
@@ -476,6 +520,9 @@ impl FigureId {
             FigureId::Filters => "filters",
             FigureId::Modes => "modes",
             FigureId::Diagram => "diagram",
+            FigureId::RideHistory => "ride_history",
+            FigureId::RideRms => "ride_rms",
+            FigureId::RidePsd => "ride_psd",
         }
     }
 

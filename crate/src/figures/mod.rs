@@ -31,8 +31,8 @@ pub use draw::{draw_plot, draw_plot_scaled};
 pub use export::{plot_csv, plot_svg};
 pub use layout::{
     all_plots, criterion_axis, extended_all_plots, extended_figure_plot, extended_front_plot,
-    extended_plot, figure_plot, front_plot, mode_label, model_plot, plot_figure, CarModel,
-    MODE_SPACING,
+    extended_plot, figure_plot, front_plot, mode_label, model_plot, plot_figure, ride_history_plot,
+    ride_psd_plot, ride_rms_plot, CarModel, MODE_SPACING, RIDE_FIGURES,
 };
 pub use plot::{
     off_scale, with_ghosts, y_view, Dash, FigureError, Frame, Mark, Marker, OffScale, Plot, Series,

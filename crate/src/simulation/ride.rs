@@ -210,6 +210,27 @@ pub fn simulate(
     points: &[ResponsePoint],
     settings: &RideSettings,
 ) -> Result<RideHistory, InputError> {
+    simulate_with_progress(car, profile, points, settings, &mut |_| true)
+}
+
+/// Samples between two calls of [`simulate_with_progress`]'s `progress`.
+pub const PROGRESS_STEPS: usize = 4096;
+
+/// The field of the error [`simulate_with_progress`] returns when `progress` asks it to stop.
+pub const STOPPED: &str = "stopped";
+
+/// [`simulate`] calling `progress(fraction done)` every [`PROGRESS_STEPS`] samples and at the
+/// end (1.0); when it returns `false` the ride stops there, refused with the field
+/// [`STOPPED`]. The history is the same as [`simulate`]'s (the loop is one; only the calls
+/// are added), so a front end can show progress and offer a cancel without the core knowing
+/// of it.
+pub fn simulate_with_progress(
+    car: &SimCar,
+    profile: &RideProfile,
+    points: &[ResponsePoint],
+    settings: &RideSettings,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<RideHistory, InputError> {
     settings.validate()?;
     if !super::model::check_sizes(car) {
         return Err(InputError::new(
@@ -311,7 +332,14 @@ pub fn simulate(
         stepper.step(&s_now, &s_next);
         s_prev = s_now;
         s_now = s_next;
+        if (j + 1) % PROGRESS_STEPS == 0 && !progress((j + 1) as f64 / samples as f64) {
+            return Err(InputError::new(
+                STOPPED,
+                format!("the ride was stopped at t = {} s", (j + 1) as f64 * h),
+            ));
+        }
     }
+    progress(1.0);
     Ok(RideHistory {
         dt_s: h,
         points: points.to_vec(),

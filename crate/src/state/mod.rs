@@ -25,10 +25,14 @@ pub use seats::{parse_seats, SeatPosition};
 use crate::car::extended::{ExtParameter, ExtendedCar};
 use crate::car::{CarParameters, Location, Parameter};
 use crate::design::{Bands, Bounds, CarModel, Criterion, Objective, Seat};
+use crate::error::{check_range, InputError};
 use crate::excitation::{Band, Input, PowerLawSpectrum, RandomInput};
 use crate::excitation::{Disturbance, MeasuredSpectrum, TrackInput, TrackSpectrum};
+use crate::simulation::{
+    Defect, DefectKind, MAX_DEFECT_DEPTH_FT, MAX_DT_S, MAX_DURATION_S, MIN_DT_S,
+};
 use crate::study::{FigureSettings, COMFORT_FALLBACK};
-use crate::units::Units;
+use crate::units::{Units, IN_PER_FT};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::sync::Arc;
@@ -97,6 +101,12 @@ choice!(
     /// Presentation mode (issue 12): large plot text and legends, one figure per screen.
     PresentChoice { Off = "off", On = "on" }
 );
+choice!(
+    /// The page's ride in the time domain (issue 13): none (its panel closed), over a
+    /// synthetic profile of the state's track spectrum, or over a discrete defect. A link with
+    /// a ride runs it once the page is ready.
+    RideChoice { None = "", Track = "track", Defect = "defect" }
+);
 
 impl TrackChoice {
     /// The two tracks that need the profile kept in the browser.
@@ -161,6 +171,13 @@ pub const REPRODUCE: &str = "reproduce";
 /// The steps of the guided walkthrough of the paper (issue 12; their texts are the page's,
 /// `www/walkthrough.js`, which holds one per step): the link's `walk` is 0 (closed) or 1…this.
 pub const WALK_STEPS: usize = 7;
+/// The largest seed a link carries: 10¹⁰ − 1, the largest whole number its ten significant
+/// digits (`toPrecision(10)`) hold exactly.
+pub const MAX_LINK_SEED: f64 = 9_999_999_999.0;
+/// The page's default defect: a dipped joint 20 ft long, 0.5 in deep (the CLI's example).
+pub const DEFAULT_DEFECT_LENGTH_FT: f64 = 20.0;
+/// The page's default defect's depth, in.
+pub const DEFAULT_DEFECT_DEPTH_IN: f64 = 0.5;
 
 /// Every share-link key of the page, its field named as the key (so the JavaScript object is
 /// `state.fg`, `state.length_ft`, …). Values in the paper's units: lb, ft, Hz, mph.
@@ -247,6 +264,20 @@ pub struct PageState {
     pub walk: f64,
     /// Presentation mode.
     pub present: PresentChoice,
+    /// The ride (issue 13): what it runs over ("" none, "track", "defect").
+    pub ride: RideChoice,
+    /// The synthetic profile's seed, a whole number 0 … [`MAX_LINK_SEED`].
+    pub ride_seed: f64,
+    /// The defect's kind: a [`DefectKind`] key (dip, cosine, step).
+    pub defect: String,
+    /// The defect's length, ft.
+    pub defect_ft: f64,
+    /// The defect's depth, in (positive down; a negative cosine dip is a bump).
+    pub defect_in: f64,
+    /// The ride's duration, s (0: the core's default for its source).
+    pub ride_s: f64,
+    /// The ride's step, s (0: the core's default for the car and the profile).
+    pub ride_dt: f64,
 }
 
 impl Default for PageState {
@@ -309,6 +340,13 @@ impl Default for PageState {
             fb_ff: e.fb_free_free_hz.unwrap_or(0.0),
             walk: 0.0,
             present: PresentChoice::Off,
+            ride: RideChoice::None,
+            ride_seed: 1.0,
+            defect: DefectKind::DippedJoint.key().to_string(),
+            defect_ft: DEFAULT_DEFECT_LENGTH_FT,
+            defect_in: DEFAULT_DEFECT_DEPTH_IN,
+            ride_s: 0.0,
+            ride_dt: 0.0,
         }
     }
 }
@@ -407,6 +445,8 @@ impl PageState {
                 "model" => self.model.as_str(),
                 "delay" => self.delay.as_str(),
                 "present" => self.present.as_str(),
+                "ride" => self.ride.as_str(),
+                "defect" => &self.defect,
                 _ => return None,
             }
             .to_string(),
@@ -448,6 +488,11 @@ impl PageState {
             "np" => self.np,
             FB_FF => self.fb_ff,
             "walk" => self.walk,
+            "ride_seed" => self.ride_seed,
+            "defect_ft" => self.defect_ft,
+            "defect_in" => self.defect_in,
+            "ride_s" => self.ride_s,
+            "ride_dt" => self.ride_dt,
             _ => return None,
         })
     }
@@ -486,6 +531,11 @@ impl PageState {
             "np" => &mut self.np,
             FB_FF => &mut self.fb_ff,
             "walk" => &mut self.walk,
+            "ride_seed" => &mut self.ride_seed,
+            "defect_ft" => &mut self.defect_ft,
+            "defect_in" => &mut self.defect_in,
+            "ride_s" => &mut self.ride_s,
+            "ride_dt" => &mut self.ride_dt,
             _ => return None,
         })
     }
@@ -509,6 +559,8 @@ impl PageState {
                 "model" => self.model = ModelChoice::parse(&t).unwrap_or(self.model),
                 "delay" => self.delay = DelayChoice::parse(&t).unwrap_or(self.delay),
                 "present" => self.present = PresentChoice::parse(&t).unwrap_or(self.present),
+                "ride" => self.ride = RideChoice::parse(&t).unwrap_or(self.ride),
+                "defect" if DefectKind::from_key(&t).is_some() => self.defect = t,
                 "view" => self.view = t,
                 "seats" => self.seats = t,
                 "vary" => self.vary = t,
@@ -542,6 +594,8 @@ impl PageState {
                     "model" => ModelChoice::parse(t).is_some(),
                     "delay" => DelayChoice::parse(t).is_some(),
                     "present" => PresentChoice::parse(t).is_some(),
+                    "ride" => RideChoice::parse(t).is_some(),
+                    "defect" => DefectKind::from_key(t).is_some(),
                     _ => true,
                 }
             }
@@ -552,7 +606,7 @@ impl PageState {
                 "points" => "a whole number of values per sweep",
                 _ if !text => "a number",
                 "input" | "track" | "units" | "crit" | "loc" | "run" | "model" | "delay"
-                | "present" => "one of its choices",
+                | "present" | "ride" | "defect" => "one of its choices",
                 _ => "a text",
             };
             return Err(format!("{}: {what} expected", codec::js_slice(key, 40)));
@@ -727,6 +781,9 @@ impl PageState {
         if key == FB_FF {
             return check_fb_ff(value);
         }
+        if let Some(checked) = self.check_ride(key, value) {
+            return checked;
+        }
         // The extended car's keys (a test checks they are ExtParameter's keys); looked up in
         // the link's keys, not through ExtParameter::from_key, to keep the page's module small.
         let extended = schema::extended_keys().contains(&key);
@@ -788,6 +845,106 @@ impl PageState {
             }));
         }
         self.random_input(None).map_err(|e| e.message)
+    }
+
+    /// The ride's keys (issue 13) checked as the core's ride checks them (`None` for another
+    /// key): `ride` and `defect` one of their choices, `ride_seed` a whole number up to
+    /// [`MAX_LINK_SEED`], the defect's length and depth as [`Defect::validate`] takes them (in
+    /// ft and in), `ride_s` 0 (the default) or the core's range of a duration, `ride_dt` 0 (the
+    /// default) or its range of a step. The message names the key, its range and its unit.
+    fn check_ride(&self, key: &str, value: &Value) -> Option<Result<(), String>> {
+        let text = match value {
+            Value::Text(t) => Some(t.as_str()),
+            Value::Number(_) => None,
+        };
+        let number = match value {
+            Value::Number(v) if !v.is_nan() => Ok(*v),
+            _ => Err(format!("{key}: not a number")),
+        };
+        let named = |r: Result<(), InputError>| r.map_err(|e| e.to_string());
+        Some(match key {
+            "ride" => match text.and_then(RideChoice::parse) {
+                Some(_) => Ok(()),
+                None => Err("ride must be track or defect (or empty: none)".into()),
+            },
+            "defect" => match text.and_then(DefectKind::from_key) {
+                Some(_) => Ok(()),
+                None => Err(format!(
+                    "defect must be one of {}",
+                    DefectKind::ALL.map(DefectKind::key).join(", ")
+                )),
+            },
+            "ride_seed" => number.and_then(|v| {
+                if v.fract() == 0.0 && (0.0..=MAX_LINK_SEED).contains(&v) {
+                    Ok(())
+                } else {
+                    Err(format!(
+                        "ride_seed: the seed must be a whole number from 0 to {MAX_LINK_SEED}, got {}",
+                        js_number_string(v)
+                    ))
+                }
+            }),
+            "defect_ft" | "defect_in" => number.and_then(|v| {
+                let mut d = self.defect();
+                if key == "defect_ft" {
+                    d.length_ft = v;
+                } else {
+                    d.depth_ft = v / IN_PER_FT;
+                }
+                match d.validate() {
+                    Err(e) if (e.field == "defect_length") == (key == "defect_ft") => {
+                        Err(match key {
+                            "defect_ft" => e.to_string().replacen("defect_length", "defect_ft", 1),
+                            _ => format!(
+                                "defect_in: defect depth (in; negative: a bump) must be a \
+                                 number with -{max} ≤ value ≤ {max}, got {}",
+                                js_number_string(v),
+                                max = MAX_DEFECT_DEPTH_FT * IN_PER_FT,
+                            ),
+                        })
+                    }
+                    _ => Ok(()),
+                }
+            }),
+            "ride_s" => number.and_then(|v| {
+                if v == 0.0 {
+                    return Ok(());
+                }
+                named(check_range(
+                    key,
+                    "ride duration (s; 0: the default)",
+                    v,
+                    0.0,
+                    false,
+                    MAX_DURATION_S,
+                ))
+            }),
+            "ride_dt" => number.and_then(|v| {
+                if v == 0.0 {
+                    return Ok(());
+                }
+                named(check_range(
+                    key,
+                    "time step (s; 0: the default)",
+                    v,
+                    MIN_DT_S,
+                    true,
+                    MAX_DT_S,
+                ))
+            }),
+            _ => return None,
+        })
+    }
+
+    /// The ride's defect (its kind, length and depth; not checked), at the start of level
+    /// track.
+    pub fn defect(&self) -> Defect {
+        Defect {
+            kind: DefectKind::from_key(&self.defect).unwrap_or(DefectKind::DippedJoint),
+            length_ft: self.defect_ft,
+            depth_ft: self.defect_in / IN_PER_FT,
+            start_ft: 0.0,
+        }
     }
 
     fn check_run_from(&self, t: &str) -> Result<(), String> {

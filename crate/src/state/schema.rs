@@ -19,7 +19,7 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 
 /// Every share-link key, in the link's order.
-pub const LINK_KEYS: [&str; 46] = [
+pub const LINK_KEYS: [&str; 53] = [
     "car_lb",
     "tr_lb",
     "length_ft",
@@ -70,10 +70,18 @@ pub const LINK_KEYS: [&str; 46] = [
     // car's keys stay where old links and [`extended_keys`] have them.
     "walk",
     "present",
+    // The ride in the time domain (issue 13): last, after the walkthrough's.
+    "ride",
+    "ride_seed",
+    "defect",
+    "defect_ft",
+    "defect_in",
+    "ride_s",
+    "ride_dt",
 ];
 
 /// The numeric keys whose empty field (or empty link value) means none, stored as 0.
-pub const BLANK_IS_NONE: [&str; 1] = [super::FB_FF];
+pub const BLANK_IS_NONE: [&str; 3] = [super::FB_FF, "ride_s", "ride_dt"];
 
 /// The control of the measured free-free bending frequency (in the extended car's group,
 /// after [`EXT_PARAMS`]): label, quantity, slider (0 = none) and the field of the core's
@@ -87,8 +95,9 @@ const FB_FF_SLIDER: Slider = Slider {
 };
 
 /// The keys that follow the extended car's in [`LINK_KEYS`]: the measured free-free bending
-/// frequency (its own control, checked apart), the walkthrough's step and presentation mode.
-const AFTER_EXTENDED: usize = 3;
+/// frequency (its own control, checked apart), the walkthrough's step and presentation mode,
+/// and the ride's seven.
+const AFTER_EXTENDED: usize = 10;
 
 /// The extended car's keys ([`ExtParameter`]'s, a test checks): the slice of [`LINK_KEYS`]
 /// before fb_ff, the walkthrough's and presentation's, looked up there, not through
@@ -99,9 +108,9 @@ pub fn extended_keys() -> &'static [&'static str] {
 }
 
 /// The keys whose values are texts (the rest are numbers).
-pub const TEXT_KEYS: [&str; 13] = [
+pub const TEXT_KEYS: [&str; 15] = [
     "input", "track", "units", "view", "crit", "loc", "seats", "vary", "run", "run_from", "model",
-    "delay", "present",
+    "delay", "present", "ride", "defect",
 ];
 
 pub fn is_text_key(key: &str) -> bool {
@@ -413,6 +422,8 @@ pub struct Schema {
     pub default_k: f64,
     /// Metres per foot.
     pub m_per_ft: f64,
+    /// Metres per inch (the ride's defect depth, in or mm).
+    pub m_per_in: f64,
     /// A field refused because of its partner may be valid once the partner changes.
     pub partners: BTreeMap<&'static str, &'static str>,
     /// The realistic ranges: a value outside is accepted but flagged with the reason
@@ -444,6 +455,20 @@ fn track_sources() -> BTreeMap<&'static str, String> {
         ("measured", format!("The imported profile’s Welch spectrum, smoothed to {SMOOTHING_PER_DECADE} values per decade and continued beyond its ends with the fitted slope.")),
         ("measured_fit", "The imported profile’s least-squares fit K ν^−n over the fit band; a share link carries this K and n.".to_string()),
     ])
+}
+
+/// The ride's controls' labels (issue 13).
+fn ride_label(key: &str) -> Option<&'static str> {
+    Some(match key {
+        "ride" => "Ride over",
+        "ride_seed" => "Seed of the synthetic profile",
+        "defect" => "Defect",
+        "defect_ft" => "Defect length",
+        "defect_in" => "Defect depth (negative: a bump)",
+        "ride_s" => "Duration (s; empty: the default)",
+        "ride_dt" => "Time step (s; empty: the default)",
+        _ => return None,
+    })
 }
 
 /// The range of a key the core checks against fixed limits.
@@ -482,6 +507,15 @@ fn range(key: &str) -> Option<Range> {
         "fmin" | "rms_fmin" => r(0.0, true, MAX_BAND_HZ, true),
         "fmax" | "rms_fmax" => r(0.0, false, MAX_BAND_HZ, true),
         "walk" => r(0.0, true, WALK_STEPS as f64, true),
+        "ride_seed" => r(0.0, true, super::MAX_LINK_SEED, true),
+        // 0: the default; else the core's ranges.
+        "ride_s" => r(0.0, true, crate::simulation::MAX_DURATION_S, true),
+        "ride_dt" => r(0.0, true, crate::simulation::MAX_DT_S, true),
+        "defect_ft" => r(0.0, true, crate::simulation::MAX_DEFECT_LENGTH_FT, true),
+        "defect_in" => {
+            let d = crate::simulation::MAX_DEFECT_DEPTH_FT * crate::units::IN_PER_FT;
+            r(-d, true, d, true)
+        }
         _ => None,
     }
 }
@@ -514,6 +548,11 @@ pub fn schema() -> Schema {
                 "model" => ModelChoice::names(),
                 "delay" => DelayChoice::names(),
                 "present" => PresentChoice::names(),
+                "ride" => super::RideChoice::names(),
+                "defect" => crate::simulation::DefectKind::ALL
+                    .iter()
+                    .map(|k| k.key())
+                    .collect(),
                 _ => Vec::new(),
             };
             let kind = if !choices.is_empty() {
@@ -542,13 +581,17 @@ pub fn schema() -> Schema {
                 label: p
                     .map(|i| PARAMS[i].label)
                     .or(e.map(|e| e.label))
-                    .or(ff.then_some(FB_FF_LABEL)),
+                    .or(ff.then_some(FB_FF_LABEL))
+                    .or(ride_label(key)),
                 quantity: match (p, e, key) {
                     (Some(i), _, _) => Some(PARAMS[i].quantity),
                     (None, Some(e), _) => Some(e.quantity),
                     (None, None, "speed") => Some("speed"),
                     (None, None, "k") => Some("k"),
                     (None, None, super::FB_FF) => Some("frequency"),
+                    (None, None, "defect_ft") => Some("length"),
+                    // in or mm: the schema's m_per_in converts it.
+                    (None, None, "defect_in") => Some("depth"),
                     _ => None,
                 },
                 field: p
@@ -597,6 +640,7 @@ pub fn schema() -> Schema {
         speed_slider_mph: SPEED_SLIDER_MPH,
         default_k: DEFAULT_K,
         m_per_ft: M_PER_FT,
+        m_per_in: crate::units::M_PER_IN,
         partners: BTreeMap::from([
             ("fmin", "fmax"),
             ("fmax", "fmin"),

@@ -5,10 +5,12 @@ mod extended;
 mod fast;
 mod figure_data;
 mod reproduce;
+mod ride;
 mod sweeps;
 
 pub use extended::*;
 pub use fast::PointEvaluator;
 pub use figure_data::*;
 pub use reproduce::*;
+pub use ride::*;
 pub use sweeps::*;

@@ -554,39 +554,29 @@ struct RideRequest {
     defect_depth_in: Option<f64>,
 }
 
-/// One point of a ride: its comfort indices and its histories for plotting.
-#[derive(Serialize)]
-struct RidePoint {
-    name: String,
-    comfort: crate::analysis::time_comfort::TimeComfort,
-    iso2631_reaction: &'static str,
-    n_mv_z_rating: &'static str,
-    /// [min, max] of the acceleration (g) in each of the plot's buckets.
-    acceleration_g: Vec<[f64; 2]>,
-    /// [min, max] of EN 12299's C_Cz(t) (m/s²), from t = 5 s, in each bucket.
-    cc_z_m_s2: Vec<[f64; 2]>,
-}
-
 /// Most buckets of a ride's plotted histories.
 const MAX_RIDE_BUCKETS: usize = 4000;
 
 /// A ride of the page state's car (the paper's model, or the extended car at the train speed
 /// with its delays) at the state's speed over `ride` ([`RideRequest`]), by the core's
-/// [`crate::simulation::plan_ride`] and [`crate::simulation::simulate`] at the front end,
-/// centre, rear end and transformer: `{model, speed_mph, duration_s, dt_s, samples, points:
-/// [{name, comfort, iso2631_reaction, n_mv_z_rating, acceleration_g, cc_z_m_s2}]}`, each
-/// history as at most `buckets` (≤ 4000) [min, max] pairs. Throws naming the field and its
-/// range on bad input.
+/// [`crate::study::ride_study`] at the front end, centre, rear end and transformer: `{model,
+/// speed_mph, duration_s, dt_s, samples, synthetic, points: [{name, comfort, iso2631_reaction,
+/// n_mv_z_rating, acceleration_g, cc_z_m_s2, block_rms_m_s2, frequency_rms_g, psd}], figures:
+/// {us, si}}`, each history an envelope `{t0_s, bucket_s, values}` of at most `buckets` (≤
+/// 4000) [min, max] pairs, and `figures[units][point]` the point's three plots `{history, rms,
+/// psd}` (`psd` null for a defect: no spectrum to compare with) for `draw_plot` and `plot_svg`.
+/// Calls `progress(fraction)` as it goes (at most once per percent). Throws naming the field
+/// and its range on bad input.
 #[wasm_bindgen]
-pub fn simulate_ride(state_: JsValue, ride: JsValue, buckets: usize) -> Result<JsValue, JsValue> {
-    use crate::analysis::comfort_reaction;
-    use crate::analysis::time_comfort::{
-        continuous_comfort_z, mean_comfort_rating, time_comfort_of, weighted_histories,
-    };
-    use crate::car::extended::ResponsePoint;
-    use crate::numeric::min_max_envelope;
-    use crate::simulation::{plan_ride, simulate, Defect, DefectKind, RideSource, SimCar};
+pub fn simulate_ride(
+    state_: JsValue,
+    ride: JsValue,
+    buckets: usize,
+    progress: Option<js_sys::Function>,
+) -> Result<JsValue, JsValue> {
+    use crate::simulation::{Defect, DefectKind, RideSource};
     use crate::state::ModelChoice;
+    use crate::study::{ride_study, RideCar, RideStudy};
     use crate::units::{M_PER_FT, M_PER_IN};
     console_error_panic_hook::set_once();
     let s = state(state_)?;
@@ -596,15 +586,15 @@ pub fn simulate_ride(state_: JsValue, ride: JsValue, buckets: usize) -> Result<J
             "buckets must be an integer with 1 ≤ value ≤ {MAX_RIDE_BUCKETS}, got {buckets}"
         )));
     }
+    let paper = s.car();
+    let extended = s.extended_car();
     let (model, car) = match s.model {
-        ModelChoice::Paper => ("paper", SimCar::paper(&s.car())),
+        ModelChoice::Paper => ("paper", RideCar::Paper(&paper)),
         ModelChoice::Extended => {
-            let car = s.extended_car();
-            car.validate().map_err(js_error)?;
-            ("extended", SimCar::extended(&car))
+            extended.validate().map_err(js_error)?;
+            ("extended", RideCar::Extended(&extended))
         }
     };
-    let car = car.map_err(js_error)?;
     let source = match r.source.as_str() {
         "track" => match s.track_spectrum(None) {
             Ok(Some(spectrum)) => RideSource::Synthetic {
@@ -639,42 +629,57 @@ pub fn simulate_ride(state_: JsValue, ride: JsValue, buckets: usize) -> Result<J
             )))
         }
     };
-    let plan = plan_ride(&car, &source, s.speed, r.duration_s, r.dt_s).map_err(js_error)?;
-    let points = ResponsePoint::MAIN;
-    let h = simulate(&car, &plan.profile, &points, &plan.settings).map_err(js_error)?;
-    let points = points
-        .iter()
-        .zip(&h.acceleration_g)
-        .map(|(p, acc)| {
-            // Each weighting filtered once, for the indices and for C_Cz(t) alike.
-            let w = weighted_histories(acc, h.dt_s);
-            let comfort = time_comfort_of(acc, &w, h.dt_s);
-            RidePoint {
-                name: p.name(),
-                iso2631_reaction: comfort_reaction(comfort.a_w_m_s2),
-                n_mv_z_rating: mean_comfort_rating(comfort.n_mv_z),
-                comfort,
-                acceleration_g: min_max_envelope(acc, buckets),
-                cc_z_m_s2: min_max_envelope(&continuous_comfort_z(&w, h.dt_s), buckets),
+    let mut report = progress.as_ref().map(reporter);
+    let study = ride_study(
+        car,
+        &source,
+        s.speed,
+        r.duration_s,
+        r.dt_s,
+        buckets,
+        &mut |f| {
+            if let Some(r) = report.as_mut() {
+                r(f);
             }
-        })
-        .collect();
+            true
+        },
+    )
+    .map_err(js_error)?;
+    #[derive(Serialize)]
+    struct Figures {
+        history: Option<Plot>,
+        rms: Option<Plot>,
+        psd: Option<Plot>,
+    }
+    let figures_in = |study: &RideStudy, units: Units| -> Vec<Figures> {
+        (0..study.points.len())
+            .map(|i| Figures {
+                history: figures::ride_history_plot(study, i, units),
+                rms: figures::ride_rms_plot(study, i, units),
+                psd: figures::ride_psd_plot(study, i, units),
+            })
+            .collect()
+    };
+    #[derive(Serialize)]
+    struct InUnits {
+        us: Vec<Figures>,
+        si: Vec<Figures>,
+    }
     #[derive(Serialize)]
     struct Ride {
         model: &'static str,
-        speed_mph: f64,
-        duration_s: f64,
-        dt_s: f64,
-        samples: usize,
-        points: Vec<RidePoint>,
+        #[serde(flatten)]
+        study: RideStudy,
+        figures: InUnits,
     }
+    let figures = InUnits {
+        us: figures_in(&study, Units::Us),
+        si: figures_in(&study, Units::Si),
+    };
     to_js(&Ride {
         model,
-        speed_mph: plan.settings.speed_mph,
-        duration_s: plan.settings.duration_s,
-        dt_s: h.dt_s,
-        samples: h.len(),
-        points,
+        study,
+        figures,
     })
 }
 

@@ -89,6 +89,7 @@ pub fn extended_plot(
     let plot = match spec.layout {
         Layout::Front => return Err(front_refused()),
         Layout::Diagram => return Err(super::diagram_refused()),
+        Layout::Ride => return Err(super::ride_refused()),
         Layout::Filters => filters_plot(spec, car, s, units)?,
         Layout::Modes => modes_plot(spec, car, units)?,
         Layout::Roughness => roughness_plot(spec, s, units),

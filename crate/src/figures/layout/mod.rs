@@ -5,6 +5,7 @@
 mod comfort;
 mod extended;
 mod front;
+mod ride;
 mod spectra;
 mod sweeps;
 
@@ -13,6 +14,7 @@ pub use extended::{
     MODE_SPACING,
 };
 pub use front::{criterion_axis, extended_front_plot, front_plot};
+pub use ride::{ride_history_plot, ride_psd_plot, ride_rms_plot, RIDE_FIGURES};
 
 use crate::car::{CarParameters, Location, Parameter};
 use crate::error::InputError;
@@ -146,6 +148,7 @@ pub fn plot_figure(
         Layout::ComfortSpeed => comfort::comfort_speed_plot(spec, p, s, units),
         Layout::Front => return Err(front_refused()),
         Layout::Diagram => return Err(diagram_refused()),
+        Layout::Ride => return Err(ride_refused()),
         Layout::Filters | Layout::Modes => {
             return Err(InputError::new(
                 "figure",
@@ -184,6 +187,13 @@ pub(super) fn diagram_refused() -> InputError {
     InputError::new(
         "figure",
         "the model's diagram is drawn by figures::draw_diagram (model_diagram), not as a plot",
+    )
+}
+
+pub(super) fn ride_refused() -> InputError {
+    InputError::new(
+        "figure",
+        "a ride's figures are laid out from its simulation (railcar simulate --figure), not from a car",
     )
 }
 
