@@ -1527,14 +1527,20 @@ fn ride_keys_round_trip_and_refuse_bad_values_with_the_cores_ranges() {
         refused("defect", "pothole"),
         "defect must be one of dip, cosine, step"
     );
-    for raw in ["-1", "2.5", "1e20"] {
-        assert!(
-            refused("ride_seed", raw).starts_with(
-                "ride_seed: the seed must be a whole number from 0 to 9999999999, got"
+    for raw in ["-1", "1e20"] {
+        assert_eq!(
+            refused("ride_seed", raw),
+            format!(
+                "ride_seed: seed must be a number with 0 ≤ value ≤ 9999999999, got {}",
+                js_number(raw)
             ),
             "{raw}"
         );
     }
+    assert_eq!(
+        refused("ride_seed", "2.5"),
+        "ride_seed: seed must be a whole number, got 2.5"
+    );
     assert_eq!(
         refused("defect_ft", "0"),
         "defect_ft: defect length (ft) must be a number with 0 < value ≤ 1000, got 0"

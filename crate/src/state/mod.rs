@@ -25,11 +25,12 @@ pub use seats::{parse_seats, SeatPosition};
 use crate::car::extended::{ExtParameter, ExtendedCar};
 use crate::car::{CarParameters, Location, Parameter};
 use crate::design::{Bands, Bounds, CarModel, Criterion, Objective, Seat};
-use crate::error::{check_range, InputError};
+use crate::error::check_range;
 use crate::excitation::{Band, Input, PowerLawSpectrum, RandomInput};
 use crate::excitation::{Disturbance, MeasuredSpectrum, TrackInput, TrackSpectrum};
 use crate::simulation::{
-    Defect, DefectKind, MAX_DEFECT_DEPTH_FT, MAX_DT_S, MAX_DURATION_S, MIN_DT_S,
+    Defect, DefectKind, MAX_DEFECT_DEPTH_FT, MAX_DEFECT_LENGTH_FT, MAX_DT_S, MAX_DURATION_S,
+    MIN_DT_S,
 };
 use crate::study::{FigureSettings, COMFORT_FALLBACK};
 use crate::units::{Units, IN_PER_FT};
@@ -849,91 +850,76 @@ impl PageState {
 
     /// The ride's keys (issue 13) checked as the core's ride checks them (`None` for another
     /// key): `ride` and `defect` one of their choices, `ride_seed` a whole number up to
-    /// [`MAX_LINK_SEED`], the defect's length and depth as [`Defect::validate`] takes them (in
-    /// ft and in), `ride_s` 0 (the default) or the core's range of a duration, `ride_dt` 0 (the
-    /// default) or its range of a step. The message names the key, its range and its unit.
+    /// [`MAX_LINK_SEED`], the defect's length and depth in [`Defect::validate`]'s ranges (in ft
+    /// and in; a step may have length 0), `ride_s` 0 (the default) or the core's range of a
+    /// duration, `ride_dt` 0 (the default) or its range of a step. One range check for all,
+    /// so that the page's module stays small; the message names the key, its range and unit.
     fn check_ride(&self, key: &str, value: &Value) -> Option<Result<(), String>> {
-        let text = match value {
-            Value::Text(t) => Some(t.as_str()),
-            Value::Number(_) => None,
-        };
-        let number = match value {
-            Value::Number(v) if !v.is_nan() => Ok(*v),
-            _ => Err(format!("{key}: not a number")),
-        };
-        let named = |r: Result<(), InputError>| r.map_err(|e| e.to_string());
-        Some(match key {
-            "ride" => match text.and_then(RideChoice::parse) {
-                Some(_) => Ok(()),
-                None => Err("ride must be track or defect (or empty: none)".into()),
-            },
-            "defect" => match text.and_then(DefectKind::from_key) {
-                Some(_) => Ok(()),
-                None => Err(format!(
-                    "defect must be one of {}",
-                    DefectKind::ALL.map(DefectKind::key).join(", ")
-                )),
-            },
-            "ride_seed" => number.and_then(|v| {
-                if v.fract() == 0.0 && (0.0..=MAX_LINK_SEED).contains(&v) {
+        let depth = MAX_DEFECT_DEPTH_FT * IN_PER_FT;
+        // (label, lo, lo inclusive, hi, 0 allowed as "the default")
+        let (label, lo, inclusive, hi, zero) = match key {
+            "ride" | "defect" => {
+                let ok = match value {
+                    Value::Text(t) if key == "ride" => RideChoice::parse(t).is_some(),
+                    Value::Text(t) => DefectKind::from_key(t).is_some(),
+                    Value::Number(_) => false,
+                };
+                return Some(if ok {
                     Ok(())
+                } else if key == "ride" {
+                    Err("ride must be track or defect (or empty: none)".into())
                 } else {
-                    Err(format!(
-                        "ride_seed: the seed must be a whole number from 0 to {MAX_LINK_SEED}, got {}",
-                        js_number_string(v)
-                    ))
-                }
-            }),
-            "defect_ft" | "defect_in" => number.and_then(|v| {
-                let mut d = self.defect();
-                if key == "defect_ft" {
-                    d.length_ft = v;
-                } else {
-                    d.depth_ft = v / IN_PER_FT;
-                }
-                match d.validate() {
-                    Err(e) if (e.field == "defect_length") == (key == "defect_ft") => {
-                        Err(match key {
-                            "defect_ft" => e.to_string().replacen("defect_length", "defect_ft", 1),
-                            _ => format!(
-                                "defect_in: defect depth (in; negative: a bump) must be a \
-                                 number with -{max} ≤ value ≤ {max}, got {}",
-                                js_number_string(v),
-                                max = MAX_DEFECT_DEPTH_FT * IN_PER_FT,
-                            ),
-                        })
+                    Err("defect must be one of dip, cosine, step".into())
+                });
+            }
+            "ride_seed" => ("seed", 0.0, true, MAX_LINK_SEED, false),
+            "defect_ft" => (
+                "defect length (ft)",
+                0.0,
+                self.defect == DefectKind::Step.key(),
+                MAX_DEFECT_LENGTH_FT,
+                false,
+            ),
+            "defect_in" => (
+                "defect depth (in; negative: a bump)",
+                -depth,
+                true,
+                depth,
+                false,
+            ),
+            "ride_s" => (
+                "ride duration (s; 0: the default)",
+                0.0,
+                false,
+                MAX_DURATION_S,
+                true,
+            ),
+            "ride_dt" => (
+                "time step (s; 0: the default)",
+                MIN_DT_S,
+                true,
+                MAX_DT_S,
+                true,
+            ),
+            _ => return None,
+        };
+        let v = match value {
+            Value::Number(v) if !v.is_nan() => *v,
+            _ => return Some(Err(format!("{key}: not a number"))),
+        };
+        if zero && v == 0.0 {
+            return Some(Ok(()));
+        }
+        Some(
+            check_range(key, label, v, lo, inclusive, hi)
+                .map_err(|e| e.to_string())
+                .and_then(|()| match key {
+                    "ride_seed" if v.fract() != 0.0 => {
+                        Err(format!("ride_seed: seed must be a whole number, got {v}"))
                     }
                     _ => Ok(()),
-                }
-            }),
-            "ride_s" => number.and_then(|v| {
-                if v == 0.0 {
-                    return Ok(());
-                }
-                named(check_range(
-                    key,
-                    "ride duration (s; 0: the default)",
-                    v,
-                    0.0,
-                    false,
-                    MAX_DURATION_S,
-                ))
-            }),
-            "ride_dt" => number.and_then(|v| {
-                if v == 0.0 {
-                    return Ok(());
-                }
-                named(check_range(
-                    key,
-                    "time step (s; 0: the default)",
-                    v,
-                    MIN_DT_S,
-                    true,
-                    MAX_DT_S,
-                ))
-            }),
-            _ => return None,
-        })
+                }),
+        )
     }
 
     /// The ride's defect (its kind, length and depth; not checked), at the start of level
