@@ -257,3 +257,67 @@ fn bad_values_are_refused_naming_the_flag_and_the_range() {
         &["--model extended"],
     );
 }
+
+#[test]
+fn a_rides_figures_are_drawn_as_svg_with_the_cores_numbers() {
+    use railcar::figures::ride_rms_plot;
+    use railcar::simulation::RideSource;
+    use railcar::{ride_study, RideCar, Units};
+    let args = [
+        "simulate",
+        "--track",
+        "fra4",
+        "--seed",
+        "4",
+        "--speed",
+        "110",
+        "--duration",
+        "30",
+    ];
+    // The 5-s values' figure at the transformer: its a_ZP95 is the library study's.
+    let mut rms = args.to_vec();
+    rms.extend(["--figure", "ride_rms", "--figure-at", "transformer"]);
+    let svg = ok(&rms);
+    assert!(svg.starts_with("<svg"), "{}", &svg[..80.min(svg.len())]);
+    let study = ride_study(
+        RideCar::Paper(&CarParameters::PAPER),
+        &RideSource::Synthetic {
+            spectrum: TrackSpectrum::Fra { class: 4 },
+            seed: 4,
+            length_ft: None,
+        },
+        110.0,
+        Some(30.0),
+        None,
+        1280,
+        &mut |_| true,
+    )
+    .unwrap();
+    let plot = ride_rms_plot(&study, 3, Units::Us).unwrap();
+    let label = &plot
+        .series
+        .iter()
+        .find(|s| s.name.starts_with("a_ZP95"))
+        .unwrap()
+        .name;
+    assert!(svg.contains(label.as_str()), "{label} not in the SVG");
+    for id in ["ride_history", "ride_psd"] {
+        let mut a = args.to_vec();
+        a.extend(["--figure", id, "--units", "si"]);
+        assert!(ok(&a).starts_with("<svg"), "{id}");
+    }
+    // A defect has no spectrum to compare with; a bad figure or location names its flag.
+    refused(
+        &["simulate", "--defect", "dip,20,0.5", "--figure", "ride_psd"],
+        &["--figure", "no spectrum to compare with"],
+    );
+    let mut bad = args.to_vec();
+    bad.extend(["--figure", "ride_speed"]);
+    refused(&bad, &["--figure", "ride_history, ride_rms, ride_psd"]);
+    let mut bad = args.to_vec();
+    bad.extend(["--figure", "ride_rms", "--figure-at", "roof"]);
+    refused(
+        &bad,
+        &["--figure-at", "front_end, centre, rear_end, transformer"],
+    );
+}

@@ -421,6 +421,17 @@ pub enum Command {
         /// Print the comfort indices per location as JSON instead of the histories
         #[arg(long)]
         json: bool,
+        /// Draw one of the ride's figures as SVG instead: ride_history (the acceleration with
+        /// C_Cz(t)), ride_rms (the 5-s rms values, a_ZP95, EN 12299's scale), ride_psd (the
+        /// simulated PSD over the frequency domain's; a synthetic --track only)
+        #[arg(long)]
+        figure: Option<String>,
+        /// The figure's location: front_end, centre, rear_end or transformer
+        #[arg(long, default_value = "front_end")]
+        figure_at: String,
+        /// The figure's units (the PSD's g²/Hz or (m/s²)²/Hz, the speed's mph or km/h)
+        #[arg(long, value_enum, default_value = "us")]
+        units: UnitsArg,
     },
     /// Draw one of the figures (3, 4, 5, 6, 7, 8, 9, 10a, 10b, 11, 12, 13a, 13b, 14) as SVG on stdout
     Figure {

@@ -4,17 +4,20 @@
 //! acceleration histories in g (t_s and one column per location) or --json with the comfort
 //! indices per location.
 
-use super::args::{AnalysisFlags, Cli, Command, ModelArg, UnitArg};
+use super::args::{AnalysisFlags, Cli, Command, ModelArg, UnitArg, UnitsArg};
 use super::error::CliError;
 use super::extended::{base_car, checked, Speed};
 use super::parse::library_spectrum;
-use railcar::extended::ResponsePoint;
+
+use railcar::extended::{ExtendedCar, ResponsePoint};
+use railcar::figures::{plot_svg, ride_history_plot, ride_psd_plot, ride_rms_plot, RIDE_FIGURES};
 use railcar::profile::{parse_profile_csv, ImportOptions, LengthUnit};
 use railcar::simulation::{
     measured_profile, plan_ride, simulate, Defect, DefectKind, RidePlan, RideSource, SimCar,
 };
 use railcar::time_comfort::{mean_comfort_rating, time_comfort};
-use railcar::{comfort_reaction, InputError, MAX_SPEED_MPH, M_PER_IN};
+use railcar::{comfort_reaction, ride_study, CarParameters, RideCar, Units};
+use railcar::{InputError, MAX_SPEED_MPH, M_PER_IN};
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -33,6 +36,9 @@ pub struct SimulateArgs<'a> {
     pub dt: Option<f64>,
     pub at: &'a Option<String>,
     pub json: bool,
+    pub figure: &'a Option<String>,
+    pub figure_at: &'a str,
+    pub units: UnitsArg,
 }
 
 /// The flag of a core field, for messages.
@@ -113,18 +119,93 @@ fn parse_at(s: &str) -> Result<Vec<ResponsePoint>, CliError> {
 
 /// The car of the flags: the paper's model, or the extended car at `speed` (its delays), or
 /// with --no-delay every axle in phase.
-fn car(cli: &Cli, speed: f64) -> Result<SimCar, CliError> {
-    match cli.ext.model {
-        ModelArg::Paper => SimCar::paper(&cli.car.parameters()?).map_err(CliError::from),
-        ModelArg::Extended => {
-            let (car, s) = base_car(cli, Some(speed))?;
-            let car = match s {
-                Speed::NoDelay(_) => checked(car, None)?,
-                _ => checked(car, Some(speed))?,
-            };
-            SimCar::extended(&car).map_err(CliError::from)
+enum FlagCar {
+    Paper(CarParameters),
+    Extended(ExtendedCar),
+}
+
+impl FlagCar {
+    fn of(cli: &Cli, speed: f64) -> Result<FlagCar, CliError> {
+        Ok(match cli.ext.model {
+            ModelArg::Paper => FlagCar::Paper(cli.car.parameters()?),
+            ModelArg::Extended => {
+                let (car, s) = base_car(cli, Some(speed))?;
+                FlagCar::Extended(match s {
+                    Speed::NoDelay(_) => checked(car, None)?,
+                    _ => checked(car, Some(speed))?,
+                })
+            }
+        })
+    }
+
+    fn sim(&self) -> Result<SimCar, CliError> {
+        match self {
+            FlagCar::Paper(p) => SimCar::paper(p),
+            FlagCar::Extended(e) => SimCar::extended(e),
+        }
+        .map_err(CliError::from)
+    }
+
+    fn ride(&self) -> RideCar<'_> {
+        match self {
+            FlagCar::Paper(p) => RideCar::Paper(p),
+            FlagCar::Extended(e) => RideCar::Extended(e),
         }
     }
+}
+
+/// Buckets of a ride figure's history drawn by the CLI (its SVG is 1280 pixels wide).
+const FIGURE_BUCKETS: usize = 1280;
+
+/// `--figure`: the ride's figure `id` at `--figure-at` as SVG, laid out by the core from its
+/// study ([`ride_study`]), 1280 × 794 as `railcar figure` draws.
+fn ride_figure(
+    a: &SimulateArgs,
+    car: &FlagCar,
+    source: &RideSource,
+    id: &str,
+) -> Result<String, CliError> {
+    let ids: Vec<&str> = RIDE_FIGURES.iter().map(|f| f.as_str()).collect();
+    if !ids.contains(&id) {
+        return Err(CliError::value(
+            "--figure",
+            format!("the ride's figures are {}, got {id:?}", ids.join(", ")),
+        ));
+    }
+    let names: Vec<String> = ResponsePoint::MAIN.iter().map(|p| p.name()).collect();
+    let point = names.iter().position(|n| n == a.figure_at).ok_or_else(|| {
+        CliError::value(
+            "--figure-at",
+            format!("one of {}, got {:?}", names.join(", "), a.figure_at),
+        )
+    })?;
+    let study = ride_study(
+        car.ride(),
+        source,
+        a.speed,
+        a.duration,
+        a.dt,
+        FIGURE_BUCKETS,
+        &mut |_| true,
+    )
+    .map_err(flag_error)?;
+    let units = match a.units {
+        UnitsArg::Us => Units::Us,
+        UnitsArg::Si => Units::Si,
+    };
+    let plot = match id {
+        "ride_history" => ride_history_plot(&study, point, units),
+        "ride_rms" => ride_rms_plot(&study, point, units),
+        _ => ride_psd_plot(&study, point, units),
+    }
+    .ok_or_else(|| {
+        CliError::value(
+            "--figure",
+            "ride_psd needs a synthetic --track: a measured profile or a defect has no \
+             spectrum to compare with",
+        )
+    })?;
+    plot_svg(&plot, (1280, 794)).map_err(|e| CliError::Figure(e.to_string()))
 }
 
 /// `railcar simulate`, whichever model: its flags from the parsed command.
@@ -143,6 +224,9 @@ pub fn run_command(cli: &Cli) -> Result<String, CliError> {
         dt,
         at,
         json,
+        figure,
+        figure_at,
+        units,
     } = &cli.command
     else {
         unreachable!("run_command is called for `railcar simulate` only")
@@ -163,6 +247,9 @@ pub fn run_command(cli: &Cli) -> Result<String, CliError> {
             dt: *dt,
             at,
             json: *json,
+            figure,
+            figure_at,
+            units: *units,
         },
     )
 }
@@ -178,7 +265,8 @@ pub fn run(cli: &Cli, a: &SimulateArgs) -> Result<String, CliError> {
             ),
         ));
     }
-    let car = car(cli, a.speed)?;
+    let flag_car = FlagCar::of(cli, a.speed)?;
+    let car = flag_car.sim()?;
     let sources = [a.track.is_some(), a.profile.is_some(), a.defect.is_some()];
     if sources.iter().filter(|&&x| x).count() != 1 {
         return Err(CliError::value(
@@ -214,6 +302,9 @@ pub fn run(cli: &Cli, a: &SimulateArgs) -> Result<String, CliError> {
     } else {
         RideSource::Defect(parse_defect(a.defect.as_deref().unwrap_or_default())?)
     };
+    if let Some(id) = a.figure {
+        return ride_figure(a, &flag_car, &source, id);
+    }
     let RidePlan { profile, settings } =
         plan_ride(&car, &source, a.speed, a.duration, a.dt).map_err(flag_error)?;
     let duration = settings.duration_s;
