@@ -18,6 +18,10 @@ export function extended_summary(state: object, settings: object): { location: s
 export function extended_preset(name: string, state: object): Record<string, any>;
 export function vehicle_export(state: object, units: string, name: string): string;
 export function vehicle_import(file: unknown, state: object): { state: Record<string, any>, name: string | null, units: string };
-/** A ride's plotted history: [min, max] per bucket. */
-export type Envelope = [number, number][];
-export function simulate_ride(state: object, ride: { source: string, seed?: number, duration_s?: number, dt_s?: number, defect_kind?: string, defect_length_ft?: number, defect_depth_in?: number }, buckets: number): { model: string, speed_mph: number, duration_s: number, dt_s: number, samples: number, points: { name: string, comfort: { rms_g: number, a_w_m_s2: number, mtvv_m_s2: number, vdv_m_s1_75: number, crest_factor: number, cc_z_p95_m_s2: number, n_mv_z: number }, iso2631_reaction: string, n_mv_z_rating: string, acceleration_g: Envelope, cc_z_m_s2: Envelope }[] };
+/** A ride's plotted history: [min, max] per bucket of bucket_s, the first from t0_s. */
+export type Envelope = { t0_s: number, bucket_s: number, values: [number, number][] };
+/** A ride's point: its indices, histories, 5-s rms values and (synthetic track) PSDs. */
+export type RidePoint = { point: unknown, name: string, comfort: { rms_g: number, a_w_m_s2: number, mtvv_m_s2: number, vdv_m_s1_75: number, crest_factor: number, cc_z_p95_m_s2: number, n_mv_z: number }, iso2631_reaction: string, n_mv_z_rating: string, acceleration_g: Envelope, cc_z_m_s2: Envelope, block_rms_m_s2: number[], frequency_rms_g: number | null, psd: { f_hz: number[], simulated_g2_per_hz: number[], frequency_g2_per_hz: number[], lower_factor: number, upper_factor: number, dof: number, bin_correlation: number[], segment_s: number } | null };
+/** A ride's three figures at one point (psd null for a defect: no spectrum to compare with). */
+export type RideFigures = { history: any, rms: any, psd: any | null };
+export function simulate_ride(state: object, ride: { source: string, seed?: number, duration_s?: number, dt_s?: number, defect_kind?: string, defect_length_ft?: number, defect_depth_in?: number }, buckets: number, progress?: ((fraction: number) => void) | null): { model: string, speed_mph: number, duration_s: number, dt_s: number, samples: number, synthetic: boolean, points: RidePoint[], figures: { us: RideFigures[], si: RideFigures[] } };

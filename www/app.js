@@ -44,6 +44,8 @@ function showPanels() {
   const s = getState();
   if (s.present === 'on' || document.body.dataset.panel) import('./present.js').then((m) => m.showPresent());
   if (s.walk > 0) import('./walkthrough.js').then((m) => m.showWalk());
+  // A link with a ride reopens its panel and runs it (on demand: after ready).
+  if (s.ride) import('./ride.js').then((m) => m.reopenRide());
   else if (document.body.dataset.walk === 'open') import('./walkthrough.js').then((m) => m.closeWalk());
 }
 
@@ -117,6 +119,10 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
     session.importer = new ProfileImporter(makeWorker, workerWasm?.() ?? null);
     session.designJobs = new WorkerJobs(makeWorker, workerWasm?.() ?? null);
     session.studyJobs = new WorkerJobs(makeWorker, workerWasm?.() ?? null);
+    session.rideJobs = new WorkerJobs(makeWorker, workerWasm?.() ?? null);
+    // The ride's module is fetched on the first click (or by a link with a ride, below).
+    const rideButton = /** @type {HTMLButtonElement} */ (document.getElementById('open-ride'));
+    rideButton.addEventListener('click', () => import('./ride.js').then((m) => (rideButton.getAttribute('aria-expanded') === 'true' ? m.closeRide() : m.showRide())));
     wireProfile();
     performance.mark('railcar:controls');
     // The last imported profile, kept in this browser (IndexedDB), counts before the link is

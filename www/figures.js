@@ -207,8 +207,8 @@ export function textScalePercent(cssWidth, presenting) {
   return Math.round(100 * Math.min(4, Math.max(1, need)));
 }
 
-/** @param {HTMLCanvasElement} canvas */
-function sizeCanvas(canvas) {
+/** Sizes `canvas` to its CSS width at the device's pixel ratio and sets its text scale. @param {HTMLCanvasElement} canvas */
+export function sizeCanvas(canvas) {
   const dpr = window.devicePixelRatio || 1;
   const w = Math.max(200, Math.round(canvas.clientWidth * dpr));
   const h = Math.round(w * 0.62);
@@ -403,7 +403,7 @@ function keyCursor(id, e) {
 }
 
 /** @param {string} name @param {Blob | null} blob */
-function download(name, blob) {
+export function download(name, blob) {
   const url = URL.createObjectURL(/** @type {Blob} */ (blob));
   const a = el('a', { href: url, download: name });
   document.body.append(a);

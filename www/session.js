@@ -28,6 +28,8 @@ export const session = {
   designJobs: null,
   /** @type {WorkerJobs | null} the reproduction of the paper */
   studyJobs: null,
+  /** @type {WorkerJobs | null} the ride in the time domain (ride.js) */
+  rideJobs: null,
   /** @type {ProfileImporter | null} */
   importer: null,
   /** @type {() => Promise<any>} loads the on-demand module (SVG export, the front's drawing) */

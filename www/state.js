@@ -20,7 +20,7 @@
  *   reproduce: string, tracks: string[], measured: string[], track_sources: Record<string, string>,
  *   slopes: { high: number, middle: number }, max_seats: number, front_points: number, figure_points: number,
  *   draft_points: number, walk_steps: number, criteria: string[], locations: string[], varied: string[], runs: string[], units: string[],
- *   speed_slider_mph: Slider, default_k: number, m_per_ft: number, partners: Record<string, string>,
+ *   speed_slider_mph: Slider, default_k: number, m_per_ft: number, m_per_in: number, partners: Record<string, string>,
  *   plausible: Plausible[] }} Schema
  * @typedef {{ key: string, per: string | null, lo: number, hi: number, below: string, above: string }} Plausible
  *   a realistic range (the core's table, crate/src/state/plausible.rs): a value (or the ratio

@@ -1,11 +1,11 @@
 // @ts-check
 // The page's worker: runs what takes longer than a frame in railcar_extra.wasm, off the page's
 // thread: the analysis of a measured profile, the optimisations (the paper's cyclic one, the joint
-// one, the Pareto front) and the reproduction of the paper's study.
+// one, the Pareto front), the reproduction of the paper's study and the ride in the time domain.
 // Messages: {id, job, args, wasm?} in; {id, progress} while it runs, then {id, result, ms} or
 // {id, error}. The served page's worker fetches the module beside railcar.js; the standalone
 // page sends its inlined bytes as `wasm`.
-import init, { initSync, analyse_profile_csv, design_optimise, design_front, optimise, reproduce_paper } from '../railcar_extra.js';
+import init, { initSync, analyse_profile_csv, design_optimise, design_front, optimise, reproduce_paper, simulate_ride } from '../railcar_extra.js';
 
 let ready = null;
 
@@ -24,6 +24,8 @@ const JOBS = {
   front: ({ car, objective, free, bounds, points, state }, progress) => design_front(car, objective, free, bounds, points, progress, state),
   cyclic: ({ car, objective, free, bounds, state }) => optimise(car, objective, free, bounds, state),
   reproduce: () => reproduce_paper(),
+  // The ride in the time domain (issue 13): the page state, the ride's request, the plots' buckets.
+  ride: ({ state, ride, buckets }, progress) => simulate_ride(state, ride, buckets, progress),
 };
 
 self.onmessage = async ({ data }) => {
