@@ -185,7 +185,11 @@ test('r4. a defect ride: no spectrum to compare with; a bad value refused next t
   assert.match(await page.locator('.field[data-key="defect_in"] .field-error').textContent() ?? '',
     /defect_in: defect depth \(in; negative: a bump\) must be a number with -24 ≤ value ≤ 24, got 30/);
   await page.waitForTimeout(SETTLE_WAIT_MS);
-  assert.equal((await hashParams(page)).defect_in, '0.5');
+  // The refused value changed nothing: the depth is still the default 0.5 in (not in the link).
+  const h = await hashParams(page);
+  assert.equal(h.ride, 'defect');
+  assert.equal(h.defect_in, undefined);
+  assert.equal(await page.locator('#field-defect_in').inputValue(), '30');
   await page.evaluate(AXE);
   const v = await page.evaluate(async () => {
     const r = await /** @type {any} */ (window).axe.run(document, { resultTypes: ['violations'] });

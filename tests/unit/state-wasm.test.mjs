@@ -70,6 +70,8 @@ test('a link round-trips every key', { skip }, () => {
     bogie_radius_ft: 2.5, axle_spacing_ft: 8.4, fp: 6.2, np: 0.1, fb_ff: 6.5,
     // The walkthrough's step and presentation mode (issue 12).
     walk: 3, present: 'on',
+    // The ride in the time domain (issue 13).
+    ride: 'defect', ride_seed: 42, defect: 'cosine', defect_ft: 30, defect_in: -0.75, ride_s: 120, ride_dt: 0.004,
   };
   assert.equal(schema().link_keys.length, Object.keys(s).length);
   for (const key of schema().link_keys) assert.notDeepEqual(s[key], d()[key], `${key} is not changed`);
