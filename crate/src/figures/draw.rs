@@ -297,11 +297,12 @@ fn draw_content<DB: DrawingBackend>(
         ))
         .map_err(err)?;
     }
-    // The spectra fall from upper left to lower right: their legend goes below.
+    // The spectra fall from upper left to lower right: their legend goes below; so does the
+    // ride's histogram's, whose values lie away from the scale's start at 0.
     draw_legend(
         area,
         &legend,
-        plot.log_axes,
+        plot.log_axes || plot.id == FigureId::RideRms,
         tpx(if plot.series.len() > 6 { 10.0 } else { 12.0 }),
         tscale,
     )

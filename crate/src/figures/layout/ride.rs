@@ -184,23 +184,36 @@ pub fn ride_rms_plot(ride: &RideStudy, point: usize, units: Units) -> Option<Plo
         return Some(note_off_scale(out));
     }
     let highest = v.iter().copied().fold(0.0, f64::max).max(p95);
+    let lowest = v.iter().copied().fold(f64::INFINITY, f64::min);
     let bins = ((v.len() as f64).sqrt().ceil() as usize).clamp(5, 30);
-    let width = if highest > 0.0 {
-        highest * 1.0001 / bins as f64
+    // The bins span the values (the axis still starts at 0, where the scale begins).
+    let span = highest - lowest;
+    let width = if span > 0.0 {
+        span * 1.0001 / bins as f64
     } else {
-        1.0 / bins as f64
+        (highest.abs() * 0.01).max(1e-9)
+    };
+    let start = if span > 0.0 {
+        lowest
+    } else {
+        lowest - 0.5 * width * bins as f64
     };
     let mut counts = vec![0usize; bins];
     for &x in v {
-        counts[((x / width) as usize).min(bins - 1)] += 1;
+        counts[(((x - start) / width) as usize).min(bins - 1)] += 1;
     }
-    let (mut x, mut y) = (vec![0.0], vec![Some(0.0)]);
+    let edge = |i: usize| start + i as f64 * width;
+    // From 0 along the axis, so that the axis starts where the scale does.
+    let (mut x, mut y) = (
+        vec![0.0_f64.min(edge(0)), edge(0)],
+        vec![Some(0.0), Some(0.0)],
+    );
     for (i, &c) in counts.iter().enumerate() {
         let c = c as f64;
-        x.extend([i as f64 * width, (i + 1) as f64 * width]);
+        x.extend([edge(i), edge(i + 1)]);
         y.extend([Some(c), Some(c)]);
     }
-    x.push(bins as f64 * width);
+    x.push(edge(bins));
     y.push(Some(0.0));
     out.series.push(Series {
         name: format!("5-s rms values ({} blocks)", v.len()),
@@ -219,12 +232,16 @@ pub fn ride_rms_plot(ride: &RideStudy, point: usize, units: Units) -> Option<Plo
     for (limit, below) in MEAN_COMFORT_SCALE {
         let a = limit / N_MV_PER_A_M_S2;
         out.series.push(vertical(
-            format!("N_MV,z = {}: {below} below", fmt_sig(limit)),
+            format!("N_MV,z = {}", fmt_sig(limit)),
             a,
             most,
             Dash::Solid,
         ));
-        scale.push(format!("{} m/s² (N_MV,z = {})", fmt_sig(a), fmt_sig(limit)));
+        scale.push(format!(
+            "{} m/s² (N_MV,z = {}: {below} below it)",
+            fmt_sig(a),
+            fmt_sig(limit)
+        ));
         if a > highest {
             break;
         }
@@ -237,12 +254,12 @@ pub fn ride_rms_plot(ride: &RideStudy, point: usize, units: Units) -> Option<Plo
     ));
     out.description = format!(
         "{words}: the distribution of its {} consecutive 5-s rms values of the W_b-weighted \
-         acceleration, from {} to {} m/s². Their {}th percentile a_ZP95 = {} m/s² (the dashed \
+         acceleration, from {} to {} m/s², in {bins} bins. Their {}th percentile a_ZP95 = {} m/s² (the dashed \
          line) gives EN 12299's vertical term N_MV,z = 6·a_ZP95 = {}: {}. The solid lines are \
          the scale's boundaries {}. N_MV's lateral and longitudinal terms need a model with \
          those motions, which this one does not have: N_MV,z is a lower bound of N_MV.",
         v.len(),
-        fmt_sig(v.iter().copied().fold(f64::INFINITY, f64::min)),
+        fmt_sig(lowest),
         fmt_sig(highest),
         COMFORT_PERCENTILE,
         fmt_sig(p95),
