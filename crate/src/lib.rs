@@ -84,6 +84,7 @@ pub use study::{
     FIGURE7_PSD_REF, FIGURE7_SLOPES, MAX_POINTS, MAX_SWEEP_POINTS, PAPER_SPEEDS_MPH,
     SPEED_RANGE_MPH,
 };
+pub use study::{criteria_table, CriteriaRow, CriteriaTable, MAX_COMPARED};
 pub use study::{ext_sweep_peaks, PointEvaluator};
 pub use units::{
     Quantity, Units, FT_PER_MILE, FT_S_PER_MPH, GRAVITY_FT_S2, KG_PER_LB, KMH_PER_MPH, M_PER_FT,

@@ -10,6 +10,10 @@ use railcar::state::{
     LocChoice, PageState, ProfileFit, ProfileSpectra, SeatPosition, TrackChoice, Value, LINK_KEYS,
     SCHEMA_JSON, TEXT_KEYS,
 };
+use railcar::state::{
+    export_notes, parse_pins, parse_yaxes, pins_text, sanitise_pin_name, yaxes_text,
+    MAX_COMPARE_TEXT_CHARS, MAX_PIN_NAME_CHARS,
+};
 use railcar::{Band, Input, PowerLawSpectrum, RandomInput};
 use railcar::{Bounds, Criterion, Objective, Seat};
 use railcar::{CarParameters, Location, Parameter};
@@ -903,8 +907,9 @@ fn extended_keys_are_the_cores_and_default_to_the_paper_with_pitch_and_delay() {
     let mut group = ext.clone();
     group.push("fb_ff");
     assert_eq!(schema().extended_params, group);
-    // Then the page's walkthrough step and presentation mode, closing the link.
-    assert_eq!(LINK_KEYS[44..], ["walk", "present"]);
+    // Then the page's walkthrough step and presentation mode, and the compare's pins and fixed
+    // axes, closing the link.
+    assert_eq!(LINK_KEYS[44..], ["walk", "present", "pins", "yaxes"]);
     assert_eq!(
         schema().presets,
         ["paper", "paper_pitch_delay", "manchester1"]
@@ -1443,4 +1448,187 @@ fn walkthrough_and_presentation_keys_round_trip_and_refuse_bad_values() {
     let dec = decode("walk=9&present=1&ns=0.1", None);
     assert_eq!((dec.state.walk, dec.state.ns), (0.0, 0.1));
     assert_eq!(dec.problems.len(), 2, "{:?}", dec.problems);
+}
+
+// --- compare (issue 12): pinned designs and fixed axes in the link ----------------------------
+
+/// The link's form of a pin: name, then the nine parameters in Parameter::ALL's order.
+fn pin_text(name: &str, p: &CarParameters) -> String {
+    let mut t = name.to_string();
+    for q in Parameter::ALL {
+        t.push('~');
+        t.push_str(&js_number_string(q.get(p)));
+    }
+    t
+}
+
+#[test]
+fn pins_round_trip_through_the_link_with_their_names_and_cars() {
+    let a = CarParameters {
+        fg_hz: 4.2,
+        ns: 0.12,
+        ..CarParameters::PAPER
+    };
+    let b = CarParameters {
+        car_weight_lb: 120000.0,
+        ng: 0.25,
+        ..CarParameters::PAPER
+    };
+    let text = format!("{}|{}", pin_text("softer", &a), pin_text("light car", &b));
+    let mut s = PageState::default();
+    set(&mut s, "pins", &text);
+    let pins = parse_pins(&s.pins).unwrap();
+    assert_eq!(pins.len(), 2);
+    assert_eq!((pins[0].name.as_str(), pins[0].params), ("softer", a));
+    assert_eq!((pins[1].name.as_str(), pins[1].params), ("light car", b));
+    // Through the link and back: the same pins (the text is form-encoded in the hash).
+    let hash = encode(&s);
+    assert!(hash.starts_with("pins="), "{hash}");
+    let dec = decode(&hash, None);
+    assert_eq!(dec.problems, Vec::<String>::new());
+    assert_eq!(parse_pins(&dec.state.pins).unwrap(), pins);
+    assert_eq!(dec.state, s);
+    // pins_text writes what parse_pins reads.
+    assert_eq!(parse_pins(&pins_text(&pins)).unwrap(), pins);
+    assert_eq!(schema().max_pins, 3);
+    let k = schema().keys.into_iter().find(|k| k.key == "pins").unwrap();
+    assert_eq!(k.kind, KeyKind::Text);
+}
+
+#[test]
+fn a_pin_name_is_sanitised_text_that_never_breaks_the_link() {
+    let evil = "<img src=x onerror=alert(1)> \"quoted\" 'single' & co";
+    let p = CarParameters::PAPER;
+    let mut s = PageState::default();
+    set(&mut s, "pins", &pin_text(evil, &p));
+    let pins = parse_pins(&s.pins).unwrap();
+    // Markup characters stay as text (the page shows names as text, exports escape them)...
+    assert_eq!(pins[0].name, "<img src=x onerror=alert(1)> \"quoted\" 's");
+    assert_eq!(pins[0].name.chars().count(), MAX_PIN_NAME_CHARS);
+    // ...and the escaped form carries none of them.
+    let escaped = railcar::figures::xml_escape(&pins[0].name);
+    assert!(!escaped.contains(['<', '>', '"', '\'']), "{escaped}");
+    assert_eq!(
+        escaped,
+        "&lt;img src=x onerror=alert(1)&gt; &quot;quoted&quot; &#39;s"
+    );
+    // Control characters, direction overrides and the separators go; white space runs are one.
+    assert_eq!(
+        sanitise_pin_name("a\u{0}b\u{202E}c~d|e\n\t  f  ", "x"),
+        "abc-d-e f"
+    );
+    assert_eq!(sanitise_pin_name(" \u{7} ", "design 2"), "design 2");
+    // A name with separators cannot smuggle a fourth design or a parameter in.
+    let names = [pin_text("a", &p), pin_text("b", &p)].join("|");
+    let pins = parse_pins(&names).unwrap();
+    let mut renamed = pins.clone();
+    renamed[0].name = "x|y~1~2".into();
+    let back = parse_pins(&pins_text(&renamed)).unwrap();
+    assert_eq!(back.len(), 2);
+    assert_eq!(back[0].name, "x-y-1-2");
+    assert_eq!(back[0].params, p);
+}
+
+#[test]
+fn bad_pins_are_refused_by_design_with_the_reason() {
+    let p = CarParameters::PAPER;
+    let four = vec![pin_text("a", &p); 4].join("|");
+    assert_eq!(
+        refused("pins", &four),
+        "pins: at most 3 pinned designs, got 4"
+    );
+    let short = "a~1~2";
+    assert_eq!(
+        refused("pins", short),
+        "pins: design 1 (“a”): a name and the car’s 9 parameters expected"
+    );
+    let nan = pin_text("b", &p).replace("~4.65~", "~x~");
+    assert_eq!(
+        refused("pins", &nan),
+        "pins: design 1 (“b”): fg: not a number"
+    );
+    let bad = CarParameters { ns: -0.1, ..p };
+    let msg = refused(
+        "pins",
+        &format!("{}|{}", pin_text("ok", &p), pin_text("neg", &bad)),
+    );
+    assert!(msg.starts_with("pins: design 2 (“neg”): "), "{msg}");
+    assert_eq!(
+        msg,
+        format!("pins: design 2 (“neg”): {}", bad.validate().unwrap_err())
+    );
+    let long = "a".repeat(MAX_COMPARE_TEXT_CHARS + 1);
+    assert_eq!(
+        refused("pins", &long),
+        format!("pins: at most {MAX_COMPARE_TEXT_CHARS} characters, got 1001")
+    );
+    // A refused link value leaves the rest applied.
+    let dec = decode(&format!("ns=0.1&pins={short}"), None);
+    assert_eq!((dec.state.ns, dec.state.pins.as_str()), (0.1, ""));
+    assert_eq!(dec.problems.len(), 1, "{:?}", dec.problems);
+}
+
+#[test]
+fn fixed_axes_round_trip_and_refuse_bad_ranges() {
+    let mut s = PageState::default();
+    set(&mut s, "yaxes", "4:0:37.5,9:0:62.25,7:1e-9:0.01");
+    let axes = parse_yaxes(&s.yaxes).unwrap();
+    assert_eq!(
+        axes.iter()
+            .map(|a| (a.figure.as_str(), a.lo, a.hi))
+            .collect::<Vec<_>>(),
+        [("4", 0.0, 37.5), ("9", 0.0, 62.25), ("7", 1e-9, 0.01)]
+    );
+    let dec = decode(&encode(&s), None);
+    assert_eq!(dec.problems, Vec::<String>::new());
+    assert_eq!(dec.state.yaxes, s.yaxes);
+    assert_eq!(yaxes_text(&axes), "4:0:37.5,9:0:62.25,7:1e-9:0.01");
+    assert_eq!(
+        refused("yaxes", "4:5:5"),
+        "yaxes: figure 4: a range lo < hi of finite numbers expected"
+    );
+    assert_eq!(
+        refused("yaxes", "4:0:1,4:0:2"),
+        "yaxes: figure 4 given twice"
+    );
+    assert_eq!(
+        refused("yaxes", "4:0"),
+        "yaxes: “4:0”: figure:lo:hi expected"
+    );
+    assert!(refused("yaxes", "modes:0:1")
+        .starts_with("yaxes: “modes” is not a figure of the paper’s model (3, 4,"));
+}
+
+#[test]
+fn export_notes_carry_the_parameters_input_pins_and_link() {
+    let mut s = PageState::default();
+    set(&mut s, "ns", "0.1");
+    set(&mut s, "input", "random");
+    set(&mut s, "track", "fra4");
+    set(&mut s, "speed", "90");
+    set(&mut s, "pins", &pin_text("<b>", &CarParameters::PAPER));
+    let notes = export_notes(&s);
+    let all = notes.join("\n");
+    assert!(notes[0].contains("the paper’s 3-DOF car"), "{all}");
+    assert!(
+        notes[1].contains("f_g = 4.65 Hz, n_g = 0.18, n_s = 0.1"),
+        "{all}"
+    );
+    assert!(
+        notes[1].starts_with("Car: W = 153600 lb, W_g = 13000 lb, L = 85 ft"),
+        "{all}"
+    );
+    assert!(
+        notes[2].starts_with("Input: random") && notes[2].contains("fra4 at 90 mph"),
+        "{all}"
+    );
+    assert!(
+        all.contains("Pinned designs: <b> (f_g = 4.65 Hz, n_g = 0.18, n_s = 0.085)"),
+        "{all}"
+    );
+    let link = notes.last().unwrap();
+    assert_eq!(link, &format!("Share link: #{}", encode(&s)));
+    assert!(!export_notes(&PageState::default())
+        .join("\n")
+        .contains("Pinned"));
 }

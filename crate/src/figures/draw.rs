@@ -1,7 +1,9 @@
 //! One drawing routine for every plot, generic over plotters' backends: a canvas in the page,
 //! SVG natively or in wasm.
 
-use crate::figures::plot::{self, fmt_tick, y_view, Dash, FigureError, Frame, Mark, Plot, Style};
+use crate::figures::plot::{
+    self, fmt_tick, y_view_in, Dash, FigureError, Frame, Mark, Plot, Style,
+};
 use crate::figures::FigureId;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -72,6 +74,14 @@ fn cut_at_top(run: &[(f64, f64)], top: f64) -> (Vec<Points>, Points) {
     parts.push(current);
     parts.retain(|p| p.len() > 1);
     (parts, crossings)
+}
+
+/// [`cut_at_top`] at the bottom: the parts of a run above `bottom`, and where it crosses it
+/// (a fixed vertical range can leave a curve below the plot).
+fn cut_at_bottom(run: &[(f64, f64)], bottom: f64) -> (Vec<Points>, Points) {
+    let flip = |p: &[(f64, f64)]| p.iter().map(|&(x, y)| (x, -y)).collect::<Points>();
+    let (parts, crossings) = cut_at_top(&flip(run), -bottom);
+    (parts.iter().map(|p| flip(p)).collect(), flip(&crossings))
 }
 
 /// A dash and its gap, in pixels at a 640-pixel-wide figure (none for a solid line).
@@ -217,11 +227,16 @@ fn draw_content<DB: DrawingBackend>(
         let mut labelled = s.faint
             || s.style.label_on_line
             || ghost_name.is_some_and(|g| legend.iter().any(|e| e.0 == g));
-        let top = frame.y_range[1];
+        let [bottom, top] = frame.y_range;
         for run in segments(&s.x, &s.y, plot.log_axes) {
             let (parts, crossings) = cut_at_top(&run, top);
+            let mut below = Vec::new();
             for part in parts {
-                draw_line(area, pixels(part), s.style.dash, style, scale)?;
+                let (inside, under) = cut_at_bottom(&part, bottom);
+                below.extend(under);
+                for part in inside {
+                    draw_line(area, pixels(part), s.style.dash, style, scale)?;
+                }
             }
             // ▲ at each crossing of the top, its tip on the frame: "off scale".
             let size = px(if s.faint { 3.5 } else { 6.0 }) as i32;
@@ -234,6 +249,14 @@ fn draw_content<DB: DrawingBackend>(
                 area.draw(
                     &(EmptyElement::at(to_px(at))
                         + Polygon::new(vec![(0, 0), (-size, 2 * size), (size, 2 * size)], mark)),
+                )
+                .map_err(err)?;
+            }
+            // ▼ where it leaves at the bottom (only a fixed range can be above a curve).
+            for at in below {
+                area.draw(
+                    &(EmptyElement::at(to_px(at))
+                        + Polygon::new(vec![(0, 0), (-size, -2 * size), (size, -2 * size)], mark)),
                 )
                 .map_err(err)?;
             }
@@ -251,7 +274,12 @@ fn draw_content<DB: DrawingBackend>(
             let phase = (mark as usize) * step / 4;
             for (i, (&x, y)) in s.x.iter().zip(&s.y).enumerate() {
                 match y {
-                    Some(y) if (i + phase) % step == step / 2 && *y <= top && y.is_finite() => {
+                    Some(y)
+                        if (i + phase) % step == step / 2
+                            && *y <= top
+                            && *y >= bottom
+                            && y.is_finite() =>
+                    {
                         draw_mark(area, to_px((x, *y)), mark, px(3.5) as i32, c)?;
                     }
                     _ => {}
@@ -324,6 +352,18 @@ pub fn draw_plot_scaled<DB: DrawingBackend>(
     plot: &Plot,
     text_scale: f64,
 ) -> Result<Frame, FigureError> {
+    draw_plot_in(root, plot, text_scale, None)
+}
+
+/// [`draw_plot_scaled`] against the vertical range `fixed` when it is given and usable
+/// ([`y_view_in`]): the page's fixed axes. A curve that leaves it is cut at the frame and marked
+/// (▲ at the top, ▼ at the bottom); describe the plot with [`crate::figures::with_y_range`].
+pub fn draw_plot_in<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    plot: &Plot,
+    text_scale: f64,
+    fixed: Option<[f64; 2]>,
+) -> Result<Frame, FigureError> {
     root.fill(&WHITE).map_err(err)?;
     let (w, h) = root.dim_in_pixel();
     let scale = (w as f64 / 640.0).clamp(0.5, 4.0);
@@ -340,9 +380,9 @@ pub fn draw_plot_scaled<DB: DrawingBackend>(
         plot.series.iter().flat_map(|s| s.x.iter().copied()),
         plot.log_axes,
     );
-    let [y0, y1] = y_view(plot);
+    let [y0, y1] = y_view_in(plot, fixed);
     let mut y = y0..y1;
-    if !plot.log_axes && plot.id == FigureId::Modes {
+    if !plot.log_axes && plot.id == FigureId::Modes && fixed.is_none() {
         // Room above the stacked shapes for the legend (one line per mode).
         let lines = plot.series.iter().filter(|s| !s.faint).count() as f64;
         let legend_px = (14.0 * lines + 12.0) * scale * text_scale;

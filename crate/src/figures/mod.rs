@@ -27,14 +27,16 @@ pub use diagram::{
     diagram_frame, diagram_svg, draw_diagram, model_diagram, Align, Diagram, DiagramFrame, Label,
     LabelBox, Marks, Shape,
 };
-pub use draw::{draw_plot, draw_plot_scaled};
-pub use export::{plot_csv, plot_svg};
+pub use draw::{draw_plot, draw_plot_in, draw_plot_scaled};
+pub use export::{
+    csv_with_notes, plot_csv, plot_svg, plot_svg_in, xml_escape, MAX_NOTES, MAX_NOTE_CHARS,
+};
 pub use layout::{
     all_plots, criterion_axis, extended_all_plots, extended_figure_plot, extended_front_plot,
     extended_plot, figure_plot, front_plot, mode_label, model_plot, plot_figure, CarModel,
     MODE_SPACING,
 };
 pub use plot::{
-    off_scale, with_ghosts, y_view, Dash, FigureError, Frame, Mark, Marker, OffScale, Plot, Series,
-    Style,
+    off_scale, off_scale_in, with_ghosts, with_y_range, y_view, y_view_in, Dash, FigureError,
+    Frame, Mark, Marker, OffScale, Plot, Series, Style,
 };

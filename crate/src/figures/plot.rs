@@ -157,6 +157,19 @@ pub(crate) fn data_range(values: impl Iterator<Item = f64>, log: bool) -> [f64; 
 /// n_s → 0): the cap keeps the minima readable, and what rises above it is cut at the frame
 /// and marked ([`off_scale`]).
 pub fn y_view(plot: &Plot) -> [f64; 2] {
+    y_view_in(plot, None)
+}
+
+/// [`y_view`], or `fixed` when it is a usable range (finite, `lo < hi`, and `lo > 0` on log
+/// axes): the axes a user froze (the page's "fixed axes", issue 12), so that a change is seen
+/// against the same axes; what then leaves the plot is cut and marked as any curve above the
+/// top is ([`off_scale_in`]).
+pub fn y_view_in(plot: &Plot, fixed: Option<[f64; 2]>) -> [f64; 2] {
+    if let Some([lo, hi]) = fixed {
+        if lo.is_finite() && hi.is_finite() && lo < hi && (!plot.log_axes || lo > 0.0) {
+            return [lo, hi];
+        }
+    }
     let values = plot
         .series
         .iter()
@@ -201,7 +214,12 @@ pub struct OffScale {
 /// Every series of `plot` that leaves its vertical range ([`y_view`]) at the top, with its
 /// true maximum.
 pub fn off_scale(plot: &Plot) -> Vec<OffScale> {
-    let top = y_view(plot)[1];
+    off_scale_in(plot, None)
+}
+
+/// [`off_scale`] against the vertical range [`y_view_in`]`(plot, fixed)`.
+pub fn off_scale_in(plot: &Plot, fixed: Option<[f64; 2]>) -> Vec<OffScale> {
+    let top = y_view_in(plot, fixed)[1];
     plot.series
         .iter()
         .filter(|s| !s.ghost)
@@ -233,11 +251,23 @@ pub(crate) fn note_off_scale(mut plot: Plot) -> Plot {
         plot.id.look_for(),
         plot.description
     );
-    let off = off_scale(&plot);
+    let sentence = off_scale_sentence(&plot, None);
+    plot.description = format!("{}{sentence}", plot.description.trim_end());
+    plot
+}
+
+/// The start of the sentence [`off_scale_sentence`] writes.
+const OFF_SCALE_OPENING: &str = " Off scale (cut at the axis ";
+
+/// The sentence that ends a description when curves leave the vertical range
+/// [`y_view_in`]`(plot, fixed)`: each thick curve's true maximum and where, the number of thin
+/// ones, and the axis top (empty when none leaves it).
+fn off_scale_sentence(plot: &Plot, fixed: Option<[f64; 2]>) -> String {
+    let off = off_scale_in(plot, fixed);
     if off.is_empty() {
-        return plot;
+        return String::new();
     }
-    let top = y_view(&plot)[1];
+    let top = y_view_in(plot, fixed)[1];
     let x_name = plot
         .x_label
         .split(" (")
@@ -269,11 +299,31 @@ pub(crate) fn note_off_scale(mut plot: Plot) -> Plot {
             fmt_sig(highest)
         ));
     }
-    plot.description = format!(
-        "{} Off scale (cut at the axis top, {}, and marked ▲ where they leave it): {}.",
-        plot.description.trim_end(),
+    format!(
+        "{OFF_SCALE_OPENING}top, {}, and marked ▲ where they leave it): {}.",
         fmt_sig(top),
         parts.join("; ")
+    )
+}
+
+/// `plot` described against the fixed vertical range `range` (the page's "fixed axes"): the
+/// off-scale sentence of its own axes replaced by that of `range` ([`off_scale_in`]), and a
+/// sentence saying the axes are fixed. Draw it with the same range
+/// ([`crate::figures::draw_plot_in`], [`crate::figures::plot_svg_in`]). A range
+/// [`y_view_in`] would not use leaves the plot as it is.
+pub fn with_y_range(mut plot: Plot, range: [f64; 2]) -> Plot {
+    if y_view_in(&plot, Some(range)) != range {
+        return plot;
+    }
+    if let Some(at) = plot.description.find(OFF_SCALE_OPENING) {
+        plot.description.truncate(at);
+    }
+    let sentence = off_scale_sentence(&plot, Some(range));
+    plot.description = format!(
+        "{}{sentence} Axes fixed: vertical axis from {} to {}.",
+        plot.description.trim_end(),
+        fmt_sig(range[0]),
+        fmt_sig(range[1])
     );
     plot
 }

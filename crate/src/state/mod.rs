@@ -8,12 +8,17 @@
 //! messages are the page's own, word for word, and the core's for the values it checks.
 
 mod codec;
+mod compare;
 mod plausible;
 mod schema;
 mod seats;
 
 pub use codec::{
     decode, encode, form_pairs, js_number, js_number_string, to_precision_10, Decoded,
+};
+pub use compare::{
+    export_notes, parse_pins, parse_yaxes, pins_text, sanitise_pin_name, yaxes_text, FixedAxis,
+    Pin, MAX_COMPARE_TEXT_CHARS, MAX_PINS, MAX_PIN_NAME_CHARS,
 };
 pub use plausible::{Plausible, PLAUSIBLE};
 pub use schema::{
@@ -247,6 +252,10 @@ pub struct PageState {
     pub walk: f64,
     /// Presentation mode.
     pub present: PresentChoice,
+    /// The pinned designs (compare, issue 12): [`parse_pins`]'s text, empty for none.
+    pub pins: String,
+    /// The fixed axes (compare): [`parse_yaxes`]'s text, empty for none.
+    pub yaxes: String,
 }
 
 impl Default for PageState {
@@ -309,6 +318,8 @@ impl Default for PageState {
             fb_ff: e.fb_free_free_hz.unwrap_or(0.0),
             walk: 0.0,
             present: PresentChoice::Off,
+            pins: String::new(),
+            yaxes: String::new(),
         }
     }
 }
@@ -407,6 +418,8 @@ impl PageState {
                 "model" => self.model.as_str(),
                 "delay" => self.delay.as_str(),
                 "present" => self.present.as_str(),
+                "pins" => &self.pins,
+                "yaxes" => &self.yaxes,
                 _ => return None,
             }
             .to_string(),
@@ -513,6 +526,9 @@ impl PageState {
                 "seats" => self.seats = t,
                 "vary" => self.vary = t,
                 "run_from" => self.run_from = t,
+                // Kept in their canonical form (names sanitised, numbers as the link writes them).
+                "pins" => self.pins = parse_pins(&t).map(|p| pins_text(&p)).unwrap_or(t),
+                "yaxes" => self.yaxes = parse_yaxes(&t).map(|a| yaxes_text(&a)).unwrap_or(t),
                 _ => {}
             },
         }
@@ -709,6 +725,15 @@ impl PageState {
                     ..self.clone()
                 };
                 return next.check_car();
+            }
+            "pins" | "yaxes" => {
+                let Some(t) = text else {
+                    return Err(format!("{key}: not text"));
+                };
+                return match key {
+                    "pins" => parse_pins(t).map(|_| ()),
+                    _ => parse_yaxes(t).map(|_| ()),
+                };
             }
             "seats" | "vary" | "run_from" => {
                 let Some(t) = text else {

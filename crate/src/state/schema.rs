@@ -19,7 +19,7 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 
 /// Every share-link key, in the link's order.
-pub const LINK_KEYS: [&str; 46] = [
+pub const LINK_KEYS: [&str; 48] = [
     "car_lb",
     "tr_lb",
     "length_ft",
@@ -70,6 +70,9 @@ pub const LINK_KEYS: [&str; 46] = [
     // car's keys stay where old links and [`extended_keys`] have them.
     "walk",
     "present",
+    // The compare's pinned designs and fixed axes (issue 12).
+    "pins",
+    "yaxes",
 ];
 
 /// The numeric keys whose empty field (or empty link value) means none, stored as 0.
@@ -87,8 +90,9 @@ const FB_FF_SLIDER: Slider = Slider {
 };
 
 /// The keys that follow the extended car's in [`LINK_KEYS`]: the measured free-free bending
-/// frequency (its own control, checked apart), the walkthrough's step and presentation mode.
-const AFTER_EXTENDED: usize = 3;
+/// frequency (its own control, checked apart), the walkthrough's step and presentation mode,
+/// the compare's pins and fixed axes.
+const AFTER_EXTENDED: usize = 5;
 
 /// The extended car's keys ([`ExtParameter`]'s, a test checks): the slice of [`LINK_KEYS`]
 /// before fb_ff, the walkthrough's and presentation's, looked up there, not through
@@ -99,9 +103,9 @@ pub fn extended_keys() -> &'static [&'static str] {
 }
 
 /// The keys whose values are texts (the rest are numbers).
-pub const TEXT_KEYS: [&str; 13] = [
+pub const TEXT_KEYS: [&str; 15] = [
     "input", "track", "units", "view", "crit", "loc", "seats", "vary", "run", "run_from", "model",
-    "delay", "present",
+    "delay", "present", "pins", "yaxes",
 ];
 
 pub fn is_text_key(key: &str) -> bool {
@@ -404,6 +408,9 @@ pub struct Schema {
     pub draft_points: usize,
     /// The walkthrough's steps ([`super::WALK_STEPS`]).
     pub walk_steps: usize,
+    /// The compare's most pinned designs ([`super::MAX_PINS`]) and the longest name.
+    pub max_pins: usize,
+    pub max_pin_name_chars: usize,
     pub criteria: Vec<&'static str>,
     pub locations: Vec<&'static str>,
     pub varied: Vec<&'static str>,
@@ -586,6 +593,8 @@ pub fn schema() -> Schema {
         figure_points: d.points,
         draft_points: DRAFT_POINTS,
         walk_steps: WALK_STEPS,
+        max_pins: super::MAX_PINS,
+        max_pin_name_chars: super::MAX_PIN_NAME_CHARS,
         criteria: CritChoice::names(),
         locations: LocChoice::names(),
         varied: [Parameter::Fg, Parameter::Ng, Parameter::Ns]

@@ -1,12 +1,14 @@
 //! The paper's studies: sweeps of one parameter, the figures' data, and the reproduction of
 //! its published optima.
 
+mod compare;
 mod extended;
 mod fast;
 mod figure_data;
 mod reproduce;
 mod sweeps;
 
+pub use compare::{criteria_table, CriteriaRow, CriteriaTable, MAX_COMPARED};
 pub use extended::*;
 pub use fast::PointEvaluator;
 pub use figure_data::*;

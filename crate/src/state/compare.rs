@@ -1,0 +1,296 @@
+//! What a share link keeps of the page's compare (issue 12): the pinned designs (`pins`: each
+//! a name and its car's nine parameters) and the fixed axes (`yaxes`: a vertical range per
+//! figure), their texts read, checked and written here; and the lines every export carries of
+//! the state it was computed with ([`export_notes`]).
+//!
+//! `pins` is `name~W~W_g~L~x_t~f_s~f_B~f_g~n_g~n_s` per design (the parameters in
+//! [`Parameter::ALL`]'s order and the paper's units, as the link writes numbers), designs
+//! separated by `|`; `yaxes` is `id:lo:hi` per figure, separated by `,`. A name is sanitised
+//! ([`sanitise_pin_name`]): the page shows it only as text and every export escapes it, and it
+//! carries no control or direction-override character and none of the separators.
+
+use super::codec::{js_number, js_number_string, js_slice, to_precision_10};
+use super::PageState;
+use crate::car::{CarParameters, Parameter};
+
+/// At most this many pinned designs.
+pub const MAX_PINS: usize = 3;
+/// The longest pin name, in characters.
+pub const MAX_PIN_NAME_CHARS: usize = 40;
+/// The longest `pins` or `yaxes` text a link may carry, in characters.
+pub const MAX_COMPARE_TEXT_CHARS: usize = 1000;
+const FIELD: char = '~';
+const PIN: char = '|';
+
+/// A pinned design: its name (sanitised) and its car.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Pin {
+    pub name: String,
+    pub params: CarParameters,
+}
+
+/// A name as a pin keeps it: control characters and the bidirectional overrides and isolates
+/// (U+202A–U+202E, U+2066–U+2069) dropped, the link's separators `~` and `|` made `-`, runs of
+/// white space one space, trimmed, at most [`MAX_PIN_NAME_CHARS`] characters; `fallback` when
+/// nothing is left. Markup characters stay (a name is text, escaped wherever it is written).
+pub fn sanitise_pin_name(name: &str, fallback: &str) -> String {
+    let mut out = String::new();
+    let mut space = false;
+    for c in name.chars() {
+        let c = match c {
+            FIELD | PIN => '-',
+            c if c.is_control() && !c.is_whitespace() => continue,
+            '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}' | '\u{200E}' | '\u{200F}' => continue,
+            c => c,
+        };
+        if c.is_whitespace() {
+            space = !out.is_empty();
+            continue;
+        }
+        if space {
+            out.push(' ');
+            space = false;
+        }
+        out.push(c);
+    }
+    let out: String = out.chars().take(MAX_PIN_NAME_CHARS).collect();
+    let out = out.trim_end().to_string();
+    if out.is_empty() {
+        fallback.to_string()
+    } else {
+        out
+    }
+}
+
+fn too_long(key: &str, t: &str) -> Result<(), String> {
+    let n = t.chars().count();
+    if n > MAX_COMPARE_TEXT_CHARS {
+        return Err(format!(
+            "{key}: at most {MAX_COMPARE_TEXT_CHARS} characters, got {n}"
+        ));
+    }
+    Ok(())
+}
+
+/// The pinned designs of a `pins` text (empty: none). Refuses more than [`MAX_PINS`], a
+/// design without nine numbers, or a car the core refuses; the message names the design.
+pub fn parse_pins(t: &str) -> Result<Vec<Pin>, String> {
+    too_long("pins", t)?;
+    if t.is_empty() {
+        return Ok(Vec::new());
+    }
+    let designs: Vec<&str> = t.split(PIN).collect();
+    if designs.len() > MAX_PINS {
+        return Err(format!(
+            "pins: at most {MAX_PINS} pinned designs, got {}",
+            designs.len()
+        ));
+    }
+    let mut out = Vec::new();
+    for (i, d) in designs.iter().enumerate() {
+        let parts: Vec<&str> = d.split(FIELD).collect();
+        let fallback = format!("design {}", i + 1);
+        let name = sanitise_pin_name(parts[0], &fallback);
+        let at = format!("pins: design {} (“{}”)", i + 1, js_slice(&name, 40));
+        if parts.len() != 1 + Parameter::ALL.len() {
+            return Err(format!(
+                "{at}: a name and the car’s {} parameters expected",
+                Parameter::ALL.len()
+            ));
+        }
+        let mut p = CarParameters::PAPER;
+        for (param, raw) in Parameter::ALL.iter().zip(&parts[1..]) {
+            let v = js_number(raw);
+            if raw.trim().is_empty() || !v.is_finite() {
+                return Err(format!("{at}: {}: not a number", param.key()));
+            }
+            p = param.with(&p, v);
+        }
+        p.validate().map_err(|e| format!("{at}: {e}"))?;
+        out.push(Pin { name, params: p });
+    }
+    Ok(out)
+}
+
+/// The `pins` text of `pins` (each name sanitised again, each number as the link writes it).
+pub fn pins_text(pins: &[Pin]) -> String {
+    pins.iter()
+        .enumerate()
+        .map(|(i, pin)| {
+            let mut s = sanitise_pin_name(&pin.name, &format!("design {}", i + 1));
+            for p in Parameter::ALL {
+                s.push(FIELD);
+                s.push_str(&js_number_string(to_precision_10(p.get(&pin.params))));
+            }
+            s
+        })
+        .collect::<Vec<_>>()
+        .join(&PIN.to_string())
+}
+
+/// One figure's fixed vertical range.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct FixedAxis {
+    /// A figure id of the paper's model (the catalogue's).
+    pub figure: String,
+    pub lo: f64,
+    pub hi: f64,
+}
+
+/// The fixed axes of a `yaxes` text (empty: none): each a paper figure's id at most once, and
+/// a finite range lo < hi.
+pub fn parse_yaxes(t: &str) -> Result<Vec<FixedAxis>, String> {
+    too_long("yaxes", t)?;
+    if t.is_empty() {
+        return Ok(Vec::new());
+    }
+    let ids = crate::figures::figure_ids();
+    let mut out: Vec<FixedAxis> = Vec::new();
+    for item in t.split(',') {
+        let parts: Vec<&str> = item.split(':').collect();
+        let [id, lo, hi] = parts[..] else {
+            return Err(format!(
+                "yaxes: “{}”: figure:lo:hi expected",
+                js_slice(item, 40)
+            ));
+        };
+        if !ids.contains(&id) {
+            return Err(format!(
+                "yaxes: “{}” is not a figure of the paper’s model ({})",
+                js_slice(id, 40),
+                ids.join(", ")
+            ));
+        }
+        if out.iter().any(|a| a.figure == id) {
+            return Err(format!("yaxes: figure {id} given twice"));
+        }
+        let (lo, hi) = (js_number(lo), js_number(hi));
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+            return Err(format!(
+                "yaxes: figure {id}: a range lo < hi of finite numbers expected"
+            ));
+        }
+        out.push(FixedAxis {
+            figure: id.to_string(),
+            lo,
+            hi,
+        });
+    }
+    Ok(out)
+}
+
+/// The `yaxes` text of `axes`, each number as the link writes it.
+pub fn yaxes_text(axes: &[FixedAxis]) -> String {
+    axes.iter()
+        .map(|a| {
+            format!(
+                "{}:{}:{}",
+                a.figure,
+                js_number_string(to_precision_10(a.lo)),
+                js_number_string(to_precision_10(a.hi))
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// A number as the link writes it.
+fn num(v: f64) -> String {
+    js_number_string(to_precision_10(v))
+}
+
+/// The lines an export (SVG, CSV, the report) carries of the state `s` it was computed with,
+/// in the paper's units as the share link keeps them: the model, the car's parameters, the
+/// input (sine, or random with its track, slope and speed) and bands, the extended car's
+/// parameters when that model is chosen, the pinned designs, and the share link's hash (when
+/// it is short enough to be a line, 400 characters).
+pub fn export_notes(s: &PageState) -> Vec<String> {
+    let c = s.car();
+    let extended = s.model == super::ModelChoice::Extended;
+    let mut out = vec![format!(
+        "railcar (Mixson & Steiner 1969), model: {}; values in the share link’s units (lb, ft, Hz, mph)",
+        if extended {
+            "extended car (issue 11)"
+        } else {
+            "the paper’s 3-DOF car"
+        }
+    )];
+    out.push(format!(
+        "Car: W = {} lb, W_g = {} lb, L = {} ft, x_t = {} ft, f_s = {} Hz, f_B = {} Hz, f_g = {} Hz, n_g = {}, n_s = {}",
+        num(c.car_weight_lb),
+        num(c.transformer_weight_lb),
+        num(c.length_ft),
+        num(c.truck_ft),
+        num(c.fs_hz),
+        num(c.fb_hz),
+        num(c.fg_hz),
+        num(c.ng),
+        num(c.ns)
+    ));
+    let track = match s.track {
+        super::TrackChoice::Paper => format!("the paper’s K·f^−n per unit K, n = {}", num(s.n)),
+        super::TrackChoice::PowerLaw => format!(
+            "K·ν^−n, K = {} ft²·(cycle/ft)^(n−1), n = {}, at {} mph",
+            num(s.k),
+            num(s.n),
+            num(s.speed)
+        ),
+        super::TrackChoice::MeasuredFit | super::TrackChoice::Measured => format!(
+            "{} (fitted K = {}, n = {}), at {} mph",
+            s.track.as_str(),
+            num(s.k),
+            num(s.n),
+            num(s.speed)
+        ),
+        t => format!("{} at {} mph", t.as_str(), num(s.speed)),
+    };
+    out.push(format!(
+        "Input: {} (Figs. 4–6 sine; 7–12 random: {track}); peak band {}–{} Hz, rms band {}–{} Hz",
+        s.input.as_str(),
+        num(s.fmin),
+        num(s.fmax),
+        num(s.rms_fmin),
+        num(s.rms_fmax)
+    ));
+    if extended {
+        out.push(format!(
+            "Extended car: r = {} ft, n_B = {}, x_g = {} ft, W_t = {} lb, r_t = {} ft, 2a = {} ft, f_p = {} Hz, n_p = {}, delay {}, measured f_B,ff = {}",
+            num(s.pitch_radius_ft),
+            num(s.nb),
+            num(s.transformer_x_ft),
+            num(s.bogie_lb),
+            num(s.bogie_radius_ft),
+            num(s.axle_spacing_ft),
+            num(s.fp),
+            num(s.np),
+            s.delay.as_str(),
+            if s.fb_ff > 0.0 { format!("{} Hz", num(s.fb_ff)) } else { "none".into() }
+        ));
+    }
+    if let Ok(pins) = parse_pins(&s.pins) {
+        if !pins.is_empty() {
+            let list: Vec<String> = pins
+                .iter()
+                .map(|p| {
+                    format!(
+                        "{} (f_g = {} Hz, n_g = {}, n_s = {})",
+                        p.name,
+                        num(p.params.fg_hz),
+                        num(p.params.ng),
+                        num(p.params.ns)
+                    )
+                })
+                .collect();
+            out.push(format!("Pinned designs: {}", list.join("; ")));
+        }
+    }
+    let hash = super::encode(s);
+    if hash.len() <= 400 - 20 {
+        out.push(if hash.is_empty() {
+            "Share link: no hash (every value the paper’s default)".to_string()
+        } else {
+            format!("Share link: #{hash}")
+        });
+    }
+    out
+}
