@@ -56,6 +56,18 @@ fn location_name(l: Location) -> &'static str {
     }
 }
 
+/// One kind of row: the criterion in words, the criterion, its input, band and locations, the
+/// display factor and unit.
+type Kind<'a> = (
+    &'a str,
+    Criterion,
+    &'a Input,
+    Band,
+    &'a [Location],
+    f64,
+    String,
+);
+
 /// The criteria table of `designs` (name, car; the first is the reference) for the figures'
 /// settings `s`, in `units`. Refuses no design, more than [`MAX_COMPARED`], or an invalid car
 /// (the message names the design).
@@ -85,7 +97,7 @@ pub fn criteria_table(
     };
     let ends = [Location::End, Location::Centre];
     // (criterion in words, the criterion, its input, band, locations, display factor, unit)
-    let kinds: [(&str, Criterion, &Input, Band, &[Location], f64, String); 4] = [
+    let kinds: [Kind; 4] = [
         (
             "largest peak, sine input",
             Criterion::Peak,
@@ -156,14 +168,12 @@ pub fn criteria_table(
     let speed = comfort.speed_mph * units.factor(Quantity::Speed);
     let comfort_input = match s.spectrum {
         RandomInput::Paper(_) => format!(
-            "the comfort figures’ track for the paper’s per-unit-K input: {} at {} {}",
+            "the comfort figures’ track for the paper’s per-unit-K input: {} at {speed:.0} {}",
             comfort.spectrum.label(),
-            format!("{speed:.0}"),
             units.symbol(Quantity::Speed)
         ),
         RandomInput::Track(_) => format!(
-            "the chosen track at {} {}",
-            format!("{speed:.0}"),
+            "the chosen track at {speed:.0} {}",
             units.symbol(Quantity::Speed)
         ),
     };

@@ -95,6 +95,17 @@ pub fn plot_svg(plot: JsValue, width: u32, height: u32) -> Result<String, JsValu
 }
 
 fn svg_of(plot: &Plot, width: u32, height: u32) -> Result<String, JsValue> {
+    svg_in(plot, width, height, None, &[])
+}
+
+/// [`svg_of`] against a fixed range, carrying `notes` ([`crate::figures::plot_svg_in`]).
+fn svg_in(
+    plot: &Plot,
+    width: u32,
+    height: u32,
+    fixed: Option<[f64; 2]>,
+    notes: &[String],
+) -> Result<String, JsValue> {
     if !(100..=8000).contains(&width) || !(100..=8000).contains(&height) {
         return Err(message_error(
             "size: width and height must be 100–8000 pixels",
@@ -107,7 +118,7 @@ fn svg_of(plot: &Plot, width: u32, height: u32) -> Result<String, JsValue> {
             "an SVG export needs a browser page (plotters measures text with its canvas)",
         ));
     }
-    figures::plot_svg(plot, (width, height)).map_err(|e| message_error(&e))
+    figures::plot_svg_in(plot, (width, height), fixed, notes).map_err(|e| message_error(&e))
 }
 
 /// Reports progress through `callback(fraction)`, at most once per percent.
@@ -365,6 +376,30 @@ struct Ghost {
 /// At most this many ghost designs on a figure (the page's pins and the paper's car).
 const MAX_GHOSTS: usize = 4;
 
+/// The ghosts checked: at most [`MAX_GHOSTS`], each name at most 40 characters, each car
+/// valid; each laid out as figure `id` in the same settings and units.
+fn ghost_plots(
+    id: &str,
+    ghosts: &[Ghost],
+    s: &study::FigureSettings,
+    units: Units,
+) -> Result<Vec<Plot>, JsValue> {
+    if ghosts.len() > MAX_GHOSTS {
+        return Err(message_error("ghosts: at most 4 designs"));
+    }
+    let mut plots = Vec::with_capacity(ghosts.len());
+    for g in ghosts {
+        if g.name.chars().count() > 40 {
+            return Err(message_error("ghosts: a name of at most 40 characters"));
+        }
+        g.params
+            .validate()
+            .map_err(|e| message_error(&format!("ghosts: {}: {e}", g.name)))?;
+        plots.push(figures::figure_plot(id, &g.params, s, units).map_err(js_error)?);
+    }
+    Ok(plots)
+}
+
 /// The page's `draw_figure` with other designs drawn under the current car's curves, thin and
 /// grey ([`crate::figures::with_ghosts`]): `ghosts` is a list of up to four `{name, params}`
 /// (a name of at most 40 characters, a valid car). Here, in the on-demand module, because the
@@ -380,22 +415,219 @@ pub fn draw_figure_with_ghosts(
     console_error_panic_hook::set_once();
     let plot = plot(id, params, settings.clone())?;
     let ghosts: Vec<Ghost> = from_js("ghosts", ghosts)?;
-    if ghosts.len() > MAX_GHOSTS {
-        return Err(message_error("ghosts: at most 4 designs"));
-    }
     let (s, units) = figure_settings(settings)?;
-    let mut plots = Vec::with_capacity(ghosts.len());
-    for g in &ghosts {
-        if g.name.chars().count() > 40 {
-            return Err(message_error("ghosts: a name of at most 40 characters"));
-        }
-        g.params
-            .validate()
-            .map_err(|e| message_error(&format!("ghosts: {}: {e}", g.name)))?;
-        plots.push(figures::figure_plot(id, &g.params, &s, units).map_err(js_error)?);
-    }
+    let plots = ghost_plots(id, &ghosts, &s, units)?;
     let named: Vec<(&str, &Plot)> = ghosts.iter().map(|g| g.name.as_str()).zip(&plots).collect();
     drawn(canvas, &figures::with_ghosts(plot, &named))
+}
+
+/// What the compare adds to a figure of the paper's model: the ghosts and a fixed vertical
+/// range (`null`: the figure's own).
+#[derive(serde::Deserialize, Serialize)]
+struct CompareView {
+    ghosts: Vec<Ghost>,
+    y_range: Option<[f64; 2]>,
+}
+
+/// A usable fixed range, or an error naming it.
+fn checked_range(r: Option<[f64; 2]>) -> Result<Option<[f64; 2]>, JsValue> {
+    match r {
+        Some([lo, hi]) if !(lo.is_finite() && hi.is_finite() && lo < hi) => Err(message_error(
+            "y_range: a range lo < hi of finite numbers expected",
+        )),
+        r => Ok(r),
+    }
+}
+
+/// Figure `id` of the page state `state_` (either model) as the compare shows it: for the
+/// paper's model with `view`'s ghosts under it and against its fixed range; the extended car's
+/// figures as they are. Returns the plot and the range to draw it against.
+fn compare_plot(
+    id: &str,
+    state_: JsValue,
+    settings: JsValue,
+    view: JsValue,
+) -> Result<(PageState, Plot, Option<[f64; 2]>), JsValue> {
+    let s = state(state_.clone())?;
+    if s.model == crate::state::ModelChoice::Extended {
+        return Ok((s, extended_plot(id, state_, settings)?, None));
+    }
+    let view: CompareView = if view.is_undefined() || view.is_null() {
+        CompareView {
+            ghosts: Vec::new(),
+            y_range: None,
+        }
+    } else {
+        from_js("compare view", view)?
+    };
+    let range = checked_range(view.y_range)?;
+    let car = s.car();
+    car.validate().map_err(js_error)?;
+    let (f, units) = figure_settings(settings)?;
+    let mut plot = figures::figure_plot(id, &car, &f, units).map_err(js_error)?;
+    if let Some(r) = range {
+        plot = figures::with_y_range(plot, r);
+    }
+    let plots = ghost_plots(id, &view.ghosts, &f, units)?;
+    let named: Vec<(&str, &Plot)> = view
+        .ghosts
+        .iter()
+        .map(|g| g.name.as_str())
+        .zip(&plots)
+        .collect();
+    Ok((s, figures::with_ghosts(plot, &named), range))
+}
+
+/// Draws figure `id` of the page state on `canvas` with the compare's `view`
+/// (`{ghosts: [{name, params}], y_range: [lo, hi] | null}`): the ghosts under it and the fixed
+/// vertical range, what leaves it cut and marked (▲, ▼) and said in the description. Returns
+/// {plot, frame}.
+#[wasm_bindgen]
+pub fn compare_draw_figure(
+    canvas: web_sys::HtmlCanvasElement,
+    id: &str,
+    state_: JsValue,
+    settings: JsValue,
+    view: JsValue,
+) -> Result<JsValue, JsValue> {
+    console_error_panic_hook::set_once();
+    let (_, plot, range) = compare_plot(id, state_, settings, view)?;
+    let percent = text_scale_percent(&canvas);
+    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
+        .ok_or_else(|| message_error("canvas: no 2D context"))?;
+    use plotters::prelude::IntoDrawingArea;
+    let frame = figures::draw_plot_in(
+        &backend.into_drawing_area(),
+        &plot,
+        f64::from(percent) / 100.0,
+        range,
+    )
+    .map_err(|e| message_error(&e))?;
+    #[derive(Serialize)]
+    struct Drawn<'a> {
+        plot: &'a Plot,
+        frame: figures::Frame,
+    }
+    to_js(&Drawn { plot: &plot, frame })
+}
+
+/// The lines every export carries of the page state (the core's [`crate::state::export_notes`]).
+#[wasm_bindgen]
+pub fn export_notes(state_: JsValue) -> Result<Vec<String>, JsValue> {
+    Ok(crate::state::export_notes(&state(state_)?))
+}
+
+/// Figure `id` of the page state as the compare shows it ([`compare_draw_figure`]'s `view`),
+/// as an SVG document of `width` × `height` pixels carrying the state's parameters (a footer,
+/// `<desc>` and `<metadata>`, [`crate::figures::plot_svg_in`]).
+#[wasm_bindgen]
+pub fn export_figure_svg(
+    id: &str,
+    state_: JsValue,
+    settings: JsValue,
+    view: JsValue,
+    width: u32,
+    height: u32,
+) -> Result<String, JsValue> {
+    let (s, plot, range) = compare_plot(id, state_, settings, view)?;
+    svg_in(&plot, width, height, range, &crate::state::export_notes(&s))
+}
+
+/// Figure `id`'s series as CSV ([`export_figure_svg`]'s plot: the ghosts' columns too), the
+/// state's parameters above it as `# ` lines ([`crate::figures::csv_with_notes`]).
+#[wasm_bindgen]
+pub fn export_figure_csv(
+    id: &str,
+    state_: JsValue,
+    settings: JsValue,
+    view: JsValue,
+) -> Result<String, JsValue> {
+    let (s, plot, _) = compare_plot(id, state_, settings, view)?;
+    Ok(figures::csv_with_notes(
+        &figures::plot_csv(&plot),
+        &crate::state::export_notes(&s),
+    ))
+}
+
+/// A plot laid out elsewhere (the Pareto front from the worker) as an SVG document carrying the
+/// page state's parameters.
+#[wasm_bindgen]
+pub fn export_plot_svg(
+    plot: JsValue,
+    state_: JsValue,
+    width: u32,
+    height: u32,
+) -> Result<String, JsValue> {
+    let plot: Plot = from_js("plot", plot)?;
+    svg_in(
+        &plot,
+        width,
+        height,
+        None,
+        &crate::state::export_notes(&state(state_)?),
+    )
+}
+
+/// A CSV (the Pareto front's, from the worker) with the page state's parameters above it.
+#[wasm_bindgen]
+pub fn export_csv_with_notes(csv: &str, state_: JsValue) -> Result<String, JsValue> {
+    Ok(figures::csv_with_notes(
+        csv,
+        &crate::state::export_notes(&state(state_)?),
+    ))
+}
+
+/// The criteria side by side (the core's [`crate::study::criteria_table`]): the page state's
+/// car (named "current design") first, then `designs` (`[{name, params}]`: the pins, the
+/// paper's car), each with its difference to the current design, in the settings' units.
+#[wasm_bindgen]
+pub fn criteria_table(
+    state_: JsValue,
+    settings: JsValue,
+    designs: JsValue,
+) -> Result<JsValue, JsValue> {
+    console_error_panic_hook::set_once();
+    let s = state(state_)?;
+    let others: Vec<Ghost> = from_js("designs", designs)?;
+    let (f, units) = figure_settings(settings)?;
+    let mut list = vec![("current design".to_string(), s.car())];
+    list.extend(others.into_iter().map(|g| (g.name, g.params)));
+    to_js(&study::criteria_table(&list, &f, units).map_err(js_error)?)
+}
+
+/// The compare's part of a page state: `{pins: [{name, params}], yaxes: [{figure, lo, hi}]}`.
+#[wasm_bindgen]
+pub fn compare_of(state_: JsValue) -> Result<JsValue, JsValue> {
+    let s = state(state_)?;
+    #[derive(Serialize)]
+    struct Out {
+        pins: Vec<crate::state::Pin>,
+        yaxes: Vec<crate::state::FixedAxis>,
+    }
+    to_js(&Out {
+        pins: crate::state::parse_pins(&s.pins).map_err(|m| message_error(&m))?,
+        yaxes: crate::state::parse_yaxes(&s.yaxes).map_err(|m| message_error(&m))?,
+    })
+}
+
+/// The link texts of the compare: `{pins, yaxes}` from `pins` (`[{name, params}]`, each name
+/// sanitised, at most three, each car valid) and `yaxes` (`[{figure, lo, hi}]`); throws naming
+/// the design or the figure.
+#[wasm_bindgen]
+pub fn compare_link(pins: JsValue, yaxes: JsValue) -> Result<JsValue, JsValue> {
+    let pins: Vec<crate::state::Pin> = from_js("pins", pins)?;
+    let yaxes: Vec<crate::state::FixedAxis> = from_js("yaxes", yaxes)?;
+    let pins = crate::state::pins_text(&pins);
+    let yaxes = crate::state::yaxes_text(&yaxes);
+    // Checked as a link's texts are.
+    crate::state::parse_pins(&pins).map_err(|m| message_error(&m))?;
+    crate::state::parse_yaxes(&yaxes).map_err(|m| message_error(&m))?;
+    #[derive(Serialize)]
+    struct Out {
+        pins: String,
+        yaxes: String,
+    }
+    to_js(&Out { pins, yaxes })
 }
 
 /// Draws the extended car's figure `id` (one of the schema's `extended_figures`) of the page
