@@ -6,7 +6,7 @@
 //                       page runs (both are thin files over the same shared chunk)
 //   www/figures.js      an entry for the same reason (the browser tests read its figure map)
 //   www/reproduce.js, www/extended.js, www/compare.js, www/glossary.js, www/plausible.js,
-//   www/walkthrough.js, www/present.js, www/model.js
+//   www/walkthrough.js, www/present.js, www/model.js, www/report.js
 //                       imported on first use (tools/first-load.mjs counts them on demand, and
 //                       any chunk only they import); their names kept, as the tests look for them
 //   www/worker.js       the profile worker, bundled on its own (a module worker)
@@ -23,7 +23,7 @@ import { firstLoad } from './first-load.mjs';
 
 const dist = process.argv[2] || 'dist';
 const www = join(dist, 'www');
-const PAGE_ENTRIES = ['main', 'app', 'figures', 'reproduce', 'extended', 'compare', 'glossary', 'plausible', 'walkthrough', 'present', 'model'];
+const PAGE_ENTRIES = ['main', 'app', 'figures', 'reproduce', 'extended', 'compare', 'glossary', 'plausible', 'walkthrough', 'present', 'model', 'report'];
 
 /** The wasm-bindgen glue stays external, imported by its path as written (../railcar.js). @type {import('esbuild').Plugin} */
 const glueExternal = {

@@ -11,7 +11,7 @@ import { getDefaults, getState, initState, onStateChange, replaceState, schema, 
 import { errorText, session } from './session.js';
 import { dom, el, lookupDom } from './dom.js';
 import { buildParameterFields, renderControls, wireControls } from './controls.js';
-import { buildFigures, drawFigure, figureElement, figureIds, onScreen, scrollToView } from './figures.js';
+import { buildFigures, drawFigure, figureElement, figureIds, onScreen, scrollToView, syncCompare } from './figures.js';
 import { dropResult, reopenRun, wireDesign } from './design.js';
 import { renderProfile, showProfileOptions, wireProfile } from './profile-panel.js';
 import { renderSummary } from './summary.js';
@@ -45,6 +45,7 @@ function showPanels() {
   if (s.present === 'on' || document.body.dataset.panel) import('./present.js').then((m) => m.showPresent());
   if (s.walk > 0) import('./walkthrough.js').then((m) => m.showWalk());
   else if (document.body.dataset.walk === 'open') import('./walkthrough.js').then((m) => m.closeWalk());
+  syncCompare(); // a link's pins or fixed axes (compare.js, on demand)
 }
 
 /**

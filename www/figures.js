@@ -82,27 +82,52 @@ async function needCompare() {
     extra ??= x;
     document.body.dataset.extended = 'ready';
     if (!compare) {
-      m.init(/** @type {HTMLElement} */ (document.querySelector('#compare-bar')), session.rc.paper_parameters(), () => {
+      const redraw = () => {
         markAllDirty();
         scheduleDraw(false);
-      });
+      };
+      m.init(/** @type {HTMLElement} */ (document.querySelector('#compare-bar')), session.rc.paper_parameters(), redraw, (/** @type {string} */ id) => figures.get(id)?.frame?.y_range ?? null, x);
+      m.useSettings(currentSettings);
       compare = m;
+      redraw();
     }
   }
   return compare;
 }
 
-/** The compare bar above the figures: pin the current design, show the paper's car. */
+/** Loads the compare when the state (a link) carries pins or fixed axes. */
+export function syncCompare() {
+  const s = getState();
+  if (!compare && (s.pins || s.yaxes)) needCompare().catch((e) => dom.messages.replaceChildren(el('p', {}, `Compare failed to load: ${errorText(e)}`)));
+}
+
+/**
+ * The compare bar above the figures: pin the current design, the paper's car as a ghost, fixed
+ * axes, the PNG exports' size, the report (each module fetched on first use).
+ */
 function buildCompareBar() {
   const bar = el('div', { id: 'compare-bar', class: 'compare-bar', role: 'group', 'aria-label': 'compare designs' });
-  const pin = el('button', { type: 'button', id: 'pin-design' }, 'Pin this design');
-  const paper = /** @type {HTMLInputElement} */ (el('input', { type: 'checkbox', id: 'ghost-paper' }));
-  const label = el('label', { for: 'ghost-paper' }, ' the paper’s car as a ghost');
-  label.prepend(paper);
   const fail = (/** @type {unknown} */ e) => dom.messages.replaceChildren(el('p', {}, `Compare failed to load: ${errorText(e)}`));
+  const pin = el('button', { type: 'button', id: 'pin-design' }, 'Pin this design');
   pin.addEventListener('click', () => needCompare().then((m) => m.pinCurrent()).catch(fail));
-  paper.addEventListener('change', () => needCompare().then((m) => m.showPaper(paper.checked)).catch(fail));
-  bar.append(pin, label);
+  bar.append(pin);
+  for (const [id, text, act] of [['ghost-paper', ' the paper’s car as a ghost', 'showPaper'], ['fix-axes', ' fixed axes', 'fixAxes']]) {
+    const box = /** @type {HTMLInputElement} */ (el('input', { type: 'checkbox', id }));
+    const label = el('label', { for: id }, text);
+    label.prepend(box);
+    box.addEventListener('change', () => {
+      const on = box.checked; // before the module's first render sets the box from the state
+      needCompare().then((m) => m[act](on)).catch(fail);
+    });
+    bar.append(label);
+  }
+  const png = el('label', {}, 'PNG ');
+  const size = el('select', { id: 'png-scale' });
+  for (const k of ['1', '2', '4']) size.append(el('option', { value: k }, `${k}×`));
+  png.append(size);
+  const report = el('button', { type: 'button', id: 'make-report' }, 'Report');
+  report.addEventListener('click', () => import('./report.js').then((m) => m.openReport()).catch((e) => dom.messages.replaceChildren(el('p', {}, `Report failed: ${errorText(e)}`))));
+  bar.append(png, report);
   return bar;
 }
 
@@ -235,13 +260,7 @@ export function drawFigure(id, draft) {
   sizeCanvas(f.canvas);
   let res;
   if (id === schema().front) res = drawFront(f);
-  else if (!ext) {
-    // Pinned designs are drawn by the on-demand module (loaded with the compare module).
-    const ghosts = compare?.ghosts() ?? [];
-    res = ghosts.length && extra
-      ? extra.draw_figure_with_ghosts(f.canvas, id, carParameters(getState()), currentSettings(draft), ghosts)
-      : session.rc.draw_figure(f.canvas, id, carParameters(getState()), currentSettings(draft));
-  }
+  else if (!ext) res = drawPaper(f.canvas, id, draft);
   else if (!extra) {
     needExtra();
     f.desc.textContent = 'The extended car’s figures are loading…';
@@ -254,6 +273,18 @@ export function drawFigure(id, draft) {
   f.dirty = draft;
   f.canvas.setAttribute('aria-label', `${res.plot.title}. ${res.plot.description}`);
   f.desc.textContent = res.plot.description;
+}
+
+/**
+ * A figure of the paper's model on `canvas`: with the compare's ghosts and fixed axes through the
+ * on-demand module (loaded with the compare module), else by the page's.
+ * @param {HTMLCanvasElement} canvas @param {string} id @param {boolean} draft
+ */
+function drawPaper(canvas, id, draft) {
+  const view = compare?.view(id);
+  return view && extra
+    ? extra.compare_draw_figure(canvas, id, getState(), currentSettings(draft), view)
+    : session.rc.draw_figure(canvas, id, carParameters(getState()), currentSettings(draft));
 }
 
 /**
@@ -412,38 +443,59 @@ function download(name, blob) {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
+/**
+ * Figure `id` (any but the front) as an SVG document carrying the state's parameters, as the
+ * page shows it (ghosts, fixed axes): for the exports and the report. @param {string} id
+ */
+export async function figureSvg(id) {
+  const m = await extraModule();
+  return m.export_figure_svg(id, getState(), currentSettings(false), isExtended(getState()) ? null : compare?.view(id) ?? null, 1280, 794);
+}
+
+/**
+ * A PNG of figure `id` at `scale` times its CSS size, drawn again by the core on an offscreen
+ * canvas of that size (not the screen's bitmap scaled), its text scaled as on the page.
+ * @param {string} id @param {number} scale
+ * @returns {Promise<Blob | null>}
+ */
+export async function figurePng(id, scale) {
+  const f = figure(id);
+  const canvas = /** @type {HTMLCanvasElement} */ (el('canvas'));
+  canvas.width = Math.max(200, Math.round(f.canvas.clientWidth * scale));
+  canvas.height = Math.round(canvas.width * 0.62);
+  canvas.dataset.textScale = f.canvas.dataset.textScale ?? '100';
+  if (id === schema().front) {
+    const d = session.design;
+    if (d?.kind === 'front' && d.drawer) d.drawer.draw_plot(canvas, d.result[getState().units].plot);
+  } else if (isExtended(getState())) (await extraModule()).extended_draw_figure(canvas, id, getState(), currentSettings(false));
+  else drawPaper(canvas, id, false);
+  return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
+}
+
 /** @param {string} id @param {string} kind svg, png or csv */
 async function exportFigure(id, kind) {
   const name = `railcar-fig${id}`;
-  if (id === schema().front) return exportFront(name, kind);
-  if (isExtended(getState()) && kind !== 'png') {
-    const m = await extraModule();
-    const text = kind === 'svg'
-      ? m.extended_figure_svg(id, getState(), currentSettings(false), 1280, 794)
-      : m.extended_figure_csv(id, getState(), currentSettings(false));
-    download(`${name}.${kind}`, new Blob([text], { type: kind === 'svg' ? 'image/svg+xml' : 'text/csv' }));
-  } else if (kind === 'svg') {
-    // The SVG backend and the CSV writer live in the on-demand module, loaded on the first export.
-    const svg = (await extraModule()).figure_svg(id, carParameters(getState()), currentSettings(false), 1280, 794);
-    download(`${name}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
-  } else if (kind === 'csv') {
-    download(`${name}.csv`, new Blob([(await extraModule()).figure_csv(id, carParameters(getState()), currentSettings(false))], { type: 'text/csv' }));
-  } else {
-    const f = figure(id);
-    if (f.dirty) drawFigure(id, false);
-    f.canvas.toBlob((b) => download(`${name}.png`, b), 'image/png');
+  if (kind === 'png') {
+    const scale = Number(/** @type {HTMLSelectElement | null} */ (document.querySelector('#png-scale'))?.value) || 1;
+    return download(`${name}${scale === 1 ? '' : `@${scale}x`}.png`, await figurePng(id, scale));
   }
+  if (id === schema().front) return exportFront(name, kind);
+  // The SVG backend and the CSV writer live in the on-demand module, loaded on the first export.
+  const m = await extraModule();
+  const text = kind === 'svg'
+    ? await figureSvg(id)
+    : m.export_figure_csv(id, getState(), currentSettings(false), isExtended(getState()) ? null : compare?.view(id) ?? null);
+  download(`${name}.${kind}`, new Blob([text], { type: kind === 'svg' ? 'image/svg+xml' : 'text/csv' }));
 }
 
-/** @param {string} name @param {string} kind */
+/** @param {string} name @param {string} kind svg or csv */
 async function exportFront(name, kind) {
   const d = session.design;
   if (d?.kind !== 'front') return;
   const { plot, csv } = d.result[getState().units];
-  if (kind === 'svg') {
-    download(`${name}.svg`, new Blob([(await extraModule()).plot_svg(plot, 1280, 794)], { type: 'image/svg+xml' }));
-  } else if (kind === 'csv') download(`${name}.csv`, new Blob([csv], { type: 'text/csv' }));
-  else figure(schema().front).canvas.toBlob((b) => download(`${name}.png`, b), 'image/png');
+  const m = await extraModule();
+  if (kind === 'svg') download(`${name}.svg`, new Blob([m.export_plot_svg(plot, getState(), 1280, 794)], { type: 'image/svg+xml' }));
+  else download(`${name}.csv`, new Blob([m.export_csv_with_notes(csv, getState())], { type: 'text/csv' }));
 }
 
 /** Whether a figure's canvas is on screen now. @param {string} id */

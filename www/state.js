@@ -19,7 +19,7 @@
  *   extended_figures: string[], extended_params: string[], presets: string[], free_free_bending_ratio: number, blank_is_none: string[],
  *   reproduce: string, tracks: string[], measured: string[], track_sources: Record<string, string>,
  *   slopes: { high: number, middle: number }, max_seats: number, front_points: number, figure_points: number,
- *   draft_points: number, walk_steps: number, criteria: string[], locations: string[], varied: string[], runs: string[], units: string[],
+ *   draft_points: number, walk_steps: number, max_pins: number, max_pin_name_chars: number, criteria: string[], locations: string[], varied: string[], runs: string[], units: string[],
  *   speed_slider_mph: Slider, default_k: number, m_per_ft: number, partners: Record<string, string>,
  *   plausible: Plausible[] }} Schema
  * @typedef {{ key: string, per: string | null, lo: number, hi: number, below: string, above: string }} Plausible

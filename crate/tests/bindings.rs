@@ -435,3 +435,72 @@ fn a_ride_through_the_bindings_is_the_cores_and_bad_rides_name_their_field() {
     let e = message(simulate_ride(s, js(ride), 0).unwrap_err());
     assert!(e.starts_with("buckets"), "{e}");
 }
+
+/// Compare (issue 12): the link's texts from plain objects (names sanitised), the compare of a
+/// state, the criteria table and the exports' notes; bad input a thrown message naming it.
+#[wasm_bindgen_test]
+fn compare_bindings_keep_names_as_text_and_compute_the_table() {
+    use railcar::web::extra::{compare_link, compare_of, criteria_table, export_notes};
+    use railcar::web::state::state_defaults;
+    use serde_json::json;
+    let pins = js(json!([{ "name": "<b>x</b>|y\u{202E}", "params": paper() }]));
+    let axes = js(json!([{ "figure": "4", "lo": 0.0, "hi": 40.0 }]));
+    let t = value(compare_link(pins, axes).unwrap());
+    let text = t["pins"].as_str().unwrap();
+    assert!(
+        text.starts_with("<b>x</b>-y~153600~13000~85~12.5~1~5~4.65~0.18~0.085"),
+        "{text}"
+    );
+    assert_eq!(t["yaxes"], "4:0:40");
+    let mut state = value(state_defaults().unwrap());
+    state["pins"] = t["pins"].clone();
+    state["yaxes"] = t["yaxes"].clone();
+    state["ns"] = 0.1.into();
+    let c = value(compare_of(js(state.clone())).unwrap());
+    assert_eq!(c["pins"][0]["name"], "<b>x</b>-y");
+    assert_eq!(c["pins"][0]["params"], paper());
+    assert_eq!(
+        c["yaxes"][0],
+        json!({ "figure": "4", "lo": 0.0, "hi": 40.0 })
+    );
+    let notes: Vec<String> = export_notes(js(state.clone())).unwrap();
+    assert!(notes.iter().any(|n| n.ends_with("n_s = 0.1")), "{notes:?}");
+    assert!(notes
+        .iter()
+        .any(|n| n.starts_with("Pinned designs: <b>x</b>-y (f_g = 4.65 Hz")));
+    let table = value(
+        criteria_table(
+            js(state.clone()),
+            JsValue::UNDEFINED,
+            js(json!([{ "name": "paper", "params": paper() }])),
+        )
+        .unwrap(),
+    );
+    assert_eq!(table["designs"], json!(["current design", "paper"]));
+    assert_eq!(table["rows"].as_array().unwrap().len(), 10);
+    // n_s 0.1 against the paper's 0.085: the differences are the values' own.
+    for r in table["rows"].as_array().unwrap() {
+        let v = |i: usize| r["values"][i].as_f64().unwrap();
+        assert_eq!(r["differences"][1].as_f64().unwrap(), v(1) - v(0), "{r}");
+    }
+    // Refusals name what is wrong.
+    let four = js(json!(vec![json!({ "name": "a", "params": paper() }); 4]));
+    assert_eq!(
+        message(compare_link(four, js(json!([]))).unwrap_err()),
+        "pins: at most 3 pinned designs, got 4"
+    );
+    let bad = js(json!([{ "figure": "modes", "lo": 0.0, "hi": 1.0 }]));
+    assert!(message(compare_link(js(json!([])), bad).unwrap_err())
+        .starts_with("yaxes: “modes” is not a figure"));
+    let mut unknown = paper();
+    unknown["colour"] = "red".into();
+    let e = message(
+        criteria_table(
+            js(state),
+            JsValue::UNDEFINED,
+            js(json!([{ "name": "x", "params": unknown }])),
+        )
+        .unwrap_err(),
+    );
+    assert!(e.contains("colour"), "{e}");
+}

@@ -162,6 +162,9 @@ fn an_svg_export_carries_its_notes_escaped_in_a_footer_desc_and_metadata() {
         ];
         let svg = plot_svg_in(&plot, (1280, 794), None, &notes).unwrap();
         assert!(svg.starts_with("<svg"), "{}", &svg[..80]);
+        // One document: the footer inside it, the root closed last.
+        assert_eq!(svg.matches("</svg>").count(), 1);
+        assert!(svg.trim_end().ends_with("</svg>"));
         assert!(svg.contains("<desc>Car: f_g = 4.65 Hz, n_g = 0.18, n_s = 0.085\n"));
         assert!(svg.contains("<metadata><railcar"));
         // Drawn as a footer too (plotters writes each text element's content on its own line).

@@ -11,7 +11,7 @@ use railcar::state::{
     SCHEMA_JSON, TEXT_KEYS,
 };
 use railcar::state::{
-    export_notes, parse_pins, parse_yaxes, pins_text, sanitise_pin_name, yaxes_text,
+    export_notes, parse_pins, parse_yaxes, pins_text, read_compare, sanitise_pin_name, yaxes_text,
     MAX_COMPARE_TEXT_CHARS, MAX_PIN_NAME_CHARS,
 };
 use railcar::{Band, Input, PowerLawSpectrum, RandomInput};
@@ -1561,6 +1561,20 @@ fn bad_pins_are_refused_by_design_with_the_reason() {
     assert_eq!(
         refused("pins", &long),
         format!("pins: at most {MAX_COMPARE_TEXT_CHARS} characters, got 1001")
+    );
+    // The on-demand module's reading of a state (the page's module checks only the length):
+    // what does not read is none of it, and a line as a link's problems are written.
+    let s = PageState {
+        pins: short.into(),
+        yaxes: "4:0:30".into(),
+        ..PageState::default()
+    };
+    let (pins, axes, problems) = read_compare(&s);
+    assert!(pins.is_empty());
+    assert_eq!((axes.len(), axes[0].hi), (1, 30.0));
+    assert_eq!(
+        problems,
+        ["pins=a~1~2 ignored: pins: design 1 (“a”): a name and the car’s 9 parameters expected"]
     );
     // A refused link value leaves the rest applied.
     let dec = decode(&format!("ns=0.1&pins={short}"), None);

@@ -104,7 +104,8 @@ test('a3. the skip link: past the model and the compare bar the next Tab stop is
   assert.equal(await page.evaluate(() => document.activeElement?.id), 'figures');
   assert.equal(await page.evaluate(() => location.hash), hashBefore, 'the skip link changed the hash (the state)');
   // The figures' area starts with the model (its labels one toolbar: one Tab stop; its two
-  // exports), then the compare bar (pin, the paper's car), then Fig. 3.
+  // exports), then the compare bar (pin, the paper's car, fixed axes, the PNG size, the report),
+  // then Fig. 3.
   await page.waitForFunction(() => document.querySelector('#model-figure')?.getAttribute('data-drawn') === 'true');
   await page.keyboard.press('Tab');
   assert.equal(await page.evaluate(() => document.activeElement?.className), 'model-label', 'Tab after the skip link');
@@ -115,6 +116,10 @@ test('a3. the skip link: past the model and the compare bar the next Tab stop is
   assert.equal(await page.evaluate(() => document.activeElement?.id), 'pin-design', 'Tab after the model');
   await page.keyboard.press('Tab');
   assert.equal(await page.evaluate(() => document.activeElement?.id), 'ghost-paper');
+  for (const id of ['fix-axes', 'png-scale', 'make-report']) {
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement?.id), id);
+  }
   await page.keyboard.press('Tab');
   assert.equal(await page.evaluate(() => document.activeElement?.getAttribute('data-figure')), '3', 'the first figure after the compare bar');
 

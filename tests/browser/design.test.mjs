@@ -5,7 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { OUT, SETTLE_WAIT_MS, base, openPage, waitReady, canvasStats, assertDrawn, hashParams, fieldValue, near, waitDesign, recordProgress, setup } from './helpers.mjs';
+import { OUT, SETTLE_WAIT_MS, base, csvBody, openPage, waitReady, canvasStats, assertDrawn, hashParams, fieldValue, near, waitDesign, recordProgress, setup } from './helpers.mjs';
 
 setup();
 
@@ -168,7 +168,7 @@ test('14. the Pareto front: drawn with the paper\'s choices, a design picked on 
   assert.equal(await page.locator('#apply-optimum').isDisabled(), false);
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#fig-front button[data-export="csv"]')]);
   const csv = readFileSync(await download.path(), 'utf8');
-  assert.match(csv.split('\n')[0], /car centre/);
+  assert.match(csvBody(csv).body.split('\n')[0], /car centre/);
   assert.deepEqual(errors, []);
   await context.close();
 });

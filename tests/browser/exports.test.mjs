@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { base, openPage, waitReady, setup } from './helpers.mjs';
+import { base, csvBody, openPage, waitReady, setup } from './helpers.mjs';
 
 setup();
 
@@ -28,8 +28,12 @@ test('10. exports: SVG, PNG and CSV downloads of a figure; copy link', { timeout
   assert.ok(png.body.length > 5000, `PNG only ${png.body.length} bytes`);
   const csv = await get('csv');
   assert.equal(csv.name, 'railcar-fig3.csv');
-  const lines = csv.body.toString('utf8').trim().split(/\r?\n/);
+  // The parameters as `# ` lines above the header (helpers.mjs csvBody skips them).
+  const { notes, body } = csvBody(csv.body.toString('utf8'));
+  assert.ok(notes.some((l) => /^# Car: .*n_s = 0\.1$/.test(l)), notes.join('\n'));
+  const lines = body.trim().split(/\r?\n/);
   assert.ok(lines.length > 100, `CSV has ${lines.length} lines`);
+  assert.match(lines[0], /^"frequency/, `CSV header: ${lines[0]}`);
   assert.ok(lines[0].split(',').length >= 2, `CSV header: ${lines[0]}`);
 
   // Copy link: either copied, or shown in a field for copying by hand; either way the URL is current.

@@ -6,7 +6,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { SETTLE_WAIT_MS, base, openPage, waitReady, canvasStats, assertDrawn, hashParams, fieldValue, alertsText, near, setup, waitDesign } from './helpers.mjs';
+import { SETTLE_WAIT_MS, base, csvBody, openPage, waitReady, canvasStats, assertDrawn, hashParams, fieldValue, alertsText, near, setup, waitDesign } from './helpers.mjs';
 
 setup();
 
@@ -55,7 +55,7 @@ test('E1. choosing the extended model draws every extended figure, the filters a
   };
   const csv = await exported('modes', 'csv');
   assert.equal(csv.name, 'railcar-figmodes.csv');
-  assert.match(csv.text.split('\n')[0], /mode 1/, csv.text.slice(0, 200));
+  assert.match(csvBody(csv.text).body.split('\n')[0], /mode 1/, csv.text.slice(0, 200));
   const svg = await exported('filters', 'svg');
   assert.match(svg.text, /<svg[\s\S]*Geometric filters/, svg.text.slice(0, 200));
   // The delay off: the filters are not defined, and say so.

@@ -6,7 +6,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { base, openPage, waitReady, setup, PHONE, SETTLE_WAIT_MS } from './helpers.mjs';
+import { base, csvBody, openPage, waitReady, setup, PHONE, SETTLE_WAIT_MS } from './helpers.mjs';
 
 setup();
 
@@ -20,7 +20,7 @@ async function settledText(page, id) {
 
 /** The highest value of a CSV column whose header starts with `name`. @param {string} csv @param {string} name */
 function csvMax(csv, name) {
-  const [head, ...rows] = csv.split('\n\n')[0].trim().split(/\r?\n/);
+  const [head, ...rows] = csvBody(csv).body.split('\n\n')[0].trim().split(/\r?\n/);
   const col = head.split('","').findIndex((h) => h.replace(/^"/, '').startsWith(name));
   assert.ok(col > 0, `no column ${name} in ${head}`);
   const cells = rows.map((r) => r.split(',')[col]).filter((c) => c !== undefined && c !== '');

@@ -115,6 +115,18 @@ export function assertDrawn(stats, ids = FIGURE_IDS) {
   }
 }
 
+/**
+ * An exported CSV without the `# ` lines above it (the parameters it was computed with, as
+ * every export carries them): its header is then the first line. Also returns those lines.
+ * @param {string} text
+ */
+export function csvBody(text) {
+  const lines = text.split(/\r?\n/);
+  const notes = [];
+  while (lines.length && lines[0].startsWith('#')) notes.push(/** @type {string} */ (lines.shift()));
+  return { notes, body: lines.join('\n') };
+}
+
 export const hashParams = (page) => page.evaluate(() => Object.fromEntries(new URLSearchParams(location.hash.slice(1))));
 export const fieldValue = (page, name) => page.locator(`[name="${name}"]`).first().inputValue();
 

@@ -76,6 +76,11 @@ fn cut_at_top(run: &[(f64, f64)], top: f64) -> (Vec<Points>, Points) {
     (parts, crossings)
 }
 
+/// Whether this build cuts curves at the bottom of the plot: only a fixed vertical range
+/// ([`draw_plot_in`]) can be above a curve, and the page's module never draws one (the
+/// on-demand module does), so it is left without the code.
+const CUT_AT_BOTTOM: bool = cfg!(any(not(target_arch = "wasm32"), feature = "extra"));
+
 /// [`cut_at_top`] at the bottom: the parts of a run above `bottom`, and where it crosses it
 /// (a fixed vertical range can leave a curve below the plot).
 fn cut_at_bottom(run: &[(f64, f64)], bottom: f64) -> (Vec<Points>, Points) {
@@ -232,7 +237,11 @@ fn draw_content<DB: DrawingBackend>(
             let (parts, crossings) = cut_at_top(&run, top);
             let mut below = Vec::new();
             for part in parts {
-                let (inside, under) = cut_at_bottom(&part, bottom);
+                let (inside, under) = if CUT_AT_BOTTOM {
+                    cut_at_bottom(&part, bottom)
+                } else {
+                    (vec![part], Vec::new())
+                };
                 below.extend(under);
                 for part in inside {
                     draw_line(area, pixels(part), s.style.dash, style, scale)?;

@@ -82,7 +82,7 @@ pub fn plot_svg_in(
     {
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         let (top, bottom) = root.split_vertically(size.1 - footer_px);
-        draw_plot_in(&top, plot, 1.0, fixed)?;
+        // The footer first: drawing the plot ends the document (its `present`).
         if !notes.is_empty() {
             bottom.fill(&WHITE).map_err(|e| e.to_string())?;
             let font = TextStyle::from((FontFamily::SansSerif, line_px).into_font())
@@ -91,15 +91,11 @@ pub fn plot_svg_in(
             for (i, n) in notes.iter().enumerate() {
                 let y = (line_px as f64 * (0.3 + 1.3 * i as f64)).round() as i32;
                 bottom
-                    .draw(&Text::new(
-                        n.as_str(),
-                        ((8.0 * scale) as i32, y),
-                        font.clone(),
-                    ))
+                    .draw(&Text::new(n.as_str(), ((8.0 * scale) as i32, y), font.clone()))
                     .map_err(|e| e.to_string())?;
             }
         }
-        root.present().map_err(|e| e.to_string())?;
+        draw_plot_in(&top, plot, 1.0, fixed)?;
     }
     if notes.is_empty() {
         return Ok(svg);
@@ -110,7 +106,7 @@ pub fn plot_svg_in(
         .collect::<Vec<_>>()
         .join("\n");
     let meta = format!(
-        "<desc>{desc}</desc>\n<metadata><railcar xmlns=\"https://example.invalid/railcar\">{desc}</railcar></metadata>\n"
+        "<desc>{desc}</desc>\n<metadata><railcar xmlns=\"urn:x-railcar:parameters\">{desc}</railcar></metadata>\n"
     );
     // After the root element's start tag (plotters writes it first, on its own line).
     match svg.find('>') {

@@ -8,6 +8,12 @@
 //! separated by `|`; `yaxes` is `id:lo:hi` per figure, separated by `,`. A name is sanitised
 //! ([`sanitise_pin_name`]): the page shows it only as text and every export escapes it, and it
 //! carries no control or direction-override character and none of the separators.
+//!
+//! The page's module (wasm32 without the feature `extra`) checks only a text's length
+//! ([`check_text`]): the full reading costs its first load about 5 KiB gzipped. The on-demand
+//! module, which the page loads whenever a link carries either key, reads them in full
+//! ([`read_compare`]) and the page lists what it refuses as a link's problems; natively and
+//! in the on-demand module the state's own check reads them in full.
 
 use super::codec::{js_number, js_number_string, js_slice, to_precision_10};
 use super::PageState;
@@ -60,6 +66,53 @@ pub fn sanitise_pin_name(name: &str, fallback: &str) -> String {
     } else {
         out
     }
+}
+
+/// Whether this build reads the compare's texts in full when it checks them (see the module's
+/// documentation): every build but the page's module.
+const FULL_CHECK: bool = cfg!(any(not(target_arch = "wasm32"), feature = "extra"));
+
+/// The check of a `pins` or `yaxes` text as [`super::PageState::check`] does it: its length,
+/// and where the build reads them in full ([`FULL_CHECK`]) [`parse_pins`] or [`parse_yaxes`].
+pub(super) fn check_text(key: &str, t: &str) -> Result<(), String> {
+    too_long(key, t)?;
+    match key {
+        _ if !FULL_CHECK => Ok(()),
+        "pins" => parse_pins(t).map(|_| ()),
+        _ => parse_yaxes(t).map(|_| ()),
+    }
+}
+
+/// A checked `pins` or `yaxes` text as the state keeps it: canonical (names sanitised, numbers
+/// as the link writes them) where the build reads them in full, as it is otherwise.
+pub(super) fn canonical(key: &str, t: String) -> String {
+    if !FULL_CHECK {
+        return t;
+    }
+    let read = match key {
+        "pins" => parse_pins(&t).map(|p| pins_text(&p)),
+        _ => parse_yaxes(&t).map(|a| yaxes_text(&a)),
+    };
+    read.unwrap_or(t)
+}
+
+/// The compare's part of a state read in full: its pins and fixed axes, and for a text that
+/// does not read, none of it and a line as a link's problems are written (`pins=… ignored:
+/// …`, as [`super::decode`] writes them).
+pub fn read_compare(s: &PageState) -> (Vec<Pin>, Vec<FixedAxis>, Vec<String>) {
+    let mut problems = Vec::new();
+    let mut note = |key: &str, raw: &str, m: String| {
+        problems.push(format!("{key}={} ignored: {m}", js_slice(raw, 40)));
+    };
+    let pins = parse_pins(&s.pins).unwrap_or_else(|m| {
+        note("pins", &s.pins, m);
+        Vec::new()
+    });
+    let axes = parse_yaxes(&s.yaxes).unwrap_or_else(|m| {
+        note("yaxes", &s.yaxes, m);
+        Vec::new()
+    });
+    (pins, axes, problems)
 }
 
 fn too_long(key: &str, t: &str) -> Result<(), String> {

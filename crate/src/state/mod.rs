@@ -17,8 +17,8 @@ pub use codec::{
     decode, encode, form_pairs, js_number, js_number_string, to_precision_10, Decoded,
 };
 pub use compare::{
-    export_notes, parse_pins, parse_yaxes, pins_text, sanitise_pin_name, yaxes_text, FixedAxis,
-    Pin, MAX_COMPARE_TEXT_CHARS, MAX_PINS, MAX_PIN_NAME_CHARS,
+    export_notes, parse_pins, parse_yaxes, pins_text, read_compare, sanitise_pin_name, yaxes_text,
+    FixedAxis, Pin, MAX_COMPARE_TEXT_CHARS, MAX_PINS, MAX_PIN_NAME_CHARS,
 };
 pub use plausible::{Plausible, PLAUSIBLE};
 pub use schema::{
@@ -527,8 +527,8 @@ impl PageState {
                 "vary" => self.vary = t,
                 "run_from" => self.run_from = t,
                 // Kept in their canonical form (names sanitised, numbers as the link writes them).
-                "pins" => self.pins = parse_pins(&t).map(|p| pins_text(&p)).unwrap_or(t),
-                "yaxes" => self.yaxes = parse_yaxes(&t).map(|a| yaxes_text(&a)).unwrap_or(t),
+                "pins" => self.pins = compare::canonical(key, t),
+                "yaxes" => self.yaxes = compare::canonical(key, t),
                 _ => {}
             },
         }
@@ -730,10 +730,7 @@ impl PageState {
                 let Some(t) = text else {
                     return Err(format!("{key}: not text"));
                 };
-                return match key {
-                    "pins" => parse_pins(t).map(|_| ()),
-                    _ => parse_yaxes(t).map(|_| ()),
-                };
+                return compare::check_text(key, t);
             }
             "seats" | "vary" | "run_from" => {
                 let Some(t) = text else {

@@ -595,18 +595,24 @@ pub fn criteria_table(
     to_js(&study::criteria_table(&list, &f, units).map_err(js_error)?)
 }
 
-/// The compare's part of a page state: `{pins: [{name, params}], yaxes: [{figure, lo, hi}]}`.
+/// The compare's part of a page state, read in full (the page's module checks only the texts'
+/// lengths): `{pins: [{name, params}], yaxes: [{figure, lo, hi}], problems}`, a text that does
+/// not read giving none of it and a line in `problems` as a link's are written
+/// ([`crate::state::read_compare`]).
 #[wasm_bindgen]
 pub fn compare_of(state_: JsValue) -> Result<JsValue, JsValue> {
     let s = state(state_)?;
+    let (pins, yaxes, problems) = crate::state::read_compare(&s);
     #[derive(Serialize)]
     struct Out {
         pins: Vec<crate::state::Pin>,
         yaxes: Vec<crate::state::FixedAxis>,
+        problems: Vec<String>,
     }
     to_js(&Out {
-        pins: crate::state::parse_pins(&s.pins).map_err(|m| message_error(&m))?,
-        yaxes: crate::state::parse_yaxes(&s.yaxes).map_err(|m| message_error(&m))?,
+        pins,
+        yaxes,
+        problems,
     })
 }
 

@@ -1,0 +1,302 @@
+// @ts-check
+// Browser tests (headless Chromium, playwright-core) of the built page: compare (issue 12):
+// pinned designs kept in the link (ghost curves after pinning and after reopening the link), a
+// pin's name shown only as text, fixed axes, the criteria side by side against the core's own
+// metrics, exports carrying the parameters (SVG, CSV), PNG at a chosen resolution, the report.
+//   node --test tests/browser/compare.test.mjs   (needs ./build.sh build; see helpers.mjs)
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { SETTLE_WAIT_MS, base, csvBody, hashParams, openPage, setup, waitReady } from './helpers.mjs';
+
+setup();
+
+const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+const EVIL = '<img src=x onerror="window.__xss=1"> "q" \'s\'';
+
+/** @param {import('playwright-core').Page} page */
+async function axeViolations(page) {
+  if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(AXE);
+  return page.evaluate(async () => {
+    const r = await /** @type {any} */ (window).axe.run(document, { resultTypes: ['violations'] });
+    return r.violations.map((/** @type {any} */ v) => `${v.id}: ${v.nodes.slice(0, 3).map((/** @type {any} */ n) => n.target.join(' ')).join('; ')}`);
+  });
+}
+
+/** A figure's description. @param {import('playwright-core').Page} page @param {string} id */
+const desc = (page, id) => page.evaluate((id) => document.querySelector(`#fig-${id} .desc`)?.textContent ?? '', id);
+
+/** A figure's frame as the page last drew it (the figures module's map). @param {import('playwright-core').Page} page @param {string} id */
+const frameOf = (page, id) => page.evaluate(async (id) => (await import('/www/figures.js')).figures.get(id)?.frame ?? null, id);
+
+/** Draws every figure of the list in full now (as a scroll would). @param {import('playwright-core').Page} page */
+const drawAllFull = (page) => page.evaluate(async () => {
+  const m = await import('/www/figures.js');
+  for (const [id, f] of m.figures) if (!f.element.hidden && id !== 'front') m.drawFigure(id, false);
+});
+
+/** @param {import('playwright-core').Page} page @param {string} selector */
+async function download(page, selector) {
+  const [d] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.click(selector)]);
+  return { name: d.suggestedFilename(), body: readFileSync(/** @type {string} */ (await d.path())) };
+}
+
+test('c1. pins: ghosts after pinning and after reopening the link; a markup name shown as text', { timeout: 90000 }, async () => {
+  const { context, page, errors } = await openPage({ context: { acceptDownloads: true } });
+  await page.goto(`${base}#view=10a`);
+  await waitReady(page);
+  await page.click('#pin-design');
+  // The bar is above the figures: a figure out of view is redrawn when it comes back.
+  await page.locator('#fig-10a').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => /Thin grey: the same curves for design A/.test(document.querySelector('#fig-10a .desc')?.textContent ?? ''), null, { timeout: 15000 });
+  // The pin is in the link.
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  let h = await hashParams(page);
+  assert.match(h.pins ?? '', /^design A \(f_g 4\.65, n_g 0\.18, n_s 0\.085\)~153600~13000~85~12\.5~1~5~4\.65~0\.18~0\.085$/, h.pins);
+  // Rename it with markup and quotes: the core keeps it as text, the page shows it as text.
+  const imgs = await page.locator('img').count();
+  await page.fill('.pins li input', EVIL);
+  await page.press('.pins li input', 'Enter');
+  await page.locator('#fig-10a').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => /Thin grey: the same curves for <img/.test(document.querySelector('#fig-10a .desc')?.textContent ?? ''), null, { timeout: 15000 });
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const expected = EVIL.slice(0, 40);
+  assert.equal(await page.locator('.pins li input').inputValue(), expected);
+  assert.equal(await page.locator('img').count(), imgs, 'an element was made from the name');
+  assert.equal(await page.evaluate(() => /** @type {any} */ (window).__xss), undefined);
+  assert.match(await desc(page, '10a'), /the same curves for <img src=x onerror="window\.__xss=1"> "q"\.$/);
+  // The criteria table names it as text too.
+  assert.equal(await page.locator('#criteria th', { hasText: '<img' }).count(), 1);
+  h = await hashParams(page);
+  assert.ok(h.pins.startsWith(`${expected}~`), h.pins);
+  const link = await page.evaluate(() => location.href);
+
+  // The link reopened in a fresh page: the ghosts and the name, still text only.
+  const again = await openPage();
+  await again.page.goto(link);
+  await waitReady(again.page);
+  await again.page.waitForFunction(() => /Thin grey: the same curves for <img/.test(document.querySelector('#fig-10a .desc')?.textContent ?? ''), null, { timeout: 15000 });
+  assert.equal(await again.page.locator('.pins li input').inputValue(), expected);
+  assert.equal(await again.page.locator('img').count(), imgs);
+  assert.equal(await again.page.evaluate(() => /** @type {any} */ (window).__xss), undefined);
+  // Every figure of the paper's model has the ghost (each drawn in full here).
+  await drawAllFull(again.page);
+  for (const id of ['3', '4', '5', '6', '9', '10a', '10b', '11', '12', '13a', '13b', '14']) {
+    assert.match(await desc(again.page, id), /Thin grey: the same curves for <img/, `Fig. ${id}`);
+  }
+  // A hostile pins value in a link is refused by name, the rest applied.
+  await again.page.goto(`${base}#ns=0.1&pins=${encodeURIComponent('x~1~2')}`);
+  await again.page.reload();
+  await waitReady(again.page);
+  // (The page's module checks only its length; the on-demand module reads it and refuses it.)
+  await again.page.locator('#messages', { hasText: 'pins=x~1~2 ignored' }).waitFor({ timeout: 15000 });
+  assert.match(await again.page.locator('#messages').textContent() ?? '', /pins=x~1~2 ignored: pins: design 1 \(“x”\): a name and the car’s 9 parameters expected/);
+  await again.page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.deepEqual(await hashParams(again.page), { ns: '0.1' });
+  assert.deepEqual(again.errors, []);
+  await again.context.close();
+
+  // axe-core: no violations with the compare open (the pins, the criteria table).
+  assert.deepEqual(await axeViolations(page), []);
+  // Unpinned: no ghost, nothing in the link.
+  await page.click('.pins li button');
+  await page.locator('#fig-10a').scrollIntoViewIfNeeded();
+  await page.waitForTimeout(100);
+  await page.waitForFunction(() => !/Thin grey/.test(document.querySelector('#fig-10a .desc')?.textContent ?? ''), null, { timeout: 10000 });
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.equal((await hashParams(page)).pins, undefined);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('c2. fixed axes keep the range after a change, and mark what leaves it', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(`${base}#view=4`);
+  await waitReady(page);
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const before = await frameOf(page, '4');
+  assert.ok(before);
+  await page.check('#fix-axes');
+  await page.locator('#fig-4').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => /Axes fixed/.test(document.querySelector('#fig-4 .desc')?.textContent ?? ''), null, { timeout: 15000 });
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const h = await hashParams(page);
+  assert.match(h.yaxes ?? '', /(^|,)4:0:[\d.]+(,|$)/, h.yaxes);
+  // Less car damping: the car end's peaks rise; the axis stays.
+  await page.fill('input[name="ns"]', '0.03');
+  await page.press('input[name="ns"]', 'Enter');
+  await page.locator('#fig-4').scrollIntoViewIfNeeded();
+  await page.waitForTimeout(2 * SETTLE_WAIT_MS);
+  const after = await frameOf(page, '4');
+  // The link keeps the range to 10 significant digits, as it writes every number.
+  const frozen = before.y_range.map((/** @type {number} */ v) => Number(v.toPrecision(10)));
+  assert.deepEqual(after.y_range, frozen, 'the fixed axis moved');
+  const d = await desc(page, '4');
+  assert.match(d, /Axes fixed: vertical axis from 0 to /, d);
+  // The curves above it are cut and said, with their true maxima (higher than the axis top).
+  const m = d.match(/car end maximum function rises to ([\d.e]+)/);
+  assert.ok(m, d);
+  assert.ok(Number(m[1]) > before.y_range[1], `${m[1]} vs top ${before.y_range[1]}`);
+  // The readout at a point above the top says it is off scale.
+  const readout = await page.evaluate(async () => {
+    const f = (await import('/www/figures.js')).figures.get('4');
+    const s = f.plot.series.find((x) => x.name === 'car end maximum function');
+    let i = 0;
+    for (let j = 0; j < s.y.length; j++) if ((s.y[j] ?? -1) > (s.y[i] ?? -1)) i = j;
+    return (await import('/www/figures.js')).describePoint(f.plot, s, i, f.frame);
+  });
+  assert.match(readout, /▲ off scale/, readout);
+  // The link reopens with the same axes.
+  const link = await page.evaluate(() => location.href);
+  const again = await openPage();
+  await again.page.goto(link);
+  await waitReady(again.page);
+  await again.page.locator('#fig-4').scrollIntoViewIfNeeded();
+  await again.page.waitForFunction(() => /Axes fixed/.test(document.querySelector('#fig-4 .desc')?.textContent ?? ''), null, { timeout: 15000 });
+  assert.deepEqual((await frameOf(again.page, '4')).y_range, frozen);
+  assert.equal(await again.page.locator('#fix-axes').isChecked(), true);
+  await again.context.close();
+  // Off again: the axis follows the data.
+  await page.uncheck('#fix-axes');
+  await page.locator('#fig-4').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => !/Axes fixed/.test(document.querySelector('#fig-4 .desc')?.textContent ?? ''), null, { timeout: 15000 });
+  assert.notDeepEqual((await frameOf(page, '4')).y_range, frozen);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('c3. the criteria table: the core’s metrics for the current design, a pin and the paper’s car', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(`${base}#ns=0.12&input=random`);
+  await waitReady(page);
+  await page.click('#pin-design');
+  await page.fill('input[name="fg"]', '5');
+  await page.press('input[name="fg"]', 'Enter');
+  await page.waitForTimeout(2 * SETTLE_WAIT_MS);
+  const cells = await page.evaluate(() => [...document.querySelectorAll('#criteria tbody tr')].map((tr) => ({
+    head: [tr.children[0].textContent, tr.children[1].textContent],
+    values: [...tr.querySelectorAll('td[data-value]')].map((td) => Number(td.getAttribute('data-value'))),
+  })));
+  assert.equal(await page.locator('#criteria thead th').count(), 3 + 3, 'current, the pin, the paper’s car');
+  // A second path to the same numbers: the page module's Car.metrics (the summary line's).
+  const truth = await page.evaluate(async () => {
+    const glue = '/railcar.js'; // the page's module, as the page loaded it
+    const rc = /** @type {any} */ (await import(glue));
+    const s = Object.fromEntries(new URLSearchParams(location.hash.slice(1)));
+    const cars = [
+      { ...rc.paper_parameters(), ns: 0.12, fg_hz: Number(s.fg) },
+      { ...rc.paper_parameters(), ns: 0.12 },
+      rc.paper_parameters(),
+    ];
+    return cars.map((p) => {
+      const car = new rc.Car(p);
+      const sine = car.metrics({ kind: 'sine' }, { lo_hz: 0, hi_hz: 15 }).peaks.map((/** @type {any[]} */ l) => Math.max(...l.map((x) => x.value)));
+      const rms = car.metrics({ kind: 'random', k: 1, n: 2.07 }, { lo_hz: 0, hi_hz: 10 }).rms.map((/** @type {any} */ r) => r.rms_g);
+      car.free();
+      return { sine, rms };
+    });
+  });
+  const names = ['car end', 'car centre', 'transformer'];
+  for (const [j, where] of names.entries()) {
+    const peak = cells.find((c) => c.head[0] === 'largest peak, sine input' && c.head[1] === where);
+    const rms = cells.find((c) => c.head[0]?.startsWith('rms') && c.head[1] === where);
+    assert.ok(peak && rms, where);
+    for (let k = 0; k < 3; k++) {
+      assert.ok(Math.abs(peak.values[k] - truth[k].sine[j]) <= 1e-9 * truth[k].sine[j], `${where} peak ${k}: ${peak.values[k]} vs ${truth[k].sine[j]}`);
+      assert.ok(Math.abs(rms.values[k] - truth[k].rms[j]) <= 1e-9 * truth[k].rms[j], `${where} rms ${k}: ${rms.values[k]} vs ${truth[k].rms[j]}`);
+    }
+  }
+  // The differences are to the current design, in brackets.
+  const text = await page.locator('#criteria tbody tr').first().locator('td').nth(3).textContent();
+  assert.match(text ?? '', /\([+−-][\d.]+, [+−-][\d.]+ %\)/, text ?? '');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('c4. exports carry the parameters: SVG and CSV; PNG at 2× is twice the size', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openPage({ context: { acceptDownloads: true } });
+  await page.goto(`${base}#ns=0.1&fg=4.4`);
+  await waitReady(page);
+  const svg = (await download(page, 'button[data-export=svg][data-figure-id="4"]')).body.toString('utf8');
+  assert.match(svg, /^<svg[\s\S]*<\/svg>\s*$/);
+  assert.match(svg, /<desc>railcar \(Mixson &amp; Steiner 1969\), model: the paper’s 3-DOF car/);
+  assert.match(svg, /<desc>[^<]*Car: W = 153600 lb, W_g = 13000 lb, L = 85 ft, x_t = 12\.5 ft, f_s = 1 Hz, f_B = 5 Hz, f_g = 4\.4 Hz, n_g = 0\.18, n_s = 0\.1/);
+  assert.match(svg, /<metadata>/);
+  // And visibly, as the footer's text.
+  assert.match(svg, />\s*Input: sine \(Figs\. 4–6 sine; 7–12 random: the paper’s K·f\^−n per unit K, n = 2\.07\)/);
+  assert.match(svg, />\s*Share link: #fg=4\.4&amp;ns=0\.1(&amp;view=4)?\s*</);
+  const csv = (await download(page, 'button[data-export=csv][data-figure-id="4"]')).body.toString('utf8');
+  const { notes, body } = csvBody(csv);
+  assert.ok(notes.length >= 4, notes.join('\n'));
+  assert.ok(notes.every((n) => n.startsWith('# ')));
+  assert.ok(notes.some((n) => /^# Car: .*f_g = 4\.4 Hz, n_g = 0\.18, n_s = 0\.1$/.test(n)), notes.join('\n'));
+  const [head, ...rows] = body.split('\n\n')[0].trim().split('\n');
+  assert.match(head, /^"transformer frequency f_g \(Hz\)",".*maximum function/);
+  assert.ok(rows.length > 50 && rows.every((r) => r.split(',').length === head.split('","').length), `${rows.length} rows`);
+  assert.ok(rows.every((r) => Number.isFinite(Number(r.split(',')[0]))));
+  // PNG: 1× and 2× (drawn again at that size, not scaled up).
+  /** @param {Buffer} b */
+  const size = (b) => ({ w: b.readUInt32BE(16), h: b.readUInt32BE(20) });
+  const one = await download(page, 'button[data-export=png][data-figure-id="4"]');
+  await page.selectOption('#png-scale', '2');
+  const two = await download(page, 'button[data-export=png][data-figure-id="4"]');
+  assert.equal(two.name, 'railcar-fig4@2x.png');
+  const [a, b] = [size(one.body), size(two.body)];
+  const css = await page.evaluate(() => document.querySelector('canvas[data-figure="4"]')?.clientWidth);
+  assert.equal(a.w, css);
+  assert.equal(b.w, 2 * a.w, `${b.w} vs ${a.w}`);
+  assert.ok(Math.abs(b.h - 2 * a.h) <= 1, `${b.h} vs ${a.h}`);
+  assert.ok(two.body.length > 1.5 * one.body.length, 'the 2× PNG has more detail');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('c5. the report: every figure as SVG with its caption, the parameters, the criteria, the pins; escaped', { timeout: 90000 }, async () => {
+  const { context, page, errors } = await openPage({ context: { acceptDownloads: true } });
+  await page.goto(`${base}#ns=0.1`);
+  await waitReady(page);
+  await page.click('#pin-design');
+  await page.waitForFunction(() => document.querySelector('.pins li input') !== null);
+  await page.fill('.pins li input', EVIL);
+  await page.press('.pins li input', 'Enter');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const r = await download(page, '#make-report');
+  assert.equal(r.name, 'railcar-report.html');
+  const html = r.body.toString('utf8');
+  const shown = await page.evaluate(() => [...document.querySelectorAll('#figure-list > figure.figure')].filter((f) => !(/** @type {HTMLElement} */ (f)).hidden).map((f) => f.id.replace('fig-', '')));
+  assert.equal(shown.length, 14);
+  const svgs = html.match(/<svg[\s>]/g) ?? [];
+  assert.equal(svgs.length, shown.length, 'one SVG per figure on the page');
+  for (const id of shown) assert.match(html, new RegExp(`<figure data-figure="${id}"><svg`), `Fig. ${id}`);
+  assert.equal((html.match(/<figcaption>/g) ?? []).length, shown.length);
+  assert.match(html, /<figcaption>Fig\. 4 {2}Peaks vs transformer frequency \(sine input\)\. What to look for:/);
+  // The parameters, the input, the results and the comparisons.
+  assert.match(html, /<li>Car: W = 153600 lb, W_g = 13000 lb, L = 85 ft, x_t = 12\.5 ft, f_s = 1 Hz, f_B = 5 Hz, f_g = 4\.65 Hz, n_g = 0\.18, n_s = 0\.1<\/li>/);
+  for (const s of ['parameters', 'input', 'results', 'comfort', 'comparisons', 'figures']) assert.match(html, new RegExp(`<section id="${s}">`), s);
+  assert.match(html, /<table class="criteria-table">/);
+  // Escaped everywhere; no script, nothing fetched.
+  assert.doesNotMatch(html, /<img|<script/i);
+  assert.match(html, /&lt;img src=x onerror="window\.__xss=1"&gt; "q"/);
+  assert.doesNotMatch(html, /(src|href)="(https?:)?\/\//);
+  // It opens as a page of its own, offline, with every figure drawn.
+  const view = await context.newPage();
+  await view.setContent(html);
+  assert.equal(await view.locator('figure svg').count(), shown.length);
+  assert.equal(await view.locator('img').count(), 0);
+  assert.equal(await view.evaluate(() => /** @type {any} */ (window).__xss), undefined);
+  // Printable: print media keeps each figure in one block.
+  await view.emulateMedia({ media: 'print' });
+  assert.equal(await view.evaluate(() => getComputedStyle(/** @type {Element} */ (document.querySelector('figure'))).breakInside), 'avoid');
+  // The page's own print stylesheet: the compare bar's controls and the buttons hidden, the figures in blocks.
+  await page.emulateMedia({ media: 'print' });
+  const print = await page.evaluate(() => ({
+    report: getComputedStyle(/** @type {Element} */ (document.querySelector('#make-report'))).display,
+    fix: getComputedStyle(/** @type {Element} */ (document.querySelector('label[for="fix-axes"]'))).display,
+    figure: getComputedStyle(/** @type {Element} */ (document.querySelector('#fig-4'))).breakInside,
+    table: getComputedStyle(/** @type {Element} */ (document.querySelector('#criteria'))).overflow,
+  }));
+  assert.deepEqual(print, { report: 'none', fix: 'none', figure: 'avoid', table: 'visible' });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
