@@ -459,10 +459,16 @@ fn compare_bindings_keep_names_as_text_and_compute_the_table() {
     let c = value(compare_of(js(state.clone())).unwrap());
     assert_eq!(c["pins"][0]["name"], "<b>x</b>-y");
     assert_eq!(c["pins"][0]["params"], paper());
+    let axis = &c["yaxes"][0];
     assert_eq!(
-        c["yaxes"][0],
-        json!({ "figure": "4", "lo": 0.0, "hi": 40.0 })
+        (
+            axis["figure"].as_str(),
+            axis["lo"].as_f64(),
+            axis["hi"].as_f64()
+        ),
+        (Some("4"), Some(0.0), Some(40.0))
     );
+    assert_eq!(c["problems"], json!([]));
     let notes: Vec<String> = export_notes(js(state.clone())).unwrap();
     assert!(notes.iter().any(|n| n.ends_with("n_s = 0.1")), "{notes:?}");
     assert!(notes
@@ -502,5 +508,17 @@ fn compare_bindings_keep_names_as_text_and_compute_the_table() {
         )
         .unwrap_err(),
     );
-    assert!(e.contains("colour"), "{e}");
+    assert_eq!(e, "designs: unknown field `[0].params.colour`");
+    let ghosts =
+        js(json!({ "ghosts": [{ "name": "x", "params": paper(), "extra": 1 }], "y_range": null }));
+    let view_error = message(
+        railcar::web::extra::export_figure_csv(
+            "4",
+            js(value(state_defaults().unwrap())),
+            JsValue::UNDEFINED,
+            ghosts,
+        )
+        .unwrap_err(),
+    );
+    assert_eq!(view_error, "compare view: unknown field `ghosts[0].extra`");
 }

@@ -70,6 +70,8 @@ test('a link round-trips every key', { skip }, () => {
     bogie_radius_ft: 2.5, axle_spacing_ft: 8.4, fp: 6.2, np: 0.1, fb_ff: 6.5,
     // The walkthrough's step and presentation mode (issue 12).
     walk: 3, present: 'on',
+    // The compare's pins and fixed axes (issue 12), in their canonical form.
+    pins: 'softer~153600~13000~85~12.5~1~5~4.2~0.18~0.12', yaxes: '4:0:40,9:0:62.5',
   };
   assert.equal(schema().link_keys.length, Object.keys(s).length);
   for (const key of schema().link_keys) assert.notDeepEqual(s[key], d()[key], `${key} is not changed`);
@@ -87,6 +89,15 @@ test('a link round-trips every key', { skip }, () => {
     assert.deepEqual(r.problems, [], key);
     assert.deepEqual(r.s, one, key);
   }
+});
+
+test('the page’s module checks only the compare texts’ length (the on-demand module reads them)', { skip }, () => {
+  const loose = stateFromHash('#pins=x~1&yaxes=modes:0:1', null);
+  assert.deepEqual(loose.problems, []);
+  assert.deepEqual([loose.s.pins, loose.s.yaxes], ['x~1', 'modes:0:1']);
+  const long = stateFromHash(`#pins=${'a'.repeat(1001)}&ns=0.1`, null);
+  assert.equal(long.s.ns, 0.1);
+  assert.deepEqual(long.problems, [`pins=${'a'.repeat(40)} ignored: pins: at most 1000 characters, got 1001`]);
 });
 
 test('a hostile link: unknown keys and bad values are listed as text and ignored, good ones applied', { skip }, () => {

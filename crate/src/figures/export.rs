@@ -91,7 +91,11 @@ pub fn plot_svg_in(
             for (i, n) in notes.iter().enumerate() {
                 let y = (line_px as f64 * (0.3 + 1.3 * i as f64)).round() as i32;
                 bottom
-                    .draw(&Text::new(n.as_str(), ((8.0 * scale) as i32, y), font.clone()))
+                    .draw(&Text::new(
+                        n.as_str(),
+                        ((8.0 * scale) as i32, y),
+                        font.clone(),
+                    ))
                     .map_err(|e| e.to_string())?;
             }
         }

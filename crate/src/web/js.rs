@@ -35,8 +35,21 @@ pub fn from_js<T: DeserializeOwned + Serialize>(what: &str, v: JsValue) -> Resul
     Ok(t)
 }
 
-/// The first key of `input` (an object, searched depth first) that `known` lacks.
+/// The first key of `input` (an object, searched depth first, into the elements of its arrays
+/// too) that `known` lacks.
 fn unknown_key(input: &JsValue, known: &JsValue) -> Option<String> {
+    if js_sys::Array::is_array(input) && js_sys::Array::is_array(known) {
+        let (a, b) = (
+            input.unchecked_ref::<js_sys::Array>(),
+            known.unchecked_ref::<js_sys::Array>(),
+        );
+        for i in 0..a.length().min(b.length()) {
+            if let Some(inner) = unknown_key(&a.get(i), &b.get(i)) {
+                return Some(format!("[{i}].{inner}"));
+            }
+        }
+        return None;
+    }
     if !input.is_object() || js_sys::Array::is_array(input) || !known.is_object() {
         return None;
     }
@@ -50,7 +63,8 @@ fn unknown_key(input: &JsValue, known: &JsValue) -> Option<String> {
             js_sys::Reflect::get(known, &key).ok()?,
         );
         if let Some(inner) = unknown_key(&a, &b) {
-            return Some(format!("{name}.{inner}"));
+            let dot = if inner.starts_with('[') { "" } else { "." };
+            return Some(format!("{name}{dot}{inner}"));
         }
     }
     None
