@@ -11,7 +11,7 @@ import { getDefaults, getState, initState, onStateChange, replaceState, schema, 
 import { errorText, session } from './session.js';
 import { dom, el, lookupDom } from './dom.js';
 import { buildParameterFields, renderControls, wireControls } from './controls.js';
-import { buildFigures, drawFigure, figureElement, figureIds, onScreen, scrollToView } from './figures.js';
+import { buildFigures, drawFigure, figureElement, figureIds, onScreen, scrollToView, syncCompare } from './figures.js';
 import { dropResult, reopenRun, wireDesign } from './design.js';
 import { renderProfile, showProfileOptions, wireProfile } from './profile-panel.js';
 import { renderSummary } from './summary.js';
@@ -47,6 +47,7 @@ function showPanels() {
   // A link with a ride reopens its panel and runs it (on demand: after ready).
   if (s.ride) import('./ride.js').then((m) => m.reopenRide());
   else if (document.body.dataset.walk === 'open') import('./walkthrough.js').then((m) => m.closeWalk());
+  syncCompare(); // a link's pins or fixed axes (compare.js, on demand)
 }
 
 /**

@@ -8,12 +8,17 @@
 //! messages are the page's own, word for word, and the core's for the values it checks.
 
 mod codec;
+mod compare;
 mod plausible;
 mod schema;
 mod seats;
 
 pub use codec::{
     decode, encode, form_pairs, js_number, js_number_string, to_precision_10, Decoded,
+};
+pub use compare::{
+    export_notes, parse_pins, parse_yaxes, pins_text, read_compare, sanitise_pin_name, yaxes_text,
+    FixedAxis, Pin, MAX_COMPARE_TEXT_CHARS, MAX_PINS, MAX_PIN_NAME_CHARS,
 };
 pub use plausible::{Plausible, PLAUSIBLE};
 pub use schema::{
@@ -279,6 +284,10 @@ pub struct PageState {
     pub ride_s: f64,
     /// The ride's step, s (0: the core's default for the car and the profile).
     pub ride_dt: f64,
+    /// The pinned designs (compare, issue 12): [`parse_pins`]'s text, empty for none.
+    pub pins: String,
+    /// The fixed axes (compare): [`parse_yaxes`]'s text, empty for none.
+    pub yaxes: String,
 }
 
 impl Default for PageState {
@@ -348,6 +357,8 @@ impl Default for PageState {
             defect_in: DEFAULT_DEFECT_DEPTH_IN,
             ride_s: 0.0,
             ride_dt: 0.0,
+            pins: String::new(),
+            yaxes: String::new(),
         }
     }
 }
@@ -448,6 +459,8 @@ impl PageState {
                 "present" => self.present.as_str(),
                 "ride" => self.ride.as_str(),
                 "defect" => &self.defect,
+                "pins" => &self.pins,
+                "yaxes" => &self.yaxes,
                 _ => return None,
             }
             .to_string(),
@@ -566,6 +579,9 @@ impl PageState {
                 "seats" => self.seats = t,
                 "vary" => self.vary = t,
                 "run_from" => self.run_from = t,
+                // Kept in their canonical form (names sanitised, numbers as the link writes them).
+                "pins" => self.pins = compare::canonical(key, t),
+                "yaxes" => self.yaxes = compare::canonical(key, t),
                 _ => {}
             },
         }
@@ -764,6 +780,12 @@ impl PageState {
                     ..self.clone()
                 };
                 return next.check_car();
+            }
+            "pins" | "yaxes" => {
+                let Some(t) = text else {
+                    return Err(format!("{key}: not text"));
+                };
+                return compare::check_text(key, t);
             }
             "seats" | "vary" | "run_from" => {
                 let Some(t) = text else {

@@ -1,6 +1,7 @@
 //! The paper's studies: sweeps of one parameter, the figures' data, and the reproduction of
 //! its published optima.
 
+mod compare;
 mod extended;
 mod fast;
 mod figure_data;
@@ -8,6 +9,7 @@ mod reproduce;
 mod ride;
 mod sweeps;
 
+pub use compare::{criteria_table, CriteriaRow, CriteriaTable, MAX_COMPARED};
 pub use extended::*;
 pub use fast::PointEvaluator;
 pub use figure_data::*;
