@@ -171,7 +171,7 @@ test('the core\'s inputs from a state', { skip }, () => {
   assert.deepEqual(inputOf({ ...s, input: 'random' }, null), { kind: 'random', k: 1, n: 2.07 });
   assert.deepEqual(inputOf({ ...s, input: 'random', track: 'fra4' }, null), { kind: 'random', spectrum: { kind: 'fra', class: 4 }, speed_mph: 110 });
   assert.deepEqual(inputOf({ ...s, input: 'random', track: 'erri_low' }, null), { kind: 'random', spectrum: { kind: 'erri', level: 'low' }, speed_mph: 110 });
-  const q = request({ ...s, input: 'random', loc: 'seats', seats: '0.5:2', crit: 'rms' }, null);
+  const q = request(extra, { ...s, input: 'random', loc: 'seats', seats: '0.5:2', crit: 'rms' }, null);
   assert.deepEqual(q.bounds, { fg_hz: [3, 7], ng: [0, 0.6], ns: [0, 1] });
   assert.deepEqual(q.objective.seats, [{ location: { kind: 'point', x_ft: 42.5 }, weight: 2 }]);
   assert.deepEqual(q.objective.location, { kind: 'end' });
@@ -182,6 +182,6 @@ test('the core\'s inputs from a state', { skip }, () => {
   assert.equal(settings(true, s, null).points, 21);
   assert.equal(settings(false, s, null).points, 201);
   assert.deepEqual(bandsOf(s, null), { peak: { lo_hz: 0, hi_hz: 15 }, rms: { lo_hz: 0, hi_hz: 10 } });
-  assert.equal(runFrom(s), null);
-  assert.deepEqual(runFrom({ ...s, run_from: '4,0.2,0.3' }), [4, 0.2, 0.3]);
+  assert.equal(runFrom(extra, s), null);
+  assert.deepEqual(runFrom(extra, { ...s, run_from: '4,0.2,0.3' }), [4, 0.2, 0.3]);
 });

@@ -251,7 +251,16 @@ pub fn model_diagram(car: &ExtendedCar, extended: bool, units: Units) -> Diagram
         trucks.clone()
     };
     let x_range = [0.0, l.max(1e-9)];
+    // W_t = 0: a massless bogie on a rigid primary, whose f_p and n_p are unused.
+    let rigid_primary = extended && car.bogie_weight_lb == 0.0;
     let t = |symbol, v, q| text(symbol, v, q, units);
+    let unused = |text: String| {
+        if rigid_primary {
+            format!("{text} (unused)")
+        } else {
+            text
+        }
+    };
     let label = |symbol, text, name, key, at: [f64; 2], dx_px, align| Label {
         symbol,
         text,
@@ -304,6 +313,17 @@ pub fn model_diagram(car: &ExtendedCar, extended: bool, units: Units) -> Diagram
         }
         for &x in &axles {
             let y_pri = [y_frame[1], y_wheel - wheel_r + 1.0];
+            if rigid_primary {
+                // A massless bogie on a rigid primary (W_t = 0, docs/model.md §14): no spring or
+                // damper, the frame stands on its axles (a rigid post).
+                shapes.push(Shape::Block {
+                    x: [x, x],
+                    pad_px: 2.0,
+                    y: y_pri,
+                    fill: TRUCK_FILL,
+                });
+                continue;
+            }
             shapes.push(Shape::Spring {
                 x,
                 dx_px: -5.0,
@@ -532,7 +552,11 @@ pub fn model_diagram(car: &ExtendedCar, extended: bool, units: Units) -> Diagram
             ),
             label(
                 "W_t",
-                t("W_t", car.bogie_weight_lb, q_w),
+                if rigid_primary {
+                    format!("{} (massless: rigid primary)", t("W_t", 0.0, q_w))
+                } else {
+                    t("W_t", car.bogie_weight_lb, q_w)
+                },
                 "bogie weight",
                 "bogie_lb",
                 [trucks[0] + a, y_frame_mid],
@@ -541,7 +565,7 @@ pub fn model_diagram(car: &ExtendedCar, extended: bool, units: Units) -> Diagram
             ),
             label(
                 "f_p",
-                t("f_p", car.fp_hz, q_f),
+                unused(t("f_p", car.fp_hz, q_f)),
                 "primary suspension frequency",
                 "fp",
                 [right - a, y_pri_mid - 7.0],
@@ -550,7 +574,7 @@ pub fn model_diagram(car: &ExtendedCar, extended: bool, units: Units) -> Diagram
             ),
             label(
                 "n_p",
-                t("n_p", car.np, q_r),
+                unused(t("n_p", car.np, q_r)),
                 "primary damping, a fraction of critical",
                 "np",
                 [right - a, y_pri_mid + 7.0],
@@ -571,15 +595,27 @@ pub fn model_diagram(car: &ExtendedCar, extended: bool, units: Units) -> Diagram
     let unit = units.symbol(q_len);
     let labels_text: Vec<&str> = labels.iter().map(|l| l.text.as_str()).collect();
     let description = if extended {
+        // Axle spacing 0: the bogie's one input is at its centre (`axle_positions_ft`).
+        let axles_text = if a > 0.0 {
+            format!(
+                "each with two axles {} {unit} either side of its centre",
+                trim(format!("{a:.3}"))
+            )
+        } else {
+            "each with one input, at its centre (axle spacing 0)".to_string()
+        };
+        let primary = if rigid_primary {
+            "on a rigid primary (massless bogies, W_t = 0)"
+        } else {
+            "on a primary suspension"
+        };
         format!(
             "The extended car, drawn to scale along its length: a body of {} pitching and bending \
-             on two bogies centred {} and {} {unit} from its front end, each with two axles {} {unit} \
-             either side of its centre on a primary suspension; the transformer hangs under the body \
-             at {} {unit}. Symbols: {}.",
+             on two bogies centred {} and {} {unit} from its front end, {axles_text} {primary}; \
+             the transformer hangs under the body at {} {unit}. Symbols: {}.",
             shown(c.length_ft, q_len, units) + " " + unit,
             trim(format!("{:.3}", trucks[0])),
             trim(format!("{:.3}", trucks[1])),
-            trim(format!("{a:.3}")),
             trim(format!("{xg:.3}")),
             labels_text.join("; ")
         )
@@ -672,6 +708,7 @@ pub fn diagram_frame(d: &Diagram, size: (u32, u32), text_scale: f64) -> DiagramF
     };
     let font_px = (LABEL_FONT_PX * g.scale * text_scale).round().max(6.0);
     let (w, h) = (f64::from(size.0), f64::from(size.1));
+    let shapes = obstacles(d, &g);
     let mut boxes: Vec<LabelBox> = Vec::with_capacity(d.labels.len());
     for l in &d.labels {
         let bw = (l.text.chars().map(char_em).sum::<f64>() * font_px + font_px * 0.6).round();
@@ -688,16 +725,21 @@ pub fn diagram_frame(d: &Diagram, size: (u32, u32), text_scale: f64) -> DiagramF
             .round();
         // The free place nearest the anchor: rows below and above, then along the row.
         let (max_x, max_y) = ((w - bw).max(0.0), (h - bh).max(0.0));
+        // The free place nearest the anchor, clear of the other labels and, where the drawing
+        // has room, of the springs, dampers, trucks, the transformer and the wheels too (a
+        // phone's larger labels would cover them): a place that covers a shape costs as much as
+        // moving a whole drawing's width away.
         let mut b = [x, y0, bw, bh];
         let mut best: Option<(f64, [f64; 4])> = None;
         let rows = (h / (bh + 1.0)).ceil() as i32;
-        let cols = (w / (bw / 2.0).max(1.0)).ceil() as i32;
+        let cols = (w / (bw / 4.0).max(1.0)).ceil() as i32;
         for k in -rows..=rows {
             let y = (y0 + f64::from(k) * (bh + 1.0)).clamp(0.0, max_y);
             for j in -cols..=cols {
-                let xx = (x + f64::from(j) * bw / 2.0).clamp(0.0, max_x);
+                let xx = (x + f64::from(j) * bw / 4.0).clamp(0.0, max_x);
                 let trial = [xx, y, bw, bh];
-                let cost = (xx - x).abs() + 2.0 * (y - y0).abs();
+                let covered = shapes.iter().filter(|o| overlaps(o, &trial)).count() as f64;
+                let cost = (xx - x).abs() + 2.0 * (y - y0).abs() + covered * (w + h);
                 if best.is_some_and(|(c, _)| c <= cost) {
                     continue;
                 }
@@ -730,6 +772,34 @@ pub fn diagram_frame(d: &Diagram, size: (u32, u32), text_scale: f64) -> DiagramF
         },
         font_px,
     }
+}
+
+/// The boxes (x, y, width, height in pixels) of the shapes a label should not cover: the
+/// springs, dampers, trucks, bogie frames, the transformer and the wheels (not the body, which
+/// carries its own labels, nor the track and the dimension lines).
+fn obstacles(d: &Diagram, g: &Geometry) -> Vec<[f64; 4]> {
+    let strip = |x: f64, dx_px: f64, y: &[f64; 2], half_px: f64| {
+        let cx = g.x(x) + g.px(dx_px);
+        let half = g.px(half_px);
+        [cx - half, g.y(y[0]), 2.0 * half, g.y(y[1]) - g.y(y[0])]
+    };
+    d.shapes
+        .iter()
+        .filter_map(|s| match s {
+            Shape::Spring { x, dx_px, y } => Some(strip(*x, *dx_px, y, 6.0)),
+            Shape::Damper { x, dx_px, y } => Some(strip(*x, *dx_px, y, 5.0)),
+            Shape::Block { x, pad_px, y, fill } if *fill != BODY_FILL => {
+                let pad = g.px(*pad_px);
+                let (x0, x1) = (g.x(x[0]) - pad, g.x(x[1]) + pad);
+                Some([x0, g.y(y[0]), x1 - x0, g.y(y[1]) - g.y(y[0])])
+            }
+            Shape::Wheel { x, y, r_px, .. } => {
+                let r = g.px(*r_px);
+                Some([g.x(*x) - r, g.y(*y) - 2.0 * r, 2.0 * r, 2.0 * r])
+            }
+            _ => None,
+        })
+        .collect()
 }
 
 fn err<E: std::fmt::Display>(e: E) -> FigureError {
@@ -954,6 +1024,33 @@ mod tests {
     use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn labels_keep_clear_of_the_springs_dampers_trucks_and_wheels() {
+        // The page's sizes: a phone (370 CSS px at 2×, text scale 191 %, the drawing stretched
+        // to 0.597 of its width: www/model.js) and a laptop's 1280 × 480 at 100 %.
+        let mut manchester = ExtendedCar::manchester_benchmark_1(100.0);
+        manchester.transformer_x_ft = 0.3 * manchester.car.length_ft;
+        for (car, extended) in [(ExtendedCar::paper(), false), (manchester, true)] {
+            let d = model_diagram(&car, extended, Units::Us);
+            for (size, scale) in [((740, 442), 1.91), ((1280, 480), 1.0)] {
+                let f = diagram_frame(&d, size, scale);
+                let g = Geometry::new(&d, size);
+                let shapes = obstacles(&d, &g);
+                assert!(shapes.len() >= 7, "{} shapes", shapes.len());
+                for l in &f.labels {
+                    for o in &shapes {
+                        assert!(
+                            !overlaps(&l.box_px, o),
+                            "extended {extended}, {size:?}: {} at {:?} covers a shape at {o:?}",
+                            l.text,
+                            l.box_px
+                        );
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn converted_values_keep_the_digits_they_come_from() {
