@@ -11,10 +11,20 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-/// Installs the panic hook once, so that a bug (never user input) still reports its message.
+/// Installs a panic hook once, so that a bug (never user input) still reports its message on
+/// the console: the message alone (`PanicHookInfo`'s display: where and what), not
+/// console_error_panic_hook's JavaScript stack trace, whose machinery cost the first load
+/// 0.8 KiB gzipped (session 8). The on-demand module keeps that crate's hook.
 #[wasm_bindgen(start)]
 pub fn start() {
-    console_error_panic_hook::set_once();
+    std::panic::set_hook(Box::new(|info| console_error(&format!("railcar: {info}"))));
+}
+
+#[wasm_bindgen]
+extern "C" {
+    /// The console's `error`.
+    #[wasm_bindgen(js_namespace = console, js_name = error)]
+    fn console_error(message: &str);
 }
 
 /// The paper's car at its sine optimum (f_g = 4.65 Hz, n_g = 0.18, n_s = 0.085).
