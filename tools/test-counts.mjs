@@ -26,6 +26,7 @@ const NATIVE_ONLY = new Map([
   ])],
   ['figure_axes', new Map([['fig4_and_fig9_cut_their_curves_at_the_frame_and_mark_them', 'reads the drawn SVG: plotters measures SVG text with a canvas, no document under node']])],
   ['figure_diagram', new Map([['the_svg_draws_a_wheel_at_every_axle_and_every_label', 'reads the drawn SVG: plotters measures SVG text with a canvas, no document under node']])],
+  ['figure_export', new Map([['an_svg_export_carries_its_notes_escaped_in_a_footer_desc_and_metadata', 'reads the drawn SVG: plotters measures SVG text with a canvas, no document under node']])],
   ['figure_compare', new Map([['the_legend_names_each_ghost_design_once', 'reads the drawn SVG: plotters measures SVG text with a canvas, no document under node']])],
   ['figure_styles', new Map([['drawn_symbols_labels_and_text_scale', 'reads the drawn SVG: plotters measures SVG text with a canvas, no document under node']])],
   ['state', new Map([
