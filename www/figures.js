@@ -373,9 +373,12 @@ export function scheduleDraw(draft, event) {
 let hiddenQueue = null;
 
 /**
- * The figures out of view drawn in full when the page is idle, one at a time: their text
- * alternatives (and descriptions) then follow every change whether or not they are in view, and
- * a figure scrolled into view is already drawn. A control moved again takes over (the drafts).
+ * The figures out of view drawn as drafts when the page is idle, one at a time: their text
+ * alternatives (and descriptions) then follow every change whether or not they are in view, at
+ * a draft's accuracy (1e-4 of the axis), and a figure scrolled into view is drawn in full (a
+ * draft leaves it dirty). Drafts, not full figures: a full sweep of an implausible car (a 10 lb
+ * car carrying a 13,000 lb transformer, n_s = 5) takes 30 s for Fig. 10b alone, which would
+ * hold the page; its draft 19 ms (Fig. 11's 3 s). A control moved again takes over.
  */
 function refreshHidden() {
   const pending = hiddenQueue === null;
@@ -392,7 +395,7 @@ function refreshHidden() {
       document.body.dataset.offscreen = 'done';
       return;
     }
-    if (figure(id).dirty && !visible.has(id)) drawFigure(id, false);
+    if (figure(id).dirty && !visible.has(id)) drawFigure(id, true);
     idle(step);
   };
   idle(step);
