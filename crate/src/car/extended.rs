@@ -1029,7 +1029,12 @@ impl ExtendedResponse {
 
     /// The first-order state matrix A = [0, I; −M⁻¹K, −M⁻¹C] (2n × 2n) of x = (q, q̇).
     pub fn state_matrix(&self) -> DMatrix<f64> {
-        let n = self.n;
+        self.group_state_matrix(&(0..self.n).collect::<Vec<_>>())
+    }
+
+    /// The state matrix of the coordinates `g` alone (2|g| × 2|g|), as [`Self::state_matrix`].
+    fn group_state_matrix(&self, g: &[usize]) -> DMatrix<f64> {
+        let n = g.len();
         DMatrix::from_fn(2 * n, 2 * n, |i, j| {
             if i < n {
                 if j == i + n {
@@ -1038,11 +1043,11 @@ impl ExtendedResponse {
                     0.0
                 }
             } else {
-                let r = i - n;
+                let r = g[i - n];
                 if j < n {
-                    -self.stiffness[r][j] / self.mass[r]
+                    -self.stiffness[r][g[j]] / self.mass[r]
                 } else {
-                    -self.damping[r][j - n] / self.mass[r]
+                    -self.damping[r][g[j - n]] / self.mass[r]
                 }
             }
         })
@@ -1055,23 +1060,7 @@ impl ExtendedResponse {
     pub fn eigenvalues(&self) -> Option<Vec<Complex64>> {
         let mut out = Vec::with_capacity(2 * self.n);
         for g in self.coupled_groups() {
-            let n = g.len();
-            let a = DMatrix::from_fn(2 * n, 2 * n, |i, j| {
-                if i < n {
-                    if j == i + n {
-                        1.0
-                    } else {
-                        0.0
-                    }
-                } else {
-                    let r = g[i - n];
-                    if j < n {
-                        -self.stiffness[r][g[j]] / self.mass[r]
-                    } else {
-                        -self.damping[r][g[j - n]] / self.mass[r]
-                    }
-                }
-            });
+            let a = self.group_state_matrix(&g);
             let schur = Schur::try_new(a, f64::EPSILON, 10_000)?;
             out.extend(schur.complex_eigenvalues().iter().copied());
         }
