@@ -21,7 +21,7 @@ use railcar::{
     transfer_curves, FigureSettings, SeatQuantity, FIGURE_REL_TOL, RMS_REL_TOL,
 };
 use railcar::{figure_sweep, Band, CarParameters, Input, Location, RandomInput, Units};
-use railcar::{TrackInput, TrackSpectrum, FT_S_PER_MPH};
+use railcar::{PeakSweep, TrackInput, TrackSpectrum, FT_S_PER_MPH};
 
 fn fra4(speed_mph: f64) -> RandomInput {
     RandomInput::Track(TrackInput {
@@ -461,11 +461,12 @@ fn the_figures_looser_tolerance_agrees_with_the_reproductions() {
     }
 }
 
-#[test]
-fn the_figures_peak_tolerance_agrees_with_the_analysis() {
-    // Figs. 4, 5, 6 and 9 with each peak's value refined by parabolas to FIGURE_PEAK_TOL
-    // against the analysis's Brent to 1e-7 in frequency: every peak and maximum to 1e-6.
+/// Figs. 4, 5, 6 and 9 (11 values per sweep) of the extended car with the delay and of the
+/// Manchester coach: (figure id, the analysis's sweep (Brent to PEAK_F_TOL), the sweep with
+/// each peak's value refined to `peak_tol`).
+fn peak_sweeps_at(peak_tol: f64) -> Vec<(&'static str, PeakSweep, PeakSweep)> {
     let high = RandomInput::Paper(railcar::PowerLawSpectrum::HIGH);
+    let mut out = Vec::new();
     for car in [
         ExtendedCar::paper_with_pitch_and_delay(110.0),
         ExtendedCar::manchester_benchmark_1(110.0),
@@ -478,24 +479,33 @@ fn the_figures_peak_tolerance_agrees_with_the_analysis() {
         ] {
             let sweep = figure_sweep(id, 11).unwrap();
             let tight = ext_peak_sweep(&car, &input, Band::PEAKS, &sweep, 0.0).unwrap();
-            let loose = ext_peak_sweep(&car, &input, Band::PEAKS, &sweep, railcar::FIGURE_PEAK_TOL)
-                .unwrap();
-            for (t, l) in tight.locations.iter().zip(&loose.locations) {
-                assert_eq!(t.curves.len(), l.curves.len(), "{id}");
-                for (a, b) in l.maximum.iter().zip(&t.maximum) {
-                    assert!(opt_rel(*a, *b) <= 1e-6, "{id}: {a:?} vs {b:?}");
-                }
-                for (ct, cl) in t.curves.iter().zip(&l.curves) {
-                    for (a, b) in cl.value.iter().zip(&ct.value) {
-                        if a.is_some() || b.is_some() {
-                            assert!(opt_rel(*a, *b) <= 1e-6, "{id} curve: {a:?} vs {b:?}");
-                        }
+            let loose = ext_peak_sweep(&car, &input, Band::PEAKS, &sweep, peak_tol).unwrap();
+            out.push((id, tight, loose));
+        }
+    }
+    out
+}
+
+#[test]
+fn the_figures_peak_tolerance_agrees_with_the_analysis() {
+    // Figs. 4, 5, 6 and 9 with each peak's value refined by parabolas to FIGURE_PEAK_TOL
+    // against the analysis's Brent to 1e-7 in frequency: every peak and maximum to 1e-6.
+    for (id, tight, loose) in peak_sweeps_at(railcar::FIGURE_PEAK_TOL) {
+        for (t, l) in tight.locations.iter().zip(&loose.locations) {
+            assert_eq!(t.curves.len(), l.curves.len(), "{id}");
+            for (a, b) in l.maximum.iter().zip(&t.maximum) {
+                assert!(opt_rel(*a, *b) <= 1e-6, "{id}: {a:?} vs {b:?}");
+            }
+            for (ct, cl) in t.curves.iter().zip(&l.curves) {
+                for (a, b) in cl.value.iter().zip(&ct.value) {
+                    if a.is_some() || b.is_some() {
+                        assert!(opt_rel(*a, *b) <= 1e-6, "{id} curve: {a:?} vs {b:?}");
                     }
                 }
-                // Where the maximum function is flat (a peak the swept parameter does not
-                // move) the minimiser may move; its value may not.
-                assert!(opt_rel(l.minimum.value, t.minimum.value) <= 1e-6, "{id}");
             }
+            // Where the maximum function is flat (a peak the swept parameter does not
+            // move) the minimiser may move; its value may not.
+            assert!(opt_rel(l.minimum.value, t.minimum.value) <= 1e-6, "{id}");
         }
     }
 }
@@ -507,27 +517,18 @@ fn a_drafts_tolerances_keep_it_within_a_pixel() {
     // of Figs. 4, 5, 6, 9, 10a, 10b and 11 within 1e-4 of the reproduction's (a pixel of a
     // 500-px plot is 2e-3 of its axis), for the extended car with the delay and the
     // Manchester coach on the paper's spectrum and FRA class 4.
+    for (id, tight, draft) in peak_sweeps_at(railcar::DRAFT_PEAK_TOL) {
+        for (t, l) in tight.locations.iter().zip(&draft.locations) {
+            for (a, b) in l.maximum.iter().zip(&t.maximum) {
+                assert!(opt_rel(*a, *b) <= 1e-4, "draft {id}: {a:?} vs {b:?}");
+            }
+        }
+    }
     let high = RandomInput::Paper(railcar::PowerLawSpectrum::HIGH);
     for car in [
         ExtendedCar::paper_with_pitch_and_delay(110.0),
         ExtendedCar::manchester_benchmark_1(110.0),
     ] {
-        for (id, input) in [
-            ("4", Input::Sine),
-            ("5", Input::Sine),
-            ("6", Input::Sine),
-            ("9", Input::Random(high.clone())),
-        ] {
-            let sweep = figure_sweep(id, 11).unwrap();
-            let tight = ext_peak_sweep(&car, &input, Band::PEAKS, &sweep, 0.0).unwrap();
-            let draft =
-                ext_peak_sweep(&car, &input, Band::PEAKS, &sweep, railcar::DRAFT_PEAK_TOL).unwrap();
-            for (t, l) in tight.locations.iter().zip(&draft.locations) {
-                for (a, b) in l.maximum.iter().zip(&t.maximum) {
-                    assert!(opt_rel(*a, *b) <= 1e-4, "draft {id}: {a:?} vs {b:?}");
-                }
-            }
-        }
         for spectrum in [high.clone(), fra4(110.0)] {
             for id in ["10a", "10b", "11"] {
                 let sweep = figure_sweep(id, 21).unwrap();
