@@ -25,6 +25,8 @@ export type RidePoint = { point: unknown, name: string, comfort: { rms_g: number
 /** A ride's three figures at one point (psd null for a defect: no spectrum to compare with). */
 export type RideFigures = { history: any, rms: any, psd: any | null };
 export function simulate_ride(state: object, ride: { source: string, seed?: number, duration_s?: number, dt_s?: number, defect_kind?: string, defect_length_ft?: number, defect_depth_in?: number }, buckets: number, progress?: ((fraction: number) => void) | null): { model: string, speed_mph: number, duration_s: number, dt_s: number, samples: number, synthetic: boolean, points: RidePoint[], figures: { us: RideFigures[], si: RideFigures[] } };
+export function ride_check(state: object, key: string, value: number | string): string | null;
+export function ride_link_problems(state: object): { key: string, message: string }[];
 // Moved here from the page's module (session 8: its first load): the design request and the run's
 // start, and what
 // only the tests and the benchmarks call.

@@ -9,7 +9,7 @@
 // animation).
 
 import { el } from './dom.js';
-import { getState, keySchema, schema, setState, check, onStateChange } from './state.js';
+import { getState, getDefaults, keySchema, schema, setState, onStateChange } from './state.js';
 import { errorText, extraModule, session } from './session.js';
 import { scheduleHash } from './links.js';
 import { fmtNum } from './units.js';
@@ -79,11 +79,13 @@ function choiceField(key, words) {
 
 /**
  * Checks a ride key's value with the core and sets it (the link follows), or shows the core's
- * message next to its field. @param {string} key @param {number | string} value
+ * message next to its field. The on-demand module checks it (ride_check: the page's module
+ * checks the ride's numbers only for being numbers, to keep the first load small).
+ * @param {string} key @param {number | string} value
  */
-function setKey(key, value) {
+async function setKey(key, value) {
   const v = value === '' ? 0 : value;
-  const problem = check(key, v, getState(), session.profile);
+  const problem = (await extraModule()).ride_check(getState(), key, v);
   showError(key, problem ?? '');
   if (problem) return;
   setState({ [key]: v });
@@ -351,8 +353,20 @@ export function closeRide() {
   }
 }
 
-/** A link with a ride: the panel opened and the ride run (after the page is ready). */
-export function reopenRide() {
+/**
+ * A link with a ride: the panel opened and the ride run (after the page is ready). The link's
+ * ride values the on-demand module refuses (the page's module read them without their ranges)
+ * are put back to their defaults first, each message shown next to its field.
+ */
+export async function reopenRide() {
+  const problems = /** @type {{ key: string, message: string }[]} */ ((await extraModule()).ride_link_problems(getState()));
+  if (problems.length) {
+    const defaults = getDefaults();
+    setState(Object.fromEntries(problems.map((p) => [p.key, defaults[p.key]])));
+    scheduleHash();
+  }
   showRide();
-  return runRide();
+  for (const p of problems) showError(p.key, `${p.message} (the link's value; the default is used)`);
+  if (problems.length) ui.status.textContent = `The link's ${problems.map((p) => p.key).join(', ')} refused (${problems[0].message}); the default is used. Run the ride to go on.`;
+  return problems.length ? undefined : runRide();
 }

@@ -199,3 +199,26 @@ test('r4. a defect ride: no spectrum to compare with; a bad value refused next t
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('r5. a link’s ride value out of range: refused next to its field by the on-demand module, the default used, nothing run until asked', { timeout: 120000 }, async () => {
+  const { context, page, errors } = await openPage();
+  // The page's module reads the ride's numbers without their ranges (its first load); the
+  // ride's module checks them in full when the panel opens.
+  await page.goto(`${base}#ride=defect&defect=dip&defect_ft=-3&defect_in=0.25&speed=80`);
+  await waitReady(page);
+  await page.waitForFunction(() => /refused/.test(document.querySelector('#ride-status')?.textContent ?? ''), null, { timeout: 30000 });
+  assert.match(await page.locator('.field[data-key="defect_ft"] .field-error').textContent() ?? '',
+    /defect_ft: defect length \(ft\) must be a number with 0 < value ≤ 1000, got -3 \(the link's value; the default is used\)/);
+  assert.notEqual(await page.evaluate(() => document.body.dataset.ride), 'done');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const h = await hashParams(page);
+  // The refused length is gone from the link (the default 20 ft); the rest kept.
+  assert.equal(h.defect_ft, undefined);
+  assert.equal(h.defect_in, '0.25');
+  assert.equal(await page.locator('#field-defect_ft').inputValue(), '20');
+  await page.locator('#run-ride').click();
+  await waitRide(page);
+  assert.equal(await page.evaluate(() => document.body.dataset.ride), 'done', await page.locator('#ride-status').textContent() ?? '');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -16,7 +16,7 @@
 //! in the on-demand module the state's own check reads them in full.
 
 use super::codec::{js_number, js_number_string, js_slice, to_precision_10};
-use super::PageState;
+use super::{PageState, FULL_CHECK};
 use crate::car::{CarParameters, Parameter};
 
 /// At most this many pinned designs.
@@ -67,10 +67,6 @@ pub fn sanitise_pin_name(name: &str, fallback: &str) -> String {
         out
     }
 }
-
-/// Whether this build reads the compare's texts in full when it checks them (see the module's
-/// documentation): every build but the page's module.
-const FULL_CHECK: bool = cfg!(any(not(target_arch = "wasm32"), feature = "extra"));
 
 /// The check of a `pins` or `yaxes` text as [`super::PageState::check`] does it: its length,
 /// and where the build reads them in full ([`FULL_CHECK`]) [`parse_pins`] or [`parse_yaxes`].

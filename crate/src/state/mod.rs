@@ -23,7 +23,7 @@ pub use compare::{
 pub use plausible::{Plausible, PLAUSIBLE};
 pub use schema::{
     schema, ExtParam, KeyKind, KeySchema, Param, Range, Schema, Slider, BLANK_IS_NONE, EXT_PARAMS,
-    LINK_KEYS, PARAMS, SCHEMA_JSON, SPEED_SLIDER_MPH, TEXT_KEYS,
+    LINK_KEYS, PARAMS, RIDE_KEYS, SCHEMA_JSON, SPEED_SLIDER_MPH, TEXT_KEYS,
 };
 pub use seats::{parse_seats, SeatPosition};
 
@@ -184,6 +184,15 @@ pub const MAX_LINK_SEED: f64 = 9_999_999_999.0;
 pub const DEFAULT_DEFECT_LENGTH_FT: f64 = 20.0;
 /// The page's default defect's depth, in.
 pub const DEFAULT_DEFECT_DEPTH_IN: f64 = 0.5;
+
+/// Whether this build checks the texts and values only the on-demand module uses in full: the
+/// compare's `pins` and `yaxes` texts (read in full, not only their length) and the ride's
+/// numbers (their ranges, not only that they are numbers). Every build but the page's module,
+/// which holds neither the compare nor the ride: the page asks the on-demand module
+/// (`ride_check`, `ride_link_problems`, `compare_link`) before it uses them, and the worker's
+/// ride checks them again, so a value the page's module let through is refused there with the
+/// same message. This keeps the page's first load within its budget.
+pub(crate) const FULL_CHECK: bool = cfg!(any(not(target_arch = "wasm32"), feature = "extra"));
 
 /// Every share-link key of the page, its field named as the key (so the JavaScript object is
 /// `state.fg`, `state.length_ft`, …). Values in the paper's units: lb, ft, Hz, mph.
@@ -874,8 +883,9 @@ impl PageState {
     /// key): `ride` and `defect` one of their choices, `ride_seed` a whole number up to
     /// [`MAX_LINK_SEED`], the defect's length and depth in [`Defect::validate`]'s ranges (in ft
     /// and in; a step may have length 0), `ride_s` 0 (the default) or the core's range of a
-    /// duration, `ride_dt` 0 (the default) or its range of a step. One range check for all,
-    /// so that the page's module stays small; the message names the key, its range and unit.
+    /// duration, `ride_dt` 0 (the default) or its range of a step. One range check for all;
+    /// the message names the key, its range and unit. The page's module checks the numbers
+    /// only for being numbers ([`FULL_CHECK`]).
     fn check_ride(&self, key: &str, value: &Value) -> Option<Result<(), String>> {
         let depth = MAX_DEFECT_DEPTH_FT * IN_PER_FT;
         // (label, lo, lo inclusive, hi, 0 allowed as "the default")
@@ -893,6 +903,13 @@ impl PageState {
                 } else {
                     Err("defect must be one of dip, cosine, step".into())
                 });
+            }
+            // The page's module: a number; its range is the on-demand module's ([`FULL_CHECK`]).
+            "ride_seed" | "defect_ft" | "defect_in" | "ride_s" | "ride_dt" if !FULL_CHECK => {
+                return Some(match value {
+                    Value::Number(v) if v.is_finite() => Ok(()),
+                    _ => Err(format!("{key}: not a number")),
+                })
             }
             "ride_seed" => ("seed", 0.0, true, MAX_LINK_SEED, false),
             "defect_ft" => (

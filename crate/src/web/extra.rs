@@ -25,7 +25,9 @@ use crate::units::Units;
 use crate::web::js::{
     car, draw_on_canvas, drawn, figure_settings, from_js, js_error, message_error,
 };
-use crate::web::js::{plot, profile_spectra, state, state_object, text_scale_percent, to_js};
+use crate::web::js::{
+    plot, profile_spectra, state, state_object, text_scale_percent, to_js, value_of,
+};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -790,6 +792,49 @@ struct RideRequest {
     defect_kind: Option<String>,
     defect_length_ft: Option<f64>,
     defect_depth_in: Option<f64>,
+}
+
+/// Checks the ride's `key` (one of [`crate::state::RIDE_KEYS`]) set to `value` (a number, or a
+/// text for `ride` and `defect`) against the rest of `state` in full: the ranges the page's
+/// module leaves to this one ([`crate::state::FULL_CHECK`]). The message (naming the key, its
+/// range and unit) if it is refused, else null.
+#[wasm_bindgen]
+pub fn ride_check(state_: JsValue, key: &str, value: JsValue) -> Result<Option<String>, JsValue> {
+    let s = state(state_)?;
+    Ok(s.check(key, &value_of(&value), None)
+        .err()
+        .map(|e| e.message))
+}
+
+/// The ride's keys of `state` (a link's, which the page's module read without their ranges)
+/// that this module refuses: `[{key, message}]`, in [`crate::state::RIDE_KEYS`]'s order,
+/// each checked against the state with the keys before it put right (so a defect's length is
+/// checked for the kind the state ends with).
+#[wasm_bindgen]
+pub fn ride_link_problems(state_: JsValue) -> Result<JsValue, JsValue> {
+    use crate::state::RIDE_KEYS;
+    #[derive(Serialize)]
+    struct Problem {
+        key: &'static str,
+        message: String,
+    }
+    let mut s = state(state_)?;
+    let defaults = PageState::default();
+    let mut problems = Vec::new();
+    for key in RIDE_KEYS {
+        let Some(value) = s.get(key) else { continue };
+        if let Err(e) = s.check(key, &value, None) {
+            problems.push(Problem {
+                key,
+                message: e.message,
+            });
+            if let Some(v) = defaults.get(key) {
+                // The default is valid: assigning it cannot fail.
+                let _ = s.assign(key, v);
+            }
+        }
+    }
+    to_js(&problems)
 }
 
 /// Most buckets of a ride's plotted histories.

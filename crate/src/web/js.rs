@@ -212,6 +212,17 @@ pub fn state_object(s: &PageState) -> JsValue {
     o.into()
 }
 
+/// A JavaScript value as a state value: a number, a text, or (neither) NaN, which every
+/// check refuses.
+pub fn value_of(v: &JsValue) -> crate::state::Value {
+    use crate::state::Value;
+    match (v.as_f64(), v.as_string()) {
+        (Some(n), _) => Value::Number(n),
+        (None, Some(t)) => Value::Text(t),
+        _ => Value::Number(f64::NAN),
+    }
+}
+
 /// Null or undefined.
 pub fn absent(v: &JsValue) -> bool {
     v.is_null() || v.is_undefined()

@@ -12,10 +12,12 @@
 //! the fit and the profile are read key by key with `Reflect` (the state written back the same
 //! way) rather than through serde's derived code for 33 fields.
 
-use super::js::{absent, field, js_error, profile_spectra, refused, state, state_object, to_js};
+use super::js::{
+    absent, field, js_error, profile_spectra, refused, state, state_object, to_js, value_of,
+};
 use crate::car::CarParameters;
 use crate::state::SCHEMA_JSON;
-use crate::state::{decode, encode, PageState, ProfileFit, Value};
+use crate::state::{decode, encode, PageState, ProfileFit};
 use js_sys::{Array, Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -61,12 +63,9 @@ pub fn state_check(
 ) -> Result<Option<String>, JsValue> {
     let s = state(state_)?;
     let fit = fit(fit_)?;
-    let value = match (value.as_f64(), value.as_string()) {
-        (Some(v), _) => Value::Number(v),
-        (None, Some(t)) => Value::Text(t),
-        _ => Value::Number(f64::NAN),
-    };
-    Ok(s.check(key, &value, fit).err().map(|e| e.message))
+    Ok(s.check(key, &value_of(&value), fit)
+        .err()
+        .map(|e| e.message))
 }
 
 /// Reads a share link (`location.hash`, with or without `#`): `{state, problems}`, the lines
