@@ -1,7 +1,9 @@
 // @ts-check
 // Compare (issue 12), loaded on first use (or when a link carries pins or fixed axes): pinned
-// designs (named, up to the core's max_pins) and the paper's car drawn as thin grey ghost
-// curves under every figure of the paper's model, optional fixed axes (each figure's vertical
+// designs (named, up to the core's max_pins; a pin of the extended car keeps its extended
+// parameters and delay) and the paper's car drawn as thin grey ghost curves under the figures
+// of either model (each ghost in its own model; none on the mode shapes and the filters),
+// optional fixed axes (each figure's vertical
 // range frozen, so a change is seen against the same axes), and the criteria side by side. The
 // pins and the fixed axes are the link's `pins` and `yaxes` keys: their texts are read and
 // written by the core (compare_of, compare_link: names sanitised there), the ghosts drawn and
@@ -95,7 +97,7 @@ function refuse(problems) {
 
 /** The ghosts to draw: the pins, then the paper's car when asked for. @returns {Ghost[]} */
 export function ghosts() {
-  const out = current().pins.map((p) => ({ name: p.name, params: p.params }));
+  const out = [...current().pins];
   if (paper && paperParams) out.push({ name: 'paper’s car', params: paperParams });
   return out;
 }
@@ -104,7 +106,7 @@ export function ghosts() {
 export const fixed = () => current().yaxes.length > 0;
 
 /**
- * What the compare adds to figure `id` of the paper's model (`compare_draw_figure`'s view), or
+ * What the compare adds to figure `id` of either model (`compare_draw_figure`'s view), or
  * null when nothing: its ghosts and its fixed vertical range.
  * @param {string} id
  */
@@ -165,7 +167,8 @@ export function pinCurrent() {
   let letter = 0;
   while (taken.has(`design ${String.fromCharCode(65 + letter)}`) && letter < 25) letter++;
   const name = `design ${String.fromCharCode(65 + letter)} (f_g ${fmtNum(p.fg_hz, 3)}, n_g ${fmtNum(p.ng, 3)}, n_s ${fmtNum(p.ns, 3)})`;
-  pins.push({ name: name.slice(0, schema().max_pin_name_chars), params: p });
+  // The core's pin of the state: with the extended model, the extended car and its delay too.
+  pins.push(extra.compare_pin(getState(), name.slice(0, schema().max_pin_name_chars)));
   while (pins.length > schema().max_pins) pins.shift();
   store(pins, current().yaxes);
 }
@@ -256,10 +259,6 @@ function render() {
       return li;
     }),
   );
-  if (getState().model === 'extended') {
-    tableBox.replaceChildren(el('p', { class: 'note' }, 'The criteria side by side and the ghosts are for the paper’s model.'));
-    return;
-  }
   const settings = settingsOf(false);
   if (!settings) return;
   try {

@@ -301,13 +301,14 @@ function drawPaper(canvas, id, draft) {
 }
 
 /**
- * An extended car's figure, drawn by the on-demand module; one it cannot draw for this car (the
+ * An extended car's figure, drawn by the on-demand module with the compare's ghosts and fixed
+ * axes; one it cannot draw for this car (the
  * filters with the delay off) is cleared and says why.
  * @param {Figure} f @param {boolean} draft
  */
 function drawExtended(f, draft) {
   try {
-    return extra.extended_draw_figure(f.canvas, f.id, getState(), currentSettings(draft));
+    return extra.compare_draw_figure(f.canvas, f.id, getState(), currentSettings(draft), compare?.view(f.id));
   } catch (e) {
     f.canvas.getContext('2d')?.clearRect(0, 0, f.canvas.width, f.canvas.height);
     f.plot = null;
@@ -570,7 +571,7 @@ export function download(name, blob) {
  */
 export async function figureSvg(id) {
   const m = await extraModule();
-  return m.export_figure_svg(id, getState(), currentSettings(false), isExtended(getState()) ? null : compare?.view(id) ?? null, 1280, 794);
+  return m.export_figure_svg(id, getState(), currentSettings(false), compare?.view(id), 1280, 794);
 }
 
 /**
@@ -588,7 +589,7 @@ export async function figurePng(id, scale) {
   if (id === schema().front) {
     const d = session.design;
     if (d?.kind === 'front' && d.drawer) d.drawer.draw_plot(canvas, d.result[getState().units].plot);
-  } else if (isExtended(getState())) (await extraModule()).extended_draw_figure(canvas, id, getState(), currentSettings(false));
+  } else if (isExtended(getState())) (await extraModule()).compare_draw_figure(canvas, id, getState(), currentSettings(false), compare?.view(id));
   else drawPaper(canvas, id, false);
   return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
 }
@@ -598,14 +599,14 @@ async function exportFigure(id, kind) {
   const name = `railcar-fig${id}`;
   if (kind === 'png') {
     const scale = Number(/** @type {HTMLSelectElement | null} */ (document.querySelector('#png-scale'))?.value) || 1;
-    return download(`${name}${scale === 1 ? '' : `@${scale}x`}.png`, await figurePng(id, scale));
+    return download(`${name}${scale === 1 ? '' : `@${scale}x`}.png`, await (await import('./report.js')).withNotes(await figurePng(id, scale)));
   }
   if (id === schema().front) return exportFront(name, kind);
   // The SVG backend and the CSV writer live in the on-demand module, loaded on the first export.
   const m = await extraModule();
   const text = kind === 'svg'
     ? await figureSvg(id)
-    : m.export_figure_csv(id, getState(), currentSettings(false), isExtended(getState()) ? null : compare?.view(id) ?? null);
+    : m.export_figure_csv(id, getState(), currentSettings(false), compare?.view(id));
   download(`${name}.${kind}`, new Blob([text], { type: kind === 'svg' ? 'image/svg+xml' : 'text/csv' }));
 }
 

@@ -1,7 +1,8 @@
 // @ts-check
 // The report (issue 12), fetched on first use: one self-contained HTML page made in the browser
 // (no network, no script in it), downloaded as a file the browser can open and print to PDF:
-// the parameters (the core's export notes), the input, the results (the summary line and the
+// the parameters (the core's export notes), the model's diagram (drawn by the core, its labels
+// the car's values), the input, the results (the summary line and the
 // criteria side by side), comfort, the comparisons (the pinned designs) and every figure on the
 // page as inline SVG drawn by the core, each with its caption. Everything written as text
 // (textContent) into a separate document and serialised, so every name and description is
@@ -58,6 +59,28 @@ export async function openReport() {
   for (const n of notes) ul.append(mk('li', {}, n));
   params.append(ul);
 
+  // The model drawn by the core (the car of the paper's Fig. 2, or the extended car), its
+  // labels giving the parameters in the page's units: parsed as XML and checked like the figures.
+  const model = section('model', 'The model');
+  const parser = new DOMParser();
+  /** An SVG document's root, parsed and checked, for the report. @param {string} text @param {string} label */
+  const svgOf = (text, label) => {
+    const svg = parser.parseFromString(text, 'image/svg+xml');
+    if (svg.querySelector('parsererror') || svg.documentElement.localName !== 'svg') throw new Error('not an SVG document');
+    for (const s of svg.querySelectorAll('script, foreignObject')) s.remove();
+    svg.documentElement.setAttribute('role', 'img');
+    svg.documentElement.setAttribute('aria-label', label);
+    return doc.importNode(svg.documentElement, true);
+  };
+  const diagram = mk('figure', { 'data-figure': 'model' });
+  try {
+    diagram.append(svgOf(extra.model_svg(state, 1280, 480), 'The model'));
+    diagram.append(mk('figcaption', {}, document.querySelector('#model-figure .desc')?.textContent || 'The car as the page draws it.'));
+  } catch (e) {
+    diagram.append(mk('p', {}, `The model not drawn: ${String(/** @type {any} */ (e)?.message ?? e)}`));
+  }
+  model.append(diagram);
+
   const input = section('input', 'Input');
   const track = dom.track.selectedOptions[0]?.textContent ?? state.track;
   input.append(
@@ -73,11 +96,10 @@ export async function openReport() {
   results.append(mk('p', {}, dom.summary.textContent ?? ''));
   const compare = await import('./compare.js');
   const { pins } = extra.compare_of(state);
-  if (state.model !== 'extended') {
-    const designs = [...pins, { name: 'paper’s car', params: session.rc.paper_parameters() }];
-    const table = compare.tableElement(extra.criteria_table(state, currentSettings(false), designs));
-    results.append(doc.importNode(table, true));
-  } else results.append(mk('p', {}, 'The criteria side by side are for the paper’s model; the extended car’s summary is above.'));
+  // Either model's: with an extended car among the designs at its front end, centre, rear end and transformer.
+  const designs = [...pins, { name: 'paper’s car', params: session.rc.paper_parameters() }];
+  const table = compare.tableElement(extra.criteria_table(state, currentSettings(false), designs));
+  results.append(doc.importNode(table, true));
 
   const comfort = section('comfort', 'Comfort');
   for (const id of ['13a', '13b', '14']) {
@@ -91,25 +113,21 @@ export async function openReport() {
     const list = mk('ul');
     for (const p of pins) {
       const c = p.params;
-      list.append(mk('li', {}, `${p.name}: W = ${c.car_weight_lb} lb, W_g = ${c.transformer_weight_lb} lb, L = ${c.length_ft} ft, x_t = ${c.truck_ft} ft, f_s = ${c.fs_hz} Hz, f_B = ${c.fb_hz} Hz, f_g = ${c.fg_hz} Hz, n_g = ${c.ng}, n_s = ${c.ns}`));
+      const e = p.extended;
+      const ext = e ? `; extended car: r = ${e.car.pitch_radius_ft} ft, n_B = ${e.car.nb}, x_g = ${e.car.transformer_x_ft} ft, W_t = ${e.car.bogie_weight_lb} lb, 2a = ${e.car.axle_spacing_ft} ft, f_p = ${e.car.fp_hz} Hz, n_p = ${e.car.np}, delay ${e.delay}` : '';
+      list.append(mk('li', {}, `${p.name}: W = ${c.car_weight_lb} lb, W_g = ${c.transformer_weight_lb} lb, L = ${c.length_ft} ft, x_t = ${c.truck_ft} ft, f_s = ${c.fs_hz} Hz, f_B = ${c.fb_hz} Hz, f_g = ${c.fg_hz} Hz, n_g = ${c.ng}, n_s = ${c.ns}${ext}`));
     }
     comparisons.append(list);
   }
   if (state.yaxes) comparisons.append(mk('p', {}, 'Fixed axes: each figure against the vertical range frozen on the page (its description says what leaves it).'));
 
   const figs = section('figures', 'Figures');
-  const parser = new DOMParser();
   for (const id of shown) {
     const f = figures.get(id);
     if (!f) continue;
     const fig = mk('figure', { 'data-figure': id });
     try {
-      const text = id === 'front' ? frontSvg(extra) : await figureSvg(id);
-      const svg = parser.parseFromString(text, 'image/svg+xml');
-      if (svg.querySelector('parsererror') || svg.documentElement.localName !== 'svg') throw new Error('not an SVG document');
-      svg.documentElement.setAttribute('role', 'img');
-      svg.documentElement.setAttribute('aria-label', f.plot?.title ?? `Figure ${id}`);
-      fig.append(doc.importNode(svg.documentElement, true));
+      fig.append(svgOf(id === 'front' ? frontSvg(extra) : await figureSvg(id), f.plot?.title ?? `Figure ${id}`));
     } catch (e) {
       fig.append(mk('p', {}, `Figure ${id} not drawn: ${String(/** @type {any} */ (e)?.message ?? e)}`));
     }
@@ -129,6 +147,15 @@ export async function openReport() {
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 60000);
   return html;
+}
+
+/**
+ * A PNG export with the state's parameters (the SVG's notes) in an iTXt chunk, written by the
+ * core. @param {Blob | null} png @returns {Promise<Blob>}
+ */
+export async function withNotes(png) {
+  const bytes = new Uint8Array(await /** @type {Blob} */ (png).arrayBuffer());
+  return new Blob([(await extraModule()).png_with_notes(bytes, getState())], { type: 'image/png' });
 }
 
 /** The Pareto front (when it is shown) as an SVG carrying the state. @param {any} extra */

@@ -85,7 +85,7 @@ pub use study::{
     FIGURE7_PSD_REF, FIGURE7_SLOPES, MAX_POINTS, MAX_SWEEP_POINTS, PAPER_SPEEDS_MPH,
     SPEED_RANGE_MPH,
 };
-pub use study::{criteria_table, CriteriaRow, CriteriaTable, MAX_COMPARED};
+pub use study::{criteria_table, criteria_table_on, CriteriaRow, CriteriaTable, MAX_COMPARED};
 pub use study::{ext_sweep_peaks, PointEvaluator};
 pub use study::{
     ride_psd, ride_study, Envelope, RideCar, RidePointStudy, RidePsd, RideStudy, RIDE_PSD_MAX_HZ,

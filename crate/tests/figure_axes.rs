@@ -8,6 +8,8 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
+mod svg;
+
 use railcar::figures::{figure_plot, off_scale, plot_csv, y_view, Plot};
 use railcar::{CarParameters, FigureSettings, Units};
 
@@ -125,12 +127,7 @@ fn polylines(svg: &str, colour: &str) -> Vec<Vec<(f64, f64)>> {
 /// exit. Returns the number of marks.
 #[cfg(not(target_arch = "wasm32"))]
 fn check_cut(plot: &Plot, colour: &str) -> usize {
-    use plotters::prelude::*;
-    let mut svg = String::new();
-    let frame = {
-        let root = SVGBackend::with_string(&mut svg, (1280, 794)).into_drawing_area();
-        railcar::figures::draw_plot(&root, plot).unwrap()
-    };
+    let (svg, frame) = svg::draw_svg(plot, 1.0);
     let top_px = f64::from(frame.area_px[1]);
     let lines = polylines(&svg, colour);
     assert!(!lines.is_empty(), "{}: no curve in {colour}", plot.id);
@@ -190,14 +187,8 @@ fn check_cut(plot: &Plot, colour: &str) -> usize {
     marks.len()
 }
 
-#[test]
-#[cfg_attr(
-    target_arch = "wasm32",
-    ignore = "plotters measures text with a canvas: no document under node"
-)]
-fn fig4_and_fig9_cut_their_curves_at_the_frame_and_mark_them() {
-    #[cfg(not(target_arch = "wasm32"))]
-    {
+native_svg_test! {
+    fn fig4_and_fig9_cut_their_curves_at_the_frame_and_mark_them() {
         // The car end (red) leaves Fig. 4's top; the transformer (green) Fig. 9's.
         assert!(check_cut(&paper_figure("4"), "#C83C1E") >= 1);
         assert!(check_cut(&paper_figure("9"), "#288C3C") >= 1);

@@ -5,6 +5,8 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
+mod svg;
+
 use railcar::figures::{figure_plot, off_scale, with_ghosts, Plot};
 use railcar::{CarParameters, FigureSettings, Units};
 
@@ -65,15 +67,8 @@ fn ghosts_are_the_other_designs_thick_curves_in_grey() {
     assert_eq!(with_ghosts(current.clone(), &[]), current);
 }
 
-#[test]
-#[cfg_attr(
-    target_arch = "wasm32",
-    ignore = "plotters measures text with a canvas: no document under node"
-)]
-fn the_legend_names_each_ghost_design_once() {
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        use plotters::prelude::*;
+native_svg_test! {
+    fn the_legend_names_each_ghost_design_once() {
         let a = fig("10a", &CarParameters::PAPER);
         let b = fig(
             "10a",
@@ -83,11 +78,7 @@ fn the_legend_names_each_ghost_design_once() {
             },
         );
         let plot = with_ghosts(fig("10a", &softer()), &[("design A", &a), ("design B", &b)]);
-        let mut svg = String::new();
-        {
-            let root = SVGBackend::with_string(&mut svg, (1280, 794)).into_drawing_area();
-            railcar::figures::draw_plot(&root, &plot).unwrap();
-        }
+        let (svg, _) = svg::draw_svg(&plot, 1.0);
         for name in ["design A", "design B"] {
             assert_eq!(svg.matches(&format!(">\n{name}\n<")).count(), 1, "{name}");
         }

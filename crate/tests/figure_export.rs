@@ -6,6 +6,8 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
+mod svg;
+
 use railcar::figures::{
     csv_with_notes, figure_plot, off_scale, off_scale_in, plot_csv, with_y_range, y_view,
     y_view_in, Plot,
@@ -146,14 +148,8 @@ fn a_csv_export_carries_its_notes_as_comment_lines_above_the_header() {
     );
 }
 
-#[test]
-#[cfg_attr(
-    target_arch = "wasm32",
-    ignore = "plotters measures text with a canvas: no document under node"
-)]
-fn an_svg_export_carries_its_notes_escaped_in_a_footer_desc_and_metadata() {
-    #[cfg(not(target_arch = "wasm32"))]
-    {
+native_svg_test! {
+    fn an_svg_export_carries_its_notes_escaped_in_a_footer_desc_and_metadata() {
         use railcar::figures::{plot_svg, plot_svg_in};
         let plot = fig("4", &CarParameters::PAPER);
         let notes = vec![
@@ -281,4 +277,91 @@ fn the_criteria_table_matches_a_second_computation_and_differences_the_first_des
         .unwrap_err()
         .to_string();
     assert!(e.starts_with("designs: bad one: "), "{e}");
+}
+
+#[test]
+fn the_criteria_table_of_an_extended_car_is_at_its_four_places_against_a_dense_grid() {
+    use railcar::extended::{ExtendedCar, ExtendedResponse, ResponsePoint};
+    use railcar::{criteria_table_on, CarModel};
+    // The paper's car with pitch and the trucks' delay at 110 mph (its ends differ), against
+    // the paper's car in the paper's model (symmetric: one value at both ends).
+    let ext = ExtendedCar::paper_with_pitch_and_delay(110.0);
+    let s = FigureSettings::default();
+    let designs = vec![
+        (
+            "current design".to_string(),
+            CarModel::Extended(ext),
+            ext.car,
+        ),
+        ("paper".to_string(), CarModel::Paper, CarParameters::PAPER),
+    ];
+    let t = criteria_table_on(&designs, &s, Units::Us).unwrap();
+    // 4 peaks, 4 rms, a_w and W_z at the front end, centre and rear end.
+    assert_eq!(t.rows.len(), 14);
+    let row = |c: &str, l: &str| {
+        t.rows
+            .iter()
+            .find(|r| r.criterion.starts_with(c) && r.location == l)
+            .unwrap_or_else(|| panic!("{c} {l}"))
+    };
+    for l in ["front end", "car centre", "rear end", "transformer"] {
+        row("largest peak", l);
+        row("rms", l);
+    }
+    assert!(t.rows.iter().all(|r| r.location != "car end"));
+    assert!(!t
+        .rows
+        .iter()
+        .any(|r| r.criterion.starts_with("a_w") && r.location == "transformer"));
+    // The paper's model: the rear end is the car end, as its own table says.
+    let paper = criteria_table(&[("p".into(), CarParameters::PAPER)], &s, Units::Us).unwrap();
+    for c in ["largest peak", "rms", "a_w", "W_z"] {
+        let end = row(c, "front end").values[1];
+        let (e, r) = (end.unwrap(), row(c, "rear end").values[1].unwrap());
+        // The mode shape at x = L against the end's constant: equal to rounding.
+        assert!((e - r).abs() <= 1e-12 * e, "{c}: {e} {r}");
+        let own = paper
+            .rows
+            .iter()
+            .find(|r| r.criterion.starts_with(c) && r.location == "car end")
+            .unwrap();
+        assert_eq!(own.values[0], end, "{c}");
+    }
+    // Second method for the extended car: the largest |H| on a dense grid at both ends.
+    let r = ExtendedResponse::new(&ext).unwrap();
+    let (lo, hi) = (s.peak_band.lo_hz, s.peak_band.hi_hz);
+    let n = 60_000;
+    for (point, name) in [
+        (ResponsePoint::FrontEnd, "front end"),
+        (ResponsePoint::Body(ext.car.length_ft), "rear end"),
+        (ResponsePoint::Transformer, "transformer"),
+    ] {
+        let dense = (0..=n)
+            .map(|i| r.transfer_function(lo + (hi - lo) * i as f64 / n as f64, point))
+            .fold(0.0, f64::max);
+        let v = row("largest peak", name).values[0].unwrap();
+        assert!(
+            (v - dense).abs() <= 1e-5 * dense && v >= dense * (1.0 - 1e-12),
+            "{name}: {v} {dense}"
+        );
+    }
+    // The pitch and the delay: the front and rear ends differ.
+    let (f, b) = (
+        row("rms", "front end").values[0].unwrap(),
+        row("rms", "rear end").values[0].unwrap(),
+    );
+    assert!((f - b).abs() > 1e-3 * f, "{f} {b}");
+    // A bad extended car is refused by its name.
+    let bad = ExtendedCar {
+        bogie_weight_lb: -1.0,
+        ..ext
+    };
+    let e = criteria_table_on(
+        &[("bad bogie".into(), CarModel::Extended(bad), bad.car)],
+        &s,
+        Units::Us,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.starts_with("designs: bad bogie: "), "{e}");
 }

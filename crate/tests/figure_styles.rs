@@ -7,6 +7,8 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
+mod svg;
+
 use railcar::figures::{all_plots, figure_plot, y_view, Dash, Mark, Plot, Series, Style};
 use railcar::{comfort_speed_figure, CarParameters, FigureSettings, Units};
 
@@ -147,13 +149,7 @@ fn the_pareto_plots_axes_lie_around_its_front() {
 
 #[cfg(not(target_arch = "wasm32"))]
 fn svg(plot: &Plot, text_scale: f64) -> String {
-    use plotters::prelude::*;
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (1280, 794)).into_drawing_area();
-        railcar::figures::draw_plot_scaled(&root, plot, text_scale).unwrap();
-    }
-    svg
+    svg::draw_svg(plot, text_scale).0
 }
 
 /// The font sizes of the `<text>` elements whose content is `text`.
@@ -173,14 +169,8 @@ fn font_sizes(svg: &str, text: &str) -> Vec<f64> {
         .collect()
 }
 
-#[test]
-#[cfg_attr(
-    target_arch = "wasm32",
-    ignore = "plotters measures text with a canvas: no document under node"
-)]
-fn drawn_symbols_labels_and_text_scale() {
-    #[cfg(not(target_arch = "wasm32"))]
-    {
+native_svg_test! {
+    fn drawn_symbols_labels_and_text_scale() {
         let fig4 = figure_plot("4", &CarParameters::PAPER, &settings(), Units::Us).unwrap();
         let one = svg(&fig4, 1.0);
         // Circles for the end (red), squares for the centre (blue), diamonds for the

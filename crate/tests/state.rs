@@ -12,7 +12,7 @@ use railcar::state::{
 };
 use railcar::state::{
     export_notes, parse_pins, parse_yaxes, pins_text, read_compare, sanitise_pin_name, yaxes_text,
-    MAX_COMPARE_TEXT_CHARS, MAX_PIN_NAME_CHARS,
+    Pin, MAX_COMPARE_TEXT_CHARS, MAX_PIN_NAME_CHARS,
 };
 use railcar::{Band, Input, PowerLawSpectrum, RandomInput};
 use railcar::{Bounds, Criterion, Objective, Seat};
@@ -1673,7 +1673,7 @@ fn bad_pins_are_refused_by_design_with_the_reason() {
     let short = "a~1~2";
     assert_eq!(
         refused("pins", short),
-        "pins: design 1 (“a”): a name and the car’s 9 parameters expected"
+        "pins: design 1 (“a”): a name and the car’s 9 parameters expected (and 10 more for the extended car)"
     );
     let nan = pin_text("b", &p).replace("~4.65~", "~x~");
     assert_eq!(
@@ -1707,12 +1707,83 @@ fn bad_pins_are_refused_by_design_with_the_reason() {
     assert_eq!((axes.len(), axes[0].hi), (1, 30.0));
     assert_eq!(
         problems,
-        ["pins=a~1~2 ignored: pins: design 1 (“a”): a name and the car’s 9 parameters expected"]
+        ["pins=a~1~2 ignored: pins: design 1 (“a”): a name and the car’s 9 parameters expected (and 10 more for the extended car)"]
     );
     // A refused link value leaves the rest applied.
     let dec = decode(&format!("ns=0.1&pins={short}"), None);
     assert_eq!((dec.state.ns, dec.state.pins.as_str()), (0.1, ""));
     assert_eq!(dec.problems.len(), 1, "{:?}", dec.problems);
+}
+
+#[test]
+fn an_extended_cars_pin_keeps_its_model_extensions_and_delay_through_the_link() {
+    // The state's design with the extended model, pitch radius, bogies and the delay on.
+    let mut s = PageState::default();
+    for (k, v) in [
+        ("model", "extended"),
+        ("delay", "on"),
+        ("speed", "90"),
+        ("pitch_radius_ft", "20"),
+        ("bogie_lb", "9000"),
+        ("axle_spacing_ft", "8.5"),
+        ("fb_ff", "6.2"),
+        ("ns", "0.12"),
+    ] {
+        set(&mut s, k, v);
+    }
+    let pin = Pin::of_state(&s, "bogies <b>");
+    let e = pin.extended.expect("an extended pin");
+    assert_eq!(e.delay, DelayChoice::On);
+    assert_eq!(pin.params, s.car());
+    // Its extended car is the state's, the delay at the speed it is drawn at (the page's).
+    assert_eq!(pin.extended_car(90.0), Some(s.extended_car()));
+    assert_eq!(pin.extended_car(60.0).unwrap().speed_mph, Some(60.0));
+    // The link: the paper's nine, then r, n_B, x_g, W_t, r_t, 2a, f_p, n_p, the delay, fb_ff.
+    let text = pins_text(std::slice::from_ref(&pin));
+    let fields: Vec<&str> = text.split('~').collect();
+    assert_eq!(fields.len(), 20, "{text}");
+    assert_eq!(fields[0], "bogies <b>");
+    assert_eq!(fields[9], "0.12");
+    assert_eq!((fields[10], fields[13], fields[15]), ("20", "9000", "8.5"));
+    assert_eq!(&fields[18..], ["on", "6.2"]);
+    // Read back: the numbers as the link writes them (10 significant digits), then stable.
+    let read = parse_pins(&text).unwrap();
+    let back = read[0].extended.unwrap().car;
+    assert_eq!((read[0].params, back.pitch_radius_ft), (pin.params, 20.0));
+    assert!((back.bogie_radius_ft - e.car.bogie_radius_ft).abs() <= 1e-9 * e.car.bogie_radius_ft);
+    assert_eq!(pins_text(&read), text);
+    let pin = read[0].clone();
+    // Through a share link and back, beside a pin of the paper's model.
+    let paper = Pin::of_state(&PageState::default(), "paper");
+    assert_eq!(paper.extended, None);
+    let both = pins_text(&[paper.clone(), pin.clone()]);
+    let mut t = PageState::default();
+    set(&mut t, "pins", &both);
+    let dec = decode(&encode(&t), None);
+    assert_eq!(dec.problems, Vec::<String>::new());
+    assert_eq!(parse_pins(&dec.state.pins).unwrap(), vec![paper, pin]);
+    // The delay off: no speed whatever the page's.
+    set(&mut s, "delay", "off");
+    assert_eq!(
+        Pin::of_state(&s, "x").extended_car(90.0).unwrap().speed_mph,
+        None
+    );
+    // Refused by name: a delay that is not on or off, a bad fb_ff, an extension out of range.
+    let bad_delay = text.replace("~on~", "~maybe~");
+    assert_eq!(
+        refused("pins", &bad_delay),
+        "pins: design 1 (“bogies <b>”): delay: on or off expected"
+    );
+    let bad_ff = text.replace("~on~6.2", "~on~-3");
+    assert!(
+        refused("pins", &bad_ff).starts_with("pins: design 1 (“bogies <b>”): fb_ff: "),
+        "{}",
+        refused("pins", &bad_ff)
+    );
+    let bad_bogie = text.replace("~9000~", "~-5~");
+    let msg = refused("pins", &bad_bogie);
+    assert!(msg.starts_with("pins: design 1 (“bogies <b>”): "), "{msg}");
+    assert!(msg.contains("bogie"), "{msg}");
 }
 
 #[test]

@@ -8,35 +8,13 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
-import { base, openPage, waitReady, waitDesign, fieldValue, near, setup } from './helpers.mjs';
+import { axeViolations, base, openPage, waitReady, waitDesign, fieldValue, near, setup } from './helpers.mjs';
 
 setup();
 
-const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
-
-/**
- * axe-core's violations on the page as it is (every rule axe runs by default: WCAG 2.x A and AA
- * and its best practices), each with up to three of its nodes.
- * @param {import('playwright-core').Page} page
- */
-async function violations(page) {
-  // Evaluated through the DevTools protocol, so the page's Content-Security-Policy (scripts from
-  // 'self' only) stays as it is.
-  if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(AXE);
-  return page.evaluate(async () => {
-    const r = await /** @type {any} */ (window).axe.run(document, { resultTypes: ['violations'] });
-    return r.violations.map((/** @type {any} */ v) => ({
-      id: v.id,
-      help: v.help,
-      nodes: v.nodes.length,
-      first: v.nodes.slice(0, 3).map((/** @type {any} */ n) => `${n.target.join(' ')}: ${n.failureSummary}`),
-    }));
-  });
-}
-
 /** @param {import('playwright-core').Page} page @param {string} when */
 async function assertNoViolations(page, when) {
-  const v = await violations(page);
+  const v = await axeViolations(page, { detail: true });
   assert.deepEqual(v, [], `axe-core violations ${when}:\n${JSON.stringify(v, null, 1)}`);
 }
 

@@ -7,22 +7,12 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
-import { SETTLE_WAIT_MS, base, csvBody, hashParams, openPage, setup, waitReady } from './helpers.mjs';
+import { crc32 } from 'node:zlib';
+import { SETTLE_WAIT_MS, axeViolations, base, csvBody, hashParams, openPage, setup, waitReady, openReady } from './helpers.mjs';
 
 setup();
 
-const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 const EVIL = '<img src=x onerror="window.__xss=1"> "q" \'s\'';
-
-/** @param {import('playwright-core').Page} page */
-async function axeViolations(page) {
-  if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(AXE);
-  return page.evaluate(async () => {
-    const r = await /** @type {any} */ (window).axe.run(document, { resultTypes: ['violations'] });
-    return r.violations.map((/** @type {any} */ v) => `${v.id}: ${v.nodes.slice(0, 3).map((/** @type {any} */ n) => n.target.join(' ')).join('; ')}`);
-  });
-}
 
 /** A figure's description. @param {import('playwright-core').Page} page @param {string} id */
 const desc = (page, id) => page.evaluate((id) => document.querySelector(`#fig-${id} .desc`)?.textContent ?? '', id);
@@ -36,6 +26,34 @@ const drawAllFull = (page) => page.evaluate(async () => {
   for (const [id, f] of m.figures) if (!f.element.hidden && id !== 'front') m.drawFigure(id, false);
 });
 
+/**
+ * A PNG's chunks (type, data), each CRC checked against node's zlib.crc32 (a second CRC).
+ * @param {Buffer} png
+ */
+function pngChunks(png) {
+  assert.deepEqual([...png.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+  const out = [];
+  for (let at = 8; at < png.length;) {
+    const n = png.readUInt32BE(at);
+    const typed = png.subarray(at + 4, at + 8 + n);
+    assert.equal(png.readUInt32BE(at + 8 + n), crc32(typed), `CRC of ${typed.subarray(0, 4)}`);
+    out.push({ type: typed.subarray(0, 4).toString('latin1'), data: typed.subarray(4) });
+    at += 12 + n;
+  }
+  return out;
+}
+
+/**
+ * The text of the iTXt chunk with `keyword` (uncompressed, no language tag), as UTF-8.
+ * @param {{ type: string, data: Buffer }[]} chunks @param {string} keyword
+ */
+function itxt(chunks, keyword) {
+  const head = Buffer.from(`${keyword}\0\0\0\0\0`, 'latin1');
+  const c = chunks.find((x) => x.type === 'iTXt' && x.data.subarray(0, head.length).equals(head));
+  assert.ok(c, `an iTXt chunk "${keyword}"`);
+  return c.data.subarray(head.length).toString('utf8');
+}
+
 /** @param {import('playwright-core').Page} page @param {string} selector */
 async function download(page, selector) {
   const [d] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.click(selector)]);
@@ -43,9 +61,7 @@ async function download(page, selector) {
 }
 
 test('c1. pins: ghosts after pinning and after reopening the link; a markup name shown as text', { timeout: 90000 }, async () => {
-  const { context, page, errors } = await openPage({ context: { acceptDownloads: true } });
-  await page.goto(`${base}#view=10a`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('view=10a', { context: { acceptDownloads: true } });
   await page.click('#pin-design');
   // The bar is above the figures: a figure out of view is redrawn when it comes back.
   await page.locator('#fig-10a').scrollIntoViewIfNeeded();
@@ -111,9 +127,7 @@ test('c1. pins: ghosts after pinning and after reopening the link; a markup name
 });
 
 test('c2. fixed axes keep the range after a change, and mark what leaves it', { timeout: 60000 }, async () => {
-  const { context, page, errors } = await openPage();
-  await page.goto(`${base}#view=4`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('view=4');
   await page.waitForTimeout(SETTLE_WAIT_MS);
   const before = await frameOf(page, '4');
   assert.ok(before);
@@ -167,9 +181,7 @@ test('c2. fixed axes keep the range after a change, and mark what leaves it', { 
 });
 
 test('c3. the criteria table: the core’s metrics for the current design, a pin and the paper’s car', { timeout: 60000 }, async () => {
-  const { context, page, errors } = await openPage();
-  await page.goto(`${base}#ns=0.12&input=random`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('ns=0.12&input=random');
   await page.click('#pin-design');
   await page.fill('input[name="fg"]', '5');
   await page.press('input[name="fg"]', 'Enter');
@@ -215,9 +227,7 @@ test('c3. the criteria table: the core’s metrics for the current design, a pin
 });
 
 test('c4. exports carry the parameters: SVG and CSV; PNG at 2× is twice the size', { timeout: 60000 }, async () => {
-  const { context, page, errors } = await openPage({ context: { acceptDownloads: true } });
-  await page.goto(`${base}#ns=0.1&fg=4.4`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('ns=0.1&fg=4.4', { context: { acceptDownloads: true } });
   const svg = (await download(page, 'button[data-export=svg][data-figure-id="4"]')).body.toString('utf8');
   assert.match(svg, /^<svg[\s\S]*<\/svg>\s*$/);
   assert.match(svg, /<desc>railcar \(Mixson &amp; Steiner 1969\), model: the paper’s 3-DOF car/);
@@ -248,14 +258,47 @@ test('c4. exports carry the parameters: SVG and CSV; PNG at 2× is twice the siz
   assert.equal(b.w, 2 * a.w, `${b.w} vs ${a.w}`);
   assert.ok(Math.abs(b.h - 2 * a.h) <= 1, `${b.h} vs ${a.h}`);
   assert.ok(two.body.length > 1.5 * one.body.length, 'the 2× PNG has more detail');
+  // Both carry the SVG's notes in an iTXt chunk before IEND, its CRC node's zlib.crc32.
+  for (const png of [one.body, two.body]) {
+    const c = pngChunks(png);
+    assert.deepEqual(c.map((x) => x.type).slice(-2), ['iTXt', 'IEND']);
+    const text = itxt(c, 'Description');
+    assert.match(text, /^railcar \(Mixson & Steiner 1969\), model: the paper’s 3-DOF car/);
+    assert.match(text, /\nCar: W = 153600 lb, W_g = 13000 lb, L = 85 ft, x_t = 12\.5 ft, f_s = 1 Hz, f_B = 5 Hz, f_g = 4\.4 Hz, n_g = 0\.18, n_s = 0\.1\n/);
+    assert.match(text, /\nShare link: #fg=4\.4&ns=0\.1(&view=4)?$/);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('c4b. a PNG export with a markup-bearing pin name: the name is inert text in its chunk, the image still an image', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openReady('ns=0.1', { context: { acceptDownloads: true } });
+  await page.click('#pin-design');
+  await page.waitForFunction(() => document.querySelector('.pins li input') !== null);
+  await page.fill('.pins li input', EVIL);
+  await page.press('.pins li input', 'Enter');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const png = (await download(page, 'button[data-export=png][data-figure-id="4"]')).body;
+  const text = itxt(pngChunks(png), 'Description');
+  // The name as the core sanitised it (40 characters), as plain text: nothing escaped or run.
+  assert.ok(text.includes(`Pinned designs: ${EVIL.slice(0, 40)} (f_g = 4.65 Hz`), text);
+  // Shown as an image, the PNG draws and runs nothing.
+  const view = await context.newPage();
+  await view.setContent(`<img id="i" src="data:image/png;base64,${png.toString('base64')}">`);
+  const w = await view.evaluate(async () => {
+    const i = /** @type {HTMLImageElement} */ (document.querySelector('#i'));
+    await i.decode();
+    return i.naturalWidth;
+  });
+  assert.equal(w, png.readUInt32BE(16));
+  assert.equal(await view.evaluate(() => /** @type {any} */ (window).__xss), undefined);
+  assert.equal(await page.evaluate(() => /** @type {any} */ (window).__xss), undefined);
   assert.deepEqual(errors, []);
   await context.close();
 });
 
 test('c5. the report: every figure as SVG with its caption, the parameters, the criteria, the pins; escaped', { timeout: 90000 }, async () => {
-  const { context, page, errors } = await openPage({ context: { acceptDownloads: true } });
-  await page.goto(`${base}#ns=0.1`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('ns=0.1&truck_ft=15', { context: { acceptDownloads: true } });
   await page.click('#pin-design');
   await page.waitForFunction(() => document.querySelector('.pins li input') !== null);
   await page.fill('.pins li input', EVIL);
@@ -267,13 +310,20 @@ test('c5. the report: every figure as SVG with its caption, the parameters, the 
   const shown = await page.evaluate(() => [...document.querySelectorAll('#figure-list > figure.figure')].filter((f) => !(/** @type {HTMLElement} */ (f)).hidden).map((f) => f.id.replace('fig-', '')));
   assert.equal(shown.length, 14);
   const svgs = html.match(/<svg[\s>]/g) ?? [];
-  assert.equal(svgs.length, shown.length, 'one SVG per figure on the page');
+  assert.equal(svgs.length, shown.length + 1, 'one SVG per figure on the page, and the model');
+  // The model's diagram, drawn by the core for this car: its labels give the truck positions.
+  const model = /<figure data-figure="model">(<svg[\s\S]*?<\/svg>)<figcaption>([^<]*)<\/figcaption>/.exec(html);
+  assert.ok(model, 'the model as inline SVG with its caption');
+  assert.match(model[1], />\s*x_t = 15 ft\s*</);
+  assert.match(model[1], />\s*L = 85 ft\s*</);
+  assert.doesNotMatch(model[1], /<script|<foreignObject/i);
+  assert.match(html, /<section id="model"><h2>The model<\/h2><figure data-figure="model"><svg/);
   for (const id of shown) assert.match(html, new RegExp(`<figure data-figure="${id}"><svg`), `Fig. ${id}`);
-  assert.equal((html.match(/<figcaption>/g) ?? []).length, shown.length);
+  assert.equal((html.match(/<figcaption>/g) ?? []).length, shown.length + 1);
   assert.match(html, /<figcaption>Fig\. 4 {2}Peaks vs transformer frequency \(sine input\)\. What to look for:/);
   // The parameters, the input, the results and the comparisons.
-  assert.match(html, /<li>Car: W = 153600 lb, W_g = 13000 lb, L = 85 ft, x_t = 12\.5 ft, f_s = 1 Hz, f_B = 5 Hz, f_g = 4\.65 Hz, n_g = 0\.18, n_s = 0\.1<\/li>/);
-  for (const s of ['parameters', 'input', 'results', 'comfort', 'comparisons', 'figures']) assert.match(html, new RegExp(`<section id="${s}">`), s);
+  assert.match(html, /<li>Car: W = 153600 lb, W_g = 13000 lb, L = 85 ft, x_t = 15 ft, f_s = 1 Hz, f_B = 5 Hz, f_g = 4\.65 Hz, n_g = 0\.18, n_s = 0\.1<\/li>/);
+  for (const s of ['parameters', 'model', 'input', 'results', 'comfort', 'comparisons', 'figures']) assert.match(html, new RegExp(`<section id="${s}">`), s);
   assert.match(html, /<table class="criteria-table">/);
   // Escaped everywhere; no script, nothing fetched.
   assert.doesNotMatch(html, /<img|<script/i);
@@ -282,7 +332,7 @@ test('c5. the report: every figure as SVG with its caption, the parameters, the 
   // It opens as a page of its own, offline, with every figure drawn.
   const view = await context.newPage();
   await view.setContent(html);
-  assert.equal(await view.locator('figure svg').count(), shown.length);
+  assert.equal(await view.locator('figure svg').count(), shown.length + 1);
   assert.equal(await view.locator('img').count(), 0);
   assert.equal(await view.evaluate(() => /** @type {any} */ (window).__xss), undefined);
   // Printable: print media keeps each figure in one block.
@@ -297,6 +347,93 @@ test('c5. the report: every figure as SVG with its caption, the parameters, the 
     table: getComputedStyle(/** @type {Element} */ (document.querySelector('#criteria'))).overflow,
   }));
   assert.deepEqual(print, { report: 'none', fix: 'none', figure: 'avoid', table: 'visible' });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('c6. the extended car: a pinned extended design and the paper’s car as ghosts on its figures, the criteria at its four places', { timeout: 120000 }, async () => {
+  const { context, page, errors } = await openReady('model=extended&delay=on&input=random&track=fra4&speed=110&view=3');
+  await page.waitForFunction(() => document.body.dataset.extended === 'ready');
+  await page.click('#pin-design');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  // The pin keeps the model: the extended car's ten fields after the paper's nine, the delay on.
+  const h = await hashParams(page);
+  const fields = (h.pins ?? '').split('~');
+  assert.equal(fields.length, 20, h.pins);
+  assert.equal(fields[0], 'design A (f_g 4.65, n_g 0.18, n_s 0.085)');
+  assert.deepEqual(fields.slice(1, 10), ['153600', '13000', '85', '12.5', '1', '5', '4.65', '0.18', '0.085']);
+  assert.deepEqual(fields.slice(18), ['on', '0']);
+  // A change: the pin is now another design, drawn grey under the current car's Fig. 3 at its
+  // front end, centre, rear end and transformer.
+  await page.fill('#field-ns', '0.2');
+  await page.press('#field-ns', 'Enter');
+  await page.locator('#fig-3').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => /Thin grey: the same curves for design A \(/.test(document.querySelector('#fig-3 .desc')?.textContent ?? ''), null, { timeout: 20000 });
+  const ghostNames = (/** @type {string} */ id) => page.evaluate(async (id) => (await import('/www/figures.js')).figures.get(id)?.plot?.series.filter((/** @type {any} */ s) => s.ghost).map((/** @type {any} */ s) => s.name) ?? [], id);
+  const names = await ghostNames('3');
+  for (const where of ['front end', 'rear end', 'transformer']) assert.ok(names.some((n) => n.startsWith('design A (') && n.includes(where)), `${where}: ${names}`);
+  // The ghost is the pinned car, not the current one: its curve differs.
+  const differs = await page.evaluate(async () => {
+    const f = (await import('/www/figures.js')).figures.get('3');
+    const own = f.plot.series.find((/** @type {any} */ s) => !s.ghost && !s.faint && s.name.includes('front end'));
+    const ghost = f.plot.series.find((/** @type {any} */ s) => s.ghost && s.name.includes('front end'));
+    return own.y.some((/** @type {number} */ v, /** @type {number} */ i) => Math.abs(v - ghost.y[i]) > 1e-6 * Math.abs(v));
+  });
+  assert.ok(differs, 'the ghost is the pinned design');
+  // The paper's car too, in its own model (a car end: its ends are one).
+  await page.check('#ghost-paper');
+  await page.waitForFunction(() => /paper’s car/.test(document.querySelector('#fig-3 .desc')?.textContent ?? ''), null, { timeout: 20000 });
+  assert.ok((await ghostNames('3')).some((n) => n === 'paper’s car: car end'), String(await ghostNames('3')));
+  // On every figure where a ghost means something; the modes and the filters say why not.
+  await drawAllFull(page);
+  for (const id of ['4', '5', '6', '9', '10a', '10b', '11', '12', '13a', '13b', '14']) {
+    assert.match(await desc(page, id), /Thin grey: the same curves for design A \(/, `Fig. ${id}`);
+  }
+  assert.match(await desc(page, 'modes'), /The pinned designs are not drawn on the mode shapes/);
+  assert.match(await desc(page, 'filters'), /The pinned designs are not drawn on the geometric filters/);
+  assert.deepEqual(await ghostNames('modes'), []);
+  // Fixed axes on the extended figures: Fig. 3's range is kept after another change.
+  await page.check('#fix-axes');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const fixed = (await hashParams(page)).yaxes ?? '';
+  const m3 = /(?:^|,)3:([^:,]+):([^:,]+)/.exec(fixed);
+  assert.ok(m3, fixed);
+  await page.fill('#field-ns', '0.05');
+  await page.press('#field-ns', 'Enter');
+  await page.locator('#fig-3').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => /Axes fixed/.test(document.querySelector('#fig-3 .desc')?.textContent ?? ''), null, { timeout: 20000 });
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const y = (await frameOf(page, '3'))?.y_range;
+  assert.ok(y && Math.abs(y[0] - Number(m3[1])) <= 1e-9 * Math.max(1, Math.abs(y[0])) && Math.abs(y[1] - Number(m3[2])) <= 1e-9 * y[1], `${y} vs ${m3}`);
+  // The criteria side by side at the extended car's four places, with differences.
+  const rows = await page.evaluate(() => [...document.querySelectorAll('#criteria tbody tr')].map((tr) => ({
+    head: [tr.children[0].textContent, tr.children[1].textContent],
+    values: [...tr.querySelectorAll('td[data-value]')].map((td) => Number(td.getAttribute('data-value'))),
+    texts: [...tr.querySelectorAll('td[data-value]')].map((td) => td.textContent ?? ''),
+  })));
+  assert.equal(await page.locator('#criteria thead th').count(), 3 + 3, 'current, the pin, the paper’s car');
+  const at = (/** @type {string} */ crit, /** @type {string} */ where) => rows.find((r) => r.head[0]?.startsWith(crit) && r.head[1] === where);
+  for (const where of ['front end', 'car centre', 'rear end', 'transformer']) {
+    assert.ok(at('largest peak', where) && at('rms', where), `${where}: ${rows.map((r) => r.head.join(' at ')).join('; ')}`);
+  }
+  for (const where of ['front end', 'car centre', 'rear end']) assert.ok(at('a_w', where) && at('W_z', where), where);
+  assert.equal(at('a_w', 'transformer'), undefined);
+  // The pitch and the delay: the current car's rear end is not its front end; the paper's car
+  // (its own model, symmetric) has one value at both ends.
+  const front = /** @type {any} */ (at('rms', 'front end'));
+  const rear = /** @type {any} */ (at('rms', 'rear end'));
+  assert.ok(Math.abs(front.values[0] - rear.values[0]) > 1e-3 * front.values[0], `${front.values[0]} vs ${rear.values[0]}`);
+  assert.ok(Math.abs(front.values[2] - rear.values[2]) <= 1e-12 * front.values[2], `${front.values[2]} vs ${rear.values[2]}`);
+  // The pin (n_s 0.085) against the current car (n_s 0.05): a difference in brackets.
+  assert.match(front.texts[1], /\([+−-][\d.]+, [+−-][\d.]+ %\)/, front.texts[1]);
+  assert.ok(front.values[1] !== front.values[0]);
+  // A second path to the current car's rms: the summary line (extended_summary), in g to 3 digits.
+  const summary = await page.locator('#summary').textContent() ?? '';
+  for (const [where, row] of [['front end', front], ['rear end', rear]]) {
+    const m = new RegExp(`${where}[^;]*?rms ([\\d.]+) g`).exec(summary);
+    assert.ok(m, `${where} in ${summary}`);
+    assert.ok(Math.abs(Number(m[1]) - row.values[0]) <= 0.006 * row.values[0], `${where}: ${m[1]} vs ${row.values[0]}`);
+  }
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -4,14 +4,12 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { OUT, FIGURE_IDS, KG_PER_LB, M_PER_FT, PAPER, SETTLE_WAIT_MS, base, openPage, waitReady, canvasStats, assertDrawn, hashParams, fieldValue, alertsText, near, setup } from './helpers.mjs';
+import { OUT, FIGURE_IDS, KG_PER_LB, M_PER_FT, PAPER, SETTLE_WAIT_MS, base, openPage, waitReady, canvasStats, assertDrawn, hashParams, fieldValue, alertsText, near, setup, openReady } from './helpers.mjs';
 
 setup();
 
 test('2. moving a control redraws the figure and updates the hash without new history', { timeout: 30000 }, async () => {
-  const { context, page, errors } = await openPage();
-  await page.goto(base);
-  await waitReady(page);
+  const { context, page, errors } = await openReady();
   await page.waitForTimeout(300);
   const before3 = (await canvasStats(page, ['3']))['3'];
   const historyBefore = await page.evaluate(() => history.length);
@@ -51,9 +49,7 @@ test('2. moving a control redraws the figure and updates the hash without new hi
 });
 
 test('5. a typed bad value shows a field error and changes nothing', { timeout: 30000 }, async () => {
-  const { context, page, errors } = await openPage();
-  await page.goto(`${base}#ns=0.1`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('ns=0.1');
   await page.waitForTimeout(400);
   // The figures out of view are drawn in full once the page is idle (their text alternatives
   // follow the state): compared after that, so that only the bad value could change them.
@@ -88,9 +84,7 @@ test('5. a typed bad value shows a field error and changes nothing', { timeout: 
 });
 
 test('8. switching units converts the fields, labels and figures, and back', { timeout: 30000 }, async () => {
-  const { context, page, errors } = await openPage();
-  await page.goto(base);
-  await waitReady(page);
+  const { context, page, errors } = await openReady();
   const units = () => page.$$eval('#parameter-fields .unit', (s) => s.map((x) => x.textContent));
   // The y unit of Fig. 3 as its keyboard readout tells it (Home on the focused canvas).
   const fig3Readout = async () => {
@@ -143,9 +137,7 @@ test('8. switching units converts the fields, labels and figures, and back', { t
 });
 
 test('12. track library and speed: FRA class and speed change Fig. 12 and the rms, in mph and km/h', { timeout: 40000 }, async () => {
-  const { context, page, errors } = await openPage();
-  await page.goto(`${base}#input=random&track=fra4&speed=110&view=12`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('input=random&track=fra4&speed=110&view=12');
   await page.waitForTimeout(SETTLE_WAIT_MS);
   const rms = async () => Number(/car end [^;]*rms ([\d.]+) g/.exec(await page.locator('#summary').textContent())[1]);
   const at110 = await rms();

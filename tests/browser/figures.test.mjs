@@ -6,7 +6,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { base, csvBody, openPage, waitReady, setup, PHONE, SETTLE_WAIT_MS } from './helpers.mjs';
+import { base, csvBody, openPage, waitReady, setup, PHONE, SETTLE_WAIT_MS, openReady } from './helpers.mjs';
 
 setup();
 
@@ -28,9 +28,7 @@ function csvMax(csv, name) {
 }
 
 test('figures 1. Figs. 4 and 9: off-scale curves stated with their CSV maximum, and read out', { timeout: 60000 }, async () => {
-  const { context, page, errors } = await openPage({ context: { acceptDownloads: true } });
-  await page.goto(`${base}#view=4`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('view=4', { context: { acceptDownloads: true } });
   /** @type {[string, string, number][]} */
   const cases = [['4', 'car end maximum function', 50], ['9', 'transformer maximum function', 1e7]];
   for (const [id, name, atLeast] of cases) {
@@ -68,9 +66,7 @@ test('figures 1. Figs. 4 and 9: off-scale curves stated with their CSV maximum, 
 });
 
 test('figures 2. plot text at least 11 CSS px on a phone; larger in presentation mode', { timeout: 60000 }, async () => {
-  const { context, page, errors } = await openPage({ viewport: PHONE, context: { deviceScaleFactor: 3 } });
-  await page.goto(`${base}#view=4`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('view=4', { viewport: PHONE, context: { deviceScaleFactor: 3 } });
   await page.locator('#fig-4').scrollIntoViewIfNeeded();
   await page.waitForTimeout(SETTLE_WAIT_MS);
   const at = () => page.evaluate(() => {
@@ -91,9 +87,7 @@ test('figures 2. plot text at least 11 CSS px on a phone; larger in presentation
 });
 
 test('figures 3. pinned designs and the paper’s car drawn as ghosts', { timeout: 60000 }, async () => {
-  const { context, page, errors } = await openPage();
-  await page.goto(`${base}#view=10a`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('view=10a');
   await page.locator('#fig-10a').scrollIntoViewIfNeeded();
   await page.waitForTimeout(SETTLE_WAIT_MS);
   const desc = () => page.locator('#fig-10a .desc').textContent();

@@ -5,7 +5,8 @@
 // screenshots go to tests/output/.
 import { after, before } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, mkdirSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -63,6 +64,35 @@ export async function openPage({ viewport = DESKTOP, context: ctxOptions = {} } 
     d.dismiss().catch(() => {});
   });
   return { context, page, errors, dialogs };
+}
+
+/**
+ * openPage, then the page at `hash` (the part after base's '#'; '' for none) until it is ready:
+ * the block every test file began its tests with.
+ * @param {string} [hash] @param {Parameters<typeof openPage>[0]} [options]
+ */
+export async function openReady(hash = '', options = {}) {
+  const opened = await openPage(options);
+  await opened.page.goto(hash ? `${base}#${hash}` : base);
+  await waitReady(opened.page);
+  return opened;
+}
+
+const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+
+/**
+ * axe-core's violations on the page as it is (every rule axe runs by default: WCAG 2.x A and AA
+ * and its best practices), each as `id: ` and up to three of its nodes (with `detail`, each
+ * node's failure summary too). Evaluated through the DevTools protocol, so the page's
+ * Content-Security-Policy (scripts from 'self' only) stays as it is.
+ * @param {import('playwright-core').Page} page @param {{ detail?: boolean }} [options]
+ */
+export async function axeViolations(page, { detail = false } = {}) {
+  if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(AXE);
+  return page.evaluate(async (detail) => {
+    const r = await /** @type {any} */ (window).axe.run(document, { resultTypes: ['violations'] });
+    return r.violations.map((/** @type {any} */ v) => `${v.id}: ${v.nodes.slice(0, 3).map((/** @type {any} */ n) => (detail ? `${n.target.join(' ')}: ${n.failureSummary}` : n.target.join(' '))).join('; ')}`);
+  }, detail);
 }
 
 export async function waitReady(page, timeout = 20000) {

@@ -4,14 +4,12 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { OUT, KG_PER_LB, M_PER_FT, PAPER, SETTLE_WAIT_MS, base, openPage, waitReady, canvasStats, assertDrawn, hashParams, fieldValue, alertsText, near, setup } from './helpers.mjs';
+import { OUT, KG_PER_LB, M_PER_FT, PAPER, SETTLE_WAIT_MS, base, openPage, waitReady, canvasStats, assertDrawn, hashParams, fieldValue, alertsText, near, setup, openReady } from './helpers.mjs';
 
 setup();
 
 test('3. a share link restores every control, with no alert', { timeout: 30000 }, async () => {
-  const { context, page, errors } = await openPage();
-  await page.goto(`${base}#fg=4.3&ng=0.25&ns=0.12&input=random&n=2.64&fmax=12&units=si&car_lb=160000`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('fg=4.3&ng=0.25&ns=0.12&input=random&n=2.64&fmax=12&units=si&car_lb=160000');
   // SI fields in the digits of the link's values, at least 3 (www/units.js convertedValue).
   near(await fieldValue(page, 'car_lb'), 160000 * KG_PER_LB, 50, 'car weight (kg)'); // 72574.779, shown 72600
   near(await fieldValue(page, 'tr_lb'), PAPER.tr_lb * KG_PER_LB, 5, 'transformer weight (kg)'); // 5896.7, shown 5900
@@ -42,9 +40,7 @@ test('3. a share link restores every control, with no alert', { timeout: 30000 }
 });
 
 test('3b. view= in a link brings that figure into view', { timeout: 30000 }, async () => {
-  const { context, page, errors } = await openPage();
-  await page.goto(`${base}#view=6`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('view=6');
   await page.waitForTimeout(300);
   const r = await page.evaluate(() => {
     const b = document.querySelector('#fig-6').getBoundingClientRect();
@@ -76,9 +72,7 @@ test('3c. link values that depend on each other, and the reproduce button, keep 
 });
 
 test('4. a hostile link is listed as text, the good value applied, nothing injected', { timeout: 30000 }, async () => {
-  const { context, page, errors, dialogs } = await openPage();
-  await page.goto(`${base}#fg=<img src=x onerror=alert(1)>&ng=-1&points=100000000&bogus=1&ns=0.1`);
-  await waitReady(page);
+  const { context, page, errors, dialogs } = await openReady('fg=<img src=x onerror=alert(1)>&ng=-1&points=100000000&bogus=1&ns=0.1');
   await page.waitForTimeout(300);
   const items = await page.$$eval('#messages li', (lis) => lis.map((li) => li.textContent));
   const listed = (re) => items.some((t) => re.test(t));

@@ -11,11 +11,10 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { join } from 'node:path';
-import { PHONE, ROOT, SETTLE_WAIT_MS, base, docScreenshot, openPage, waitReady, near, setup } from './helpers.mjs';
+import { axeViolations, PHONE, ROOT, SETTLE_WAIT_MS, base, docScreenshot, openPage, waitReady, near, setup } from './helpers.mjs';
 
 setup();
 
-const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 const PAPER_SYMBOLS = ['W', 'L', 'x_t', 'f_s', 'n_s', 'f_B', 'W_g', 'f_g', 'n_g', 'x_g'];
 const EXTENDED_ONLY = ['r', 'W_t', '2a', 'f_p', 'n_p', 'n_B'];
 
@@ -142,11 +141,7 @@ test('m2. the extended car: bogies, axles at ± a, x_g follows its field, every 
     assert.equal(id, `field-${b.key}`, `${b.symbol} focuses its field`);
   }
   // axe-core with the diagram drawn (extended), then the paper's.
-  await page.evaluate(AXE);
-  const run = () => page.evaluate(async () => {
-    const r = await /** @type {any} */ (window).axe.run(document, { resultTypes: ['violations'] });
-    return r.violations.map((/** @type {any} */ v) => `${v.id}: ${v.nodes.slice(0, 3).map((/** @type {any} */ n) => n.target.join(' ')).join(', ')}`);
-  });
+  const run = () => axeViolations(page);
   assert.deepEqual(await run(), [], 'axe-core with the extended car drawn');
   await page.selectOption('#model', 'paper');
   await page.waitForTimeout(SETTLE_WAIT_MS);

@@ -7,7 +7,7 @@
 //   node --test tests/browser/phone.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { PHONE, SETTLE_WAIT_MS, base, canvasStats, docScreenshot, hashParams, openPage, setup, waitReady } from './helpers.mjs';
+import { PHONE, SETTLE_WAIT_MS, base, canvasStats, docScreenshot, hashParams, openPage, setup, waitReady, openReady } from './helpers.mjs';
 
 setup();
 
@@ -60,9 +60,7 @@ const markerOf = (page, id) => page.evaluate((id) => {
 }, id);
 
 test('p1. at 390×844 the figure in use is docked: a slider moved keeps it in view and redraws it; the picker and presentation mode', { timeout: 90000 }, async () => {
-  const { context, page, errors } = await openPage({ viewport: PHONE, context: MOBILE });
-  await page.goto(`${base}#view=4`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('view=4', { viewport: PHONE, context: MOBILE });
   await waitDock(page);
   assert.equal(await page.evaluate(() => document.querySelector('#dock .figure')?.id), 'fig-4', 'the link’s view is docked');
   await page.waitForTimeout(SETTLE_WAIT_MS);
@@ -122,9 +120,7 @@ test('p2. plot text at least 11 CSS px on the phone, as the core draws it', { ti
 });
 
 test('p3. a tap reads the nearest point out with the core’s numbers and marks it', { timeout: 60000 }, async () => {
-  const { context, page, errors } = await openPage({ viewport: PHONE, context: MOBILE });
-  await page.goto(`${base}#view=3`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('view=3', { viewport: PHONE, context: MOBILE });
   await waitDock(page);
   await page.waitForTimeout(SETTLE_WAIT_MS);
   const p = await pointOf(page, '3', 0.3);
@@ -141,9 +137,7 @@ test('p3. a tap reads the nearest point out with the core’s numbers and marks 
 });
 
 test('p4. the readout follows a redraw under a still pointer, and clears when no point is near', { timeout: 60000 }, async () => {
-  const { context, page, errors } = await openPage();
-  await page.goto(`${base}#view=3`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('view=3');
   await page.locator('#fig-3 canvas').scrollIntoViewIfNeeded();
   await page.waitForTimeout(SETTLE_WAIT_MS);
   const p = await pointOf(page, '3', 0.3);
@@ -183,9 +177,7 @@ test('p4. the readout follows a redraw under a still pointer, and clears when no
 });
 
 test('p5. an off-screen figure’s text alternative follows a change without being scrolled into view', { timeout: 60000 }, async () => {
-  const { context, page, errors } = await openPage();
-  await page.goto(`${base}#view=3`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('view=3');
   await page.waitForTimeout(SETTLE_WAIT_MS);
   const label = () => page.locator('#fig-14 canvas').getAttribute('aria-label');
   const offScreen = await page.evaluate(() => document.querySelector('#fig-14')?.getBoundingClientRect().top ?? 0);

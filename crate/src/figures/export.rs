@@ -135,6 +135,64 @@ pub fn csv_with_notes(csv: &str, notes: &[String]) -> String {
     out
 }
 
+/// The CRC-32 of a PNG chunk's type and data (the PNG specification's §5.5 and Annex D: ISO
+/// 3309, the reflected polynomial 0xEDB88320, start and final XOR 0xFFFFFFFF), bit by bit: a
+/// chunk of notes is a few hundred bytes.
+pub fn png_crc32(bytes: &[u8]) -> u32 {
+    let mut crc = !0u32;
+    for &b in bytes {
+        crc ^= u32::from(b);
+        for _ in 0..8 {
+            crc = if crc & 1 == 1 {
+                (crc >> 1) ^ 0xEDB8_8320
+            } else {
+                crc >> 1
+            };
+        }
+    }
+    !crc
+}
+
+/// The PNG file signature (the specification's §5.2).
+pub const PNG_SIGNATURE: [u8; 8] = [0x89, b'P', b'N', b'G', b'\r', b'\n', 0x1A, b'\n'];
+
+/// The keyword of the chunk of notes a PNG export carries (one of the specification's
+/// predefined keywords, §11.3.4.2: "Description", a description of the image).
+pub const PNG_NOTES_KEYWORD: &str = "Description";
+
+/// `png` with `notes` (the parameters it was computed with) as an iTXt chunk (§11.3.4.4: the
+/// keyword [`PNG_NOTES_KEYWORD`], uncompressed UTF-8 text, no language tag) inserted before its
+/// IEND chunk, its CRC computed by [`png_crc32`]: one line per note, cleaned as the SVG's
+/// `<desc>` (control characters made spaces). The text is only ever text: an image viewer
+/// shows it, nothing interprets it. Refuses a file without the PNG signature or an IEND chunk.
+pub fn png_with_notes(png: &[u8], notes: &[String]) -> Result<Vec<u8>, String> {
+    if !png.starts_with(&PNG_SIGNATURE) {
+        return Err("png: not a PNG file (no PNG signature)".into());
+    }
+    // Walk the chunks (length, type, data, CRC) to the IEND chunk.
+    let mut at = PNG_SIGNATURE.len();
+    let iend = loop {
+        let Some(head) = at.checked_add(8).and_then(|end| png.get(at..end)) else {
+            return Err("png: no IEND chunk".into());
+        };
+        let length = u32::from_be_bytes([head[0], head[1], head[2], head[3]]) as usize;
+        if &head[4..8] == b"IEND" {
+            break at;
+        }
+        at = at.saturating_add(12).saturating_add(length);
+    };
+    let mut data = PNG_NOTES_KEYWORD.as_bytes().to_vec();
+    // Null separator, compression flag and method 0, empty language tag and translated keyword.
+    data.extend_from_slice(&[0, 0, 0, 0, 0]);
+    data.extend_from_slice(clean_notes(notes).join("\n").as_bytes());
+    let mut chunk = Vec::with_capacity(data.len() + 12);
+    chunk.extend_from_slice(&(data.len() as u32).to_be_bytes());
+    let typed = [b"iTXt".as_slice(), &data].concat();
+    chunk.extend_from_slice(&typed);
+    chunk.extend_from_slice(&png_crc32(&typed).to_be_bytes());
+    Ok([&png[..iend], &chunk, &png[iend..]].concat())
+}
+
 /// A plot's series as CSV: the x column, then one column per series (empty where undefined).
 /// Every series of a plot shares its x values.
 pub fn plot_csv(plot: &Plot) -> String {
@@ -179,6 +237,79 @@ mod tests {
     use crate::units::Units;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    /// A 1 × 1 grey-and-alpha PNG (68 bytes: signature, IHDR, IDAT, IEND), as an encoder wrote
+    /// it, its CRCs its own.
+    const ONE_PIXEL_PNG: [u8; 68] = [
+        0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44,
+        0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x04, 0x00, 0x00, 0x00, 0xb5,
+        0x1c, 0x0c, 0x02, 0x00, 0x00, 0x00, 0x0b, 0x49, 0x44, 0x41, 0x54, 0x78, 0xda, 0x63, 0x64,
+        0x60, 0x00, 0x00, 0x00, 0x06, 0x00, 0x02, 0x30, 0x81, 0xd0, 0x2f, 0x00, 0x00, 0x00, 0x00,
+        0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82,
+    ];
+
+    /// The chunks of a PNG: (type, data), each CRC checked.
+    fn chunks(png: &[u8]) -> Vec<([u8; 4], Vec<u8>)> {
+        assert_eq!(png[..8], PNG_SIGNATURE);
+        let mut out = Vec::new();
+        let mut at = 8;
+        while at < png.len() {
+            let n = u32::from_be_bytes(png[at..at + 4].try_into().unwrap()) as usize;
+            let typed = &png[at + 4..at + 8 + n];
+            let crc = u32::from_be_bytes(png[at + 8 + n..at + 12 + n].try_into().unwrap());
+            assert_eq!(png_crc32(typed), crc, "CRC of {:?}", &typed[..4]);
+            out.push((typed[..4].try_into().unwrap(), typed[4..].to_vec()));
+            at += 12 + n;
+        }
+        out
+    }
+
+    #[test]
+    fn the_png_crc_is_the_specifications() {
+        // The IEND chunk's CRC, the same in every PNG (§5.5), and CRC-32's check value of the
+        // pangram (zlib.crc32 gives 0x414FA339).
+        assert_eq!(png_crc32(b"IEND"), 0xAE42_6082);
+        assert_eq!(
+            png_crc32(b"The quick brown fox jumps over the lazy dog"),
+            0x414F_A339
+        );
+        // The encoder's own CRCs of its IHDR and IDAT chunks (checked by `chunks`).
+        assert_eq!(chunks(&ONE_PIXEL_PNG).len(), 3);
+    }
+
+    #[test]
+    fn a_png_carries_the_notes_in_an_itxt_chunk_before_iend() {
+        let notes = vec![
+            "Car: W = 153600 lb, f_g = 4.65 Hz".to_string(),
+            "Pinned designs: <img src=x onerror=alert(1)> – ν\u{7}".to_string(),
+        ];
+        let out = png_with_notes(&ONE_PIXEL_PNG, &notes).unwrap();
+        let c = chunks(&out);
+        let types: Vec<&[u8]> = c.iter().map(|(t, _)| t.as_slice()).collect();
+        assert_eq!(
+            types,
+            [b"IHDR", b"IDAT", b"iTXt", b"IEND"].map(|t| t.as_slice())
+        );
+        // The image's own chunks unchanged, byte for byte.
+        assert_eq!(out[..ONE_PIXEL_PNG.len() - 12], ONE_PIXEL_PNG[..56]);
+        assert_eq!(out[out.len() - 12..], ONE_PIXEL_PNG[56..]);
+        let data = &c[2].1;
+        let text = b"Description\0\0\0\0\0";
+        assert_eq!(&data[..text.len()], text);
+        // UTF-8, a line per note, the control character a space, the markup as it was.
+        assert_eq!(
+            std::str::from_utf8(&data[text.len()..]).unwrap(),
+            "Car: W = 153600 lb, f_g = 4.65 Hz\nPinned designs: <img src=x onerror=alert(1)> – ν "
+        );
+        assert_eq!(
+            png_with_notes(b"GIF89a", &notes).unwrap_err(),
+            "png: not a PNG file (no PNG signature)"
+        );
+        assert_eq!(
+            png_with_notes(&ONE_PIXEL_PNG[..56], &notes).unwrap_err(),
+            "png: no IEND chunk"
+        );
+    }
 
     #[test]
     fn csv_has_a_row_per_x_value_for_every_figure() {

@@ -29,12 +29,14 @@ pub use diagram::{
 };
 pub use draw::{draw_plot, draw_plot_in, draw_plot_scaled};
 pub use export::{
-    csv_with_notes, plot_csv, plot_svg, plot_svg_in, xml_escape, MAX_NOTES, MAX_NOTE_CHARS,
+    csv_with_notes, plot_csv, plot_svg, plot_svg_in, png_crc32, png_with_notes, xml_escape,
+    MAX_NOTES, MAX_NOTE_CHARS, PNG_NOTES_KEYWORD, PNG_SIGNATURE,
 };
 pub use layout::{
     all_plots, criterion_axis, extended_all_plots, extended_figure_plot, extended_front_plot,
-    extended_plot, figure_plot, front_plot, mode_label, model_plot, plot_figure, ride_history_plot,
-    ride_psd_plot, ride_rms_plot, CarModel, MODE_SPACING, RIDE_FIGURES,
+    extended_plot, figure_plot, front_plot, ghost_plot, ghostless, mode_label, model_plot,
+    plot_figure, ride_history_plot, ride_psd_plot, ride_rms_plot, CarModel, MODE_SPACING,
+    RIDE_FIGURES,
 };
 pub use plot::{
     off_scale, off_scale_in, with_ghosts, with_y_range, y_view, y_view_in, Dash, FigureError,

@@ -3,9 +3,11 @@
 //! figure), their texts read, checked and written here; and the lines every export carries of
 //! the state it was computed with ([`export_notes`]).
 //!
-//! `pins` is `name~W~W_g~L~x_t~f_s~f_B~f_g~n_g~n_s` per design (the parameters in
-//! [`Parameter::ALL`]'s order and the paper's units, as the link writes numbers), designs
-//! separated by `|`; `yaxes` is `id:lo:hi` per figure, separated by `,`. A name is sanitised
+//! `pins` is `name~W~W_g~L~x_t~f_s~f_B~f_g~n_g~n_s` per design of the paper's model (the
+//! parameters in [`Parameter::ALL`]'s order and the paper's units, as the link writes numbers),
+//! and for a design pinned with the extended car ten fields more,
+//! `~r~n_B~x_g~W_t~r_t~2a~f_p~n_p~delay~fb_ff` ([`ExtParameter::ALL`]'s order, the delay `on` or
+//! `off`, `fb_ff` 0 for none, as the state's keys), designs separated by `|`; `yaxes` is `id:lo:hi` per figure, separated by `,`. A name is sanitised
 //! ([`sanitise_pin_name`]): the page shows it only as text and every export escapes it, and it
 //! carries no control or direction-override character and none of the separators.
 //!
@@ -16,7 +18,8 @@
 //! in the on-demand module the state's own check reads them in full.
 
 use super::codec::{js_number, js_number_string, js_slice, to_precision_10};
-use super::PageState;
+use super::{DelayChoice, PageState};
+use crate::car::extended::{ExtParameter, ExtendedCar};
 use crate::car::{CarParameters, Parameter};
 
 /// At most this many pinned designs.
@@ -28,11 +31,62 @@ pub const MAX_COMPARE_TEXT_CHARS: usize = 1000;
 const FIELD: char = '~';
 const PIN: char = '|';
 
-/// A pinned design: its name (sanitised) and its car.
+/// A pinned design: its name (sanitised), its car's paper parameters and, when it was pinned
+/// with the extended model, the rest of its extended car. Also the page's ghosts and compared
+/// designs (`{name, params, extended?}`).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Pin {
     pub name: String,
     pub params: CarParameters,
+    /// The extended car (`None`: the paper's model).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub extended: Option<PinnedExtended>,
+}
+
+/// What a pin of the extended car keeps beyond the paper's parameters: the extended car (its
+/// `car` is the pin's `params` when it is used, its `speed_mph` none) and whether the axles'
+/// delay is on. The speed is the input's, not the design's: a ghost is drawn at the page's.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PinnedExtended {
+    pub car: ExtendedCar,
+    pub delay: DelayChoice,
+}
+
+impl Pin {
+    /// The pin of the page state `s`'s design under `name` (sanitised): the extended car too
+    /// when that model is chosen.
+    pub fn of_state(s: &PageState, name: &str) -> Pin {
+        let extended = (s.model == super::ModelChoice::Extended).then(|| PinnedExtended {
+            car: ExtendedCar {
+                speed_mph: None,
+                ..s.extended_car()
+            },
+            delay: s.delay,
+        });
+        Pin {
+            name: sanitise_pin_name(name, "design"),
+            params: s.car(),
+            extended,
+        }
+    }
+
+    /// The pin's extended car with the axles' delay at `speed_mph` when its delay is on
+    /// (`None`: a pin of the paper's model).
+    pub fn extended_car(&self, speed_mph: f64) -> Option<ExtendedCar> {
+        self.extended.map(|e| ExtendedCar {
+            car: self.params,
+            speed_mph: (e.delay == DelayChoice::On).then_some(speed_mph),
+            ..e.car
+        })
+    }
+
+    /// Checks the pin's car in its model (the message names the field and its range).
+    pub fn validate(&self) -> Result<(), crate::error::InputError> {
+        match self.extended_car(1.0) {
+            None => self.params.validate(),
+            Some(e) => e.validate(),
+        }
+    }
 }
 
 /// A name as a pin keeps it: control characters and the bidirectional overrides and isolates
@@ -126,7 +180,8 @@ fn too_long(key: &str, t: &str) -> Result<(), String> {
 }
 
 /// The pinned designs of a `pins` text (empty: none). Refuses more than [`MAX_PINS`], a
-/// design without nine numbers, or a car the core refuses; the message names the design.
+/// design without nine numbers (nineteen and the delay for the extended car), or a car the core
+/// refuses; the message names the design.
 pub fn parse_pins(t: &str) -> Result<Vec<Pin>, String> {
     too_long("pins", t)?;
     if t.is_empty() {
@@ -145,25 +200,54 @@ pub fn parse_pins(t: &str) -> Result<Vec<Pin>, String> {
         let fallback = format!("design {}", i + 1);
         let name = sanitise_pin_name(parts[0], &fallback);
         let at = format!("pins: design {} (“{}”)", i + 1, js_slice(&name, 40));
-        if parts.len() != 1 + Parameter::ALL.len() {
+        let paper_len = 1 + Parameter::ALL.len();
+        if parts.len() != paper_len && parts.len() != paper_len + EXTENDED_FIELDS {
             return Err(format!(
-                "{at}: a name and the car’s {} parameters expected",
+                "{at}: a name and the car’s {} parameters expected (and {EXTENDED_FIELDS} more for the extended car)",
                 Parameter::ALL.len()
             ));
         }
-        let mut p = CarParameters::PAPER;
-        for (param, raw) in Parameter::ALL.iter().zip(&parts[1..]) {
+        let number = |key: &str, raw: &str| {
             let v = js_number(raw);
             if raw.trim().is_empty() || !v.is_finite() {
-                return Err(format!("{at}: {}: not a number", param.key()));
+                return Err(format!("{at}: {key}: not a number"));
             }
-            p = param.with(&p, v);
+            Ok(v)
+        };
+        let mut p = CarParameters::PAPER;
+        for (param, raw) in Parameter::ALL.iter().zip(&parts[1..]) {
+            p = param.with(&p, number(param.key(), raw)?);
         }
-        p.validate().map_err(|e| format!("{at}: {e}"))?;
-        out.push(Pin { name, params: p });
+        let extended = match parts.get(paper_len..) {
+            Some(rest) if !rest.is_empty() => {
+                let mut e = ExtendedCar::from_paper(p);
+                for (param, raw) in ExtParameter::ALL.iter().zip(rest) {
+                    e = param.with(&e, number(param.key(), raw)?);
+                }
+                let delay = DelayChoice::parse(rest[EXTENDED_FIELDS - 2])
+                    .ok_or_else(|| format!("{at}: delay: on or off expected"))?;
+                let fb_ff = number(super::FB_FF, rest[EXTENDED_FIELDS - 1])?;
+                super::check_fb_ff(&super::Value::Number(fb_ff))
+                    .map_err(|m| format!("{at}: {m}"))?;
+                e.fb_free_free_hz = (fb_ff > 0.0).then_some(fb_ff);
+                Some(PinnedExtended { car: e, delay })
+            }
+            _ => None,
+        };
+        let pin = Pin {
+            name,
+            params: p,
+            extended,
+        };
+        pin.validate().map_err(|e| format!("{at}: {e}"))?;
+        out.push(pin);
     }
     Ok(out)
 }
+
+/// The fields an extended car's pin has beyond the paper's: [`ExtParameter::ALL`], the delay
+/// and the measured free-free bending frequency.
+const EXTENDED_FIELDS: usize = ExtParameter::ALL.len() + 2;
 
 /// The `pins` text of `pins` (each name sanitised again, each number as the link writes it).
 pub fn pins_text(pins: &[Pin]) -> String {
@@ -171,9 +255,19 @@ pub fn pins_text(pins: &[Pin]) -> String {
         .enumerate()
         .map(|(i, pin)| {
             let mut s = sanitise_pin_name(&pin.name, &format!("design {}", i + 1));
-            for p in Parameter::ALL {
+            let mut field = |v: String| {
                 s.push(FIELD);
-                s.push_str(&js_number_string(to_precision_10(p.get(&pin.params))));
+                s.push_str(&v);
+            };
+            for p in Parameter::ALL {
+                field(num(p.get(&pin.params)));
+            }
+            if let Some(e) = &pin.extended {
+                for p in ExtParameter::ALL {
+                    field(num(p.get(&e.car)));
+                }
+                field(e.delay.as_str().to_string());
+                field(num(e.car.fb_free_free_hz.unwrap_or(0.0)));
             }
             s
         })
@@ -326,11 +420,16 @@ pub fn export_notes(s: &PageState) -> Vec<String> {
                 .iter()
                 .map(|p| {
                     format!(
-                        "{} (f_g = {} Hz, n_g = {}, n_s = {})",
+                        "{} (f_g = {} Hz, n_g = {}, n_s = {}{})",
                         p.name,
                         num(p.params.fg_hz),
                         num(p.params.ng),
-                        num(p.params.ns)
+                        num(p.params.ns),
+                        if p.extended.is_some() {
+                            "; extended car"
+                        } else {
+                            ""
+                        }
                     )
                 })
                 .collect();

@@ -18,7 +18,7 @@ pub use codec::{
 };
 pub use compare::{
     export_notes, parse_pins, parse_yaxes, pins_text, read_compare, sanitise_pin_name, yaxes_text,
-    FixedAxis, Pin, MAX_COMPARE_TEXT_CHARS, MAX_PINS, MAX_PIN_NAME_CHARS,
+    FixedAxis, Pin, PinnedExtended, MAX_COMPARE_TEXT_CHARS, MAX_PINS, MAX_PIN_NAME_CHARS,
 };
 pub use plausible::{Plausible, PLAUSIBLE};
 pub use schema::{

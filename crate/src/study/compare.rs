@@ -4,10 +4,13 @@
 //! random input over the rms band (Figs. 10–11), and at the car end and centre the ISO 2631-1
 //! W_k-weighted a_w and Sperling's W_z under the comfort figures' input (Figs. 13–14), each
 //! with its difference to the first design (the current one). Computed by the same
-//! [`Criterion::values`] the design searches minimise.
+//! [`Criterion::values`] the design searches minimise ([`CarModel::values`]: for a design of
+//! the extended car, its extended values). When any design is an extended car the rows are at
+//! its front end, centre, rear end and transformer (a paper model's car, symmetric, has the
+//! same value at both ends).
 
-use crate::car::{CarParameters, Location, Response};
-use crate::design::Criterion;
+use crate::car::{CarParameters, Location};
+use crate::design::{CarModel, Criterion};
 use crate::error::InputError;
 use crate::excitation::{Band, Input, RandomInput};
 use crate::study::FigureSettings;
@@ -23,7 +26,8 @@ pub const MAX_COMPARED: usize = 8;
 pub struct CriteriaRow {
     /// What is computed, in words ("largest peak, sine input").
     pub criterion: String,
-    /// "car end", "car centre" or "transformer".
+    /// "car end", "car centre" or "transformer" (with an extended car "front end", "car
+    /// centre", "rear end" or "transformer").
     pub location: &'static str,
     /// The unit of the values and differences (in the chosen units; "" for W_z).
     pub unit: String,
@@ -47,12 +51,34 @@ pub struct CriteriaTable {
     pub comfort_input: String,
 }
 
-fn location_name(l: Location) -> &'static str {
-    match l {
-        Location::End => "car end",
-        Location::Centre => "car centre",
-        Location::Transformer => "transformer",
-        Location::Point(_) => "a seat",
+/// Where a table's rows are: the paper's locations, or the extended car's.
+#[derive(Clone, Copy, PartialEq)]
+enum Where {
+    End,
+    Centre,
+    Rear,
+    Transformer,
+}
+
+impl Where {
+    /// The location in the car `p`'s words.
+    fn location(self, p: &CarParameters) -> Location {
+        match self {
+            Where::End => Location::End,
+            Where::Centre => Location::Centre,
+            Where::Rear => CarModel::rear_end(p),
+            Where::Transformer => Location::Transformer,
+        }
+    }
+
+    fn name(self, extended: bool) -> &'static str {
+        match (self, extended) {
+            (Where::End, false) => "car end",
+            (Where::End, true) => "front end",
+            (Where::Centre, _) => "car centre",
+            (Where::Rear, _) => "rear end",
+            (Where::Transformer, _) => "transformer",
+        }
     }
 }
 
@@ -63,16 +89,33 @@ type Kind<'a> = (
     Criterion,
     &'a Input,
     Band,
-    &'a [Location],
+    &'a [Where],
     f64,
     String,
 );
 
-/// The criteria table of `designs` (name, car; the first is the reference) for the figures'
-/// settings `s`, in `units`. Refuses no design, more than [`MAX_COMPARED`], or an invalid car
-/// (the message names the design).
+/// The criteria table of `designs` (name, car of the paper's model; the first is the
+/// reference) for the figures' settings `s`, in `units` ([`criteria_table_on`]).
 pub fn criteria_table(
     designs: &[(String, CarParameters)],
+    s: &FigureSettings,
+    units: Units,
+) -> Result<CriteriaTable, InputError> {
+    let designs: Vec<(String, CarModel, CarParameters)> = designs
+        .iter()
+        .map(|(n, p)| (n.clone(), CarModel::Paper, *p))
+        .collect();
+    criteria_table_on(&designs, s, units)
+}
+
+/// The criteria table of `designs` (name, model, the paper's parameters; the first is the
+/// reference; an extended model's car is its car with these parameters) for the figures'
+/// settings `s`, in `units`. Refuses no design, more than [`MAX_COMPARED`], or an invalid car
+/// (the message names the design). With an extended car among them, every design's rows are
+/// at its front end, centre, rear end (x = L) and transformer, the comfort rows at the front
+/// end, centre and rear end.
+pub fn criteria_table_on(
+    designs: &[(String, CarModel, CarParameters)],
     s: &FigureSettings,
     units: Units,
 ) -> Result<CriteriaTable, InputError> {
@@ -82,12 +125,24 @@ pub fn criteria_table(
             format!("1 to {MAX_COMPARED} designs, got {}", designs.len()),
         ));
     }
-    for (name, p) in designs {
-        p.validate()
+    for (name, model, p) in designs {
+        model
+            .validate_car(p)
             .map_err(|e| InputError::new("designs", format!("{name}: {e}")))?;
     }
     s.validate()?;
-    let responses: Vec<Response> = designs.iter().map(|(_, p)| Response::new(p)).collect();
+    let extended = designs.iter().any(|d| matches!(d.1, CarModel::Extended(_)));
+    let (all, ends): (&[Where], &[Where]) = if extended {
+        (
+            &[Where::End, Where::Centre, Where::Rear, Where::Transformer],
+            &[Where::End, Where::Centre, Where::Rear],
+        )
+    } else {
+        (
+            &[Where::End, Where::Centre, Where::Transformer],
+            &[Where::End, Where::Centre],
+        )
+    };
     let random = Input::Random(s.spectrum.clone());
     let comfort = s.comfort_input();
     let comfort_in = Input::Random(RandomInput::Track(comfort.clone()));
@@ -95,7 +150,6 @@ pub fn criteria_table(
         RandomInput::Paper(_) => (Quantity::RmsPerRootK, "rms, random input per unit K"),
         RandomInput::Track(_) => (Quantity::Rms, "rms, random input"),
     };
-    let ends = [Location::End, Location::Centre];
     // (criterion in words, the criterion, its input, band, locations, display factor, unit)
     let kinds: [Kind; 4] = [
         (
@@ -103,7 +157,7 @@ pub fn criteria_table(
             Criterion::Peak,
             &Input::Sine,
             s.peak_band,
-            &Location::PAPER,
+            all,
             units.factor(Quantity::TransferFunction),
             units.symbol(Quantity::TransferFunction).to_string(),
         ),
@@ -112,7 +166,7 @@ pub fn criteria_table(
             Criterion::Rms,
             &random,
             s.rms_band,
-            &Location::PAPER,
+            all,
             units.factor(rms_q),
             units.symbol(rms_q).to_string(),
         ),
@@ -121,7 +175,7 @@ pub fn criteria_table(
             Criterion::Aw,
             &comfort_in,
             s.rms_band,
-            &ends,
+            ends,
             1.0,
             "m/s²".to_string(),
         ),
@@ -130,16 +184,19 @@ pub fn criteria_table(
             Criterion::Wz,
             &comfort_in,
             s.rms_band,
-            &ends,
+            ends,
             1.0,
             String::new(),
         ),
     ];
     let mut rows = Vec::new();
     for (words, criterion, input, band, locations, factor, unit) in kinds {
-        let per_design: Vec<Vec<f64>> = responses
+        let per_design: Vec<Vec<f64>> = designs
             .iter()
-            .map(|r| criterion.values(r, input, band, locations))
+            .map(|(_, model, p)| {
+                let at: Vec<Location> = locations.iter().map(|w| w.location(p)).collect();
+                model.values(criterion, p, input, band, &at)
+            })
             .collect();
         for (j, &loc) in locations.iter().enumerate() {
             let values: Vec<Option<f64>> = per_design
@@ -157,7 +214,7 @@ pub fn criteria_table(
                 .collect();
             rows.push(CriteriaRow {
                 criterion: words.to_string(),
-                location: location_name(loc),
+                location: loc.name(extended),
                 unit: unit.clone(),
                 values,
                 differences,
@@ -178,7 +235,7 @@ pub fn criteria_table(
         ),
     };
     Ok(CriteriaTable {
-        designs: designs.iter().map(|(n, _)| n.clone()).collect(),
+        designs: designs.iter().map(|d| d.0.clone()).collect(),
         rows,
         comfort_input,
     })

@@ -9,7 +9,7 @@ mod reproduce;
 mod ride;
 mod sweeps;
 
-pub use compare::{criteria_table, CriteriaRow, CriteriaTable, MAX_COMPARED};
+pub use compare::{criteria_table, criteria_table_on, CriteriaRow, CriteriaTable, MAX_COMPARED};
 pub use extended::*;
 pub use fast::PointEvaluator;
 pub use figure_data::*;

@@ -120,7 +120,7 @@ impl Car {
 /// Computes figure `id` and draws it on `canvas` at the canvas's own pixel size (the page sets
 /// that from its CSS size and the device pixel ratio). Returns {plot, frame}: the plot's data
 /// and where its plotting area landed, for the pointer readout. With pinned designs drawn as
-/// ghosts the page draws through the on-demand module instead (`draw_figure_with_ghosts`).
+/// ghosts the page draws through the on-demand module instead (`compare_draw_figure`).
 #[wasm_bindgen]
 pub fn draw_figure(
     canvas: HtmlCanvasElement,

@@ -366,24 +366,32 @@ fn extended_plot(id: &str, state_: JsValue, settings: JsValue) -> Result<Plot, J
     figures::extended_figure_plot(id, &car, &s, units).map_err(js_error)
 }
 
-/// Another design drawn under a figure as a ghost: its name in the legend and its car.
-#[derive(serde::Deserialize, Serialize)]
-struct Ghost {
-    name: String,
-    params: crate::car::CarParameters,
-}
+/// Another design drawn under a figure as a ghost (the state's [`crate::state::Pin`]): its
+/// name in the legend, its car and, for an extended car, the rest of it.
+type Ghost = crate::state::Pin;
 
 /// At most this many ghost designs on a figure (the page's pins and the paper's car).
 const MAX_GHOSTS: usize = 4;
 
+/// The car a ghost is drawn as, its axles' delay (if on) at `speed_mph` (the page's).
+fn ghost_model(g: &Ghost, speed_mph: f64) -> figures::CarModel {
+    match g.extended_car(speed_mph) {
+        Some(e) => figures::CarModel::Extended(e),
+        None => figures::CarModel::Paper(g.params),
+    }
+}
+
 /// The ghosts checked: at most [`MAX_GHOSTS`], each name at most 40 characters, each car
-/// valid; each laid out as figure `id` in the same settings and units.
+/// valid in its model; each laid out as figure `id` in the same settings and units in its own
+/// model ([`figures::ghost_plot`], at the page's `speed_mph`), with its name. A figure where a
+/// ghost means nothing has none.
 fn ghost_plots(
     id: &str,
     ghosts: &[Ghost],
     s: &study::FigureSettings,
     units: Units,
-) -> Result<Vec<Plot>, JsValue> {
+    speed_mph: f64,
+) -> Result<Vec<(String, Plot)>, JsValue> {
     if ghosts.len() > MAX_GHOSTS {
         return Err(message_error("ghosts: at most 4 designs"));
     }
@@ -392,36 +400,31 @@ fn ghost_plots(
         if g.name.chars().count() > 40 {
             return Err(message_error("ghosts: a name of at most 40 characters"));
         }
-        g.params
-            .validate()
+        g.validate()
             .map_err(|e| message_error(&format!("ghosts: {}: {e}", g.name)))?;
-        plots.push(figures::figure_plot(id, &g.params, s, units).map_err(js_error)?);
+        let model = ghost_model(g, speed_mph);
+        if let Some(p) = figures::ghost_plot(id, &model, s, units).map_err(js_error)? {
+            plots.push((g.name.clone(), p));
+        }
     }
     Ok(plots)
 }
 
-/// The page's `draw_figure` with other designs drawn under the current car's curves, thin and
-/// grey ([`crate::figures::with_ghosts`]): `ghosts` is a list of up to four `{name, params}`
-/// (a name of at most 40 characters, a valid car). Here, in the on-demand module, because the
-/// page needs it only once a design is pinned. Returns {plot, frame}.
-#[wasm_bindgen]
-pub fn draw_figure_with_ghosts(
-    canvas: web_sys::HtmlCanvasElement,
-    id: &str,
-    params: JsValue,
-    settings: JsValue,
-    ghosts: JsValue,
-) -> Result<JsValue, JsValue> {
-    console_error_panic_hook::set_once();
-    let plot = plot(id, params, settings.clone())?;
-    let ghosts: Vec<Ghost> = from_js("ghosts", ghosts)?;
-    let (s, units) = figure_settings(settings)?;
-    let plots = ghost_plots(id, &ghosts, &s, units)?;
-    let named: Vec<(&str, &Plot)> = ghosts.iter().map(|g| g.name.as_str()).zip(&plots).collect();
-    drawn(canvas, &figures::with_ghosts(plot, &named))
+/// `plot` with the ghosts under it ([`figures::with_ghosts`]), or, on a figure where a ghost
+/// means nothing, the reason in its description.
+fn ghosted(plot: Plot, id: &str, ghosts: &[Ghost], plots: &[(String, Plot)]) -> Plot {
+    let named: Vec<(&str, &Plot)> = plots.iter().map(|(n, p)| (n.as_str(), p)).collect();
+    let mut plot = figures::with_ghosts(plot, &named);
+    let why = figures::FigureId::extended(id)
+        .ok()
+        .and_then(figures::ghostless);
+    if let (false, Some(why)) = (ghosts.is_empty(), why) {
+        plot.description = format!("{} {why}", plot.description.trim_end());
+    }
+    plot
 }
 
-/// What the compare adds to a figure of the paper's model: the ghosts and a fixed vertical
+/// What the compare adds to a figure (either model's): the ghosts and a fixed vertical
 /// range (`null`: the figure's own).
 #[derive(serde::Deserialize, Serialize)]
 struct CompareView {
@@ -439,9 +442,9 @@ fn checked_range(r: Option<[f64; 2]>) -> Result<Option<[f64; 2]>, JsValue> {
     }
 }
 
-/// Figure `id` of the page state `state_` (either model) as the compare shows it: for the
-/// paper's model with `view`'s ghosts under it and against its fixed range; the extended car's
-/// figures as they are. Returns the plot and the range to draw it against.
+/// Figure `id` of the page state `state_` (either model) as the compare shows it: with
+/// `view`'s ghosts under it (each in its own model, none on the mode shapes and the filters)
+/// and against its fixed range. Returns the plot and the range to draw it against.
 fn compare_plot(
     id: &str,
     state_: JsValue,
@@ -449,9 +452,6 @@ fn compare_plot(
     view: JsValue,
 ) -> Result<(PageState, Plot, Option<[f64; 2]>), JsValue> {
     let s = state(state_.clone())?;
-    if s.model == crate::state::ModelChoice::Extended {
-        return Ok((s, extended_plot(id, state_, settings)?, None));
-    }
     let view: CompareView = if view.is_undefined() || view.is_null() {
         CompareView {
             ghosts: Vec::new(),
@@ -461,21 +461,20 @@ fn compare_plot(
         from_js("compare view", view)?
     };
     let range = checked_range(view.y_range)?;
-    let car = s.car();
-    car.validate().map_err(js_error)?;
-    let (f, units) = figure_settings(settings)?;
-    let mut plot = figures::figure_plot(id, &car, &f, units).map_err(js_error)?;
+    let (f, units) = figure_settings(settings.clone())?;
+    let mut plot = if s.model == crate::state::ModelChoice::Extended {
+        extended_plot(id, state_, settings)?
+    } else {
+        let car = s.car();
+        car.validate().map_err(js_error)?;
+        figures::figure_plot(id, &car, &f, units).map_err(js_error)?
+    };
     if let Some(r) = range {
         plot = figures::with_y_range(plot, r);
     }
-    let plots = ghost_plots(id, &view.ghosts, &f, units)?;
-    let named: Vec<(&str, &Plot)> = view
-        .ghosts
-        .iter()
-        .map(|g| g.name.as_str())
-        .zip(&plots)
-        .collect();
-    Ok((s, figures::with_ghosts(plot, &named), range))
+    let plots = ghost_plots(id, &view.ghosts, &f, units, s.speed)?;
+    let plot = ghosted(plot, id, &view.ghosts, &plots);
+    Ok((s, plot, range))
 }
 
 /// Draws figure `id` of the page state on `canvas` with the compare's `view`
@@ -568,6 +567,14 @@ pub fn export_plot_svg(
     )
 }
 
+/// A PNG export (`png`, the canvas's file) with the page state's parameters in an iTXt chunk
+/// before its IEND ([`crate::figures::png_with_notes`]); throws for a file that is not a PNG.
+#[wasm_bindgen]
+pub fn png_with_notes(png: &[u8], state_: JsValue) -> Result<Vec<u8>, JsValue> {
+    figures::png_with_notes(png, &crate::state::export_notes(&state(state_)?))
+        .map_err(|m| message_error(&m))
+}
+
 /// A CSV (the Pareto front's, from the worker) with the page state's parameters above it.
 #[wasm_bindgen]
 pub fn export_csv_with_notes(csv: &str, state_: JsValue) -> Result<String, JsValue> {
@@ -577,9 +584,11 @@ pub fn export_csv_with_notes(csv: &str, state_: JsValue) -> Result<String, JsVal
     ))
 }
 
-/// The criteria side by side (the core's [`crate::study::criteria_table`]): the page state's
-/// car (named "current design") first, then `designs` (`[{name, params}]`: the pins, the
-/// paper's car), each with its difference to the current design, in the settings' units.
+/// The criteria side by side (the core's [`crate::study::criteria_table_on`]): the page
+/// state's car in its model (named "current design") first, then `designs` (`[{name, params,
+/// extended?}]`: the pins, the paper's car), each with its difference to the current design, in
+/// the settings' units; with an extended car among them at the front end, centre, rear end and
+/// transformer.
 #[wasm_bindgen]
 pub fn criteria_table(
     state_: JsValue,
@@ -590,9 +599,25 @@ pub fn criteria_table(
     let s = state(state_)?;
     let others: Vec<Ghost> = from_js("designs", designs)?;
     let (f, units) = figure_settings(settings)?;
-    let mut list = vec![("current design".to_string(), s.car())];
-    list.extend(others.into_iter().map(|g| (g.name, g.params)));
-    to_js(&study::criteria_table(&list, &f, units).map_err(js_error)?)
+    let current = Ghost::of_state(&s, "current design");
+    let list: Vec<(String, CarModel, CarParameters)> = std::iter::once(current)
+        .chain(others)
+        .map(|g| {
+            let model = match g.extended_car(s.speed) {
+                Some(e) => CarModel::Extended(e),
+                None => CarModel::Paper,
+            };
+            (g.name, model, g.params)
+        })
+        .collect();
+    to_js(&study::criteria_table_on(&list, &f, units).map_err(js_error)?)
+}
+
+/// The page state's design as a pin named `name` (sanitised): `{name, params, extended?}`, the
+/// extended car's parameters and delay too when that model is chosen.
+#[wasm_bindgen]
+pub fn compare_pin(state_: JsValue, name: &str) -> Result<JsValue, JsValue> {
+    to_js(&Ghost::of_state(&state(state_)?, name))
 }
 
 /// The compare's part of a page state, read in full (the page's module checks only the texts'

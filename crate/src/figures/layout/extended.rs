@@ -49,6 +49,45 @@ pub fn model_plot(
     }
 }
 
+/// Why figure `id` draws no ghosts of other designs (`None`: it does, [`ghost_plot`]): the
+/// mode shapes (each car's modes are its own, each normalised and at its own frequency, so
+/// another car's grey shapes would not compare) and the geometric filters (they are the axles'
+/// geometry at the train speed, not the suspension's: the same for every design with the same
+/// trucks and axles).
+pub fn ghostless(id: FigureId) -> Option<&'static str> {
+    match id {
+        FigureId::Modes => Some(
+            "The pinned designs are not drawn on the mode shapes: each car's modes are its own, normalised and at its own frequencies.",
+        ),
+        FigureId::Filters => Some(
+            "The pinned designs are not drawn on the geometric filters: they are the axles' geometry at the train speed, not the suspension's.",
+        ),
+        _ => None,
+    }
+}
+
+/// Figure `id` as a ghost of another design (`model`) is laid out under a figure of either
+/// model: in its own model (a design of the paper's model by the paper's, an extended car by
+/// its own, so that an extended car's ghost shows its front and rear ends); `None` where a
+/// ghost means nothing ([`ghostless`]) or the figure is not one of the model's.
+pub fn ghost_plot(
+    id: &str,
+    model: &CarModel,
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Option<Plot>, InputError> {
+    let id = match model {
+        CarModel::Paper(_) => FigureId::study(id),
+        CarModel::Extended(_) => FigureId::extended(id),
+    };
+    match id {
+        Ok(id) if ghostless(id).is_none() && id.spec().layout != Layout::Front => {
+            model_plot(id, model, s, units).map(Some)
+        }
+        _ => Ok(None),
+    }
+}
+
 /// Computes figure `id` (one of [`FigureId::EXTENDED`]: "3", "filters", "modes", "4" … "14")
 /// for the extended car and lays it out in `units`.
 pub fn extended_figure_plot(

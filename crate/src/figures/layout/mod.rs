@@ -10,8 +10,8 @@ mod spectra;
 mod sweeps;
 
 pub use extended::{
-    extended_all_plots, extended_figure_plot, extended_plot, mode_label, model_plot, CarModel,
-    MODE_SPACING,
+    extended_all_plots, extended_figure_plot, extended_plot, ghost_plot, ghostless, mode_label,
+    model_plot, CarModel, MODE_SPACING,
 };
 pub use front::{criterion_axis, extended_front_plot, front_plot};
 pub use ride::{ride_history_plot, ride_psd_plot, ride_rms_plot, RIDE_FIGURES};
