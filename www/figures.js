@@ -244,11 +244,11 @@ export function textScalePercent(cssWidth, presenting) {
   return Math.ceil(100 * Math.min(4, Math.max(1, need)) - 1e-9);
 }
 
-/** Sizes `canvas` to its CSS width at the device's pixel ratio and sets its text scale. @param {HTMLCanvasElement} canvas */
+/** Sizes `canvas` to its CSS width at the device's pixel ratio (its height `data-aspect` times that, 0.62 unless set) and sets its text scale. @param {HTMLCanvasElement} canvas */
 export function sizeCanvas(canvas) {
   const dpr = window.devicePixelRatio || 1;
   const w = Math.max(200, Math.round(canvas.clientWidth * dpr));
-  const h = Math.round(w * 0.62);
+  const h = Math.round(w * (Number(canvas.dataset.aspect) || 0.62));
   if (canvas.width !== w || canvas.height !== h) {
     canvas.width = w;
     canvas.height = h;

@@ -4,15 +4,20 @@
 // the controls scroll beneath it, with a picker of which figure is docked. The figure's own
 // element is moved into the dock (its canvas, readout and text alternative go with it) and back
 // to its place in the list when the screen widens, in presentation mode (one figure per screen
-// already) or when "none" is picked. Fetched once the page is ready, only on a narrow screen.
+// already) or when "none" is picked; docked, its canvas is taller (a long axis label fits at the
+// phone's text size), and the walkthrough's drawer lower, a focused control kept between them.
+// Fetched once the page is ready, only on a narrow screen.
 
 import { el } from './dom.js';
 import { getState, onStateChange, schema, setState } from './state.js';
-import { figureElement, figureIds, figures, markAllDirty, scheduleDraw } from './figures.js';
+import { figureElement, figureIds, figures, markAllDirty, scheduleDraw, textScalePercent } from './figures.js';
 import { scheduleHash } from './links.js';
 
 /** The width below which the layout is one column (style.css's breakpoint). */
 export const PHONE_QUERY = '(max-width: 760px)';
+
+/** The walkthrough's drawer's height, at most, beside a docked figure (45vh without one). */
+const DRAWER_MAX_VH = 36;
 
 const PHONE_CSS = `
 /* --- the phone layout (issue 12): the figure in use docked at the top ---------------------- */
@@ -26,9 +31,42 @@ const PHONE_CSS = `
 .dock .figure { border: 0; padding: 0; }
 .dock .figure figcaption { display: none; }
 .dock .readout { min-height: 1.2em; font-size: 0.8rem; }
+body[data-dock=on][data-walk=open] .walk-panel { max-height: ${DRAWER_MAX_VH}vh; }
+body[data-dock=on][data-walk=open] .layout { padding-bottom: ${DRAWER_MAX_VH + 1}vh; }
 .dock-slot { margin: 0; padding: 0.6rem; border: 1px dashed var(--line); border-radius: 6px; color: var(--muted); font-size: 0.85rem; }
 @media print { .dock { position: static; box-shadow: none; } .dock-bar { display: none; } }
 `;
+
+/**
+ * The room, CSS px, the docked canvas keeps beyond its vertical axis label's length: the title,
+ * the horizontal axis and the margins (the core centres the label on the plotting area).
+ */
+const LABEL_ROOM_CSS_PX = 44;
+/** The room of a top axis, the core's nominal px (draw.rs: top_x_label_area_size 40). */
+const TOP_AXIS_NOMINAL_PX = 40;
+/** The list's canvas shape, height over width (figures.js sizeCanvas). */
+const LIST_ASPECT = 0.62;
+
+/**
+ * The docked canvas's height over its width: the list's, or taller where the vertical axis
+ * label would not fit at the plot text the core draws on the phone (11 CSS px, which it does
+ * not shrink below): "peak acceleration / track displacement (g per ft)" on Fig. 4 was cut at
+ * the top. The label measured in the canvas font at the core's size for this canvas (10 px
+ * scaled by its width over 640 and its text scale).
+ * @param {string} id @param {HTMLCanvasElement} canvas
+ */
+function dockAspect(id, canvas) {
+  const plot = figures.get(id)?.plot;
+  const width = Math.max(1, canvas.clientWidth);
+  // One of the core's nominal text pixels in CSS px on this canvas.
+  const unit = (width / 640) * (textScalePercent(width, false) / 100);
+  const ctx = /** @type {CanvasRenderingContext2D} */ (document.createElement('canvas').getContext('2d'));
+  ctx.font = `${10 * unit}px sans-serif`;
+  // A second axis along the top (Fig. 7's wavelengths) moves the plotting area, and the label, down.
+  const room = LABEL_ROOM_CSS_PX + (plot?.reciprocal_x_label ? TOP_AXIS_NOMINAL_PX * unit : 0);
+  const need = (ctx.measureText(plot?.y_label ?? '').width + room) / width;
+  return Math.min(1, Math.max(LIST_ASPECT, need)).toFixed(3);
+}
 
 /** @type {HTMLElement | null} */
 let dock = null;
@@ -67,6 +105,8 @@ function fillPicker() {
 function undock() {
   if (!docked) return;
   const f = figureElement(docked.id);
+  const canvas = f?.querySelector('canvas');
+  if (canvas) delete canvas.dataset.aspect;
   if (f) docked.slot.replaceWith(f);
   else docked.slot.remove();
   docked = null;
@@ -90,16 +130,33 @@ export function syncDock() {
     markAllDirty();
     scheduleDraw(false);
   }
+  // The docked canvas's shape follows its label (a figure, the units).
+  const canvas = docked && figureElement(docked.id)?.querySelector('canvas');
+  if (docked && canvas) {
+    const aspect = dockAspect(docked.id, canvas);
+    if (canvas.dataset.aspect !== aspect) {
+      canvas.dataset.aspect = aspect;
+      markAllDirty();
+      scheduleDraw(false);
+    }
+  }
   dock.hidden = !media.matches || document.body.dataset.presentation === 'true';
   document.body.dataset.dock = docked ? 'on' : 'off';
   fillPicker();
   padScroll();
 }
 
-/** Focusing a control scrolls it into view below the dock, not under it. */
+/**
+ * Focusing a control scrolls it into view below the dock, not under it, and above the
+ * walkthrough's drawer when it is open.
+ */
 function padScroll() {
   const h = dock && !dock.hidden ? dock.offsetHeight : 0;
-  document.documentElement.style.scrollPaddingTop = h ? `${h + 8}px` : '';
+  const root = document.documentElement.style;
+  root.scrollPaddingTop = h ? `${h + 8}px` : '';
+  const drawer = /** @type {HTMLElement | null} */ (document.querySelector('.walk-panel'));
+  const open = h && drawer && !drawer.hidden && document.body.dataset.walk === 'open';
+  root.scrollPaddingBottom = open ? `${drawer.offsetHeight + 8}px` : '';
 }
 
 /** Builds the dock before the layout (once) and keeps it in step with the state and the screen. */
@@ -125,14 +182,14 @@ export function startPhone() {
     syncDock();
   });
   onStateChange((_, patch) => {
-    if ('view' in patch || 'present' in patch || 'model' in patch) {
+    if ('view' in patch || 'present' in patch || 'model' in patch || 'units' in patch) {
       if ('view' in patch && patch.view && patch.view !== docked?.id) off = false;
       queueMicrotask(syncDock);
     }
   });
   // A link read (replaceState tells no listener), presentation mode and the screen's width.
   window.addEventListener('hashchange', () => queueMicrotask(syncDock));
-  new MutationObserver(() => syncDock()).observe(document.body, { attributes: true, attributeFilter: ['data-presentation'] });
+  new MutationObserver(() => syncDock()).observe(document.body, { attributes: true, attributeFilter: ['data-presentation', 'data-walk'] });
   media.addEventListener('change', syncDock);
   new ResizeObserver(padScroll).observe(dock);
   syncDock();

@@ -27,6 +27,30 @@ function recordFonts() {
   };
 }
 
+/**
+ * Records the box (device px, from the context's transform) of every rotated text the core
+ * draws on a figure's canvas (its vertical axis label), with the canvas's size.
+ */
+function recordRotated() {
+  const w = /** @type {any} */ (window);
+  w.__rotated = {};
+  const fill = CanvasRenderingContext2D.prototype.fillText;
+  CanvasRenderingContext2D.prototype.fillText = function (text, x, y, ...rest) {
+    const id = this.canvas.dataset?.figure;
+    const m = this.getTransform();
+    if (id && Math.abs(m.b) > 0.5) {
+      const t = this.measureText(text);
+      const x0 = x - (this.textAlign === 'center' ? t.width / 2 : this.textAlign === 'right' || this.textAlign === 'end' ? t.width : 0);
+      const corners = [[x0, y - t.actualBoundingBoxAscent], [x0 + t.width, y + t.actualBoundingBoxDescent]].flatMap(([a, b]) => [[a, y - t.actualBoundingBoxAscent], [a, b]]).concat([[x0 + t.width, y - t.actualBoundingBoxAscent], [x0, y + t.actualBoundingBoxDescent]]);
+      const pts = corners.map(([a, b]) => [m.a * a + m.c * b + m.e, m.b * a + m.d * b + m.f]);
+      const xs = pts.map((p) => p[0]);
+      const ys = pts.map((p) => p[1]);
+      w.__rotated[id] = { text, box: [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)], size: [this.canvas.width, this.canvas.height] };
+    }
+    return fill.call(this, text, x, y, ...rest);
+  };
+}
+
 /** @param {import('playwright-core').Page} page */
 const waitDock = (page) => page.waitForFunction(() => document.body.dataset.dock === 'on' && !!document.querySelector('#dock .figure canvas'));
 
@@ -192,6 +216,58 @@ test('p5. an off-screen figure’s text alternative follows a change without bei
   await page.locator('#fig-14').scrollIntoViewIfNeeded();
   await page.waitForTimeout(SETTLE_WAIT_MS);
   assert.equal(await label(), changed);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('p6. docked on the phone, each figure’s vertical axis label lies inside its canvas (Fig. 4’s was cut at the top)', { timeout: 120000 }, async () => {
+  const { context, page, errors } = await openPage({ viewport: PHONE, context: MOBILE });
+  await page.addInitScript(recordRotated);
+  await page.goto(`${base}#view=4`);
+  await waitReady(page);
+  await waitDock(page);
+  for (const id of ['4', '3', '5', '6', '7', '8', '9', '10a', '10b', '11', '12', '13a', '13b', '14']) {
+    if (id !== '4') await page.selectOption('#dock-pick', id);
+    await page.waitForFunction((id) => document.querySelector('#dock .figure')?.id === `fig-${id}`, id);
+    // Drawn in full at the dock's size.
+    await page.evaluate(async (id) => (await import('/www/figures.js')).drawFigure(id, false), id);
+    const r = await page.evaluate((id) => /** @type {any} */ (window).__rotated[id], id);
+    assert.ok(r, `Fig. ${id}: no vertical label drawn`);
+    const [x0, y0, x1, y1] = r.box;
+    const [w, h] = r.size;
+    assert.ok(x0 >= 0 && y0 >= 0 && x1 <= w && y1 <= h, `Fig. ${id}: “${r.text}” at ${r.box.map((v) => v.toFixed(1))} outside the ${w}×${h} canvas`);
+  }
+  // Back in the list, the canvas has the list's shape again.
+  await page.selectOption('#dock-pick', '');
+  await page.waitForFunction(() => document.body.dataset.dock === 'off');
+  const aspect = await page.evaluate(() => {
+    const c = /** @type {HTMLCanvasElement} */ (document.querySelector('#fig-14 canvas'));
+    return { data: c.dataset.aspect ?? null, ratio: c.height / c.width };
+  });
+  assert.equal(aspect.data, null);
+  assert.ok(Math.abs(aspect.ratio - 0.62) < 0.01, String(aspect.ratio));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('p7. the walkthrough’s drawer beside a docked figure: they do not overlap, and a focused control shows between them', { timeout: 90000 }, async () => {
+  const { context, page, errors } = await openReady('view=6&walk=3', { viewport: PHONE, context: MOBILE });
+  await waitDock(page);
+  await page.waitForFunction(() => document.body.dataset.walk === 'open');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const dock = await box(page, '#dock');
+  const drawer = await box(page, '.walk-panel');
+  assert.ok(dock.bottom <= drawer.top, `the drawer over the docked figure: dock ${dock.bottom}, drawer ${drawer.top}`);
+  // Room left for the controls between them: at least a fifth of the screen.
+  assert.ok(drawer.top - dock.bottom >= PHONE.height / 5, `${drawer.top - dock.bottom} px between the dock and the drawer`);
+  // A control focused from the keyboard is scrolled to between them, not under either.
+  for (const key of ['ns', 'fs', 'car_lb']) {
+    await page.locator(`input[type=range][data-key="${key}"]`).focus();
+    await page.waitForTimeout(400);
+    const c = await box(page, `input[type=range][data-key="${key}"]`);
+    assert.ok(c.top >= dock.bottom - 1 && c.bottom <= drawer.top + 1, `${key}'s slider at ${c.top}–${c.bottom}, between ${dock.bottom} and ${drawer.top}?`);
+  }
+  await page.screenshot({ path: docScreenshot('phone-walkthrough.png') });
   assert.deepEqual(errors, []);
   await context.close();
 });
