@@ -13,7 +13,7 @@ const DRAFT_MIN_RATIO = 0.25; // a figure less in view than this waits for the s
 
 /**
  * @typedef {{ name: string, x: number[], y: (number | null)[], faint?: boolean }} Series
- * @typedef {{ title: string, description: string, x_label: string, y_label: string, series: Series[] }} Plot
+ * @typedef {{ title: string, description: string, x_label: string, y_label: string, reciprocal_x_label?: string | null, series: Series[] }} Plot
  * @typedef {{ area_px: number[], x_range: number[], y_range: number[], log_axes: boolean }} Frame
  * @typedef {{ id: string, element: HTMLElement, canvas: HTMLCanvasElement, readout: HTMLOutputElement, desc: HTMLElement,
  *   marker: HTMLElement, plot: Plot | null, frame: Frame | null, dirty: boolean, cursor: number | null,

@@ -12,7 +12,7 @@ use railcar::figures::{
     csv_with_notes, figure_plot, off_scale, off_scale_in, plot_csv, with_y_range, y_view,
     y_view_in, Plot,
 };
-use railcar::{criteria_table, output_psd, Response};
+use railcar::{criteria_table, output_psd, CriteriaRow, CriteriaTable, Response};
 use railcar::{CarParameters, FigureSettings, Location, RandomInput, Units, M_PER_FT};
 
 fn settings() -> FigureSettings {
@@ -25,6 +25,14 @@ fn settings() -> FigureSettings {
 
 fn fig(id: &str, p: &CarParameters) -> Plot {
     figure_plot(id, p, &settings(), Units::Us).unwrap()
+}
+
+/// The criteria table's row of the criterion beginning `c` at location `l`.
+fn row_of<'a>(t: &'a CriteriaTable, c: &str, l: &str) -> &'a CriteriaRow {
+    t.rows
+        .iter()
+        .find(|r| r.criterion.starts_with(c) && r.location == l)
+        .unwrap_or_else(|| panic!("{c} {l}"))
 }
 
 fn max_of(plot: &Plot, name: &str) -> f64 {
@@ -197,12 +205,7 @@ fn the_criteria_table_matches_a_second_computation_and_differences_the_first_des
     assert_eq!(t.designs, ["current design", "paper"]);
     // 3 peaks, 3 rms, a_w and W_z at the end and centre.
     assert_eq!(t.rows.len(), 10);
-    let row = |c: &str, l: &str| {
-        t.rows
-            .iter()
-            .find(|r| r.criterion.starts_with(c) && r.location == l)
-            .unwrap_or_else(|| panic!("{c} {l}"))
-    };
+    let row = |c: &str, l: &str| row_of(&t, c, l);
     for r in &t.rows {
         assert_eq!(
             r.differences[0],
@@ -298,12 +301,7 @@ fn the_criteria_table_of_an_extended_car_is_at_its_four_places_against_a_dense_g
     let t = criteria_table_on(&designs, &s, Units::Us).unwrap();
     // 4 peaks, 4 rms, a_w and W_z at the front end, centre and rear end.
     assert_eq!(t.rows.len(), 14);
-    let row = |c: &str, l: &str| {
-        t.rows
-            .iter()
-            .find(|r| r.criterion.starts_with(c) && r.location == l)
-            .unwrap_or_else(|| panic!("{c} {l}"))
-    };
+    let row = |c: &str, l: &str| row_of(&t, c, l);
     for l in ["front end", "car centre", "rear end", "transformer"] {
         row("largest peak", l);
         row("rms", l);

@@ -27,6 +27,15 @@ fn set(s: &mut PageState, key: &str, raw: &str) {
         .unwrap_or_else(|e| panic!("{key}={raw}: {e}"));
 }
 
+/// The default state with `pairs` (key, link text) set in order.
+fn state_with(pairs: &[(&str, &str)]) -> PageState {
+    let mut s = PageState::default();
+    for (k, v) in pairs {
+        set(&mut s, k, v);
+    }
+    s
+}
+
 fn refused(key: &str, raw: &str) -> String {
     let s = PageState::default();
     let e = s
@@ -1718,8 +1727,7 @@ fn bad_pins_are_refused_by_design_with_the_reason() {
 #[test]
 fn an_extended_cars_pin_keeps_its_model_extensions_and_delay_through_the_link() {
     // The state's design with the extended model, pitch radius, bogies and the delay on.
-    let mut s = PageState::default();
-    for (k, v) in [
+    let mut s = state_with(&[
         ("model", "extended"),
         ("delay", "on"),
         ("speed", "90"),
@@ -1728,9 +1736,7 @@ fn an_extended_cars_pin_keeps_its_model_extensions_and_delay_through_the_link() 
         ("axle_spacing_ft", "8.5"),
         ("fb_ff", "6.2"),
         ("ns", "0.12"),
-    ] {
-        set(&mut s, k, v);
-    }
+    ]);
     let pin = Pin::of_state(&s, "bogies <b>");
     let e = pin.extended.expect("an extended pin");
     assert_eq!(e.delay, DelayChoice::On);

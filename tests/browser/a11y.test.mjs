@@ -6,8 +6,6 @@
 //   node --test tests/browser/a11y.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
 import { axeViolations, base, openPage, waitReady, waitDesign, fieldValue, near, setup } from './helpers.mjs';
 
 setup();

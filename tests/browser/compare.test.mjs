@@ -54,6 +54,15 @@ function itxt(chunks, keyword) {
   return c.data.subarray(head.length).toString('utf8');
 }
 
+/** Pins the current design and renames it `name`. @param {import('playwright-core').Page} page @param {string} name */
+async function pinNamed(page, name) {
+  await page.click('#pin-design');
+  await page.waitForFunction(() => document.querySelector('.pins li input') !== null);
+  await page.fill('.pins li input', name);
+  await page.press('.pins li input', 'Enter');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+}
+
 /** @param {import('playwright-core').Page} page @param {string} selector */
 async function download(page, selector) {
   const [d] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.click(selector)]);
@@ -273,11 +282,7 @@ test('c4. exports carry the parameters: SVG and CSV; PNG at 2× is twice the siz
 
 test('c4b. a PNG export with a markup-bearing pin name: the name is inert text in its chunk, the image still an image', { timeout: 60000 }, async () => {
   const { context, page, errors } = await openReady('ns=0.1', { context: { acceptDownloads: true } });
-  await page.click('#pin-design');
-  await page.waitForFunction(() => document.querySelector('.pins li input') !== null);
-  await page.fill('.pins li input', EVIL);
-  await page.press('.pins li input', 'Enter');
-  await page.waitForTimeout(SETTLE_WAIT_MS);
+  await pinNamed(page, EVIL);
   const png = (await download(page, 'button[data-export=png][data-figure-id="4"]')).body;
   const text = itxt(pngChunks(png), 'Description');
   // The name as the core sanitised it (40 characters), as plain text: nothing escaped or run.
@@ -299,11 +304,7 @@ test('c4b. a PNG export with a markup-bearing pin name: the name is inert text i
 
 test('c5. the report: every figure as SVG with its caption, the parameters, the criteria, the pins; escaped', { timeout: 90000 }, async () => {
   const { context, page, errors } = await openReady('ns=0.1&truck_ft=15', { context: { acceptDownloads: true } });
-  await page.click('#pin-design');
-  await page.waitForFunction(() => document.querySelector('.pins li input') !== null);
-  await page.fill('.pins li input', EVIL);
-  await page.press('.pins li input', 'Enter');
-  await page.waitForTimeout(SETTLE_WAIT_MS);
+  await pinNamed(page, EVIL);
   const r = await download(page, '#make-report');
   assert.equal(r.name, 'railcar-report.html');
   const html = r.body.toString('utf8');

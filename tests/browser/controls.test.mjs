@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { OUT, FIGURE_IDS, KG_PER_LB, M_PER_FT, PAPER, SETTLE_WAIT_MS, base, openPage, waitReady, canvasStats, assertDrawn, hashParams, fieldValue, alertsText, near, setup, openReady } from './helpers.mjs';
+import { OUT, FIGURE_IDS, KG_PER_LB, M_PER_FT, PAPER, SETTLE_WAIT_MS, canvasStats, assertDrawn, hashParams, fieldValue, alertsText, near, setup, openReady } from './helpers.mjs';
 
 setup();
 

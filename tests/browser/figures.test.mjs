@@ -6,7 +6,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { base, csvBody, openPage, waitReady, setup, PHONE, SETTLE_WAIT_MS, openReady } from './helpers.mjs';
+import { csvBody, setup, PHONE, SETTLE_WAIT_MS, openReady } from './helpers.mjs';
 
 setup();
 

@@ -68,11 +68,13 @@ export async function openPage({ viewport = DESKTOP, context: ctxOptions = {} } 
 
 /**
  * openPage, then the page at `hash` (the part after base's '#'; '' for none) until it is ready:
- * the block every test file began its tests with.
- * @param {string} [hash] @param {Parameters<typeof openPage>[0]} [options]
+ * the block every test file began its tests with. `init`, when given, runs in the page before
+ * its own scripts (addInitScript: a recorder of what the core draws).
+ * @param {string} [hash] @param {Parameters<typeof openPage>[0] & { init?: () => void }} [options]
  */
-export async function openReady(hash = '', options = {}) {
+export async function openReady(hash = '', { init, ...options } = {}) {
   const opened = await openPage(options);
+  if (init) await opened.page.addInitScript(init);
   await opened.page.goto(hash ? `${base}#${hash}` : base);
   await waitReady(opened.page);
   return opened;

@@ -8,8 +8,6 @@
 //   node --test tests/browser/model.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
 import { join } from 'node:path';
 import { axeViolations, PHONE, ROOT, SETTLE_WAIT_MS, base, docScreenshot, openPage, waitReady, near, setup } from './helpers.mjs';
 

@@ -7,7 +7,7 @@
 //   node --test tests/browser/phone.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { PHONE, SETTLE_WAIT_MS, base, canvasStats, docScreenshot, hashParams, openPage, setup, waitReady, openReady } from './helpers.mjs';
+import { PHONE, SETTLE_WAIT_MS, canvasStats, docScreenshot, hashParams, setup, openReady } from './helpers.mjs';
 
 setup();
 
@@ -126,10 +126,7 @@ test('p1. at 390×844 the figure in use is docked: a slider moved keeps it in vi
 });
 
 test('p2. plot text at least 11 CSS px on the phone, as the core draws it', { timeout: 60000 }, async () => {
-  const { context, page, errors } = await openPage({ viewport: PHONE, context: MOBILE });
-  await page.addInitScript(recordFonts);
-  await page.goto(`${base}#view=4`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('view=4', { viewport: PHONE, context: MOBILE, init: recordFonts });
   await waitDock(page);
   await page.waitForTimeout(SETTLE_WAIT_MS);
   const fonts = /** @type {Record<string, number[]>} */ (await page.evaluate(() => /** @type {any} */ (window).__fonts));
@@ -221,10 +218,7 @@ test('p5. an off-screen figure’s text alternative follows a change without bei
 });
 
 test('p6. docked on the phone, each figure’s vertical axis label lies inside its canvas (Fig. 4’s was cut at the top)', { timeout: 120000 }, async () => {
-  const { context, page, errors } = await openPage({ viewport: PHONE, context: MOBILE });
-  await page.addInitScript(recordRotated);
-  await page.goto(`${base}#view=4`);
-  await waitReady(page);
+  const { context, page, errors } = await openReady('view=4', { viewport: PHONE, context: MOBILE, init: recordRotated });
   await waitDock(page);
   for (const id of ['4', '3', '5', '6', '7', '8', '9', '10a', '10b', '11', '12', '13a', '13b', '14']) {
     if (id !== '4') await page.selectOption('#dock-pick', id);
