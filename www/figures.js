@@ -248,7 +248,7 @@ export function textScalePercent(cssWidth, presenting) {
 export function sizeCanvas(canvas) {
   const dpr = window.devicePixelRatio || 1;
   const w = Math.max(200, Math.round(canvas.clientWidth * dpr));
-  const h = Math.round(w * (Number(canvas.dataset.aspect) || 0.62));
+  const h = Math.round(w * (+(canvas.dataset.aspect ?? 0) || 0.62));
   if (canvas.width !== w || canvas.height !== h) {
     canvas.width = w;
     canvas.height = h;
@@ -597,10 +597,8 @@ export async function figurePng(id, scale) {
 /** @param {string} id @param {string} kind svg, png or csv */
 async function exportFigure(id, kind) {
   const name = `railcar-fig${id}`;
-  if (kind === 'png') {
-    const scale = Number(/** @type {HTMLSelectElement | null} */ (document.querySelector('#png-scale'))?.value) || 1;
-    return download(`${name}${scale === 1 ? '' : `@${scale}x`}.png`, await (await import('./report.js')).withNotes(await figurePng(id, scale)));
-  }
+  // The PNG's size and its parameters are the report module's (on demand).
+  if (kind === 'png') return (await import('./report.js')).exportPng(id, name);
   if (id === schema().front) return exportFront(name, kind);
   // The SVG backend and the CSV writer live in the on-demand module, loaded on the first export.
   const m = await extraModule();

@@ -12,7 +12,7 @@
 import { dom } from './dom.js';
 import { getState } from './state.js';
 import { extraModule, session } from './session.js';
-import { currentSettings, drawFigure, figureIds, figureSvg, figures } from './figures.js';
+import { currentSettings, download, drawFigure, figureIds, figurePng, figureSvg, figures } from './figures.js';
 
 const REPORT_CSS = `
 body { font: 14px/1.4 system-ui, sans-serif; color: #1b1b1b; margin: 1.5rem auto; max-width: 60rem; padding: 0 1rem; }
@@ -147,6 +147,16 @@ export async function openReport() {
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 60000);
   return html;
+}
+
+/**
+ * Downloads figure `id`'s PNG as `name`.png (name@Nx.png) at the compare bar's chosen scale
+ * (figures.js figurePng: drawn again at that size), with the state's parameters in it.
+ * @param {string} id @param {string} name
+ */
+export async function exportPng(id, name) {
+  const scale = Number(/** @type {HTMLSelectElement | null} */ (document.querySelector('#png-scale'))?.value) || 1;
+  download(`${name}${scale === 1 ? '' : `@${scale}x`}.png`, await withNotes(await figurePng(id, scale)));
 }
 
 /**
