@@ -249,6 +249,120 @@ pub fn sperling_scale(wz: f64) -> &'static str {
     )
 }
 
+/// ISO 8041-1:2017 Annex B's design-goal factors of the whole-body weightings, for the tests
+/// of the frequency-domain weighting (here) and of the time-domain filters
+/// (`time_comfort.rs`).
+#[cfg(test)]
+pub(crate) mod iso_8041_tables {
+    /// ISO 8041-1:2017 ("Human response to vibration: Measuring instrumentation"), Annex B,
+    /// Table B.1 (W_b) and Table B.8 (W_k): at each one-third-octave band n = −10…26, the
+    /// exact band centre f = 10^(n/10) Hz (not the nominal one), the weighting's magnitude and
+    /// phase (degrees, on the tables' one continuous branch), printed to 4 significant figures.
+    /// The standard itself could not be read here: the values are as transcribed from its
+    /// pages, and cross-checked there against the tables' dB columns, in the phonometry
+    /// project's reference data (github.com/jmrplens/phonometry,
+    /// `tests/reference_data/vibration.py`, `ISO8041_1_ANNEX_B_FACTORS` and
+    /// `ISO8041_1_ANNEX_B_PHASES_DEG`). ISO 8041 tabulates the same W_b as ISO 2631-4:2001
+    /// and EN 12299:2009 (its Table 3 gives the Annex A parameters with Q₁ = 1/√2 exactly,
+    /// where ISO 2631-4 Table A.1 prints 0.71), so these rows are the standard's tabulated
+    /// factors of W_b with the gain K = 1.024 included.
+    pub const TABLE_B1_WB: [(i32, f64, f64); 37] = [
+        (-10, 0.02494, 160.0),
+        (-9, 0.03941, 154.5),
+        (-8, 0.06198, 147.4),
+        (-7, 0.09645, 138.1),
+        (-6, 0.1464, 126.0),
+        (-5, 0.2113, 110.7),
+        (-4, 0.28, 93.14),
+        (-3, 0.3347, 75.73),
+        (-2, 0.3666, 60.94),
+        (-1, 0.3808, 49.84),
+        (0, 0.3853, 42.42),
+        (1, 0.3864, 38.51),
+        (2, 0.3916, 38.27),
+        (3, 0.4168, 41.76),
+        (4, 0.496, 46.57),
+        (5, 0.6653, 45.79),
+        (6, 0.885, 34.64),
+        (7, 1.026, 17.75),
+        (8, 1.054, 1.77),
+        (9, 1.026, -11.94),
+        (10, 0.9745, -24.56),
+        (11, 0.9042, -37.1),
+        (12, 0.8144, -49.93),
+        (13, 0.7088, -62.89),
+        (14, 0.5973, -75.75),
+        (15, 0.4906, -88.55),
+        (16, 0.395, -101.7),
+        (17, 0.3118, -116.0),
+        (18, 0.2389, -132.2),
+        (19, 0.1734, -150.9),
+        (20, 0.1154, -171.3),
+        (21, 0.06929, -191.3),
+        (22, 0.03818, -208.5),
+        (23, 0.01999, -222.2),
+        (24, 0.0102, -232.8),
+        (25, 0.005154, -240.8),
+        (26, 0.002591, -247.1),
+    ];
+
+    /// ISO 8041-1:2017 Annex B Table B.8: W_k, as [`TABLE_B1_WB`].
+    pub const TABLE_B8_WK: [(i32, f64, f64); 37] = [
+        (-10, 0.03121, 159.8),
+        (-9, 0.04931, 154.3),
+        (-8, 0.07756, 147.1),
+        (-7, 0.1207, 137.7),
+        (-6, 0.1832, 125.4),
+        (-5, 0.2644, 109.9),
+        (-4, 0.3504, 92.2),
+        (-3, 0.4188, 74.54),
+        (-2, 0.4588, 59.44),
+        (-1, 0.4767, 47.96),
+        (0, 0.4825, 40.06),
+        (1, 0.4846, 35.55),
+        (2, 0.4935, 34.48),
+        (3, 0.5308, 36.45),
+        (4, 0.6335, 37.98),
+        (5, 0.8071, 32.73),
+        (6, 0.9648, 20.35),
+        (7, 1.039, 6.309),
+        (8, 1.054, -6.841),
+        (9, 1.037, -19.73),
+        (10, 0.9884, -33.3),
+        (11, 0.8989, -47.62),
+        (12, 0.7743, -61.84),
+        (13, 0.6373, -75.03),
+        (14, 0.5103, -87.02),
+        (15, 0.4031, -98.35),
+        (16, 0.316, -109.9),
+        (17, 0.2451, -122.7),
+        (18, 0.1857, -137.6),
+        (19, 0.1339, -155.2),
+        (20, 0.08873, -174.8),
+        (21, 0.05311, -194.1),
+        (22, 0.02922, -210.7),
+        (23, 0.01528, -224.0),
+        (24, 0.007795, -234.2),
+        (25, 0.003935, -241.9),
+        (26, 0.001978, -247.9),
+    ];
+
+    /// Half a unit in the 4th significant figure of `v`: the tables' rounding.
+    pub fn half_unit_4sf(v: f64) -> f64 {
+        0.5 * 10f64.powi(v.abs().log10().floor() as i32 - 3)
+    }
+
+    /// The exact one-third-octave centre of band n, Hz.
+    pub fn band_centre_hz(n: i32) -> f64 {
+        10f64.powf(f64::from(n) / 10.0)
+    }
+
+    /// `deg` moved by whole turns to within 180° of `near`.
+    pub fn on_branch_deg(deg: f64, near: f64) -> f64 {
+        deg - 360.0 * ((deg - near) / 360.0).round()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -344,6 +458,40 @@ mod tests {
             let a = got[i].expect("damped");
             assert!((a - want).abs() < 1e-6 * want, "{loc:?}: {a} vs {want}");
         }
+    }
+
+    #[test]
+    fn wb_and_wk_match_iso_8041_1_annex_b_in_magnitude_and_phase() {
+        // Tables B.1 and B.8 at the 37 exact band centres 0.1–398 Hz: the Annex A forms (W_b
+        // with its gain 1.024) reproduce every printed magnitude and phase to within the
+        // tables' rounding, half a unit in the 4th significant figure (largest: 0.99 of it
+        // for W_b's 1.054 at 6.31 Hz and W_k's phase −6.841° at 6.31 Hz). A W_b without the
+        // gain, or with W_k's step (2.37/3.35 Hz), would miss by 2.4 % or more.
+        use super::iso_8041_tables::*;
+        for (w, table) in [(&WB, &TABLE_B1_WB), (&WK, &TABLE_B8_WK)] {
+            for &(n, mag, phase_deg) in table.iter() {
+                let f = band_centre_hz(n);
+                let r = w.response(f);
+                let slack = 1.0 + 1e-9;
+                assert!(
+                    (r.norm() - mag).abs() <= half_unit_4sf(mag) * slack,
+                    "{} band {n} ({f} Hz): |W| {} vs {mag}",
+                    w.name,
+                    r.norm()
+                );
+                let got_deg = on_branch_deg(r.arg().to_degrees(), phase_deg);
+                assert!(
+                    (got_deg - phase_deg).abs() <= half_unit_4sf(phase_deg) * slack,
+                    "{} band {n} ({f} Hz): phase {got_deg}° vs {phase_deg}°",
+                    w.name
+                );
+            }
+        }
+        // The tables tell W_b from W_k and from W_b without its gain.
+        let no_gain = AnnexAWeighting { gain: 1.0, ..WB };
+        let band_8 = band_centre_hz(8);
+        assert!((no_gain.magnitude(band_8) - 1.054).abs() > 0.02);
+        assert!((wk_weighting(band_centre_hz(0)) - 0.3853).abs() > 0.09);
     }
 
     #[test]

@@ -325,6 +325,36 @@ mod tests {
     }
 
     #[test]
+    fn time_domain_filters_match_iso_8041_1_annex_b() {
+        // The W_b and W_k filters against ISO 8041-1:2017 Tables B.1 and B.8 (see
+        // `comfort::iso_8041_tables`) at the exact band centres 0.1–100 Hz (n = −10…20, the
+        // band a ride's 200 Hz sampling covers): a filtered sine's amplitude within the tables'
+        // rounding (half a unit in the 4th significant figure) plus the first-order hold's
+        // error at 400 samples a period, (2π/400)²/12 = 2.1e-5 relative; its phase within the
+        // rounding plus 0.01°.
+        use super::super::comfort::iso_8041_tables::*;
+        for (w, table) in [(&WB, &TABLE_B1_WB), (&WK, &TABLE_B8_WK)] {
+            for &(n, mag, phase_deg) in table.iter().filter(|r| r.0 <= 20) {
+                let f = band_centre_hz(n);
+                let got = filtered_sine(w, f, 400);
+                let tol = half_unit_4sf(mag) + 3e-5 * mag;
+                assert!(
+                    (got.norm() - mag).abs() <= tol,
+                    "{} band {n} ({f} Hz): {} vs {mag}",
+                    w.name,
+                    got.norm()
+                );
+                let got_deg = on_branch_deg(got.arg().to_degrees(), phase_deg);
+                assert!(
+                    (got_deg - phase_deg).abs() <= half_unit_4sf(phase_deg) + 0.01,
+                    "{} band {n} ({f} Hz): {got_deg}° vs {phase_deg}°",
+                    w.name
+                );
+            }
+        }
+    }
+
+    #[test]
     fn running_rms_block_rms_percentile_vdv() {
         // A sine of amplitude 1 at 2 Hz: every whole-period window has rms 1/√2.
         let h = 0.01;
