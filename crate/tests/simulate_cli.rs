@@ -321,3 +321,129 @@ fn a_rides_figures_are_drawn_as_svg_with_the_cores_numbers() {
         &["--figure-at", "front_end, centre, rear_end, transformer"],
     );
 }
+
+/// The cells of the README table whose header row starts with `header_start`: one Vec per
+/// body row.
+fn readme_table(readme: &str, header_start: &str) -> Vec<Vec<String>> {
+    let mut lines = readme.lines().skip_while(|l| !l.starts_with(header_start));
+    assert!(
+        lines.next().is_some(),
+        "README has no table {header_start:?}"
+    );
+    lines
+        .skip(1)
+        .take_while(|l| l.starts_with('|'))
+        .map(|l| {
+            l.trim_matches('|')
+                .split('|')
+                .map(|c| c.trim().to_string())
+                .collect()
+        })
+        .collect()
+}
+
+/// `value` printed with as many decimals as `cell` has.
+fn as_printed(value: f64, cell: &str) -> String {
+    let decimals = cell.split_once('.').map_or(0, |(_, d)| d.len());
+    format!("{value:.decimals$}")
+}
+
+#[test]
+fn the_readmes_worked_example_is_what_the_commands_print() {
+    // README.md's ride section: each number re-computed by the commands it quotes, compared at
+    // the precision printed, so that the README cannot drift from the program.
+    let readme = include_str!("../../README.md");
+    let coach = ["--model", "extended", "--preset", "manchester1"];
+    let cars: [(&str, &[&str]); 2] = [("paper's car", &[]), ("Manchester coach", &coach)];
+    let json = |car: &[&str], cmd: &[&str]| -> serde_json::Value {
+        let args: Vec<&str> = car.iter().chain(cmd).copied().collect();
+        serde_json::from_str(&ok(&args)).expect("JSON")
+    };
+    // (metrics' location, simulate's) for each README location.
+    let keys = |car: &str, loc: &str| -> (&'static str, &'static str) {
+        match (car, loc) {
+            ("paper's car", "end") => ("end", "front_end"),
+            (_, "centre") => ("centre", "centre"),
+            (_, "front end") => ("front_end", "front_end"),
+            (_, "rear end") => ("rear_end", "rear_end"),
+            other => panic!("README row {other:?}"),
+        }
+    };
+    let metrics = [
+        "metrics", "--input", "random", "--track", "fra4", "--speed", "110",
+    ];
+    let ride = [
+        "simulate",
+        "--speed",
+        "110",
+        "--track",
+        "fra4",
+        "--seed",
+        "1",
+        "--duration",
+        "600",
+        "--json",
+    ];
+    let dip = [
+        "simulate",
+        "--speed",
+        "110",
+        "--defect",
+        "dip,20,0.5",
+        "--json",
+    ];
+    let rows = readme_table(readme, "| car | location | rms (g), frequency domain");
+    assert_eq!(rows.len(), 5);
+    let (mut rms_diff, mut aw_diff) = (Vec::new(), Vec::new());
+    for (name, car) in cars {
+        let fd = json(car, &metrics);
+        let td = json(car, &ride);
+        for row in rows.iter().filter(|r| r[0] == name) {
+            let (m, s) = keys(name, &row[1]);
+            let fd_loc = fd["locations"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|l| l["location"] == m)
+                .expect("metrics location");
+            let td_loc = &td["locations"][s];
+            let got = [
+                fd_loc["rms_g"].as_f64().unwrap(),
+                td_loc["rms_g"].as_f64().unwrap(),
+                fd_loc["a_w_m_s2"].as_f64().unwrap(),
+                td_loc["a_w_m_s2"].as_f64().unwrap(),
+                td_loc["n_mv_z"].as_f64().unwrap(),
+            ];
+            for (v, cell) in got.iter().zip(&row[2..7]) {
+                assert_eq!(&as_printed(*v, cell), cell, "{name}, {}: {row:?}", row[1]);
+            }
+            assert_eq!(row[7], td_loc["n_mv_z_rating"].as_str().unwrap(), "{row:?}");
+            rms_diff.push(100.0 * (got[1] / got[0] - 1.0));
+            aw_diff.push(100.0 * (got[3] / got[2] - 1.0));
+        }
+    }
+    // The prose's ranges of agreement.
+    let range = |d: &[f64]| {
+        let lo = d.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = d.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        format!("{lo:.1}–{hi:.1} %")
+    };
+    let prose = format!(
+        "agree to {} in rms and {} in a_w",
+        range(&rms_diff),
+        range(&aw_diff)
+    );
+    assert!(readme.contains(&prose), "README lacks {prose:?}");
+    let rows = readme_table(readme, "| car | location | MTVV (m/s²)");
+    assert_eq!(rows.len(), 5);
+    for (name, car) in cars {
+        let td = json(car, &dip);
+        for row in rows.iter().filter(|r| r[0] == name) {
+            let loc = &td["locations"][keys(name, &row[1]).1];
+            for (key, cell) in ["mtvv_m_s2", "vdv_m_s1_75"].iter().zip(&row[2..4]) {
+                let v = loc[*key].as_f64().unwrap();
+                assert_eq!(&as_printed(v, cell), cell, "{name}, {}: {key}", row[1]);
+            }
+        }
+    }
+}
