@@ -5,20 +5,20 @@
 //! mean comfort index N_MV (docs/model.md §15.4).
 //!
 //! The filters are the analog Annex A forms of [`AnnexAWeighting`] (the same the
-//! frequency-domain weighting uses), realised as one 8-state system and discretised exactly
-//! with a first-order hold on the acceleration samples ([`crate::simulation::discretise`]): a
-//! sine of frequency f comes out scaled by W(f) to the hold's error (2πf h)²/12, with no
-//! frequency warping (which the bilinear transform would add).
-//!
+//! frequency-domain weighting uses), expanded in partial fractions over their eight poles and
+//! each mode discretised exactly with a first-order hold on the acceleration samples (the same
+//! hold as [`crate::simulation::discretise`]): a sine of frequency f comes out scaled by W(f)
+//! to the hold's error (2πf h)²/12, with no frequency warping (which the bilinear transform
+//! would add).
+
 //! EN 12299's mean comfort N_MV = 6·√((a_XP95^Wd)² + (a_YP95^Wd)² + (a_ZP95^Wb)²) also needs the
 //! longitudinal and lateral accelerations (W_d-weighted), which a vertical model of the car does
 //! not have: only its vertical term N_MV,z = 6·a_ZP95^Wb is computed here, a lower bound of N_MV.
 
 use super::comfort::AnnexAWeighting;
 use crate::numeric::sort_f64;
-use crate::simulation::discretise;
 use crate::units::M_S2_PER_G;
-use nalgebra::DMatrix;
+use num_complex::Complex64;
 
 /// ISO 2631-1 §6.3.1: the running rms's integration time, s.
 pub const RUNNING_RMS_S: f64 = 1.0;
@@ -27,84 +27,133 @@ pub const COMFORT_WINDOW_S: f64 = 5.0;
 /// EN 12299: the percentile of the 5-s rms values in the mean comfort index.
 pub const COMFORT_PERCENTILE: f64 = 95.0;
 
-/// A weighting filter discretised for a step h: x_{j+1} = Φ x_j + P u_j + Q u_{j+1},
-/// y_j = c·x_j + d u_j.
+/// One mode of a weighting filter: ż = p z + u, exact for u linear over a step h:
+/// z_{j+1} = E z_j + β₀ u_j + β₁ u_{j+1} with E = e^{ph}, β₀ + β₁ = (E − 1)/p (the integral of
+/// e^{p(h−τ)}) and β₁ = (E − 1 − ph)/(p²h) (of e^{p(h−τ)} τ/h); its share of the output is
+/// Re(ρ z), ρ = 2r for one of a conjugate pair of poles (the other's state is z̄), r for a
+/// real pole, r the residue.
+#[derive(Clone, Copy, Debug)]
+struct FilterMode {
+    e: Complex64,
+    beta0: Complex64,
+    beta1: Complex64,
+    rho: Complex64,
+}
+
+/// A weighting filter discretised for a step h in modal form: W(s) = d + Σᵢ rᵢ/(s − pᵢ) over
+/// its eight poles (the four sections' s² + a₁s + a₀ = 0), rᵢ = N(pᵢ)/D′(pᵢ), N and D the
+/// products of the sections' numerators and denominators (distinct poles: the Annex A
+/// weightings' sections have Q ≠ ½ and poles apart), each mode stepped by [`FilterMode`]:
+/// 4 complex recursions a sample (about 40 multiplications) instead of the 8-state system's
+/// 88. The same history as the 8-state system discretised by
+/// [`crate::simulation::discretise`] to round-off (tested).
 #[derive(Clone, Debug)]
 pub struct WeightingFilter {
-    phi: [[f64; 8]; 8],
-    p: [f64; 8],
-    q: [f64; 8],
-    c: [f64; 8],
+    modes: Vec<FilterMode>,
     d: f64,
 }
 
 impl WeightingFilter {
-    /// The cascade of the four sections of `w` in controllable canonical form, discretised
-    /// exactly for the step `dt_s` with a first-order hold.
+    /// The modes of `w` discretised exactly for the step `dt_s` with a first-order hold.
     pub fn new(w: &AnnexAWeighting, dt_s: f64) -> WeightingFilter {
-        // Section i: ξ̇₁ = ξ₂, ξ̇₂ = −a₀ξ₁ − a₁ξ₂ + u_i, y_i = (b₀ − b₂a₀)ξ₁ + (b₁ − b₂a₁)ξ₂ + b₂u_i,
-        // and u_{i+1} = y_i: the input of each reaches the later ones through the c, d rows.
-        let mut a = DMatrix::zeros(8, 8);
-        let mut b = DMatrix::zeros(8, 1);
-        // The row of the current signal (input of the next section) as (state weights, u weight).
-        let mut sig_c = [0.0; 8];
-        let mut sig_d = 1.0;
-        for (i, [b2, b1, b0, a1, a0]) in w.sections().into_iter().enumerate() {
-            let (r1, r2) = (2 * i, 2 * i + 1);
-            a[(r1, r2)] = 1.0;
-            a[(r2, r1)] -= a0;
-            a[(r2, r2)] -= a1;
-            // ξ̇₂ gets + (signal) = sig_c·x + sig_d·u.
-            for (j, &cj) in sig_c.iter().enumerate() {
-                a[(r2, j)] += cj;
+        let sections = w.sections();
+        let quad = |c: &[f64; 5], s: Complex64, num: bool| {
+            let [b2, b1, b0, a1, a0] = *c;
+            if num {
+                s * s * b2 + s * b1 + b0
+            } else {
+                s * s + s * a1 + a0
             }
-            b[(r2, 0)] += sig_d;
-            let mut next_c = [0.0; 8];
-            for (j, &cj) in sig_c.iter().enumerate() {
-                next_c[j] = b2 * cj;
-            }
-            next_c[r1] += b0 - b2 * a0;
-            next_c[r2] += b1 - b2 * a1;
-            sig_c = next_c;
-            sig_d *= b2;
-        }
-        let zero = DMatrix::zeros(8, 1);
-        let dd = discretise(&a, &b, &zero, dt_s);
-        let mut f = WeightingFilter {
-            phi: [[0.0; 8]; 8],
-            p: [0.0; 8],
-            q: [0.0; 8],
-            c: sig_c,
-            d: sig_d,
         };
-        for i in 0..8 {
-            for j in 0..8 {
-                f.phi[i][j] = dd.phi[(i, j)];
+        let h = dt_s;
+        let mut modes = Vec::with_capacity(8);
+        for (i, sec) in sections.iter().enumerate() {
+            let (a1, a0) = (sec[3], sec[4]);
+            let disc = a1 * a1 - 4.0 * a0;
+            // The upper pole of a complex pair (weight 2) or both real poles (weight 1).
+            let roots: Vec<(Complex64, f64)> = if disc < 0.0 {
+                vec![(Complex64::new(-a1 / 2.0, (-disc).sqrt() / 2.0), 2.0)]
+            } else {
+                let r = disc.sqrt();
+                vec![
+                    (Complex64::new((-a1 - r) / 2.0, 0.0), 1.0),
+                    (Complex64::new((-a1 + r) / 2.0, 0.0), 1.0),
+                ]
+            };
+            for (p, weight) in roots {
+                let mut num = Complex64::new(1.0, 0.0);
+                let mut den = 2.0 * p + a1;
+                for (k, other) in sections.iter().enumerate() {
+                    num *= quad(other, p, true);
+                    if k != i {
+                        den *= quad(other, p, false);
+                    }
+                }
+                let r = num / den;
+                let ph = p * h;
+                let e = ph.exp();
+                // β₁ = (E − 1 − ph)/(p²h) by its series where ph is small (cancellation).
+                let beta1 = if ph.norm() < 1e-3 {
+                    h * (0.5 + ph / 6.0 + ph * ph / 24.0 + ph * ph * ph / 120.0)
+                } else {
+                    (e - 1.0 - ph) / (p * ph)
+                };
+                let beta_sum = if ph.norm() < 1e-3 {
+                    h * (1.0 + ph / 2.0 + ph * ph / 6.0 + ph * ph * ph / 24.0)
+                } else {
+                    (e - 1.0) / p
+                };
+                modes.push(FilterMode {
+                    e,
+                    beta0: beta_sum - beta1,
+                    beta1,
+                    rho: r * weight,
+                });
             }
-            f.p[i] = dd.p[(i, 0)];
-            f.q[i] = dd.q[(i, 0)];
         }
-        f
+        // d = lim W(s), s → ∞: the product of the numerators' s² coefficients.
+        let d = sections.iter().map(|c| c[0]).product();
+        WeightingFilter { modes, d }
     }
 
-    /// The weighted history of `u` (from rest).
+    /// The weighted history of `u` (from rest). Each mode in the shifted state
+    /// w_j = z_j − β₁u_j: w_{j+1} = E w_j + (Eβ₁ + β₀) u_j, one input term instead of two, and
+    /// Re(ρ z_j) = Re(ρ w_j) + Re(ρβ₁) u_j, the latter folded into the direct term. The modes
+    /// go four at a time through one pass over the history (the Annex A weightings: one pass).
     pub fn apply(&self, u: &[f64]) -> Vec<f64> {
-        let mut x = [0.0; 8];
-        let mut out = Vec::with_capacity(u.len());
-        for (j, &uj) in u.iter().enumerate() {
-            let y: f64 = self.c.iter().zip(&x).map(|(c, x)| c * x).sum::<f64>() + self.d * uj;
-            out.push(y);
-            let un = u.get(j + 1).copied().unwrap_or(uj);
-            let mut next = [0.0; 8];
-            for (i, n) in next.iter_mut().enumerate() {
-                let row = &self.phi[i];
-                let mut acc = self.p[i] * uj + self.q[i] * un;
-                for k in 0..8 {
-                    acc += row[k] * x[k];
-                }
-                *n = acc;
+        const LANES: usize = 4;
+        let mut direct = self.d;
+        let mut out = vec![0.0; u.len()];
+        let u0 = u.first().copied().unwrap_or(0.0);
+        for chunk in self.modes.chunks(LANES) {
+            // Per lane: E, γ = Eβ₁ + β₀, ρ and the state w (from rest, z₀ = 0: w₀ = −β₁u₀);
+            // a missing lane is zero throughout.
+            let mut e = [Complex64::new(0.0, 0.0); LANES];
+            let mut gamma = e;
+            let mut rho = e;
+            let mut w = e;
+            for (l, m) in chunk.iter().enumerate() {
+                e[l] = m.e;
+                gamma[l] = m.e * m.beta1 + m.beta0;
+                rho[l] = m.rho;
+                w[l] = -m.beta1 * u0;
+                direct += (m.rho * m.beta1).re;
             }
-            x = next;
+            for (o, &uj) in out.iter_mut().zip(u) {
+                let mut y = 0.0;
+                for l in 0..LANES {
+                    let (wr, wi) = (w[l].re, w[l].im);
+                    y += rho[l].re * wr - rho[l].im * wi;
+                    w[l] = Complex64::new(
+                        e[l].re * wr - e[l].im * wi + gamma[l].re * uj,
+                        e[l].re * wi + e[l].im * wr + gamma[l].im * uj,
+                    );
+                }
+                *o += y;
+            }
+        }
+        for (o, &uj) in out.iter_mut().zip(u) {
+            *o += direct * uj;
         }
         out
     }
@@ -127,28 +176,59 @@ pub fn rms_of(x: &[f64]) -> f64 {
 /// each sample once a whole window `window_s` lies behind it (⌊τ/h⌋ samples; empty if the
 /// record is shorter).
 pub fn running_rms(x: &[f64], dt_s: f64, window_s: f64) -> Vec<f64> {
-    let m = ((window_s / dt_s).round() as usize).max(1);
-    if x.len() < m {
-        return Vec::new();
-    }
-    let mut out = Vec::with_capacity(x.len() - m + 1);
-    // A running sum, re-summed every window to keep round-off from building up.
-    let mut sum: f64 = x[..m].iter().map(|v| v * v).sum();
-    out.push((sum / m as f64).max(0.0).sqrt());
-    for j in m..x.len() {
-        if (j - m) % m == m - 1 {
-            sum = x[j + 1 - m..=j].iter().map(|v| v * v).sum();
-        } else {
-            sum += x[j] * x[j] - x[j - m] * x[j - m];
-        }
-        out.push((sum / m as f64).max(0.0).sqrt());
-    }
+    let m = window_samples(dt_s, window_s);
+    let mut out = Vec::with_capacity((x.len() + 1).saturating_sub(m));
+    for_each_running_mean_square(x, m, |ms| out.push(ms.sqrt()));
     out
+}
+
+/// The largest value of [`running_rms`] (ISO 2631-1's MTVV for a 1-s window), 0 if the record
+/// is shorter than a window.
+pub fn max_running_rms(x: &[f64], dt_s: f64, window_s: f64) -> f64 {
+    let mut top = 0.0f64;
+    for_each_running_mean_square(x, window_samples(dt_s, window_s), |ms| top = top.max(ms));
+    top.sqrt()
+}
+
+/// A window of `window_s` in samples of `dt_s` (at least one).
+fn window_samples(dt_s: f64, window_s: f64) -> usize {
+    ((window_s / dt_s).round() as usize).max(1)
+}
+
+/// Calls `f` with the mean square of every window of `m` consecutive samples of `x`, in
+/// order. Each window ending in the block [b + m, b + 2m) is the tail of the block [b, b + m)
+/// (its suffix sums, summed once per block) plus the head of the next (a running prefix sum):
+/// sums of positive terms only, so no round-off builds up along the record (a running sum
+/// updated by subtraction would have to be re-summed), at about two additions a sample.
+fn for_each_running_mean_square(x: &[f64], m: usize, mut f: impl FnMut(f64)) {
+    let n = x.len();
+    if m == 0 || n < m {
+        return;
+    }
+    let inv_m = 1.0 / m as f64;
+    let mut suffix = vec![0.0; m];
+    let mut b = 0;
+    while b + m <= n {
+        let mut acc = 0.0;
+        for (s, v) in suffix.iter_mut().zip(&x[b..b + m]).rev() {
+            acc += v * v;
+            *s = acc;
+        }
+        // Windows [b + r, b + m − 1 + r] for r = 0 … while they end inside the record.
+        let last = (n - (b + m)).min(m - 1);
+        f(suffix[0] * inv_m);
+        let mut prefix = 0.0;
+        for (s, v) in suffix[1..=last].iter().zip(&x[b + m..b + m + last]) {
+            prefix += v * v;
+            f(((s + prefix) * inv_m).max(0.0));
+        }
+        b += m;
+    }
 }
 
 /// The rms of each consecutive whole block of `block_s` (EN 12299's 5-s values).
 pub fn block_rms(x: &[f64], dt_s: f64, block_s: f64) -> Vec<f64> {
-    let m = ((block_s / dt_s).round() as usize).max(1);
+    let m = window_samples(dt_s, block_s);
     x.chunks_exact(m).map(rms_of).collect()
 }
 
@@ -222,9 +302,7 @@ pub fn time_comfort_of(acc_g: &[f64], w: &WeightedHistories, dt_s: f64) -> TimeC
     let (wk, wb) = (&w.wk_m_s2, &w.wb_m_s2);
     let a_w = rms_of(wk);
     let peak = wk.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let mtvv = running_rms(wk, dt_s, RUNNING_RMS_S)
-        .into_iter()
-        .fold(0.0f64, f64::max);
+    let mtvv = max_running_rms(wk, dt_s, RUNNING_RMS_S);
     let p95 = percentile(&block_rms(wb, dt_s, COMFORT_WINDOW_S), COMFORT_PERCENTILE);
     TimeComfort {
         rms_g: rms_of(acc_g),
@@ -301,6 +379,76 @@ mod tests {
             .map(|j| y[j] * num_complex::Complex64::from_polar(1.0, -2.0 * PI * f * j as f64 * h))
             .sum();
         num_complex::Complex64::new(0.0, 1.0) * sum * (2.0 / (10 * spp) as f64)
+    }
+
+    /// The second method: the four sections as one 8-state system in controllable canonical
+    /// form, ξ̇₁ = ξ₂, ξ̇₂ = −a₀ξ₁ − a₁ξ₂ + u_i, y_i = (b₀ − b₂a₀)ξ₁ + (b₁ − b₂a₁)ξ₂ + b₂u_i,
+    /// u_{i+1} = y_i, discretised by [`crate::simulation::discretise`] (one matrix exponential)
+    /// and stepped densely: the weighted history of `u`.
+    fn dense_weighted_history(w: &AnnexAWeighting, dt_s: f64, u: &[f64]) -> Vec<f64> {
+        use nalgebra::DMatrix;
+        let mut a = DMatrix::zeros(8, 8);
+        let mut b = DMatrix::zeros(8, 1);
+        let mut sig_c = [0.0; 8];
+        let mut sig_d = 1.0;
+        for (i, [b2, b1, b0, a1, a0]) in w.sections().into_iter().enumerate() {
+            let (r1, r2) = (2 * i, 2 * i + 1);
+            a[(r1, r2)] = 1.0;
+            a[(r2, r1)] -= a0;
+            a[(r2, r2)] -= a1;
+            for (j, &cj) in sig_c.iter().enumerate() {
+                a[(r2, j)] += cj;
+            }
+            b[(r2, 0)] += sig_d;
+            let mut next_c = [0.0; 8];
+            for (j, &cj) in sig_c.iter().enumerate() {
+                next_c[j] = b2 * cj;
+            }
+            next_c[r1] += b0 - b2 * a0;
+            next_c[r2] += b1 - b2 * a1;
+            sig_c = next_c;
+            sig_d *= b2;
+        }
+        let dd = crate::simulation::discretise(&a, &b, &DMatrix::zeros(8, 1), dt_s);
+        let mut x = DMatrix::zeros(8, 1);
+        let mut out = Vec::with_capacity(u.len());
+        for (j, &uj) in u.iter().enumerate() {
+            let y: f64 = (0..8).map(|k| sig_c[k] * x[(k, 0)]).sum::<f64>() + sig_d * uj;
+            out.push(y);
+            let un = u.get(j + 1).copied().unwrap_or(uj);
+            x = &dd.phi * &x + &dd.p * uj + &dd.q * un;
+        }
+        out
+    }
+
+    #[test]
+    fn modal_filters_give_the_dense_8_state_systems_history() {
+        // A broadband history (a sum of 40 sines 0.1–90 Hz with a step and an impulse in it)
+        // at 200 Hz, 20 s: the modal form and the 8-state system stepped by its matrix
+        // exponential agree to 1e-11 of the history's largest value, for W_k and W_b.
+        let h = 0.005;
+        let u: Vec<f64> = (0..4000)
+            .map(|j| {
+                let t = j as f64 * h;
+                let sines: f64 = (0..40)
+                    .map(|k| {
+                        let f = 0.1 * 1.2f64.powi(k);
+                        (2.0 * PI * f * t + k as f64).sin() / (1.0 + k as f64)
+                    })
+                    .sum();
+                sines + if j >= 1000 { 0.5 } else { 0.0 } + if j == 2000 { 3.0 } else { 0.0 }
+            })
+            .collect();
+        for w in [&WK, &WB] {
+            let modal = weighted_history(&u, h, w);
+            let dense = dense_weighted_history(w, h, &u);
+            let scale = dense.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let err = modal
+                .iter()
+                .zip(&dense)
+                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+            assert!(err < 1e-11 * scale, "{}: {err:e} of {scale}", w.name);
+        }
     }
 
     #[test]

@@ -200,6 +200,127 @@ struct OutputRows {
     acc_v: [f64; MAX_SIM_AXLES],
 }
 
+/// Where a ride's kernel writes: each point's displacement, ft, and acceleration, g.
+struct Outputs<'a> {
+    displacement_ft: &'a mut [Vec<f64>],
+    acceleration_g: &'a mut [Vec<f64>],
+}
+
+/// The stepping loop at a fixed state size N (the car's 2n states, zero-padded: sizes known
+/// to the compiler, so its products are unrolled and free of bounds checks), in the shifted
+/// state x̃ = x − Q s: from x_{j+1} = Φ x_j + P s_j + Q s_{j+1},
+/// x̃_{j+1} = Φ x̃_j + G s_j with G = ΦQ + P, one input matrix instead of two; the outputs read
+/// x_j = x̃_j + Q s_j through rows with Q folded in (the same history to round-off).
+struct Kernel<const N: usize> {
+    phi: [[f64; N]; N],
+    g: [[f64; MAX_SIM_AXLES]; N],
+    /// Per point: displacement = d_x·x̃ + d_s·s; acceleration = a_x·x̃ + a_s·s + a_v·ṡ.
+    rows: Vec<KernelRows<N>>,
+    state: [f64; N],
+}
+
+struct KernelRows<const N: usize> {
+    d_x: [f64; N],
+    d_s: [f64; MAX_SIM_AXLES],
+    a_x: [f64; N],
+    a_s: [f64; MAX_SIM_AXLES],
+    a_v: [f64; MAX_SIM_AXLES],
+}
+
+impl<const N: usize> Kernel<N> {
+    /// From the step matrices of `st`, the output rows `rows`, the start x₀ (`x_start`) and
+    /// the first inputs s₀ (`s0`): x̃₀ = x₀ − Q s₀.
+    fn new(
+        st: &Stepper,
+        rows: &[OutputRows],
+        x_start: &[f64; NX],
+        s0: &[f64; MAX_SIM_AXLES],
+    ) -> Kernel<N> {
+        let (nx, na) = (st.nx, st.na);
+        debug_assert!(nx <= N);
+        let mut k = Kernel {
+            phi: [[0.0; N]; N],
+            g: [[0.0; MAX_SIM_AXLES]; N],
+            rows: Vec::with_capacity(rows.len()),
+            state: [0.0; N],
+        };
+        for i in 0..nx {
+            k.phi[i][..nx].copy_from_slice(&st.phi[i][..nx]);
+            k.state[i] = x_start[i] - (0..na).map(|a| st.q[i][a] * s0[a]).sum::<f64>();
+            for a in 0..na {
+                k.g[i][a] = st.p[i][a] + (0..nx).map(|m| st.phi[i][m] * st.q[m][a]).sum::<f64>();
+            }
+        }
+        let ndof = nx / 2;
+        for r in rows {
+            let mut kr = KernelRows {
+                d_x: [0.0; N],
+                d_s: [0.0; MAX_SIM_AXLES],
+                a_x: [0.0; N],
+                a_s: r.acc_s,
+                a_v: r.acc_v,
+            };
+            kr.d_x[..ndof].copy_from_slice(&r.disp[..ndof]);
+            kr.a_x[..nx].copy_from_slice(&r.acc_x[..nx]);
+            for a in 0..na {
+                kr.d_s[a] = (0..ndof).map(|m| r.disp[m] * st.q[m][a]).sum();
+                kr.a_s[a] += (0..nx).map(|m| r.acc_x[m] * st.q[m][a]).sum::<f64>();
+            }
+            k.rows.push(kr);
+        }
+        k
+    }
+
+    /// `samples` samples every `h` of the inputs `inputs(j)`, written to `out`; `progress`
+    /// as [`simulate_with_progress`]'s. `Some(j)` if it asked to stop after sample j.
+    fn run(
+        &mut self,
+        samples: usize,
+        h: f64,
+        inputs: &dyn Fn(usize) -> [f64; MAX_SIM_AXLES],
+        out: &mut Outputs,
+        progress: &mut dyn FnMut(f64) -> bool,
+    ) -> Option<usize> {
+        let dot = |a: &[f64; N], b: &[f64; N]| a.iter().zip(b).map(|(a, b)| a * b).sum::<f64>();
+        let dot4 = |a: &[f64; MAX_SIM_AXLES], b: &[f64; MAX_SIM_AXLES]| {
+            a.iter().zip(b).map(|(a, b)| a * b).sum::<f64>()
+        };
+        let mut s_now = inputs(0);
+        let mut s_prev = s_now;
+        for j in 0..samples {
+            let s_next = inputs(j + 1);
+            let mut sdot = [0.0; MAX_SIM_AXLES];
+            for k in 0..MAX_SIM_AXLES {
+                sdot[k] = if j == 0 {
+                    (s_next[k] - s_now[k]) / h
+                } else {
+                    (s_next[k] - s_prev[k]) / (2.0 * h)
+                };
+            }
+            let x = &self.state;
+            for (r, (d_out, a_out)) in self
+                .rows
+                .iter()
+                .zip(out.displacement_ft.iter_mut().zip(out.acceleration_g.iter_mut()))
+            {
+                d_out.push(dot(&r.d_x, x) + dot4(&r.d_s, &s_now));
+                a_out.push(dot(&r.a_x, x) + dot4(&r.a_s, &s_now) + dot4(&r.a_v, &sdot));
+            }
+            let mut next = [0.0; N];
+            for (i, nx) in next.iter_mut().enumerate() {
+                *nx = dot(&self.phi[i], x) + dot4(&self.g[i], &s_now);
+            }
+            self.state = next;
+            s_prev = s_now;
+            s_now = s_next;
+            if (j + 1) % PROGRESS_STEPS == 0 && !progress((j + 1) as f64 / samples as f64) {
+                return Some(j + 1);
+            }
+        }
+        None
+    }
+}
+
 /// Runs `car` over `profile` with `settings`, reporting every point of `points`. The car's
 /// delays are its own ([`SimCar::axle_offset_ft`]); the speed is the ride's. Refused, naming
 /// the flag and its range: bad settings, a point off the car, or a ride longer than the
@@ -253,7 +374,7 @@ pub fn simulate_with_progress(
     }
     let (n, na) = (car.dof_count(), car.axle_count());
     let h = settings.dt_s;
-    let mut stepper = Stepper::new(car, h);
+    let stepper = Stepper::new(car, h);
 
     // Output rows from M⁻¹: q̈ = −M⁻¹K q − M⁻¹C q̇ + M⁻¹K_in s + M⁻¹C_in ṡ.
     let a = car.state_matrix();
@@ -294,50 +415,27 @@ pub fn simulate_with_progress(
     };
 
     // Start at rest in the static deflection under the first inputs.
-    let mut s_now = inputs(0);
-    let q0 = car.static_deflection(&s_now[..na]);
-    stepper.state[..n].copy_from_slice(&q0);
+    let s0 = inputs(0);
+    let mut x_start = [0.0; NX];
+    x_start[..n].copy_from_slice(&car.static_deflection(&s0[..na]));
 
     let samples = settings.samples();
     let mut displacement_ft = vec![Vec::with_capacity(samples); points.len()];
     let mut acceleration_g = vec![Vec::with_capacity(samples); points.len()];
-    let mut s_prev = s_now;
-    for j in 0..samples {
-        let s_next = inputs(j + 1);
-        let mut sdot = [0.0; MAX_SIM_AXLES];
-        for k in 0..na {
-            sdot[k] = if j == 0 {
-                (s_next[k] - s_now[k]) / h
-            } else {
-                (s_next[k] - s_prev[k]) / (2.0 * h)
-            };
-        }
-        let x = &stepper.state;
-        for (r, (d_out, a_out)) in rows
-            .iter()
-            .zip(displacement_ft.iter_mut().zip(acceleration_g.iter_mut()))
-        {
-            let d: f64 = r.disp[..n].iter().zip(&x[..n]).map(|(a, b)| a * b).sum();
-            let mut acc: f64 = r.acc_x[..2 * n]
-                .iter()
-                .zip(&x[..2 * n])
-                .map(|(a, b)| a * b)
-                .sum();
-            for k in 0..na {
-                acc += r.acc_s[k] * s_now[k] + r.acc_v[k] * sdot[k];
-            }
-            d_out.push(d);
-            a_out.push(acc);
-        }
-        stepper.step(&s_now, &s_next);
-        s_prev = s_now;
-        s_now = s_next;
-        if (j + 1) % PROGRESS_STEPS == 0 && !progress((j + 1) as f64 / samples as f64) {
-            return Err(InputError::new(
-                STOPPED,
-                format!("the ride was stopped at t = {} s", (j + 1) as f64 * h),
-            ));
-        }
+    let mut out = Outputs {
+        displacement_ft: &mut displacement_ft,
+        acceleration_g: &mut acceleration_g,
+    };
+    let stopped = if 2 * n <= 8 {
+        Kernel::<8>::new(&stepper, &rows, &x_start, &s0).run(samples, h, &inputs, &mut out, progress)
+    } else {
+        Kernel::<NX>::new(&stepper, &rows, &x_start, &s0).run(samples, h, &inputs, &mut out, progress)
+    };
+    if let Some(j) = stopped {
+        return Err(InputError::new(
+            STOPPED,
+            format!("the ride was stopped at t = {} s", j as f64 * h),
+        ));
     }
     progress(1.0);
     Ok(RideHistory {
