@@ -24,7 +24,10 @@ export type Envelope = { t0_s: number, bucket_s: number, values: [number, number
 export type RidePoint = { point: unknown, name: string, comfort: { rms_g: number, a_w_m_s2: number, mtvv_m_s2: number, vdv_m_s1_75: number, crest_factor: number, cc_z_p95_m_s2: number, n_mv_z: number }, iso2631_reaction: string, n_mv_z_rating: string, acceleration_g: Envelope, cc_z_m_s2: Envelope, block_rms_m_s2: number[], frequency_rms_g: number | null, psd: { f_hz: number[], simulated_g2_per_hz: number[], frequency_g2_per_hz: number[], lower_factor: number, upper_factor: number, dof: number, bin_correlation: number[], segment_s: number } | null };
 /** A ride's three figures at one point (psd null for a defect: no spectrum to compare with). */
 export type RideFigures = { history: any, rms: any, psd: any | null };
-export function simulate_ride(state: object, ride: { source: string, seed?: number, duration_s?: number, dt_s?: number, defect_kind?: string, defect_length_ft?: number, defect_depth_in?: number }, buckets: number, progress?: ((fraction: number) => void) | null): { model: string, speed_mph: number, duration_s: number, dt_s: number, samples: number, synthetic: boolean, points: RidePoint[], figures: { us: RideFigures[], si: RideFigures[] } };
+export function simulate_ride(state: object, ride: { source: string, seed?: number, duration_s?: number, dt_s?: number, defect_kind?: string, defect_length_ft?: number, defect_depth_in?: number }, buckets: number, progress?: ((fraction: number) => void) | null, profile_csv?: Uint8Array, profile_options?: any): { model: string, speed_mph: number, duration_s: number, dt_s: number, samples: number, synthetic: boolean, points: RidePoint[], figures: { us: RideFigures[], si: RideFigures[] } };
+/** A ride figure's plot as CSV / SVG with the state's parameters and the ride's line as notes. */
+export function export_ride_csv(plot: object, state: object, ride_line: string): string;
+export function export_ride_svg(plot: object, state: object, ride_line: string, width: number, height: number): string;
 // Moved here from the page's module (session 8: its first load): the design request and the run's
 // start, and what
 // only the tests and the benchmarks call.

@@ -406,7 +406,7 @@ function refreshHidden() {
  * frame.
  * @param {Frame} frame
  */
-function toPixels(frame) {
+export function toPixels(frame) {
   const { area_px: [l, t, r, b], x_range: [x0, x1], y_range: [y0, y1], log_axes: log } = frame;
   const tx = (/** @type {number} */ v) => (log ? Math.log(v) : v);
   return {
@@ -534,19 +534,28 @@ function followReadout(f) {
   f.marker.hidden = false;
 }
 
+/**
+ * The keyboard's step along a plot's first drawn series from the point `at` (arrow keys a
+ * hundredth of it, Home and End its ends): `{ s, i }`, or null for another key (or no plot).
+ * @param {Plot | null} plot @param {number | null} at @param {KeyboardEvent} e
+ */
+export function cursorStep(plot, at, e) {
+  if (!plot || !['ArrowLeft', 'ArrowRight', 'Home', 'End'].includes(e.key)) return null;
+  e.preventDefault();
+  const s = plot.series.find((x) => !x.faint) || plot.series[0];
+  const n = s.x.length;
+  const step = Math.max(1, Math.round(n / 100));
+  const i = Math.min(at ?? 0, n - 1);
+  const to = { ArrowLeft: Math.max(0, i - step), ArrowRight: Math.min(n - 1, i + step), Home: 0, End: n - 1 };
+  return { s, i: to[/** @type {'Home'} */ (e.key)] };
+}
+
 /** Arrow keys walk along the figure's first drawn series, for keyboard users. @param {string} id @param {KeyboardEvent} e */
 function keyCursor(id, e) {
   const f = figure(id);
-  if (!f.plot || !['ArrowLeft', 'ArrowRight', 'Home', 'End'].includes(e.key)) return;
-  e.preventDefault();
-  const s = f.plot.series.find((x) => !x.faint) || f.plot.series[0];
-  const n = s.x.length;
-  const step = Math.max(1, Math.round(n / 100));
-  let i = Math.min(f.cursor ?? 0, n - 1);
-  if (e.key === 'ArrowLeft') i = Math.max(0, i - step);
-  if (e.key === 'ArrowRight') i = Math.min(n - 1, i + step);
-  if (e.key === 'Home') i = 0;
-  if (e.key === 'End') i = n - 1;
+  const c = cursorStep(f.plot, f.cursor, e);
+  if (!c) return;
+  const { s, i } = c;
   f.cursor = i;
   f.cursorX = s.x[i];
   f.pointer = null;

@@ -9,11 +9,11 @@
 // animation).
 
 import { el } from './dom.js';
-import { getState, keySchema, schema, setState, check, onStateChange } from './state.js';
+import { getState, keySchema, schema, setState, check, onStateChange, isMeasured } from './state.js';
 import { errorText, extraModule, session } from './session.js';
 import { scheduleHash } from './links.js';
 import { fmtNum } from './units.js';
-import { download, sizeCanvas } from './figures.js';
+import { cursorStep, describePoint, download, nearestPoint, sizeCanvas, toPixels } from './figures.js';
 
 /** @typedef {{ history: any, rms: any, psd: any }} RideFigures */
 
@@ -21,6 +21,32 @@ import { download, sizeCanvas } from './figures.js';
 let last = null;
 /** @type {Record<string, any> | null} the state it ran for */
 let lastState = null;
+/** @type {string} what the last ride ran over, in words (its exports' `#` line) */
+let lastLine = '';
+/** @type {any} the measured profile the last ride ran over (session.profile), or null */
+let lastProfile = null;
+
+/**
+ * State keys that do not change a ride (the figures' display, the design searches' settings,
+ * the walkthrough, presentation, compare): any other key changed after a ride marks it stale.
+ */
+const NEUTRAL_KEYS = new Set(['units', 'view', 'walk', 'present', 'pins', 'yaxes', 'points', 'fmin', 'fmax', 'rms_fmin', 'rms_fmax', 'input',
+  'crit', 'loc', 'seats', 'vary', 'fg_lo', 'fg_hi', 'ng_lo', 'ng_hi', 'ns_lo', 'ns_hi', 'run', 'run_from']);
+
+/** Whether the page's track is the imported measured profile (the ride then runs over it). @param {Record<string, any>} s */
+const overMeasured = (s) => (s.ride || 'track') === 'track' && isMeasured(s.track) && session.profile !== null;
+
+/**
+ * What has changed since the last ride (the car, the track, the ride's settings, the imported
+ * profile), in words, or '' if nothing that changes the ride.
+ */
+export function staleReason() {
+  if (!last || !lastState) return '';
+  const s = getState();
+  const changed = Object.keys(s).filter((k) => !NEUTRAL_KEYS.has(k) && JSON.stringify(s[k]) !== JSON.stringify(lastState?.[k]));
+  if (overMeasured(s) !== (lastProfile !== null) || (lastProfile !== null && session.profile !== lastProfile)) changed.push('the measured profile');
+  return changed.map((k) => keySchema(k)?.label ?? k).join(', ');
+}
 
 /** The last ride's result (simulate_ride's) and the state it ran for, or null before any. */
 export const lastRide = () => (last ? { result: last, state: lastState } : null);
@@ -120,6 +146,7 @@ function build() {
   const location = /** @type {HTMLSelectElement} */ (el('select', { id: 'ride-location', name: 'ride-location' }));
   const locLabel = el('label', { for: 'ride-location' }, 'Figures at');
   const note = el('p', { class: 'note', id: 'ride-note' });
+  const stale = el('p', { class: 'note', id: 'ride-stale', role: 'status', hidden: '', style: 'border-left: 4px solid #b35900; padding-left: 0.5em; font-weight: bold' });
   const tableWrap = el('div', { class: 'table-wrap', tabindex: '0', role: 'region', 'aria-label': 'Comfort of the ride' });
   const table = el('table', { id: 'ride-table', hidden: '' });
   tableWrap.append(table);
@@ -128,15 +155,27 @@ function build() {
     const title = el('h3', { id: `ride-${kind}-title` });
     const canvas = /** @type {HTMLCanvasElement} */ (el('canvas', { id: `ride-${kind}-canvas`, role: 'img', 'aria-labelledby': `ride-${kind}-title`, 'aria-describedby': `ride-${kind}-desc` }));
     const desc = el('p', { class: 'description', id: `ride-${kind}-desc` });
+    canvas.tabIndex = 0;
+    const readout = /** @type {HTMLOutputElement} */ (el('output', { class: 'readout', id: `ride-${kind}-readout`, 'aria-live': 'polite' }, ' '));
+    // The point read out, marked on the figure (the readout says it in words).
+    const marker = el('span', { class: 'marker', 'aria-hidden': 'true', hidden: '',
+      style: 'position: absolute; width: 10px; height: 10px; margin: -6px 0 0 -6px; border: 2px solid currentColor; border-radius: 50%; pointer-events: none' });
     const svg = el('button', { type: 'button' }, 'SVG');
     const png = el('button', { type: 'button' }, 'PNG');
+    const csv = el('button', { type: 'button' }, 'CSV data');
     const buttons = el('div', { class: 'row export' });
-    buttons.append(svg, png);
-    const figure = el('figure', { class: 'figure ride-figure', id: `ride-${kind}`, hidden: '' });
-    figure.append(title, canvas, desc, buttons);
+    buttons.append(svg, png, csv);
+    const figure = el('figure', { class: 'figure ride-figure', id: `ride-${kind}`, hidden: '', style: 'position: relative' });
+    figure.append(title, canvas, marker, readout, desc, buttons);
     svg.addEventListener('click', () => exportRide(kind, 'svg'));
     png.addEventListener('click', () => exportRide(kind, 'png'));
-    figs[kind] = { figure, title, canvas, desc };
+    csv.addEventListener('click', () => exportRide(kind, 'csv'));
+    const f = { figure, title, canvas, desc, readout, marker, plot: null, frame: null, cursor: null };
+    canvas.addEventListener('pointermove', (e) => readAt(f, e));
+    canvas.addEventListener('pointerdown', (e) => readAt(f, e));
+    canvas.addEventListener('pointerleave', (e) => e.pointerType === 'mouse' && clearPoint(f));
+    canvas.addEventListener('keydown', (e) => keyPoint(f, e));
+    figs[kind] = f;
   }
   const controls = el('div', { class: 'ride-controls', role: 'group', 'aria-label': 'what the ride runs over' });
   controls.append(fields.ride.wrap, fields.ride_seed.wrap, defectGroup, fields.ride_s.wrap, fields.ride_dt.wrap);
@@ -144,19 +183,72 @@ function build() {
   buttons.append(run, cancel, progress);
   const where = el('div', { class: 'row' });
   where.append(locLabel, location);
-  panel.append(controls, buttons, status, tableWrap, note, where, ...KINDS.map((k) => figs[k].figure));
+  panel.append(controls, buttons, status, stale, tableWrap, note, where, ...KINDS.map((k) => figs[k].figure));
   run.addEventListener('click', () => runRide());
   cancel.addEventListener('click', () => session.rideJobs?.cancel());
   location.addEventListener('change', () => drawFigures());
-  ui = { panel, fields, defectGroup, run, cancel, progress, status, location, locLabel, note, table, figs };
-  // The units shown follow the page's.
+  ui = { panel, fields, defectGroup, run, cancel, progress, status, stale, tableWrap, location, locLabel, note, table, figs };
+  // The units shown follow the page's; a change of the car or the track marks a shown ride stale.
   onStateChange((_s, patch) => {
-    if ('units' in patch && ui) {
+    if (!ui) return;
+    if ('units' in patch) {
       render();
       if (last) showResult();
     }
+    markStale();
   });
 }
+
+/**
+ * A shown ride whose car, track or settings have changed since it ran is marked out of date,
+ * visibly (its table and figures faded, a note above them) and in words, until it is run again.
+ */
+export function markStale() {
+  if (!ui || !last) return;
+  const why = staleReason();
+  ui.stale.hidden = why === '';
+  ui.stale.textContent = why ? `Out of date: ${why} changed since this ride ran. Run the ride again to see the ride of the current car and track.` : '';
+  ui.panel.dataset.stale = String(why !== '');
+  const fade = why ? '0.45' : '';
+  ui.tableWrap.style.opacity = fade;
+  for (const k of KINDS) ui.figs[k].canvas.style.opacity = fade;
+}
+
+/** The point of the ride figure `f` nearest a pointer event, read out and marked. @param {any} f @param {PointerEvent} e */
+function readAt(f, e) {
+  if (!f.plot || !f.frame) return;
+  const rect = f.canvas.getBoundingClientRect();
+  const dpr = f.canvas.width / (f.canvas.clientWidth || 1);
+  const hit = nearestPoint(f, (e.clientX - rect.left) * dpr, (e.clientY - rect.top) * dpr);
+  if (!hit || hit.d > 40 * dpr) return clearPoint(f);
+  f.cursor = hit.i;
+  showPoint(f, hit.s, hit.i, hit.px / dpr, hit.py / dpr);
+}
+
+/** @param {any} f @param {any} s @param {number} i @param {number} x CSS px on the canvas @param {number} y */
+function showPoint(f, s, i, x, y) {
+  f.readout.textContent = describePoint(f.plot, s, i, f.frame);
+  f.marker.style.left = `${f.canvas.offsetLeft + x}px`;
+  f.marker.style.top = `${f.canvas.offsetTop + y}px`;
+  f.marker.hidden = false;
+}
+
+/** @param {any} f */
+function clearPoint(f) {
+  f.readout.textContent = ' ';
+  f.marker.hidden = true;
+}
+
+/** Arrow keys (Home, End) walk along the figure's first series, for keyboard users. @param {any} f @param {KeyboardEvent} e */
+function keyPoint(f, e) {
+  const c = f.frame ? cursorStep(f.plot, f.cursor, e) : null;
+  if (!c) return;
+  f.cursor = c.i;
+  const at = toPixels(f.frame);
+  const dpr = f.canvas.width / (f.canvas.clientWidth || 1);
+  showPoint(f, c.s, c.i, at.x(c.s.x[c.i]) / dpr, at.y(c.s.y[c.i] ?? f.frame.y_range[0]) / dpr);
+}
+
 
 /** The controls from the state, in the shown units. */
 function render() {
@@ -174,12 +266,23 @@ function render() {
     if (document.activeElement !== f.input) f.input.value = blank ? '' : String(Number((v * factor(key)).toPrecision(10)));
   }
   ui.defectGroup.hidden = source !== 'defect';
-  ui.fields.ride_seed.wrap.hidden = source !== 'track';
+  const measured = overMeasured(s) || (source === 'track' && isMeasured(s.track));
+  ui.fields.ride_seed.wrap.hidden = source !== 'track' || measured;
+  const trackOption = /** @type {HTMLOptionElement | null} */ (ui.fields.ride.select.querySelector('option[value="track"]'));
+  if (trackOption) {
+    trackOption.textContent = isMeasured(s.track)
+      ? `the imported measured profile itself${session.profile?.name ? ` (${session.profile.name})` : ''}`
+      : 'a synthetic profile of the chosen track spectrum';
+  }
 }
 
-/** The ride request of the state. @param {Record<string, any>} s */
+/**
+ * The ride request of the state: over the track (a synthetic profile of its spectrum; the
+ * imported measured profile itself when the track is a measured one), or a defect.
+ * @param {Record<string, any>} s
+ */
 function request(s) {
-  const source = s.ride || 'track';
+  const source = overMeasured(s) ? 'measured' : s.ride || 'track';
   return {
     source,
     seed: s.ride_seed,
@@ -223,7 +326,7 @@ export async function runRide() {
   try {
     const { result, ms } = await /** @type {import('./jobs.js').WorkerJobs} */ (session.rideJobs).run(
       'ride',
-      { state, ride: request(state), buckets: buckets() },
+      { state, ride: request(state), buckets: buckets(), profile: overMeasured(state) ? { file: session.profile?.file, options: session.profile?.options } : undefined },
       (f) => {
         if (seq !== runSeq) return;
         ui.progress.value = f;
@@ -234,7 +337,10 @@ export async function runRide() {
     if (seq !== runSeq) return;
     last = result;
     lastState = state;
+    lastProfile = overMeasured(state) ? session.profile : null;
+    lastLine = `Ride over ${overWords(state)} at ${fmtNum(result.speed_mph, 6)} mph: ${result.samples} samples every ${fmtNum(result.dt_s, 6)} s (${fmtNum(result.duration_s, 6)} s), the exact discretisation with a first-order hold`;
     showResult();
+    markStale();
     ui.status.textContent = `${result.samples} samples every ${fmtNum(result.dt_s, 4)} s (${fmtNum(result.duration_s, 4)} s of ride) in ${fmtNum(ms, 3)} ms.`;
     document.body.dataset.ride = 'done';
   } catch (e) {
@@ -256,6 +362,13 @@ export async function runRide() {
       ui.run.disabled = false;
     }
   }
+}
+
+/** What a ride ran over, in words (the share link's units). @param {Record<string, any>} s */
+function overWords(s) {
+  if (overMeasured(s)) return `the imported measured profile ${session.profile?.name ?? ''}`.trim();
+  if ((s.ride || 'track') === 'defect') return `a ${s.defect} defect ${fmtNum(s.defect_ft, 6)} ft long, ${fmtNum(s.defect_in, 6)} in deep`;
+  return `a synthetic profile of the track ${s.track} (seed ${s.ride_seed})`;
 }
 
 /** A table cell holding a number (its exact value in data-value, for a reader that checks it). @param {number | null} v @param {number} [digits] */
@@ -318,16 +431,24 @@ async function drawFigures(units = si() ? 'si' : 'us') {
     f.frame = m.draw_plot(f.canvas, plot);
     f.desc.textContent = plot.description;
     f.plot = plot;
+    clearPoint(f);
   }
 }
 
-/** @param {string} kind @param {string} as svg or png */
+/**
+ * A ride figure exported: SVG and CSV carry the parameters of the state it ran for and what it
+ * ran over (`#` lines above the CSV, the SVG's footer and metadata), the core's writers.
+ * @param {string} kind @param {string} as svg, png or csv
+ */
 async function exportRide(kind, as) {
   const f = ui.figs[kind];
   if (!f.plot) return;
   const name = `railcar-ride-${kind}`;
-  if (as === 'svg') download(`${name}.svg`, new Blob([(await extraModule()).plot_svg(f.plot, 1280, 794)], { type: 'image/svg+xml' }));
-  else f.canvas.toBlob((/** @type {Blob | null} */ b) => download(`${name}.png`, b), 'image/png');
+  if (as === 'png') return f.canvas.toBlob((/** @type {Blob | null} */ b) => download(`${name}.png`, b), 'image/png');
+  const m = await extraModule();
+  const state = lastState ?? getState();
+  if (as === 'svg') download(`${name}.svg`, new Blob([m.export_ride_svg(f.plot, state, lastLine, 1280, 794)], { type: 'image/svg+xml' }));
+  else download(`${name}.csv`, new Blob([m.export_ride_csv(f.plot, state, lastLine)], { type: 'text/csv' }));
 }
 
 /** Opens the panel (built on first use) with the state's settings. */

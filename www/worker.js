@@ -24,8 +24,10 @@ const JOBS = {
   front: ({ car, objective, free, bounds, points, state }, progress) => design_front(car, objective, free, bounds, points, progress, state),
   cyclic: ({ car, objective, free, bounds, state }) => optimise(car, objective, free, bounds, state),
   reproduce: () => reproduce_paper(),
-  // The ride in the time domain (issue 13): the page state, the ride's request, the plots' buckets.
-  ride: ({ state, ride, buckets }, progress) => simulate_ride(state, ride, buckets, progress),
+  // The ride in the time domain (issue 13): the page state, the ride's request, the plots' buckets;
+  // over the imported measured profile, its file and import options.
+  ride: async ({ state, ride, buckets, profile }, progress) =>
+    simulate_ride(state, ride, buckets, progress, profile ? new Uint8Array(await profile.file.arrayBuffer()) : undefined, profile?.options),
 };
 
 self.onmessage = async ({ data }) => {

@@ -394,7 +394,17 @@ fn a_ride_through_the_bindings_is_the_cores_and_bad_rides_name_their_field() {
         js_sys::Reflect::set(&s, &k.into(), &v.into()).unwrap();
     }
     let ride = serde_json::json!({ "source": "track", "seed": 3, "duration_s": 30.0 });
-    let r = value(simulate_ride(s.clone(), js(ride.clone()), 500, None).unwrap());
+    let r = value(
+        simulate_ride(
+            s.clone(),
+            js(ride.clone()),
+            500,
+            None,
+            None,
+            JsValue::UNDEFINED,
+        )
+        .unwrap(),
+    );
     assert_eq!(r["model"], "paper");
     let car = SimCar::paper(&railcar::CarParameters::PAPER).unwrap();
     let source = RideSource::Synthetic {
@@ -422,7 +432,17 @@ fn a_ride_through_the_bindings_is_the_cores_and_bad_rides_name_their_field() {
     // Refusals name the field: the paper's per-unit-K input, a bad source, speed, duration.
     // (A JsValue's clone is the same object: the track is set back after.)
     js_sys::Reflect::set(&s, &"track".into(), &"paper".into()).unwrap();
-    let e = message(simulate_ride(s.clone(), js(ride.clone()), 500, None).unwrap_err());
+    let e = message(
+        simulate_ride(
+            s.clone(),
+            js(ride.clone()),
+            500,
+            None,
+            None,
+            JsValue::UNDEFINED,
+        )
+        .unwrap_err(),
+    );
     assert!(e.starts_with("track:"), "{e}");
     js_sys::Reflect::set(&s, &"track".into(), &"fra4".into()).unwrap();
     let e = message(
@@ -431,19 +451,89 @@ fn a_ride_through_the_bindings_is_the_cores_and_bad_rides_name_their_field() {
             js(serde_json::json!({"source": "<b>"})),
             500,
             None,
+            None,
+            JsValue::UNDEFINED,
         )
         .unwrap_err(),
     );
-    assert!(e.starts_with("source must be track or defect"), "{e}");
+    assert!(
+        e.starts_with("source must be track, measured or defect"),
+        "{e}"
+    );
     let long = serde_json::json!({ "source": "track", "seed": 1, "duration_s": 1e6 });
-    let e = message(simulate_ride(s.clone(), js(long), 500, None).unwrap_err());
+    let e = message(
+        simulate_ride(s.clone(), js(long), 500, None, None, JsValue::UNDEFINED).unwrap_err(),
+    );
     assert!(e.starts_with("duration:") && e.contains("≤ 3600"), "{e}");
     let deep = serde_json::json!({ "source": "defect", "defect_kind": "dip",
         "defect_length_ft": 20.0, "defect_depth_in": 1e3 });
-    let e = message(simulate_ride(s.clone(), js(deep), 500, None).unwrap_err());
+    let e = message(
+        simulate_ride(s.clone(), js(deep), 500, None, None, JsValue::UNDEFINED).unwrap_err(),
+    );
     assert!(e.starts_with("defect_depth:"), "{e}");
-    let e = message(simulate_ride(s, js(ride), 0, None).unwrap_err());
+    let e = message(simulate_ride(s, js(ride), 0, None, None, JsValue::UNDEFINED).unwrap_err());
     assert!(e.starts_with("buckets"), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn a_ride_over_an_imported_measured_profile_is_the_cores() {
+    use railcar::extended::ResponsePoint;
+    use railcar::profile::{parse_profile_csv, ImportOptions};
+    use railcar::simulation::{measured_profile, plan_ride, simulate, RideSource, SimCar};
+    use railcar::time_comfort::time_comfort;
+    use railcar::web::extra::simulate_ride;
+    use railcar::web::state::state_defaults;
+    // A measured profile (m, m) of 2,000 samples every 0.25 m: two sines; the page's default
+    // import options (metres). The ride runs it to its end.
+    let csv: String = std::iter::once("distance_m,elevation_m\n".to_string())
+        .chain((0..2000).map(|i| {
+            let x = i as f64 * 0.25;
+            let y = 0.004 * (x / 7.0).sin() + 0.001 * (x / 1.3).cos();
+            format!("{x},{y}\n")
+        }))
+        .collect();
+    let s = state_defaults().unwrap();
+    js_sys::Reflect::set(&s, &"speed".into(), &JsValue::from_f64(60.0)).unwrap();
+    let ride = js(serde_json::json!({ "source": "measured" }));
+    let r = value(
+        simulate_ride(
+            s.clone(),
+            ride,
+            300,
+            None,
+            Some(csv.clone().into_bytes()),
+            JsValue::UNDEFINED,
+        )
+        .unwrap(),
+    );
+    let car = SimCar::paper(&railcar::CarParameters::PAPER).unwrap();
+    let p = parse_profile_csv(csv.as_bytes(), &ImportOptions::default()).unwrap();
+    let source = RideSource::Measured(measured_profile(&p).unwrap());
+    let plan = plan_ride(&car, &source, 60.0, None, None).unwrap();
+    let h = simulate(&car, &plan.profile, &ResponsePoint::MAIN, &plan.settings).unwrap();
+    assert_eq!(r["samples"].as_u64().unwrap() as usize, h.len());
+    assert_eq!(r["synthetic"], false);
+    for (k, p) in r["points"].as_array().unwrap().iter().enumerate() {
+        let want = time_comfort(&h.acceleration_g[k], h.dt_s);
+        assert_eq!(p["comfort"]["a_w_m_s2"].as_f64().unwrap(), want.a_w_m_s2);
+        assert!(p["psd"].is_null());
+    }
+    // Without the profile: refused naming the track.
+    let e = message(
+        simulate_ride(
+            s,
+            js(serde_json::json!({ "source": "measured" })),
+            300,
+            None,
+            None,
+            JsValue::UNDEFINED,
+        )
+        .unwrap_err(),
+    );
+    assert!(
+        e.starts_with("track:") && e.contains("imported profile"),
+        "{e}"
+    );
 }
 
 /// Compare (issue 12): the link's texts from plain objects (names sanitised), the compare of a

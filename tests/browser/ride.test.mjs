@@ -4,13 +4,18 @@
 // fills the comfort table with the binding's own numbers; a long ride cancelled leaves the page
 // responsive, says so and keeps the previous result; a link with the ride's keys reopens the
 // panel and runs the same ride (the same numbers); a defect ride has no spectrum to compare
-// with and a bad value is refused next to its field; axe-core finds nothing with it open.
+// with and a bad value is refused next to its field; axe-core finds nothing with it open; a
+// shown ride is marked out of date when the car or the track changes; a ride over the imported
+// measured profile; the figures' readout and the CSV/SVG exports carrying the parameters; the
+// standalone file runs a ride.
 //   node --test tests/browser/ride.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
-import { SETTLE_WAIT_MS, base, openPage, waitReady, hashParams, setup } from './helpers.mjs';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { DIST, SETTLE_WAIT_MS, base, csvBody, openPage, waitReady, hashParams, profileCsv, setup } from './helpers.mjs';
 
 setup();
 
@@ -196,6 +201,147 @@ test('r4. a defect ride: no spectrum to compare with; a bad value refused next t
     return r.violations.map((/** @type {any} */ x) => ({ id: x.id, nodes: x.nodes.slice(0, 3).map((/** @type {any} */ n) => `${n.target.join(' ')}: ${n.failureSummary}`) }));
   });
   assert.deepEqual(v, [], JSON.stringify(v, null, 1));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('r5. a shown ride is marked out of date when the car or the track changes, until it is run again', { timeout: 120000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(`${base}#${TRACK}&ride=track&ride_s=10`);
+  await waitReady(page);
+  await waitRide(page);
+  assert.equal(await page.evaluate(() => document.body.dataset.ride), 'done');
+  assert.equal(await page.locator('#ride-stale').isHidden(), true);
+  assert.equal(await page.evaluate(() => document.querySelector('#ride-panel')?.getAttribute('data-stale')), 'false');
+  // The units and the figures' band do not change the ride: not stale.
+  await page.locator('#units').selectOption('si');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.equal(await page.locator('#ride-stale').isHidden(), true);
+  // The car changes (n_s): stale, visibly and in words.
+  await page.fill('input[name=ns]', '0.2');
+  await page.waitForFunction(() => document.querySelector('#ride-panel')?.getAttribute('data-stale') === 'true');
+  const why = (await page.locator('#ride-stale').textContent()) ?? '';
+  assert.match(why, /^Out of date: .*changed since this ride ran/);
+  const faded = await page.evaluate(() => Number(getComputedStyle(/** @type {HTMLElement} */ (document.querySelector('#ride-history-canvas'))).opacity));
+  assert.ok(faded < 1, `faded: ${faded}`);
+  // Back to the ride's car: no longer stale; the track changes: stale again.
+  await page.fill('input[name=ns]', '0.085');
+  await page.waitForFunction(() => document.querySelector('#ride-panel')?.getAttribute('data-stale') === 'false');
+  await page.locator('#track').selectOption('fra5');
+  await page.waitForFunction(() => document.querySelector('#ride-panel')?.getAttribute('data-stale') === 'true');
+  assert.match((await page.locator('#ride-stale').textContent()) ?? '', /track/i);
+  // Run again: current.
+  await page.locator('#run-ride').click();
+  await page.waitForFunction(() => document.body.dataset.ride === 'running' || document.querySelector('#ride-panel')?.getAttribute('data-stale') === 'false');
+  await waitRide(page);
+  assert.equal(await page.evaluate(() => document.querySelector('#ride-panel')?.getAttribute('data-stale')), 'false');
+  assert.equal(await page.locator('#ride-stale').isHidden(), true);
+  assert.equal(await page.evaluate(() => getComputedStyle(/** @type {HTMLElement} */ (document.querySelector('#ride-history-canvas'))).opacity), '1');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('r6. a ride over the imported measured profile: run to its end, no spectrum to compare with; marked stale on a new import', { timeout: 120000 }, async () => {
+  const { context, page, errors } = await openPage();
+  await page.goto(`${base}`);
+  await waitReady(page);
+  await page.selectOption('#profile-distance-unit', 'm');
+  await page.selectOption('#profile-elevation-unit', 'mm');
+  await page.setInputFiles('#profile-file', { name: 'measured.csv', mimeType: 'text/csv', buffer: Buffer.from(profileCsv()) });
+  await page.waitForFunction(() => /measured\.csv: 4096 points/.test(document.querySelector('#profile-status')?.textContent ?? ''), null, { timeout: 60000 });
+  assert.equal(await page.locator('#track').inputValue(), 'measured');
+  await page.locator('#open-ride').click();
+  await page.locator('#ride-panel').waitFor({ state: 'visible' });
+  assert.match(await page.locator('#field-ride option[value="track"]').textContent() ?? '', /imported measured profile itself \(measured\.csv\)/);
+  assert.equal(await page.locator('#field-ride_seed').isHidden(), true);
+  await page.locator('#run-ride').click();
+  await waitRide(page);
+  assert.equal(await page.evaluate(() => document.body.dataset.ride), 'done', await page.locator('#ride-status').textContent() ?? '');
+  const status = (await page.locator('#ride-status').textContent()) ?? '';
+  const seconds = Number(/\(([0-9.]+) s of ride\)/.exec(status)?.[1]);
+  assert.match(await page.locator('#ride-psd-desc').textContent() ?? '', /no spectrum to compare with/);
+  const rows = await tableValues(page);
+  assert.ok(rows.length === 4 && rows.every((r) => r.values.at(-1) === null && Number(r.values[0]) > 0), JSON.stringify(rows));
+  // The binding's own ride over the same file: the same numbers.
+  const want = await page.evaluate(async (csv) => {
+    const [page_, extra_] = ['/railcar.js', '/railcar_extra.js'];
+    const rc = await import(page_);
+    const extra = await import(extra_);
+    const s = Object.assign(rc.state_defaults(), { track: 'measured', input: 'random' });
+    const r = extra.simulate_ride(s, { source: 'measured' }, 500, undefined, new TextEncoder().encode(csv), { import: { distance_unit: 'm', elevation_unit: 'mm' } });
+    return { aw: r.points.map((/** @type {any} */ p) => p.comfort.a_w_m_s2), duration: r.duration_s };
+  }, profileCsv());
+  assert.deepEqual(rows.map((r) => Number(r.values[0])), want.aw);
+  // The whole profile: 4096 samples every 0.25 m = 1023.75 m at 110 mph (49.17 m/s) is 20.8 s,
+  // less the time the car's axle span takes to get onto it.
+  assert.ok(Math.abs(seconds - want.duration) < 1e-3 * want.duration && seconds > 19 && seconds <= 20.85, `${status} vs ${want.duration}`);
+  // Another profile imported: the shown ride is out of date.
+  await page.setInputFiles('#profile-file', { name: 'other.csv', mimeType: 'text/csv', buffer: Buffer.from(profileCsv({ seed: 9 })) });
+  await page.waitForFunction(() => /other\.csv: 4096 points/.test(document.querySelector('#profile-status')?.textContent ?? ''), null, { timeout: 60000 });
+  await page.waitForFunction(() => document.querySelector('#ride-panel')?.getAttribute('data-stale') === 'true');
+  assert.match((await page.locator('#ride-stale').textContent()) ?? '', /measured profile/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('r7. the ride figures read out the point under the pointer and by keyboard; CSV and SVG carry the parameters', { timeout: 120000 }, async () => {
+  const { context, page, errors } = await openPage({ context: { acceptDownloads: true } });
+  await page.goto(`${base}#${TRACK}&ride=track&ride_s=12&ride_seed=5&ns=0.15`);
+  await waitReady(page);
+  await waitRide(page);
+  assert.equal(await page.evaluate(() => document.body.dataset.ride), 'done');
+  // A pointer over the PSD's plot area: the nearest point in words, marked.
+  await page.locator('#ride-psd-canvas').scrollIntoViewIfNeeded();
+  const box = await page.locator('#ride-psd-canvas').boundingBox();
+  assert.ok(box);
+  // Down a vertical line at 40 % of the width until the pointer comes near a curve.
+  let text = '';
+  for (let y = 0.1; y < 0.95 && text === ''; y += 0.02) {
+    await page.mouse.move(box.x + box.width * 0.4, box.y + box.height * y);
+    text = ((await page.locator('#ride-psd-readout').textContent()) ?? '').trim();
+  }
+  assert.match(text, /^.+: .*Hz.* [-−0-9.e]+, [-−0-9.e]+ \(/, text);
+  assert.equal(await page.locator('#ride-psd .marker').isHidden(), false);
+  // The keyboard: Home reads out the first point of the history.
+  await page.locator('#ride-history-canvas').focus();
+  await page.keyboard.press('Home');
+  const first = (await page.locator('#ride-history-readout').textContent()) ?? '';
+  assert.match(first, /^.+: .+ [-−0-9.e]+, [-−0-9.e]+ \(/, first);
+  // CSV: the state's parameters and the ride's line as `#` lines, then the series.
+  const get = async (/** @type {string} */ kind, /** @type {string} */ label) => {
+    const [dl] = await Promise.all([
+      page.waitForEvent('download', { timeout: 10000 }),
+      page.locator(`#ride-${kind} button`, { hasText: label }).click(),
+    ]);
+    return { name: dl.suggestedFilename(), body: readFileSync(await dl.path(), 'utf8') };
+  };
+  const csv = await get('psd', 'CSV data');
+  assert.equal(csv.name, 'railcar-ride-psd.csv');
+  const { notes, body } = csvBody(csv.body);
+  assert.ok(notes.some((l) => /^# Car: .*n_s = 0\.15$/.test(l)), notes.join('\n'));
+  assert.ok(notes.some((l) => /^# Ride over a synthetic profile of the track fra4 \(seed 5\) at 110 mph: \d+ samples every 0\.005 s \(12 s\)/.test(l)), notes.join('\n'));
+  const lines = body.trim().split(/\r?\n/);
+  assert.match(lines[0], /^"frequency/i);
+  assert.ok(lines.length > 20, `${lines.length} lines`);
+  const svg = await get('history', 'SVG');
+  assert.match(svg.body, /Ride over a synthetic profile of the track fra4 \(seed 5\)/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('r8. the standalone dist/railcar.html runs a ride from file://', { timeout: 120000 }, async () => {
+  const { context, page, errors } = await openPage();
+  const requests = /** @type {string[]} */ ([]);
+  page.on('request', (r) => requests.push(r.url()));
+  await page.goto(`${pathToFileURL(join(DIST, 'railcar.html')).href}#${TRACK}&ride=track&ride_s=8`);
+  await waitReady(page);
+  await waitRide(page);
+  assert.equal(await page.evaluate(() => document.body.dataset.ride), 'done', await page.locator('#ride-status').textContent() ?? '');
+  const ink = await rideInk(page);
+  for (const k of RIDE_CANVASES) assert.ok(ink[k] > 0.01, `ride ${k}: ink ${ink[k]}`);
+  assert.equal((await tableValues(page)).length, 4);
+  const others = requests.filter((u) => !u.endsWith('/railcar.html') && !u.startsWith('data:') && !u.startsWith('blob:'));
+  assert.deepEqual(others, []);
   assert.deepEqual(errors, []);
   await context.close();
 });

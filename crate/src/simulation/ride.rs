@@ -298,11 +298,11 @@ impl<const N: usize> Kernel<N> {
                 };
             }
             let x = &self.state;
-            for (r, (d_out, a_out)) in self
-                .rows
-                .iter()
-                .zip(out.displacement_ft.iter_mut().zip(out.acceleration_g.iter_mut()))
-            {
+            for (r, (d_out, a_out)) in self.rows.iter().zip(
+                out.displacement_ft
+                    .iter_mut()
+                    .zip(out.acceleration_g.iter_mut()),
+            ) {
                 d_out.push(dot(&r.d_x, x) + dot4(&r.d_s, &s_now));
                 a_out.push(dot(&r.a_x, x) + dot4(&r.a_s, &s_now) + dot4(&r.a_v, &sdot));
             }
@@ -427,9 +427,11 @@ pub fn simulate_with_progress(
         acceleration_g: &mut acceleration_g,
     };
     let stopped = if 2 * n <= 8 {
-        Kernel::<8>::new(&stepper, &rows, &x_start, &s0).run(samples, h, &inputs, &mut out, progress)
+        Kernel::<8>::new(&stepper, &rows, &x_start, &s0)
+            .run(samples, h, &inputs, &mut out, progress)
     } else {
-        Kernel::<NX>::new(&stepper, &rows, &x_start, &s0).run(samples, h, &inputs, &mut out, progress)
+        Kernel::<NX>::new(&stepper, &rows, &x_start, &s0)
+            .run(samples, h, &inputs, &mut out, progress)
     };
     if let Some(j) = stopped {
         return Err(InputError::new(

@@ -568,6 +568,41 @@ pub fn export_plot_svg(
     )
 }
 
+/// The page state's export notes with the ride's own line (`ride_line`: what it ran over, its
+/// step and duration, as the ride panel words it) after them: what a ride figure's export
+/// carries.
+fn ride_notes(state_: JsValue, ride_line: &str) -> Result<Vec<String>, JsValue> {
+    let mut notes = crate::state::export_notes(&state(state_)?);
+    notes.push(ride_line.chars().take(400).collect());
+    Ok(notes)
+}
+
+/// A ride figure's plot (from [`simulate_ride`]) as CSV (its series, [`figures::plot_csv`])
+/// with the page state's parameters and `ride_line` above it as `#` lines
+/// ([`figures::csv_with_notes`]).
+#[wasm_bindgen]
+pub fn export_ride_csv(plot: JsValue, state_: JsValue, ride_line: &str) -> Result<String, JsValue> {
+    let plot: Plot = from_js("plot", plot)?;
+    Ok(figures::csv_with_notes(
+        &figures::plot_csv(&plot),
+        &ride_notes(state_, ride_line)?,
+    ))
+}
+
+/// A ride figure's plot as an SVG document of `width` × `height` pixels carrying the page
+/// state's parameters and `ride_line` ([`figures::plot_svg_in`]).
+#[wasm_bindgen]
+pub fn export_ride_svg(
+    plot: JsValue,
+    state_: JsValue,
+    ride_line: &str,
+    width: u32,
+    height: u32,
+) -> Result<String, JsValue> {
+    let plot: Plot = from_js("plot", plot)?;
+    svg_in(&plot, width, height, None, &ride_notes(state_, ride_line)?)
+}
+
 /// A CSV (the Pareto front's, from the worker) with the page state's parameters above it.
 #[wasm_bindgen]
 pub fn export_csv_with_notes(csv: &str, state_: JsValue) -> Result<String, JsValue> {
@@ -777,7 +812,8 @@ pub fn vehicle_import(file: JsValue, state_: JsValue) -> Result<JsValue, JsValue
 }
 
 /// What the page's ride runs over (issue 13): `source` "track" (a profile drawn with `seed`
-/// from the state's track spectrum at the train speed) or "defect" (`defect_kind` dip, cosine
+/// from the state's track spectrum at the train speed), "measured" (the imported measured
+/// profile itself, [`simulate_ride`]'s `profile_csv`) or "defect" (`defect_kind` dip, cosine
 /// or step, `defect_length_ft` long, `defect_depth_in` deep, on level track); `duration_s` and
 /// `dt_s` the core's defaults when absent.
 #[derive(serde::Deserialize, Serialize)]
@@ -803,14 +839,18 @@ const MAX_RIDE_BUCKETS: usize = 4000;
 /// {us, si}}`, each history an envelope `{t0_s, bucket_s, values}` of at most `buckets` (≤
 /// 4000) [min, max] pairs, and `figures[units][point]` the point's three plots `{history, rms,
 /// psd}` (`psd` null for a defect: no spectrum to compare with) for `draw_plot` and `plot_svg`.
-/// Calls `progress(fraction)` as it goes (at most once per percent). Throws naming the field
-/// and its range on bad input.
+/// Calls `progress(fraction)` as it goes (at most once per percent). A "measured" ride reads
+/// the profile's CSV `profile_csv` with the import's `profile_options` (the profile panel's,
+/// as [`analyse_profile_csv`] takes them: its units), resampled uniformly, and runs it to its
+/// end unless `duration_s` is shorter. Throws naming the field and its range on bad input.
 #[wasm_bindgen]
 pub fn simulate_ride(
     state_: JsValue,
     ride: JsValue,
     buckets: usize,
     progress: Option<js_sys::Function>,
+    profile_csv: Option<Vec<u8>>,
+    profile_options: JsValue,
 ) -> Result<JsValue, JsValue> {
     use crate::simulation::{Defect, DefectKind, RideSource};
     use crate::state::ModelChoice;
@@ -860,9 +900,29 @@ pub fn simulate_ride(
             };
             RideSource::Defect(d)
         }
+        "measured" => {
+            let bytes = profile_csv.ok_or_else(|| {
+                message_error(
+                    "track: a ride over the measured profile needs an imported profile: import \
+                     one in the measured-profile panel",
+                )
+            })?;
+            let options: ProfileOptions =
+                if profile_options.is_undefined() || profile_options.is_null() {
+                    ProfileOptions::default()
+                } else {
+                    serde_wasm_bindgen::from_value(profile_options)
+                        .map_err(|e| message_error(&format!("profile options: {e}")))?
+                };
+            let p = crate::profile::parse_profile_csv(&bytes, &options.import)
+                .map_err(|e| message_error(&format!("track: the measured profile: {e}")))?;
+            let sampled = crate::simulation::measured_profile(&p)
+                .map_err(|e| message_error(&format!("track: the measured profile: {e}")))?;
+            RideSource::Measured(sampled)
+        }
         other => {
             return Err(message_error(&format!(
-                "source must be track or defect, got {:?}",
+                "source must be track, measured or defect, got {:?}",
                 other.chars().take(40).collect::<String>()
             )))
         }
