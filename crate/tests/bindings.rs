@@ -394,17 +394,11 @@ fn a_ride_through_the_bindings_is_the_cores_and_bad_rides_name_their_field() {
         js_sys::Reflect::set(&s, &k.into(), &v.into()).unwrap();
     }
     let ride = serde_json::json!({ "source": "track", "seed": 3, "duration_s": 30.0 });
-    let r = value(
-        simulate_ride(
-            s.clone(),
-            js(ride.clone()),
-            500,
-            None,
-            None,
-            JsValue::UNDEFINED,
-        )
-        .unwrap(),
-    );
+    // No progress, no measured profile.
+    let run = |s: &JsValue, ride: serde_json::Value, buckets: usize| {
+        simulate_ride(s.clone(), js(ride), buckets, None, None, JsValue::UNDEFINED)
+    };
+    let r = value(run(&s, ride.clone(), 500).unwrap());
     assert_eq!(r["model"], "paper");
     let car = SimCar::paper(&railcar::CarParameters::PAPER).unwrap();
     let source = RideSource::Synthetic {
@@ -432,46 +426,22 @@ fn a_ride_through_the_bindings_is_the_cores_and_bad_rides_name_their_field() {
     // Refusals name the field: the paper's per-unit-K input, a bad source, speed, duration.
     // (A JsValue's clone is the same object: the track is set back after.)
     js_sys::Reflect::set(&s, &"track".into(), &"paper".into()).unwrap();
-    let e = message(
-        simulate_ride(
-            s.clone(),
-            js(ride.clone()),
-            500,
-            None,
-            None,
-            JsValue::UNDEFINED,
-        )
-        .unwrap_err(),
-    );
+    let e = message(run(&s, ride.clone(), 500).unwrap_err());
     assert!(e.starts_with("track:"), "{e}");
     js_sys::Reflect::set(&s, &"track".into(), &"fra4".into()).unwrap();
-    let e = message(
-        simulate_ride(
-            s.clone(),
-            js(serde_json::json!({"source": "<b>"})),
-            500,
-            None,
-            None,
-            JsValue::UNDEFINED,
-        )
-        .unwrap_err(),
-    );
+    let e = message(run(&s, serde_json::json!({"source": "<b>"}), 500).unwrap_err());
     assert!(
         e.starts_with("source must be track, measured or defect"),
         "{e}"
     );
     let long = serde_json::json!({ "source": "track", "seed": 1, "duration_s": 1e6 });
-    let e = message(
-        simulate_ride(s.clone(), js(long), 500, None, None, JsValue::UNDEFINED).unwrap_err(),
-    );
+    let e = message(run(&s, long, 500).unwrap_err());
     assert!(e.starts_with("duration:") && e.contains("≤ 3600"), "{e}");
     let deep = serde_json::json!({ "source": "defect", "defect_kind": "dip",
         "defect_length_ft": 20.0, "defect_depth_in": 1e3 });
-    let e = message(
-        simulate_ride(s.clone(), js(deep), 500, None, None, JsValue::UNDEFINED).unwrap_err(),
-    );
+    let e = message(run(&s, deep, 500).unwrap_err());
     assert!(e.starts_with("defect_depth:"), "{e}");
-    let e = message(simulate_ride(s, js(ride), 0, None, None, JsValue::UNDEFINED).unwrap_err());
+    let e = message(run(&s, ride, 0).unwrap_err());
     assert!(e.starts_with("buckets"), "{e}");
 }
 

@@ -244,9 +244,9 @@ impl<const N: usize> Kernel<N> {
             rows: Vec::with_capacity(rows.len()),
             state: [0.0; N],
         };
-        for i in 0..nx {
+        for (i, &x0) in x_start.iter().enumerate().take(nx) {
             k.phi[i][..nx].copy_from_slice(&st.phi[i][..nx]);
-            k.state[i] = x_start[i] - (0..na).map(|a| st.q[i][a] * s0[a]).sum::<f64>();
+            k.state[i] = x0 - (0..na).map(|a| st.q[i][a] * s0[a]).sum::<f64>();
             for a in 0..na {
                 k.g[i][a] = st.p[i][a] + (0..nx).map(|m| st.phi[i][m] * st.q[m][a]).sum::<f64>();
             }
