@@ -7,7 +7,7 @@ use crate::car::Location;
 use crate::car::{Mode, Response};
 use crate::excitation::{Band, Input, RandomInput};
 use crate::numeric::brent_minimise;
-use crate::numeric::{integrate, sort_by_f64_key, sort_f64, Integral};
+use crate::numeric::{integrate, resonance_breaks, sort_by_f64_key, sort_f64, Integral};
 use crate::units::GRAVITY_FT_S2;
 use serde::{Deserialize, Serialize};
 
@@ -240,7 +240,7 @@ fn weighted_rms_dyn(
 }
 
 /// ∫_band of a spectral density with resonance peaks, by pieces cut at f_k (1 ± 3ζ_k) around
-/// every mode, so that each resonance gets pieces matched to its width. When the band starts at
+/// every mode ([`resonance_breaks`]), so that each resonance gets pieces matched to its width. When the band starts at
 /// 0 Hz the first piece is taken in u = √f (df = 2u du): the integrand ∝ f^(4−n) there has a
 /// non-integer power that Gauss–Kronrod converges on slowly, while u^(9−2n) is smooth enough.
 fn mean_square(
@@ -249,18 +249,11 @@ fn mean_square(
     modes: &[Mode],
     rel_tol: f64,
 ) -> Integral<3> {
-    let mut breaks = vec![band.lo_hz, band.hi_hz];
-    for m in modes {
-        let width = m.damping_ratio.clamp(1e-4, 0.3);
-        for c in [-3.0, 3.0] {
-            let x = m.f_hz * (1.0 + c * width);
-            if x > band.lo_hz && x < band.hi_hz {
-                breaks.push(x);
-            }
-        }
-    }
-    sort_f64(&mut breaks);
-    breaks.dedup();
+    let breaks = resonance_breaks(
+        modes.iter().map(|m| (m.f_hz, m.damping_ratio)),
+        band.lo_hz,
+        band.hi_hz,
+    );
     integrate_pieces_at_tol(integrand, &breaks, rel_tol)
 }
 
@@ -326,4 +319,78 @@ fn response_quantities(
 /// input), at `f_hz`.
 pub fn output_psd(r: &Response, spectrum: &RandomInput, f_hz: f64, loc: Location) -> f64 {
     spectrum.spectral_weight(f_hz) * r.transfer_function(f_hz, loc).powi(2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::car::extended::{ExtendedCar, ExtendedResponse, ResponsePoint};
+    use crate::car::CarParameters;
+    use crate::excitation::PowerLawSpectrum;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn the_implausible_cars_rms_sweeps_converge_quickly_to_the_extended_models_values() {
+        // The car of tests/browser/plausible.test.mjs (10 lb car, 13,000 lb transformer at
+        // 99 Hz, n_s = 5) along Figs. 10b (n_g) and 11 (n_s) at the figures' tolerance 1e-3:
+        // once 120,000 integrand evaluations per value (30 s for Fig. 10b), now a few hundred,
+        // and A_rms equal to the extended model's (its own assembly and pivoted solve, at the
+        // reproduction's 1e-9) to 1e-6. At n_s = 0 the car has a mode damped 4e-9 whose peak
+        // (8e-9 of its frequency wide) is narrower than what either solve resolves in these
+        // coordinates: that value is not accurate (the two models differ there), only quick.
+        let base = CarParameters {
+            fg_hz: 99.0,
+            ns: 5.0,
+            car_weight_lb: 10.0,
+            ..CarParameters::PAPER
+        };
+        let spectrum: RandomInput = PowerLawSpectrum::HIGH.into();
+        let input = Input::Random(spectrum.clone());
+        let band = Band::RMS;
+        let mut worst_calls = 0;
+        for i in 0..=10 {
+            let x = 0.05 * i as f64;
+            for p in [
+                CarParameters { ng: x, ..base },
+                CarParameters { ns: x, ..base },
+            ] {
+                let r = Response::new(&p);
+                let mut calls = 0;
+                let res = mean_square(
+                    |f| {
+                        calls += 1;
+                        let mut out = [0.0; 3];
+                        response_quantities(&r, &input, f, &Location::PAPER, &mut out);
+                        out
+                    },
+                    band,
+                    &r.modes(),
+                    1e-3,
+                );
+                worst_calls = worst_calls.max(calls);
+                let e = ExtendedResponse::new(&ExtendedCar::from_paper(p)).unwrap();
+                let want = crate::analysis::extended::ext_rms_acceleration(
+                    &e,
+                    &spectrum,
+                    band,
+                    &[ResponsePoint::Centre, ResponsePoint::Transformer],
+                );
+                // The centre and the transformer (the extended car's pitch, undamped and not
+                // excited without the delay, counts as unbounded at the ends).
+                if p.ns == 0.0 {
+                    continue;
+                }
+                for c in 1..3 {
+                    let (got, want) = (res.value[c].sqrt(), want[c - 1].rms_g.unwrap());
+                    assert!(res.converged, "{p:?}");
+                    assert!(
+                        (got / want - 1.0).abs() < 1e-6,
+                        "{p:?} point {c}: {got} vs {want}"
+                    );
+                }
+            }
+        }
+        assert!(worst_calls < 10_000, "{worst_calls} evaluations");
+    }
 }

@@ -54,7 +54,7 @@ use crate::car::{
     MAX_SPEED_MPH, MAX_WEIGHT_LB,
 };
 use crate::error::{check_range, InputError};
-use crate::numeric::{sort_by_f64_key, sort_f64};
+use crate::numeric::{resonance_breaks, sort_by_f64_key};
 use crate::units::{FT_S_PER_MPH, GRAVITY_FT_S2, KG_PER_LB, M_PER_FT};
 use nalgebra::{DMatrix, DVector, Schur};
 use num_complex::Complex64;
@@ -1204,21 +1204,16 @@ impl ExtendedResponse {
     }
 
     /// Frequencies at which to split a quadrature of a response spectrum over [lo, hi] Hz:
-    /// the band's ends and f_k (1 ± 3ζ_k) around every oscillatory mode, sorted.
+    /// the band's ends and f_k (1 ± 3ζ_k) around every oscillatory mode ([`resonance_breaks`]).
     pub fn quadrature_breaks(&self, lo_hz: f64, hi_hz: f64) -> Vec<f64> {
-        let mut breaks = vec![lo_hz, hi_hz];
-        for m in self.modes().iter().filter(|m| m.oscillatory) {
-            let width = m.damping_ratio.clamp(1e-4, 0.3);
-            for c in [-3.0, 3.0] {
-                let x = m.f_hz * (1.0 + c * width);
-                if x > lo_hz && x < hi_hz {
-                    breaks.push(x);
-                }
-            }
-        }
-        sort_f64(&mut breaks);
-        breaks.dedup();
-        breaks
+        resonance_breaks(
+            self.modes()
+                .iter()
+                .filter(|m| m.oscillatory)
+                .map(|m| (m.f_hz, m.damping_ratio)),
+            lo_hz,
+            hi_hz,
+        )
     }
 }
 

@@ -24,7 +24,21 @@ pub struct Response {
     c: [f64; 6],
     /// Car length, to turn a [`Location::Point`] x into x/L.
     length_ft: f64,
+    /// Solve by pivoted elimination instead of Cramer's rule: the car's K̄ is too ill-conditioned
+    /// for the cofactors ([`CRAMER_MAX_CANCELLATION`]).
+    pivoted: bool,
 }
+
+/// Largest cancellation perm(|K̄|)/|det K̄| for which [`Response::amplitudes`] uses Cramer's
+/// rule. Cramer's cofactors are sums of products of D(ω)'s entries, and a stiff mount on a light
+/// car (a large k_g/k_s) makes them cancel: evaluated term by term, det D loses the digits of
+/// perm(|D|)/|det D| (the permanent of the moduli over the determinant; for a 10 lb car on a
+/// 13,000 lb transformer at f_g = 99 Hz it is 5e13 at 0 Hz, and the amplitudes scatter by 4e-4
+/// between frequencies 1e-9 apart, so that no quadrature converges on them). Its largest value
+/// over the band is at 0 Hz (K̄ alone) for every car tried, 3–6 for the paper's car and its
+/// figures' sweeps; above this bound (at most 1e4 ε ≈ 2e-12 lost) the car is solved by
+/// Gaussian elimination with partial pivoting, which does not cancel so.
+pub const CRAMER_MAX_CANCELLATION: f64 = 1e4;
 
 /// Row and column of each packed entry of a symmetric 3×3 matrix.
 const PACKED: [(usize, usize); 6] = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
@@ -36,13 +50,22 @@ impl Response {
     pub fn new(p: &CarParameters) -> Self {
         let m = p.matrices();
         let pack = |a: &Matrix3<f64>| PACKED.map(|(r, c)| a[(r, c)]);
+        let kappa = cancellation(&m.stiffness);
         Response {
             k: pack(&m.stiffness),
             mass: pack(&m.mass),
             c: pack(&m.damping),
+            // A singular K̄ (0/0 for a zero row) pivots too.
+            pivoted: kappa.is_nan() || kappa > CRAMER_MAX_CANCELLATION,
             m,
             length_ft: p.length_ft,
         }
+    }
+
+    /// Whether this car is solved by pivoted elimination rather than Cramer's rule (see
+    /// [`CRAMER_MAX_CANCELLATION`]).
+    pub fn is_pivoted(&self) -> bool {
+        self.pivoted
     }
 
     /// The bending shape φ that multiplies B at a location (0 for the transformer, which has
@@ -63,6 +86,9 @@ impl Response {
     /// component, so Cramer's rule with the six distinct cofactors is written out: about four
     /// times faster than a general 3×3 inverse, and this is the innermost loop of every sweep.
     pub fn amplitudes(&self, f_hz: f64) -> Amplitudes {
+        if self.pivoted {
+            return self.amplitudes_pivoted(f_hz);
+        }
         let w = 2.0 * PI * f_hz;
         let w2 = w * w;
         let d = |i: usize| Complex64::new(self.k[i] - w2 * self.mass[i], w * self.c[i]);
@@ -84,6 +110,51 @@ impl Response {
             (c01 * b0 + c11 * b1) * inv_det,
             (c02 * b0 + c12 * b1) * inv_det,
         )
+    }
+
+    /// [`Self::amplitudes`] by Gaussian elimination with partial pivoting (on |re| + |im|), for a
+    /// car whose cofactors cancel ([`CRAMER_MAX_CANCELLATION`]).
+    fn amplitudes_pivoted(&self, f_hz: f64) -> Amplitudes {
+        let w = 2.0 * PI * f_hz;
+        let w2 = w * w;
+        let mut a = [[Complex64::new(0.0, 0.0); 3]; 3];
+        for (i, &(r, c)) in PACKED.iter().enumerate() {
+            let v = Complex64::new(self.k[i] - w2 * self.mass[i], w * self.c[i]);
+            a[r][c] = v;
+            a[c][r] = v;
+        }
+        let mut b = [
+            Complex64::new(self.m.base_stiffness[0], w * self.m.base_damping[0]),
+            Complex64::new(self.m.base_stiffness[1], w * self.m.base_damping[1]),
+            Complex64::new(self.m.base_stiffness[2], w * self.m.base_damping[2]),
+        ];
+        let size = |z: Complex64| z.re.abs() + z.im.abs();
+        for col in 0..3 {
+            let p = (col..3)
+                .max_by(|&i, &j| size(a[i][col]).total_cmp(&size(a[j][col])))
+                .unwrap_or(col);
+            if size(a[p][col]) == 0.0 {
+                return Vector3::repeat(Complex64::new(f64::INFINITY, 0.0));
+            }
+            a.swap(col, p);
+            b.swap(col, p);
+            let (top, below) = a.split_at_mut(col + 1);
+            let pivot = top[col];
+            for (k, row) in below.iter_mut().enumerate() {
+                let factor = row[col] / pivot[col];
+                for (x, &v) in row.iter_mut().zip(&pivot).skip(col + 1) {
+                    *x -= factor * v;
+                }
+                let v = b[col];
+                b[col + 1 + k] -= factor * v;
+            }
+        }
+        let mut q = [Complex64::new(0.0, 0.0); 3];
+        for col in (0..3).rev() {
+            let v = (col + 1..3).fold(b[col], |v, j| v - a[col][j] * q[j]);
+            q[col] = v / a[col][col];
+        }
+        Vector3::new(q[0], q[1], q[2])
     }
 
     /// Complex displacement at a location per unit track displacement.
@@ -184,6 +255,16 @@ impl Response {
     }
 }
 
+/// perm(|A|)/|det A| of a 3×3 matrix: how many times larger the terms of its determinant's
+/// expansion are than the determinant (∞ for a singular A).
+fn cancellation(a: &Matrix3<f64>) -> f64 {
+    let m = |i: usize, j: usize| a[(i, j)].abs();
+    let perm = m(0, 0) * (m(1, 1) * m(2, 2) + m(1, 2) * m(2, 1))
+        + m(0, 1) * (m(1, 0) * m(2, 2) + m(1, 2) * m(2, 0))
+        + m(0, 2) * (m(1, 0) * m(2, 1) + m(1, 1) * m(2, 0));
+    perm / a.determinant().abs()
+}
+
 /// An undamped mode of the car.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Mode {
@@ -225,5 +306,78 @@ mod tests {
         };
         let r = Response::new(&p);
         assert_eq!(r.undamped_resonances(&r.modes()).len(), 3);
+    }
+
+    /// The car of tests/browser/plausible.test.mjs: a 10 lb car on the paper's 13,000 lb
+    /// transformer mounted at 99 Hz, n_s = 5.
+    const IMPLAUSIBLE: CarParameters = CarParameters {
+        fg_hz: 99.0,
+        ns: 5.0,
+        car_weight_lb: 10.0,
+        ..CarParameters::PAPER
+    };
+
+    #[test]
+    fn cramers_rule_is_kept_for_plausible_cars_and_replaced_where_it_cancels() {
+        // Over the realistic ranges of state/plausible.rs (f_g 1–20 Hz, W_g/W ≤ 0.2, n_s and
+        // n_g 0–1), the sweeps' cars included, Cramer's rule is kept (the reproduction's
+        // numbers unchanged to the bit); the implausible car is solved by pivoting.
+        let mut worst = 0.0f64;
+        for fg_hz in [1.0, 3.0, 4.65, 7.0, 20.0] {
+            for ratio in [0.02, 0.13, 0.2] {
+                for (ns, ng) in [(0.0, 0.0), (0.1, 0.1), (0.5, 0.5), (1.0, 1.0)] {
+                    let p = CarParameters {
+                        fg_hz,
+                        ns,
+                        ng,
+                        transformer_weight_lb: ratio * CarParameters::PAPER.car_weight_lb,
+                        ..CarParameters::PAPER
+                    };
+                    let m = p.matrices();
+                    worst = worst.max(cancellation(&m.stiffness));
+                    assert!(!Response::new(&p).is_pivoted());
+                }
+            }
+        }
+        // The largest, 2.2e3, at f_g = 20 Hz with W_g/W = 0.2 (Cramer's rule loses 5e-13).
+        assert!(worst < 0.25 * CRAMER_MAX_CANCELLATION, "{worst}");
+        assert!(cancellation(&IMPLAUSIBLE.matrices().stiffness) > 1e13);
+        assert!(Response::new(&IMPLAUSIBLE).is_pivoted());
+        // Both ways agree on the paper's car to rounding.
+        let r = Response::new(&CarParameters::PAPER);
+        for i in 0..=150 {
+            let f = 0.1 * i as f64 + 0.013;
+            let (a, b) = (r.amplitudes(f), r.amplitudes_pivoted(f));
+            assert!((a - b).norm() <= 1e-13 * a.norm(), "{f} Hz: {a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn the_implausible_car_gives_the_extended_models_smooth_response() {
+        // Cramer's rule on this car scattered by 4e-4 between frequencies 1e-9 Hz apart (at
+        // 0.03 Hz), and the rms quadrature subdivided to its limit on that noise (30 s for
+        // Fig. 10b): the pivoted solve gives the extended model's response (its own
+        // assembly, elimination with pivoting) to 1e-7 (both lose digits to the coordinates'
+        // conditioning, perm(|K̄|)/|det K̄| = 5e13), and is smooth to 1e-7 on that scale.
+        use crate::car::extended::{ExtendedCar, ExtendedResponse, ResponsePoint};
+        let r = Response::new(&IMPLAUSIBLE);
+        let e = ExtendedResponse::new(&ExtendedCar::from_paper(IMPLAUSIBLE)).unwrap();
+        let points = [
+            (Location::End, ResponsePoint::FrontEnd),
+            (Location::Centre, ResponsePoint::Centre),
+            (Location::Transformer, ResponsePoint::Transformer),
+        ];
+        for i in 0..=400 {
+            let f = 0.001 * 1.02f64.powi(i);
+            // Relative to the largest of the three (the end has an antiresonance near 0.06 Hz).
+            let top = r.transfer_functions3(f).into_iter().fold(0.0, f64::max);
+            for (loc, point) in points {
+                let a = r.transfer_function(f, loc);
+                let b = e.transfer_function(f, point);
+                assert!((a - b).abs() <= 1e-7 * top, "{f} Hz, {loc:?}: {a} vs {b}");
+                let c = r.transfer_function(f * (1.0 + 1e-9), loc);
+                assert!((a - c).abs() <= 1e-7 * top, "{f} Hz, {loc:?}: {a} vs {c}");
+            }
+        }
     }
 }

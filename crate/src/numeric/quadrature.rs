@@ -2,6 +2,43 @@
 //! QUADPACK's QAG: bisect the interval with the largest error estimate until the total estimate
 //! is below the tolerance.
 
+use crate::numeric::sort_f64;
+
+/// The damping ratio below which a resonance's pieces are nested ([`resonance_breaks`]).
+const NESTED_BELOW: f64 = 1e-4;
+
+/// Where to split a quadrature over [lo, hi] of a spectrum with resonance peaks, given each
+/// mode as (natural frequency Hz, damping ratio ζ): the ends and f (1 ± 3ζ') around every mode
+/// with ζ' = ζ clamped to [10⁻⁴, 0.3], so that each resonance gets pieces matched to its
+/// half-power width 2ζf; for a mode damped less than 10⁻⁴, pieces nested inside that at
+/// f (1 ± 3ζ 10^k), k = 0, 1, …, below 3·10⁻⁴: a peak of width 10⁻¹⁰ f is then resolved by a
+/// few pieces per decade of distance instead of by some thirty bisections of one piece (each a
+/// Gauss–Kronrod rule of 15 points, and the quadrature ran out of pieces before converging).
+/// Sorted, without repeats.
+pub fn resonance_breaks(modes: impl IntoIterator<Item = (f64, f64)>, lo: f64, hi: f64) -> Vec<f64> {
+    let mut breaks = vec![lo, hi];
+    let mut push = |x: f64| {
+        if x > lo && x < hi {
+            breaks.push(x);
+        }
+    };
+    for (f_hz, zeta) in modes {
+        let width = zeta.clamp(NESTED_BELOW, 0.3);
+        for c in [-3.0, 3.0] {
+            push(f_hz * (1.0 + c * width));
+            let mut inner = zeta.max(0.0);
+            // Nested pieces down to ζ ≥ 1e-14 (below that f (1 ± 3ζ) is f in floating point).
+            while (1e-14..NESTED_BELOW).contains(&inner) {
+                push(f_hz * (1.0 + c * inner));
+                inner *= 10.0;
+            }
+        }
+    }
+    sort_f64(&mut breaks);
+    breaks.dedup();
+    breaks
+}
+
 /// Kronrod abscissae on [−1, 1] (the non-negative half), QUADPACK `qk15`.
 const XGK: [f64; 8] = [
     0.991_455_371_120_812_6,
@@ -93,7 +130,14 @@ fn gauss_kronrod<const N: usize>(f: &mut impl FnMut(f64) -> [f64; N], a: f64, b:
 
 /// ∫ f over [breaks[0], breaks.last()], each component to a relative tolerance `rel_tol` of its
 /// own integral, starting from the pieces between consecutive `breaks` (put them at peaks).
-/// Stops after `max_pieces` pieces with `converged = false`.
+/// Stops after `max_pieces` pieces with `converged = false`, and likewise when round-off
+/// keeps the tolerance out of reach, by QUADPACK's tests in QAG (Piessens et al., *QUADPACK*,
+/// 1983, §4.1, `qage`: `iroff1`, `iroff2`): a bisection that leaves the integral unchanged to
+/// 1e-5 while its error estimate stays at 99 % or more of the piece's, six times, or (past ten
+/// pieces) one whose estimate exceeds the piece's, twenty times, means the integrand is known
+/// only to the level of its round-off there (a nearly undamped resonance in badly scaled
+/// coordinates: the amplitudes scatter between neighbouring frequencies), and further pieces
+/// only spend evaluations. The error then returned is the estimate reached.
 pub fn integrate<const N: usize>(
     mut f: impl FnMut(f64) -> [f64; N],
     breaks: &[f64],
@@ -105,6 +149,7 @@ pub fn integrate<const N: usize>(
         .filter(|w| w[1] > w[0])
         .map(|w| gauss_kronrod(&mut f, w[0], w[1]))
         .collect();
+    let (mut round_off_same, mut round_off_worse) = (0, 0);
     loop {
         let mut value = [0.0; N];
         let mut error = [0.0; N];
@@ -118,7 +163,8 @@ pub fn integrate<const N: usize>(
         let ratio = |c: usize| error[c] / (rel_tol * value[c].abs()).max(f64::MIN_POSITIVE);
         let worst = (0..N).max_by(|&i, &j| ratio(i).total_cmp(&ratio(j)));
         let done = worst.is_none_or(|c| ratio(c) <= 1.0);
-        if done || pieces.len() >= max_pieces {
+        let round_off = round_off_same >= 6 || round_off_worse >= 20;
+        if done || round_off || pieces.len() >= max_pieces {
             return Integral {
                 value,
                 error,
@@ -141,8 +187,22 @@ pub fn integrate<const N: usize>(
                 converged: false,
             };
         }
-        pieces.push(gauss_kronrod(&mut f, p.a, mid));
-        pieces.push(gauss_kronrod(&mut f, mid, p.b));
+        let (left, right) = (
+            gauss_kronrod(&mut f, p.a, mid),
+            gauss_kronrod(&mut f, mid, p.b),
+        );
+        let (v2, e2) = (
+            left.value[c] + right.value[c],
+            left.error[c] + right.error[c],
+        );
+        if (p.value[c] - v2).abs() <= 1e-5 * v2.abs() && e2 >= 0.99 * p.error[c] {
+            round_off_same += 1;
+        }
+        if pieces.len() > 10 && e2 > p.error[c] {
+            round_off_worse += 1;
+        }
+        pieces.push(left);
+        pieces.push(right);
     }
 }
 
@@ -178,5 +238,67 @@ mod tests {
             "{}",
             r.value[2] / lorentz
         );
+    }
+
+    #[test]
+    fn a_nearly_undamped_resonance_is_resolved_by_nested_pieces() {
+        // |1/(1 − r² + 2iζr)|² of one mode (f₀ = 3.5 Hz, ζ = 4e-9: the implausible car of
+        // tests/browser/plausible.test.mjs at n_s = 0) over 0–10 Hz: ∫ ≈ (π/4) f₀/ζ (the
+        // half-power integral, to O(ζ) and the tails' (f₀/10)⁴). Pieces nested at
+        // f₀(1 ± 3ζ·10^k) converge in a few hundred evaluations; the clamped f₀(1 ± 3e-4)
+        // alone ran out of pieces.
+        let (f0, zeta) = (3.5, 4e-9);
+        let h2 = |f: f64| {
+            let r = f / f0;
+            1.0 / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2))
+        };
+        let breaks = resonance_breaks([(f0, zeta)], 0.0, 10.0);
+        assert_eq!(breaks.len(), 2 + 2 * 5 + 2, "{breaks:?}");
+        let mut calls = 0;
+        let r = integrate(
+            |f| {
+                calls += 1;
+                [h2(f)]
+            },
+            &breaks,
+            1e-9,
+            4000,
+        );
+        assert!(r.converged);
+        assert!(calls < 2500, "{calls} evaluations");
+        // Off the peak, the exact ∫ of the rest: the principal value of the two tails.
+        let lorentzian = std::f64::consts::FRAC_PI_4 * f0 / zeta;
+        assert!(
+            (r.value[0] / lorentzian - 1.0).abs() < 1e-6,
+            "{} vs {lorentzian}",
+            r.value[0]
+        );
+        // A mode damped 1e-4 or more keeps its two breaks (the reproduction's pieces).
+        let kept = resonance_breaks([(f0, 0.05)], 0.0, 10.0);
+        assert_eq!(kept, vec![0.0, f0 * (1.0 - 0.15), f0 * (1.0 + 0.15), 10.0]);
+    }
+
+    #[test]
+    fn round_off_stops_the_subdivision() {
+        // A smooth integrand known only to 1e-3 (a deterministic scatter from the abscissa's
+        // bits, as a solve in badly scaled coordinates gives): the tolerance 1e-9 is out of
+        // reach; QUADPACK's round-off tests stop it at a sixth of the 4000 pieces allowed
+        // (120,000 evaluations), with the value within its scatter and not converged.
+        let mut calls = 0;
+        let r = integrate(
+            |x: f64| {
+                calls += 1;
+                let bits = x.to_bits().wrapping_mul(0x9E37_79B9_7F4A_7C15);
+                let noise = (bits >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+                [x.exp() * (1.0 + 2e-3 * noise)]
+            },
+            &[0.0, 1.0],
+            1e-9,
+            4000,
+        );
+        assert!(!r.converged);
+        assert!(calls < 20_000, "{calls} evaluations");
+        let exact = 1f64.exp() - 1.0;
+        assert!((r.value[0] / exact - 1.0).abs() < 1e-3, "{}", r.value[0]);
     }
 }

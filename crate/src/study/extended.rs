@@ -25,7 +25,7 @@ use crate::car::extended::{
 use crate::car::{mode_shape, Location};
 use crate::error::InputError;
 use crate::excitation::{Band, Input, RandomInput, TrackInput};
-use crate::numeric::lin_space;
+use crate::numeric::{lin_space, resonance_breaks};
 use crate::study::fast::PointEvaluator;
 use crate::study::figure_data::comfort_speeds_mph;
 use crate::study::sweeps::{peak_sweep_of, rms_sweep_of};
@@ -321,19 +321,14 @@ const CHUNK: usize = 8;
 /// f_k (1 ± 3ζ_k) around every oscillatory mode (as [`ExtendedResponse::quadrature_breaks`],
 /// from modes computed once).
 fn breaks_of(modes: &[ExtMode], band: Band) -> Vec<f64> {
-    let mut breaks = vec![band.lo_hz, band.hi_hz];
-    for m in modes.iter().filter(|m| m.oscillatory) {
-        let width = m.damping_ratio.clamp(1e-4, 0.3);
-        for c in [-3.0, 3.0] {
-            let x = m.f_hz * (1.0 + c * width);
-            if x > band.lo_hz && x < band.hi_hz {
-                breaks.push(x);
-            }
-        }
-    }
-    breaks.sort_by(f64::total_cmp);
-    breaks.dedup();
-    breaks
+    resonance_breaks(
+        modes
+            .iter()
+            .filter(|m| m.oscillatory)
+            .map(|m| (m.f_hz, m.damping_ratio)),
+        band.lo_hz,
+        band.hi_hz,
+    )
 }
 
 /// Mean squares ∫_band w(f)² |H(f)|² φ(f) df at each point, g² (per unit K for the paper's
