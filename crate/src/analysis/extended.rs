@@ -14,7 +14,7 @@ use crate::analysis::metrics::{integrate_pieces, search_grid};
 use crate::analysis::{
     sperling_from_weighted_ms, sperling_weighting, wk_weighting, Peak, Rms, PEAK_F_TOL,
 };
-use crate::car::extended::{ExtendedCar, ExtendedResponse, ResponsePoint};
+use crate::car::extended::{ExtendedCar, ExtendedResponse, ResponsePoint, UNDAMPED_RATIO};
 use crate::excitation::{Band, Input, RandomInput};
 use crate::numeric::{brent_minimise_bracketed, parabolic_peak, Integral};
 use crate::units::M_S2_PER_G;
@@ -50,7 +50,7 @@ pub fn ext_weighted_rms(
         .into_iter()
         .filter(|m| {
             m.oscillatory
-                && m.damping_ratio <= 1e-12
+                && m.damping_ratio <= UNDAMPED_RATIO
                 && m.f_hz >= band.lo_hz
                 && m.f_hz <= band.hi_hz
         })

@@ -69,6 +69,10 @@ pub const MAX_DOF: usize = 8;
 /// bending with the trucks placed symmetrically: 7e-10 against 1.5e7 for the paper's car).
 pub const COUPLING_REL: f64 = 1e-13;
 
+/// The damping ratio at or below which a mode counts as undamped: the response at its
+/// frequency is unbounded, and so is the mean square of every point it moves.
+pub const UNDAMPED_RATIO: f64 = 1e-12;
+
 /// Most axles (track inputs): two bogies of two axles.
 pub const MAX_AXLES: usize = 4;
 
@@ -1110,6 +1114,19 @@ impl ExtendedResponse {
     /// A repeated eigenvalue (two identical decoupled bogies) gets independent shapes.
     /// Empty if the eigenvalues do not converge.
     pub fn modes(&self) -> Vec<ExtMode> {
+        self.modes_shaped(true)
+    }
+
+    /// [`Self::modes`] with the shapes of the undamped modes only (damping ratio at most
+    /// [`UNDAMPED_RATIO`], whose shapes decide which points an unbounded resonance moves);
+    /// the others' `shape` is empty. For the figures' sweeps, which read the modes' frequencies
+    /// and damping (the quadrature's breaks, the peak grid) of every car: the shapes' inverse
+    /// iteration was a third of the modes' cost.
+    pub fn sweep_modes(&self) -> Vec<ExtMode> {
+        self.modes_shaped(false)
+    }
+
+    fn modes_shaped(&self, every_shape: bool) -> Vec<ExtMode> {
         let Some(lambdas) = self.eigenvalues() else {
             return Vec::new();
         };
@@ -1131,18 +1148,23 @@ impl ExtendedResponse {
                 .filter(|m| (m.eigenvalue - lam).norm() <= 1e-8 * size)
                 .map(|m| m.shape.as_slice())
                 .collect();
-            let shape = self.mode_shape_at(lam, &earlier);
+            let damping_ratio = if real {
+                1.0
+            } else if size > 0.0 {
+                -lam.re / size
+            } else {
+                0.0
+            };
+            let shape = if every_shape || damping_ratio <= UNDAMPED_RATIO {
+                self.mode_shape_at(lam, &earlier)
+            } else {
+                Vec::new()
+            };
             out.push(ExtMode {
                 eigenvalue: lam,
                 f_hz: size / (2.0 * PI),
                 damped_f_hz: lam.im / (2.0 * PI),
-                damping_ratio: if real {
-                    1.0
-                } else if size > 0.0 {
-                    -lam.re / size
-                } else {
-                    0.0
-                },
+                damping_ratio,
                 oscillatory: !real,
                 shape,
             });

@@ -20,7 +20,7 @@ use crate::analysis::{
 };
 use crate::car::extended::{
     bounce_input_factor, pitch_input_factor, Dof, ExtMode, ExtendedCar, ExtendedResponse,
-    ResponsePoint,
+    ResponsePoint, UNDAMPED_RATIO,
 };
 use crate::car::{mode_shape, Location};
 use crate::error::InputError;
@@ -350,7 +350,7 @@ pub fn ext_mean_squares(
         .iter()
         .filter(|m| {
             m.oscillatory
-                && m.damping_ratio <= 1e-12
+                && m.damping_ratio <= UNDAMPED_RATIO
                 && m.f_hz >= band.lo_hz
                 && m.f_hz <= band.hi_hz
         })
@@ -406,7 +406,7 @@ pub fn ext_rms_at_tol(
     ext_mean_squares(
         r,
         car,
-        &r.modes(),
+        &r.sweep_modes(),
         spectrum,
         band,
         points,
@@ -515,7 +515,7 @@ pub fn ext_peak_sweep(
             Ok(ext_sweep_peaks(
                 &r,
                 &c,
-                &r.modes(),
+                &r.sweep_modes(),
                 input,
                 band,
                 &points,
@@ -534,7 +534,7 @@ pub fn ext_peak_sweep(
             move |x: f64| {
                 let c = swept(&car, sweep, x);
                 ExtendedResponse::new(&c).map_or(f64::INFINITY, |r| {
-                    ext_sweep_peaks(&r, &c, &r.modes(), input, band, &points[li..=li], 0.0)[0]
+                    ext_sweep_peaks(&r, &c, &r.sweep_modes(), input, band, &points[li..=li], 0.0)[0]
                         .iter()
                         .map(Peak::magnitude)
                         .fold(0.0, f64::max)
