@@ -41,19 +41,21 @@ use serde::{Deserialize, Serialize};
 /// *estimate*. A figure needs its values to 1e-6, not the reproduction's
 /// [`crate::RMS_REL_TOL`] = 1e-9; QUADPACK's estimate ((200 |K − G| / s)^1.5, see
 /// [`crate::integrate`]) is conservative by orders of magnitude on these smooth integrands: at
-/// 1e-3 the rms values of Figs. 10a, 10b and 11 (41 values each) agree with the 1e-9 ones to
-/// 1.2e-8 or better for the extended car with the delay and the Manchester coach on the
-/// paper's spectrum and FRA class 4 (to 3e-9 at 1e-4, which took 8 % more work for the
-/// extended car's figures). `the_figures_looser_tolerance_agrees_with_the_reproductions` in
-/// tests/extended_figures.rs asserts 1e-6 for the paper's car and those two.
-pub const FIGURE_REL_TOL: f64 = 1e-3;
+/// 1e-2 the rms values of Figs. 10a, 10b and 11 (41 values each) agree with the 1e-9 ones to
+/// 3.0e-7 or better for the paper's car (in the extended model), the extended car with the
+/// delay and the Manchester coach on the paper's spectrum and FRA class 4 (1.4e-7 at 3e-3,
+/// 1.2e-8 at 1e-3, which took 5 % more work for the extended car's figures, session 9).
+/// `the_figures_looser_tolerance_agrees_with_the_reproductions` in tests/extended_figures.rs
+/// asserts 1e-6 for the paper's car and those two.
+pub const FIGURE_REL_TOL: f64 = 1e-2;
 
 /// Relative tolerance of a draft's mean-square integrals (a figure drawn while a control moves
 /// and redrawn at [`FIGURE_REL_TOL`] when it stops), on the error estimate: a draft needs its
 /// values to a fraction of a pixel, 1e-4 of the axis (a pixel of a 500-px plot is 2e-3). At
-/// this estimate the values agree with the 1e-9 ones to 1e-6 or better
-/// (`a_drafts_tolerances_keep_it_within_a_pixel` in tests/extended_figures.rs asserts 1e-4).
-pub const DRAFT_REL_TOL: f64 = 1e-2;
+/// this estimate the values of those sweeps agree with the 1e-9 ones to 2.2e-5 or better (3.2e-6
+/// at 3e-2; `a_drafts_tolerances_keep_it_within_a_pixel` in tests/extended_figures.rs asserts
+/// 1e-4).
+pub const DRAFT_REL_TOL: f64 = 1e-1;
 
 /// The paper's [`Location`]s standing for the extended car's [`ResponsePoint::MAIN`] in the
 /// sweep figures' data: the car end for the front end, a point at x = L for the rear end.
