@@ -54,7 +54,7 @@ use crate::car::{
     MAX_SPEED_MPH, MAX_WEIGHT_LB,
 };
 use crate::error::{check_range, InputError};
-use crate::numeric::{sort_by_f64_key, sort_f64};
+use crate::numeric::{resonance_breaks, sort_by_f64_key};
 use crate::units::{FT_S_PER_MPH, GRAVITY_FT_S2, KG_PER_LB, M_PER_FT};
 use nalgebra::{DMatrix, DVector, Schur};
 use num_complex::Complex64;
@@ -68,6 +68,10 @@ pub const MAX_DOF: usize = 8;
 /// rounding left where the car's symmetry cancels a term exactly (the body's pitch against its
 /// bending with the trucks placed symmetrically: 7e-10 against 1.5e7 for the paper's car).
 pub const COUPLING_REL: f64 = 1e-13;
+
+/// The damping ratio at or below which a mode counts as undamped: the response at its
+/// frequency is unbounded, and so is the mean square of every point it moves.
+pub const UNDAMPED_RATIO: f64 = 1e-12;
 
 /// Most axles (track inputs): two bogies of two axles.
 pub const MAX_AXLES: usize = 4;
@@ -1110,6 +1114,19 @@ impl ExtendedResponse {
     /// A repeated eigenvalue (two identical decoupled bogies) gets independent shapes.
     /// Empty if the eigenvalues do not converge.
     pub fn modes(&self) -> Vec<ExtMode> {
+        self.modes_shaped(true)
+    }
+
+    /// [`Self::modes`] with the shapes of the undamped modes only (damping ratio at most
+    /// [`UNDAMPED_RATIO`], whose shapes decide which points an unbounded resonance moves);
+    /// the others' `shape` is empty. For the figures' sweeps, which read the modes' frequencies
+    /// and damping (the quadrature's breaks, the peak grid) of every car: the shapes' inverse
+    /// iteration was a third of the modes' cost.
+    pub fn sweep_modes(&self) -> Vec<ExtMode> {
+        self.modes_shaped(false)
+    }
+
+    fn modes_shaped(&self, every_shape: bool) -> Vec<ExtMode> {
         let Some(lambdas) = self.eigenvalues() else {
             return Vec::new();
         };
@@ -1131,18 +1148,23 @@ impl ExtendedResponse {
                 .filter(|m| (m.eigenvalue - lam).norm() <= 1e-8 * size)
                 .map(|m| m.shape.as_slice())
                 .collect();
-            let shape = self.mode_shape_at(lam, &earlier);
+            let damping_ratio = if real {
+                1.0
+            } else if size > 0.0 {
+                -lam.re / size
+            } else {
+                0.0
+            };
+            let shape = if every_shape || damping_ratio <= UNDAMPED_RATIO {
+                self.mode_shape_at(lam, &earlier)
+            } else {
+                Vec::new()
+            };
             out.push(ExtMode {
                 eigenvalue: lam,
                 f_hz: size / (2.0 * PI),
                 damped_f_hz: lam.im / (2.0 * PI),
-                damping_ratio: if real {
-                    1.0
-                } else if size > 0.0 {
-                    -lam.re / size
-                } else {
-                    0.0
-                },
+                damping_ratio,
                 oscillatory: !real,
                 shape,
             });
@@ -1204,21 +1226,16 @@ impl ExtendedResponse {
     }
 
     /// Frequencies at which to split a quadrature of a response spectrum over [lo, hi] Hz:
-    /// the band's ends and f_k (1 ± 3ζ_k) around every oscillatory mode, sorted.
+    /// the band's ends and f_k (1 ± 3ζ_k) around every oscillatory mode ([`resonance_breaks`]).
     pub fn quadrature_breaks(&self, lo_hz: f64, hi_hz: f64) -> Vec<f64> {
-        let mut breaks = vec![lo_hz, hi_hz];
-        for m in self.modes().iter().filter(|m| m.oscillatory) {
-            let width = m.damping_ratio.clamp(1e-4, 0.3);
-            for c in [-3.0, 3.0] {
-                let x = m.f_hz * (1.0 + c * width);
-                if x > lo_hz && x < hi_hz {
-                    breaks.push(x);
-                }
-            }
-        }
-        sort_f64(&mut breaks);
-        breaks.dedup();
-        breaks
+        resonance_breaks(
+            self.modes()
+                .iter()
+                .filter(|m| m.oscillatory)
+                .map(|m| (m.f_hz, m.damping_ratio)),
+            lo_hz,
+            hi_hz,
+        )
     }
 }
 

@@ -20,12 +20,12 @@ use crate::analysis::{
 };
 use crate::car::extended::{
     bounce_input_factor, pitch_input_factor, Dof, ExtMode, ExtendedCar, ExtendedResponse,
-    ResponsePoint,
+    ResponsePoint, UNDAMPED_RATIO,
 };
 use crate::car::{mode_shape, Location};
 use crate::error::InputError;
 use crate::excitation::{Band, Input, RandomInput, TrackInput};
-use crate::numeric::lin_space;
+use crate::numeric::{lin_space, resonance_breaks};
 use crate::study::fast::PointEvaluator;
 use crate::study::figure_data::comfort_speeds_mph;
 use crate::study::sweeps::{peak_sweep_of, rms_sweep_of};
@@ -41,19 +41,21 @@ use serde::{Deserialize, Serialize};
 /// *estimate*. A figure needs its values to 1e-6, not the reproduction's
 /// [`crate::RMS_REL_TOL`] = 1e-9; QUADPACK's estimate ((200 |K − G| / s)^1.5, see
 /// [`crate::integrate`]) is conservative by orders of magnitude on these smooth integrands: at
-/// 1e-3 the rms values of Figs. 10a, 10b and 11 (41 values each) agree with the 1e-9 ones to
-/// 1.2e-8 or better for the extended car with the delay and the Manchester coach on the
-/// paper's spectrum and FRA class 4 (to 3e-9 at 1e-4, which took 8 % more work for the
-/// extended car's figures). `the_figures_looser_tolerance_agrees_with_the_reproductions` in
-/// tests/extended_figures.rs asserts 1e-6 for the paper's car and those two.
-pub const FIGURE_REL_TOL: f64 = 1e-3;
+/// 1e-2 the rms values of Figs. 10a, 10b and 11 (41 values each) agree with the 1e-9 ones to
+/// 3.0e-7 or better for the paper's car (in the extended model), the extended car with the
+/// delay and the Manchester coach on the paper's spectrum and FRA class 4 (1.4e-7 at 3e-3,
+/// 1.2e-8 at 1e-3, which took 5 % more work for the extended car's figures, session 9).
+/// `the_figures_looser_tolerance_agrees_with_the_reproductions` in tests/extended_figures.rs
+/// asserts 1e-6 for the paper's car and those two.
+pub const FIGURE_REL_TOL: f64 = 1e-2;
 
 /// Relative tolerance of a draft's mean-square integrals (a figure drawn while a control moves
 /// and redrawn at [`FIGURE_REL_TOL`] when it stops), on the error estimate: a draft needs its
 /// values to a fraction of a pixel, 1e-4 of the axis (a pixel of a 500-px plot is 2e-3). At
-/// this estimate the values agree with the 1e-9 ones to 1e-6 or better
-/// (`a_drafts_tolerances_keep_it_within_a_pixel` in tests/extended_figures.rs asserts 1e-4).
-pub const DRAFT_REL_TOL: f64 = 1e-2;
+/// this estimate the values of those sweeps agree with the 1e-9 ones to 2.2e-5 or better (3.2e-6
+/// at 3e-2; `a_drafts_tolerances_keep_it_within_a_pixel` in tests/extended_figures.rs asserts
+/// 1e-4).
+pub const DRAFT_REL_TOL: f64 = 1e-1;
 
 /// The paper's [`Location`]s standing for the extended car's [`ResponsePoint::MAIN`] in the
 /// sweep figures' data: the car end for the front end, a point at x = L for the rear end.
@@ -321,19 +323,14 @@ const CHUNK: usize = 8;
 /// f_k (1 ± 3ζ_k) around every oscillatory mode (as [`ExtendedResponse::quadrature_breaks`],
 /// from modes computed once).
 fn breaks_of(modes: &[ExtMode], band: Band) -> Vec<f64> {
-    let mut breaks = vec![band.lo_hz, band.hi_hz];
-    for m in modes.iter().filter(|m| m.oscillatory) {
-        let width = m.damping_ratio.clamp(1e-4, 0.3);
-        for c in [-3.0, 3.0] {
-            let x = m.f_hz * (1.0 + c * width);
-            if x > band.lo_hz && x < band.hi_hz {
-                breaks.push(x);
-            }
-        }
-    }
-    breaks.sort_by(f64::total_cmp);
-    breaks.dedup();
-    breaks
+    resonance_breaks(
+        modes
+            .iter()
+            .filter(|m| m.oscillatory)
+            .map(|m| (m.f_hz, m.damping_ratio)),
+        band.lo_hz,
+        band.hi_hz,
+    )
 }
 
 /// Mean squares ∫_band w(f)² |H(f)|² φ(f) df at each point, g² (per unit K for the paper's
@@ -355,7 +352,7 @@ pub fn ext_mean_squares(
         .iter()
         .filter(|m| {
             m.oscillatory
-                && m.damping_ratio <= 1e-12
+                && m.damping_ratio <= UNDAMPED_RATIO
                 && m.f_hz >= band.lo_hz
                 && m.f_hz <= band.hi_hz
         })
@@ -411,7 +408,7 @@ pub fn ext_rms_at_tol(
     ext_mean_squares(
         r,
         car,
-        &r.modes(),
+        &r.sweep_modes(),
         spectrum,
         band,
         points,
@@ -520,7 +517,7 @@ pub fn ext_peak_sweep(
             Ok(ext_sweep_peaks(
                 &r,
                 &c,
-                &r.modes(),
+                &r.sweep_modes(),
                 input,
                 band,
                 &points,
@@ -539,7 +536,7 @@ pub fn ext_peak_sweep(
             move |x: f64| {
                 let c = swept(&car, sweep, x);
                 ExtendedResponse::new(&c).map_or(f64::INFINITY, |r| {
-                    ext_sweep_peaks(&r, &c, &r.modes(), input, band, &points[li..=li], 0.0)[0]
+                    ext_sweep_peaks(&r, &c, &r.sweep_modes(), input, band, &points[li..=li], 0.0)[0]
                         .iter()
                         .map(Peak::magnitude)
                         .fold(0.0, f64::max)
