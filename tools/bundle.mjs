@@ -7,7 +7,7 @@
 //   www/figures.js      an entry for the same reason (the browser tests read its figure map)
 //   www/reproduce.js, www/extended.js, www/compare.js, www/glossary.js, www/plausible.js,
 //   www/walkthrough.js, www/present.js, www/model.js, www/phone.js, www/design-run.js, www/ride.js,
-//   www/report.js
+//   www/report.js, www/animation.js
 //                       imported on first use (tools/first-load.mjs counts them on demand, and
 //                       any chunk only they import); their names kept, as the tests look for them
 //   www/worker.js       the profile worker, bundled on its own (a module worker)
@@ -24,7 +24,7 @@ import { firstLoad } from './first-load.mjs';
 
 const dist = process.argv[2] || 'dist';
 const www = join(dist, 'www');
-const PAGE_ENTRIES = ['main', 'app', 'figures', 'reproduce', 'extended', 'compare', 'glossary', 'plausible', 'walkthrough', 'present', 'model', 'phone', 'design-run', 'ride', 'report'];
+const PAGE_ENTRIES = ['main', 'app', 'figures', 'reproduce', 'extended', 'compare', 'glossary', 'plausible', 'walkthrough', 'present', 'model', 'phone', 'design-run', 'ride', 'report', 'animation'];
 
 /** The wasm-bindgen glue stays external, imported by its path as written (../railcar.js). @type {import('esbuild').Plugin} */
 const glueExternal = {

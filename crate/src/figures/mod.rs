@@ -10,8 +10,11 @@
 //!   `crate::study` (no physics here: only display units, names and words);
 //! - `diagram`: the model drawn ([`model_diagram`], [`draw_diagram`]): the car of the paper's
 //!   Fig. 2 (or the extended car) to scale along x, each symbol labelled with its control;
+//! - `animation`: the car animated ([`AnimatedCar::frame`]): one frame's geometry from a ride's
+//!   recorded coordinates ([`RideAnimation`]) or a mode ([`ModeAnimation`]);
 //! - `draw`: [`draw_plot`] on any plotters backend; `export`: [`plot_svg`] and [`plot_csv`].
 
+mod animation;
 mod catalogue;
 mod diagram;
 mod draw;
@@ -19,6 +22,12 @@ mod export;
 mod layout;
 mod plot;
 
+pub use animation::{
+    animation_modes, reference_line, AnimatedCar, CarFrame, CarLayout, CarPose, ModeAnimation,
+    ModeEntry, RideAnimation, BODY_HEIGHT_FT, BODY_POINTS, BOGIE_HALF_HEIGHT_FT, BOGIE_Y_FT,
+    FLOOR_Y_FT, MAX_SCALE, MODE_AMPLITUDE_FT, OVERDAMPED_LOOP_TIME_CONSTANTS,
+    SUGGESTED_DISPLACEMENT_FT, TRANSFORMER_DROP_FT, TRANSFORMER_HALF_HEIGHT_FT, WHEEL_RADIUS_FT,
+};
 pub use catalogue::{
     extended_figure_ids, figure_ids, figure_sweep, figure_title, FigureId, FigureInput, FigureSpec,
     Layout, SweptRange, XAxis, YAxis, FIGURES,

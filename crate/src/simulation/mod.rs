@@ -10,16 +10,20 @@
 //! * [`RideProfile`] (profile): a sampled profile (synthetic from a library spectrum, or a
 //!   measured CSV), a discrete defect (dipped joint, cosine dip, step) or a sine.
 //! * [`simulate`] (ride): the history at every output: displacement, ft, and acceleration, g.
+//! * [`RideFrames`] (frames): the car's coordinates recorded for an animation, at most 60
+//!   frames per simulated second, and the track under it ([`simulate_with_frames`]).
 //! * [`plan_ride`] (plan): a ride's profile, duration and step from what it runs over (a
 //!   synthetic profile, a measured one, a defect), for the CLI and the page alike.
 
 mod discretise;
+mod frames;
 mod model;
 mod plan;
 mod profile;
 mod ride;
 
 pub use discretise::*;
+pub use frames::*;
 pub use model::*;
 pub use plan::*;
 pub use profile::*;

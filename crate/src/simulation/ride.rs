@@ -5,7 +5,7 @@
 //! q̈ = M⁻¹(K_in s + C_in ṡ − K q − C q̇), with ṡ the central difference of the hold (the mean
 //! of its two one-sided velocities; the forward one at the first sample).
 
-use super::{discretise, RideProfile, SimCar, MAX_SIM_AXLES, MAX_SIM_DOF};
+use super::{discretise, RideFrames, RideProfile, SimCar, MAX_SIM_AXLES, MAX_SIM_DOF};
 use crate::car::extended::ResponsePoint;
 use crate::car::MAX_SPEED_MPH;
 use crate::error::{check_range, InputError};
@@ -231,6 +231,35 @@ pub fn simulate_with_progress(
     settings: &RideSettings,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<RideHistory, InputError> {
+    run(car, profile, points, settings, None, progress)
+}
+
+/// [`simulate_with_progress`] also recording the car's coordinates for an animation
+/// ([`RideFrames`]: every [`RideFrames::stride`]-th step's exact state, at most
+/// [`super::MAX_FRAME_RATE_HZ`] per simulated second, and the track under the car). The
+/// history is the same as [`simulate`]'s (the same loop).
+pub fn simulate_with_frames(
+    car: &SimCar,
+    profile: &RideProfile,
+    points: &[ResponsePoint],
+    settings: &RideSettings,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<(RideHistory, RideFrames), InputError> {
+    settings.validate()?;
+    let mut frames = RideFrames::plan(car, profile, settings);
+    let h = run(car, profile, points, settings, Some(&mut frames), progress)?;
+    Ok((h, frames))
+}
+
+/// The ride's one loop, recording `frames` if asked.
+fn run(
+    car: &SimCar,
+    profile: &RideProfile,
+    points: &[ResponsePoint],
+    settings: &RideSettings,
+    mut frames: Option<&mut RideFrames>,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<RideHistory, InputError> {
     settings.validate()?;
     if !super::model::check_sizes(car) {
         return Err(InputError::new(
@@ -302,6 +331,7 @@ pub fn simulate_with_progress(
     let mut displacement_ft = vec![Vec::with_capacity(samples); points.len()];
     let mut acceleration_g = vec![Vec::with_capacity(samples); points.len()];
     let mut s_prev = s_now;
+    let stride = frames.as_deref().map_or(1, |f| f.stride(h));
     for j in 0..samples {
         let s_next = inputs(j + 1);
         let mut sdot = [0.0; MAX_SIM_AXLES];
@@ -313,6 +343,11 @@ pub fn simulate_with_progress(
             };
         }
         let x = &stepper.state;
+        if let Some(f) = frames.as_deref_mut() {
+            if j % stride == 0 {
+                f.push(&x[..n]);
+            }
+        }
         for (r, (d_out, a_out)) in rows
             .iter()
             .zip(displacement_ft.iter_mut().zip(acceleration_g.iter_mut()))

@@ -249,46 +249,86 @@ pub struct ModeFigure {
     pub modes: Vec<ModeLine>,
 }
 
+/// The body's deflection at `x_ft`, the transformer's (x_g, value) and the bogies' (x, value)
+/// under each axle (at the truck centre for one axle per truck) in mode `m` of `car` (`r` its
+/// response), complex.
+#[allow(clippy::type_complexity)] // the three parts of a drawn mode, as ModeLine has them
+fn mode_points(
+    car: &ExtendedCar,
+    r: &ExtendedResponse,
+    m: &ExtMode,
+    x_ft: &[f64],
+) -> (
+    Vec<Complex64>,
+    Option<(f64, Complex64)>,
+    Vec<(f64, Complex64)>,
+) {
+    let l = car.car.length_ft;
+    let axles = car.axle_positions_ft();
+    let centres = [car.car.truck_ft, l - car.car.truck_ft];
+    let body: Vec<Complex64> = x_ft.iter().map(|&x| r.mode_deflection(m, x)).collect();
+    let transformer = r
+        .dof_index(Dof::Transformer)
+        .map(|i| (car.transformer_x_ft, m.shape[i]));
+    let mut bogies = Vec::new();
+    for (j, &xc) in centres.iter().enumerate() {
+        let Some(ib) = r.dof_index(Dof::BogieBounce(j)) else {
+            continue;
+        };
+        match r.dof_index(Dof::BogiePitch(j)) {
+            Some(ip) => {
+                let per = axles.len() / 2;
+                for &xa in &axles[j * per..(j + 1) * per] {
+                    bogies.push((xa, m.shape[ib] + (xa - xc) * m.shape[ip]));
+                }
+            }
+            None => bogies.push((xc, m.shape[ib])),
+        }
+    }
+    (body, transformer, bogies)
+}
+
+/// The largest of a mode's drawn displacements (1 if all vanish): dividing the shape by it
+/// makes the largest 1, at the phase where it peaks.
+fn largest_drawn(
+    body: &[Complex64],
+    transformer: &Option<(f64, Complex64)>,
+    bogies: &[(f64, Complex64)],
+) -> Complex64 {
+    body.iter()
+        .chain(transformer.iter().map(|t| &t.1))
+        .chain(bogies.iter().map(|b| &b.1))
+        .copied()
+        .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+        .filter(|b| b.norm() > 0.0)
+        .unwrap_or(Complex64::new(1.0, 0.0))
+}
+
+/// Mode `m`'s shape scaled as the mode figure draws it (its largest displacement along the
+/// body at `x_ft`, the transformer and the bogies 1, at the phase where it peaks).
+pub fn normalised_mode_shape(
+    car: &ExtendedCar,
+    r: &ExtendedResponse,
+    m: &ExtMode,
+    x_ft: &[f64],
+) -> Vec<Complex64> {
+    let (body, transformer, bogies) = mode_points(car, r, m, x_ft);
+    let big = largest_drawn(&body, &transformer, &bogies);
+    m.shape.iter().map(|v| v / big).collect()
+}
+
 /// Every mode of `car` drawn along the car at `points` positions.
 pub fn mode_figure(car: &ExtendedCar, points: usize) -> Result<ModeFigure, InputError> {
     let r = ExtendedResponse::new(car)?;
     let l = car.car.length_ft;
     let x_ft = lin_space(0.0, l, points);
     let mass = r.matrices().mass;
-    let axles = car.axle_positions_ft();
-    let centres = [car.car.truck_ft, l - car.car.truck_ft];
     let modes = r
         .modes()
         .iter()
         .map(|m| {
-            let body: Vec<Complex64> = x_ft.iter().map(|&x| r.mode_deflection(m, x)).collect();
-            let transformer = r
-                .dof_index(Dof::Transformer)
-                .map(|i| (car.transformer_x_ft, m.shape[i]));
-            let mut bogies = Vec::new();
-            for (j, &xc) in centres.iter().enumerate() {
-                let Some(ib) = r.dof_index(Dof::BogieBounce(j)) else {
-                    continue;
-                };
-                match r.dof_index(Dof::BogiePitch(j)) {
-                    Some(ip) => {
-                        let per = axles.len() / 2;
-                        for &xa in &axles[j * per..(j + 1) * per] {
-                            bogies.push((xa, m.shape[ib] + (xa - xc) * m.shape[ip]));
-                        }
-                    }
-                    None => bogies.push((xc, m.shape[ib])),
-                }
-            }
-            let all = body
-                .iter()
-                .chain(transformer.iter().map(|t| &t.1))
-                .chain(bogies.iter().map(|b| &b.1));
-            let big = all
-                .copied()
-                .max_by(|a, b| a.norm().total_cmp(&b.norm()))
-                .filter(|b| b.norm() > 0.0)
-                .unwrap_or(Complex64::new(1.0, 0.0));
+            let (body, transformer, bogies) = mode_points(car, &r, m, &x_ft);
+            let big = largest_drawn(&body, &transformer, &bogies);
             let real = |v: Complex64| (v / big).re;
             let dominant = (0..r.dof_count())
                 .max_by(|&a, &b| {

@@ -17,7 +17,10 @@ use crate::error::InputError;
 use crate::excitation::{Band, RandomInput, TrackInput, MAX_BAND_HZ};
 use crate::numeric::min_max_envelope;
 use crate::profile::{welch_psd, WelchOptions, Window};
-use crate::simulation::{plan_ride, simulate_with_progress, RideSource, SimCar, RIDE_POINTS};
+use crate::simulation::{
+    plan_ride, simulate_with_frames, simulate_with_progress, RideFrames, RideSource, SimCar,
+    RIDE_POINTS,
+};
 use serde::Serialize;
 
 /// The car of a ride: the paper's 3-DOF model or the extended car (its delays at its speed).
@@ -128,18 +131,65 @@ pub fn ride_study(
     buckets: usize,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<RideStudy, InputError> {
+    study_of(
+        car, source, speed_mph, duration_s, dt_s, buckets, false, progress,
+    )
+    .map(|(s, _)| s)
+}
+
+/// [`ride_study`] with the car's coordinates recorded for an animation
+/// ([`crate::simulation::simulate_with_frames`]).
+pub fn ride_study_with_frames(
+    car: RideCar,
+    source: &RideSource,
+    speed_mph: f64,
+    duration_s: Option<f64>,
+    dt_s: Option<f64>,
+    buckets: usize,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<(RideStudy, RideFrames), InputError> {
+    let (s, f) = study_of(
+        car, source, speed_mph, duration_s, dt_s, buckets, true, progress,
+    )?;
+    Ok((s, f.unwrap_or_default()))
+}
+
+#[allow(clippy::too_many_arguments)] // ride_study's six and whether to record the frames
+fn study_of(
+    car: RideCar,
+    source: &RideSource,
+    speed_mph: f64,
+    duration_s: Option<f64>,
+    dt_s: Option<f64>,
+    buckets: usize,
+    with_frames: bool,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<(RideStudy, Option<RideFrames>), InputError> {
     let (sim, ext) = match car {
         RideCar::Paper(p) => (SimCar::paper(p)?, ExtendedCar::from_paper(*p)),
         RideCar::Extended(e) => (SimCar::extended(e)?, *e),
     };
     let plan = plan_ride(&sim, source, speed_mph, duration_s, dt_s)?;
-    let h = simulate_with_progress(
-        &sim,
-        &plan.profile,
-        &RIDE_POINTS,
-        &plan.settings,
-        &mut |f| progress(SIMULATION_SHARE * f),
-    )?;
+    let mut share = |f| progress(SIMULATION_SHARE * f);
+    let (h, frames) = if with_frames {
+        let (h, f) = simulate_with_frames(
+            &sim,
+            &plan.profile,
+            &RIDE_POINTS,
+            &plan.settings,
+            &mut share,
+        )?;
+        (h, Some(f))
+    } else {
+        let h = simulate_with_progress(
+            &sim,
+            &plan.profile,
+            &RIDE_POINTS,
+            &plan.settings,
+            &mut share,
+        )?;
+        (h, None)
+    };
     let dt = h.dt_s;
     let spectrum = match source {
         RideSource::Synthetic { spectrum, .. } => Some(RandomInput::Track(TrackInput {
@@ -198,14 +248,15 @@ pub fn ride_study(
         }
     }
     progress(1.0);
-    Ok(RideStudy {
+    let study = RideStudy {
         speed_mph: plan.settings.speed_mph,
         duration_s: plan.settings.duration_s,
         dt_s: dt,
         samples: h.len(),
         synthetic: spectrum.is_some(),
         points,
-    })
+    };
+    Ok((study, frames))
 }
 
 /// The Welch PSD of `acc_g` sampled every `dt_s` beside `frequency(f)`, g²/Hz, from the first

@@ -814,7 +814,7 @@ pub fn simulate_ride(
 ) -> Result<JsValue, JsValue> {
     use crate::simulation::{Defect, DefectKind, RideSource};
     use crate::state::ModelChoice;
-    use crate::study::{ride_study, RideCar, RideStudy};
+    use crate::study::{ride_study_with_frames, RideCar, RideStudy};
     use crate::units::{M_PER_FT, M_PER_IN};
     console_error_panic_hook::set_once();
     let s = state(state_)?;
@@ -868,7 +868,7 @@ pub fn simulate_ride(
         }
     };
     let mut report = progress.as_ref().map(reporter);
-    let study = ride_study(
+    let (study, frames) = ride_study_with_frames(
         car,
         &source,
         s.speed,
@@ -914,11 +914,220 @@ pub fn simulate_ride(
         us: figures_in(&study, Units::Us),
         si: figures_in(&study, Units::Si),
     };
-    to_js(&Ride {
+    let out = to_js(&Ride {
         model,
         study,
         figures,
+    })?;
+    js_sys::Reflect::set(
+        &out,
+        &JsValue::from_str("animation"),
+        &frames_to_js(&frames)?,
+    )?;
+    Ok(out)
+}
+
+// --- the car animated (issue 13) ------------------------------------------------------------
+
+/// A ride's frames as JS: its scalars and offsets as the serde fields of
+/// [`crate::simulation::RideFrames`], the coordinates and the track as `Float32Array`s (compact
+/// to post from the worker).
+fn frames_to_js(f: &crate::simulation::RideFrames) -> Result<JsValue, JsValue> {
+    let o = to_js(f)?;
+    let set = |k: &str, v: &[f32]| {
+        js_sys::Reflect::set(&o, &JsValue::from_str(k), &js_sys::Float32Array::from(v))
+    };
+    set("coordinates", &f.coordinates)?;
+    set("track_ft", &f.track_ft)?;
+    Ok(o)
+}
+
+/// A ride's frames back from JS ([`frames_to_js`]'s shape; any array-like of numbers for the
+/// two arrays), checked by the core ([`crate::simulation::RideFrames::validate`]).
+fn frames_from_js(v: JsValue) -> Result<crate::simulation::RideFrames, JsValue> {
+    use crate::web::js::{absent, field};
+    if !v.is_object() {
+        return Err(message_error(
+            "frames: the ride's animation object expected",
+        ));
+    }
+    use crate::simulation::{MAX_FRAMES, MAX_SIM_DOF, MAX_TRACK_SAMPLES};
+    let array = |k: &str, most: usize| -> Result<Vec<f32>, JsValue> {
+        let a = field(&v, k)?;
+        let length = if absent(&a) || !a.is_object() {
+            None
+        } else {
+            field(&a, "length")?.as_f64()
+        };
+        match length {
+            Some(n) if n >= 0.0 && n <= most as f64 => Ok(js_sys::Float32Array::new(&a).to_vec()),
+            _ => Err(message_error(&format!(
+                "frames: `{k}` must be an array of at most {most} numbers"
+            ))),
+        }
+    };
+    let coordinates = array("coordinates", MAX_FRAMES * MAX_SIM_DOF)?;
+    let track_ft = array("track_ft", MAX_TRACK_SAMPLES)?;
+    // The scalars alone through serde (the arrays are skipped by it).
+    let plain = js_sys::Object::assign(&js_sys::Object::new(), v.unchecked_ref());
+    for k in ["coordinates", "track_ft"] {
+        js_sys::Reflect::delete_property(&plain, &JsValue::from_str(k))?;
+    }
+    let mut f: crate::simulation::RideFrames = from_js("frames", plain.into())?;
+    f.coordinates = coordinates;
+    f.track_ft = track_ft;
+    f.validate().map_err(js_error)?;
+    Ok(f)
+}
+
+/// The car of a page state for an animation: the paper's model or the extended car, and
+/// whether it is the paper's.
+fn animated_of(s: &PageState) -> Result<(figures::AnimatedCar, ExtendedCar, bool), JsValue> {
+    Ok(match s.model {
+        ModelChoice::Paper => {
+            let p = s.car();
+            (
+                figures::AnimatedCar::paper(&p).map_err(js_error)?,
+                ExtendedCar::from_paper(p),
+                true,
+            )
+        }
+        ModelChoice::Extended => {
+            let e = s.extended_car();
+            (
+                figures::AnimatedCar::extended(&e).map_err(js_error)?,
+                e,
+                false,
+            )
+        }
     })
+}
+
+/// The modes of a page state's car to animate, ascending in frequency: `[{index, label, f_hz,
+/// damped_f_hz, damping_ratio, oscillatory, decay_per_cycle, loop_s}]` (the mode figure's; the
+/// paper's model without the pitch mode it has no coordinate for). Throws naming the field for
+/// a car the model cannot take.
+#[wasm_bindgen]
+pub fn animation_modes(state_: JsValue) -> Result<JsValue, JsValue> {
+    let s = state(state_)?;
+    let (_, car, paper) = animated_of(&s)?;
+    to_js(&figures::animation_modes(&car, paper).map_err(js_error)?)
+}
+
+enum Motion {
+    Ride(figures::RideAnimation),
+    Mode(figures::ModeAnimation),
+}
+
+/// The car animated: a ride's recorded frames or a mode, each frame's geometry from the core's
+/// [`figures::AnimatedCar::frame`] (feet: x from the front end, y up from the rail).
+#[wasm_bindgen]
+pub struct CarAnimation {
+    motion: Motion,
+}
+
+/// A Float64Array of `v`.
+fn f64s(v: &[f64]) -> js_sys::Float64Array {
+    js_sys::Float64Array::from(v)
+}
+
+#[wasm_bindgen]
+impl CarAnimation {
+    /// The animation of a ride: `state` the page state the ride ran for (lastRide().state),
+    /// `frames` its result's `animation`. Throws naming `frames` if they are not that car's.
+    pub fn ride(state_: JsValue, frames: JsValue) -> Result<CarAnimation, JsValue> {
+        console_error_panic_hook::set_once();
+        let s = state(state_)?;
+        let (car, _, _) = animated_of(&s)?;
+        let frames = frames_from_js(frames)?;
+        let a = figures::RideAnimation::new(car, frames).map_err(js_error)?;
+        Ok(CarAnimation {
+            motion: Motion::Ride(a),
+        })
+    }
+
+    /// Mode `index` (0-based, of [`animation_modes`]) of the page state's car. Throws naming
+    /// `mode` and the range for an index beyond them.
+    pub fn mode(state_: JsValue, index: usize) -> Result<CarAnimation, JsValue> {
+        console_error_panic_hook::set_once();
+        let s = state(state_)?;
+        let (_, car, paper) = animated_of(&s)?;
+        let a = figures::ModeAnimation::new(&car, paper, index).map_err(js_error)?;
+        Ok(CarAnimation {
+            motion: Motion::Mode(a),
+        })
+    }
+
+    /// What stays the same: `{kind: "ride" | "mode", duration_s (the ride's last frame, or the
+    /// mode's loop), frame_s (the ride's frame interval; 0 for a mode), suggested_scale,
+    /// speed_mph (the ride's), mode (the mode's entry, or null), layout}`.
+    pub fn info(&self) -> Result<JsValue, JsValue> {
+        #[derive(Serialize)]
+        struct Info<'a> {
+            kind: &'static str,
+            duration_s: f64,
+            frame_s: f64,
+            suggested_scale: f64,
+            speed_mph: f64,
+            mode: Option<&'a figures::ModeEntry>,
+            layout: figures::CarLayout,
+        }
+        let info = match &self.motion {
+            Motion::Ride(r) => Info {
+                kind: "ride",
+                duration_s: r.duration_s(),
+                frame_s: r.frames.frame_s,
+                suggested_scale: r.suggested_scale(),
+                speed_mph: r.frames.speed_ft_s / crate::units::FT_S_PER_MPH,
+                mode: None,
+                layout: r.car.layout(),
+            },
+            Motion::Mode(m) => Info {
+                kind: "mode",
+                duration_s: m.entry.loop_s,
+                frame_s: 0.0,
+                suggested_scale: 1.0 / figures::MODE_AMPLITUDE_FT,
+                speed_mph: 0.0,
+                mode: Some(&m.entry),
+                layout: m.car.layout(),
+            },
+        };
+        to_js(&info)
+    }
+
+    /// The frame at `t_s` (a ride's held within it, a mode's within its loop), every
+    /// displacement × `scale` (0 < scale ≤ 10000, refused naming `scale`): `{body_x, floor,
+    /// roof, track, wheels, bogies, primary, secondary, transformer, reference}`, each a
+    /// Float64Array (points as x, y pairs; springs and bogie frames as x₀, y₀, x₁, y₁), ft.
+    pub fn frame(&self, t_s: f64, scale: f64) -> Result<JsValue, JsValue> {
+        let f = match &self.motion {
+            Motion::Ride(r) => r.frame(t_s, scale),
+            Motion::Mode(m) => m.frame(t_s, scale),
+        }
+        .map_err(js_error)?;
+        let o = js_sys::Object::new();
+        let flat2 = |v: &[[f64; 2]]| v.iter().flatten().copied().collect::<Vec<f64>>();
+        let flat4 = |v: &[[f64; 4]]| v.iter().flatten().copied().collect::<Vec<f64>>();
+        let parts: [(&str, Vec<f64>); 10] = [
+            ("body_x", f.body_x_ft),
+            ("floor", f.floor_ft),
+            ("roof", f.roof_ft),
+            ("track", flat2(&f.track)),
+            ("wheels", flat2(&f.wheels)),
+            ("bogies", flat4(&f.bogies)),
+            ("primary", flat4(&f.primary)),
+            ("secondary", flat4(&f.secondary)),
+            (
+                "transformer",
+                f.transformer.map_or_else(Vec::new, |t| t.to_vec()),
+            ),
+            ("reference", f.reference.to_vec()),
+        ];
+        for (k, v) in parts {
+            js_sys::Reflect::set(&o, &JsValue::from_str(k), &f64s(&v))?;
+        }
+        Ok(o.into())
+    }
 }
 
 // --- the model drawn (issue 12) -----------------------------------------------------------
