@@ -89,7 +89,7 @@ pub use study::{criteria_table, CriteriaRow, CriteriaTable, MAX_COMPARED};
 pub use study::{ext_sweep_peaks, PointEvaluator};
 pub use study::{
     ride_psd, ride_study, ride_study_with_frames, Envelope, RideCar, RidePointStudy, RidePsd,
-    RideStudy, RIDE_PSD_MAX_HZ, RIDE_PSD_SEGMENT_S,
+    RideRun, RideStudy, RIDE_PSD_MAX_HZ, RIDE_PSD_SEGMENT_S,
 };
 pub use units::{
     Quantity, Units, FT_PER_MILE, FT_S_PER_MPH, GRAVITY_FT_S2, IN_PER_FT, KG_PER_LB, KMH_PER_MPH,

@@ -9,14 +9,11 @@
 //   node --test tests/browser/animation.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
 import { join } from 'node:path';
-import { OUT, base, openPage, waitReady, setup } from './helpers.mjs';
+import { OUT, axeViolations, base, openPage, waitReady, setup } from './helpers.mjs';
 
 setup();
 
-const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 const RIDE = 'input=random&track=fra4&ride=track&ride_s=20';
 
 /** @param {import('playwright-core').Page} page */
@@ -177,11 +174,7 @@ test('a2. a mode of the car plays at its frequency; reduced motion does not auto
   assert.ok(Math.abs(s.duration_s - 1 / entry.damped_f_hz) < 1e-9, `${s.duration_s} vs ${1 / entry.damped_f_hz}`);
   assert.equal(options[bending], entry.label);
   await page.locator('#animation-play').click();
-  await page.evaluate(AXE);
-  const v = await page.evaluate(async () => {
-    const r = await /** @type {any} */ (window).axe.run(document, { resultTypes: ['violations'] });
-    return r.violations.map((/** @type {any} */ x) => ({ id: x.id, nodes: x.nodes.slice(0, 3).map((/** @type {any} */ n) => `${n.target.join(' ')}: ${n.failureSummary}`) }));
-  });
+  const v = await axeViolations(page);
   assert.deepEqual(v, [], JSON.stringify(v, null, 1));
   assert.deepEqual(errors, []);
   await context.close();

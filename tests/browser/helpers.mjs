@@ -5,7 +5,8 @@
 // screenshots go to tests/output/.
 import { after, before } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, mkdirSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -182,6 +183,19 @@ export async function recordProgress(page) {
     window.__progressTimer = setInterval(() => {
       if (!/** @type {HTMLElement} */ (document.querySelector('#design-busy')).hidden) window.__progress.push(bar.value);
     }, 5);
+  });
+}
+
+/**
+ * axe-core's violations on the page as it is (axe injected, every rule it runs by default):
+ * each rule's id and up to three of its nodes with their failure summaries.
+ * @param {import('playwright-core').Page} page
+ */
+export async function axeViolations(page) {
+  await page.evaluate(readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8'));
+  return page.evaluate(async () => {
+    const r = await /** @type {any} */ (window).axe.run(document, { resultTypes: ['violations'] });
+    return r.violations.map((/** @type {any} */ x) => ({ id: x.id, nodes: x.nodes.slice(0, 3).map((/** @type {any} */ n) => `${n.target.join(' ')}: ${n.failureSummary}`) }));
   });
 }
 

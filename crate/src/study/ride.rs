@@ -117,6 +117,18 @@ pub struct RideStudy {
     pub points: Vec<RidePointStudy>,
 }
 
+/// What a ride runs: the car at `speed_mph` over `source` for `duration_s` every `dt_s`
+/// ([`plan_ride`]'s defaults when `None`), its histories reduced to at most `buckets` buckets.
+#[derive(Clone, Copy, Debug)]
+pub struct RideRun<'a> {
+    pub car: RideCar<'a>,
+    pub source: &'a RideSource,
+    pub speed_mph: f64,
+    pub duration_s: Option<f64>,
+    pub dt_s: Option<f64>,
+    pub buckets: usize,
+}
+
 /// Runs `car` at `speed_mph` over `source` ([`plan_ride`]'s `duration_s`, `dt_s`) at the
 /// front end, centre, rear end and transformer, with the histories reduced to at most
 /// `buckets` buckets; `progress(fraction)` is called as it goes and may stop the ride by
@@ -131,40 +143,40 @@ pub fn ride_study(
     buckets: usize,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<RideStudy, InputError> {
-    study_of(
-        car, source, speed_mph, duration_s, dt_s, buckets, false, progress,
-    )
-    .map(|(s, _)| s)
+    let run = RideRun {
+        car,
+        source,
+        speed_mph,
+        duration_s,
+        dt_s,
+        buckets,
+    };
+    study_of(&run, false, progress).map(|(s, _)| s)
 }
 
-/// [`ride_study`] with the car's coordinates recorded for an animation
+/// [`ride_study`] of `run` with the car's coordinates recorded for an animation
 /// ([`crate::simulation::simulate_with_frames`]).
 pub fn ride_study_with_frames(
-    car: RideCar,
-    source: &RideSource,
-    speed_mph: f64,
-    duration_s: Option<f64>,
-    dt_s: Option<f64>,
-    buckets: usize,
+    run: &RideRun,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<(RideStudy, RideFrames), InputError> {
-    let (s, f) = study_of(
-        car, source, speed_mph, duration_s, dt_s, buckets, true, progress,
-    )?;
+    let (s, f) = study_of(run, true, progress)?;
     Ok((s, f.unwrap_or_default()))
 }
 
-#[allow(clippy::too_many_arguments)] // ride_study's six and whether to record the frames
 fn study_of(
-    car: RideCar,
-    source: &RideSource,
-    speed_mph: f64,
-    duration_s: Option<f64>,
-    dt_s: Option<f64>,
-    buckets: usize,
+    run: &RideRun,
     with_frames: bool,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<(RideStudy, Option<RideFrames>), InputError> {
+    let RideRun {
+        car,
+        source,
+        speed_mph,
+        duration_s,
+        dt_s,
+        buckets,
+    } = *run;
     let (sim, ext) = match car {
         RideCar::Paper(p) => (SimCar::paper(p)?, ExtendedCar::from_paper(*p)),
         RideCar::Extended(e) => (SimCar::extended(e)?, *e),

@@ -814,7 +814,7 @@ pub fn simulate_ride(
 ) -> Result<JsValue, JsValue> {
     use crate::simulation::{Defect, DefectKind, RideSource};
     use crate::state::ModelChoice;
-    use crate::study::{ride_study_with_frames, RideCar, RideStudy};
+    use crate::study::{ride_study_with_frames, RideCar, RideRun, RideStudy};
     use crate::units::{M_PER_FT, M_PER_IN};
     console_error_panic_hook::set_once();
     let s = state(state_)?;
@@ -868,20 +868,20 @@ pub fn simulate_ride(
         }
     };
     let mut report = progress.as_ref().map(reporter);
-    let (study, frames) = ride_study_with_frames(
+    let run = RideRun {
         car,
-        &source,
-        s.speed,
-        r.duration_s,
-        r.dt_s,
+        source: &source,
+        speed_mph: s.speed,
+        duration_s: r.duration_s,
+        dt_s: r.dt_s,
         buckets,
-        &mut |f| {
-            if let Some(r) = report.as_mut() {
-                r(f);
-            }
-            true
-        },
-    )
+    };
+    let (study, frames) = ride_study_with_frames(&run, &mut |f| {
+        if let Some(r) = report.as_mut() {
+            r(f);
+        }
+        true
+    })
     .map_err(js_error)?;
     #[derive(Serialize)]
     struct Figures {
