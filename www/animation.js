@@ -7,11 +7,12 @@
 // springs, the secondary springs, the transformer on its spring, the track under the car) comes
 // from the core in feet, and this module only maps feet to pixels and strokes it. Played at the
 // display's frame rate (requestAnimationFrame, time-based), slowed by a speed factor; a time
-// slider; an exaggeration factor. Under prefers-reduced-motion nothing plays until asked.
+// slider; an exaggeration factor. A ride plays when it arrives, a mode when it is chosen; under
+// prefers-reduced-motion nothing plays until asked.
 
 import { el } from './dom.js';
 import { getState } from './state.js';
-import { errorText, extraModule } from './session.js';
+import { errorText, extraModule, shown, unitOf } from './session.js';
 import { lastRide } from './ride.js';
 import { fmtNum } from './units.js';
 
@@ -83,7 +84,7 @@ function build() {
   row3.append(sliderLabel, slider, readout);
   panel.append(title, row1, canvas, row2, row3, desc, status);
   host.append(panel);
-  source.addEventListener('change', () => choose(source.value));
+  source.addEventListener('change', () => choose(source.value, true));
   source.addEventListener('focus', () => refreshModes());
   play.addEventListener('click', () => (playing ? pause() : start()));
   slider.addEventListener('input', () => {
@@ -139,12 +140,15 @@ async function refreshRide() {
   await refreshModes();
   if (lastRide()) {
     ui.source.value = 'ride';
-    await choose('ride');
+    await choose('ride', true);
   }
 }
 
-/** Shows the ride or mode `value` ("ride", "mode-N"). @param {string} value */
-async function choose(value) {
+/**
+ * Shows the ride or mode `value` ("ride", "mode-N"), playing it if `play` (a choice or a new
+ * ride) unless reduced motion is asked for. @param {string} value @param {boolean} play
+ */
+async function choose(value, play) {
   const m = await extraModule();
   pause();
   try {
@@ -167,7 +171,7 @@ async function choose(value) {
   ui.scaleError.textContent = '';
   ui.scale.setAttribute('aria-invalid', 'false');
   render();
-  if (!reduceMotion()) start();
+  if (play && !reduceMotion()) start();
 }
 
 function start() {
@@ -246,8 +250,8 @@ function describe() {
   if (!ui || !info) return;
   const lay = info.layout;
   const what = info.kind === 'ride'
-    ? `The last ride: the car running at ${fmtNum(info.speed_mph, 3)} mph over its track, its front end on the left (it runs to the left, the track scrolling to the right). ${lay.in_phase ? 'Every axle reads the same input (the paper’s model, or the delay off), so the track is drawn as that input, level under the whole car.' : 'Each axle sits on the track profile at its own position.'}`
-    : `${info.mode.label}: the car oscillating in this mode at its damped frequency ${fmtNum(info.mode.damped_f_hz || info.mode.f_hz, 4)} Hz, drawn without its decay${info.mode.decay_per_cycle === null ? ' (an overdamped mode: shown decaying from its shape, then again)' : ` (it loses ${fmtNum(100 * info.mode.decay_per_cycle, 3)} % of its amplitude per cycle)`}, its largest displacement 1 in before exaggeration.`;
+    ? `The last ride: the car running at ${fmtNum(shown('speed', info.speed_mph), 3)} ${unitOf('speed')} over its track, its front end on the left (it runs to the left, the track scrolling to the right). ${lay.in_phase ? 'Every axle reads the same input (the paper’s model, or the delay off), so the track is drawn as that input, level under the whole car.' : 'Each axle sits on the track profile at its own position.'}`
+    : `${info.mode.label}: the car oscillating in this mode at its damped frequency ${fmtNum(info.mode.damped_f_hz || info.mode.f_hz, 4)} Hz, drawn without its decay${info.mode.decay_per_cycle === null ? ' (an overdamped mode: shown decaying from its shape, then again)' : ` (it loses ${fmtNum(100 * info.mode.decay_per_cycle, 3)} % of its amplitude per cycle)`}, its largest displacement 1 in (25.4 mm) before exaggeration.`;
   ui.desc.textContent = `${what} The body moves as z(x) = z + (x − L/2)θ + φ(x)q_B (bounce, pitch, bending), the bogies bounce${lay.primary ? ' and pitch on their primary springs' : ' on their axles (massless, a rigid primary)'}, the secondary springs at the truck centres${hasTransformer ? ', the transformer on its spring under the body' : ''}; the view follows the track’s straight line under the car. Time ${fmtNum(t, 3)} s of ${fmtNum(info.duration_s, 3)} s, played at ${speed()}× speed, ${playing ? 'playing' : 'paused'}; displacements × ${fmtNum(scale(), 4)} (lengths along the car to scale, heights schematic).`;
 }
 
@@ -335,8 +339,9 @@ function spring(ctx, x, y0, y1, w) {
 }
 
 /**
- * Shows the panel (built on first use) with the last ride if there is one, else the car's
- * first mode; idempotent. ride.js calls it when its panel opens.
+ * Shows the panel (built on first use) with the last ride if there is one (playing), else the
+ * car's first mode (paused); idempotent. ride.js calls it when its panel opens; later rides
+ * replace the one shown (body[data-ride] turning "done"), and the ride panel closed hides it.
  */
 export async function mountAnimation() {
   if (!ui) build();
@@ -344,7 +349,7 @@ export async function mountAnimation() {
   await refreshModes();
   const r = lastRide();
   if (r && r.result !== rideShown) return refreshRide();
-  if (!anim && ui.source.options.length) return choose(ui.source.value);
+  if (!anim && ui.source.options.length) return choose(ui.source.value, false);
 }
 
 /** Hides the panel and stops playing. */

@@ -132,9 +132,9 @@ test('a1. a ride animated: it advances frames, pause stops it, the slider moves 
   await context.close();
 });
 
-test('a2. a mode of the car plays at its frequency; reduced motion does not autoplay; axe finds nothing', { timeout: 120000 }, async () => {
+test('a2. a mode of the car plays at its frequency; reduced motion does not autoplay; a new ride replaces it; axe finds nothing', { timeout: 120000 }, async () => {
   const { context, page, errors } = await openPage({ context: { reducedMotion: 'reduce' } });
-  await page.goto(`${base}#model=extended&nb=0.02&axle_spacing_ft=8.5&bogie_lb=6000&delay=on&speed=110`);
+  await page.goto(`${base}#input=random&track=fra4&model=extended&nb=0.02&axle_spacing_ft=8.5&bogie_lb=6000&delay=on&speed=110`);
   await waitReady(page);
   await page.locator('#open-ride').click();
   await page.locator('#ride-panel').waitFor({ state: 'visible' });
@@ -174,6 +174,19 @@ test('a2. a mode of the car plays at its frequency; reduced motion does not auto
   assert.ok(Math.abs(s.duration_s - 1 / entry.damped_f_hz) < 1e-9, `${s.duration_s} vs ${1 / entry.damped_f_hz}`);
   assert.equal(options[bending], entry.label);
   await page.locator('#animation-play').click();
+  // A ride of this car (the delays on): it replaces the mode shown, paused (reduced motion), each
+  // wheel on the profile at its own position.
+  await page.locator('#field-ride_s').fill('5');
+  await page.locator('#field-ride_s').dispatchEvent('change');
+  await page.locator('#run-ride').click();
+  await waitRide(page);
+  await page.waitForFunction(() => import('/www/animation.js').then((m) => m.animationState().kind === 'ride'));
+  s = await state(page);
+  assert.equal(s.playing, false);
+  assert.ok(Math.abs(s.duration_s - 5) < 0.05, `${s.duration_s}`);
+  await page.locator('#animation-time').fill('2.5');
+  assert.match(await page.locator('#animation-desc').textContent() ?? '', /Each axle sits on the track profile at its own position/);
+  await page.locator('#animation-panel').screenshot({ path: join(OUT, 'animation-extended-ride.png') });
   const v = await axeViolations(page);
   assert.deepEqual(v, [], JSON.stringify(v, null, 1));
   assert.deepEqual(errors, []);
