@@ -245,9 +245,22 @@ pub fn simulate_with_frames(
     settings: &RideSettings,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<(RideHistory, RideFrames), InputError> {
+    let (h, frames) = simulate_recording(car, profile, points, settings, true, progress)?;
+    Ok((h, frames.unwrap_or_default()))
+}
+
+/// [`simulate_with_frames`] if `record`, else [`simulate_with_progress`] (no frames).
+pub fn simulate_recording(
+    car: &SimCar,
+    profile: &RideProfile,
+    points: &[ResponsePoint],
+    settings: &RideSettings,
+    record: bool,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<(RideHistory, Option<RideFrames>), InputError> {
     settings.validate()?;
-    let mut frames = RideFrames::plan(car, profile, settings);
-    let h = run(car, profile, points, settings, Some(&mut frames), progress)?;
+    let mut frames = record.then(|| RideFrames::plan(car, profile, settings));
+    let h = run(car, profile, points, settings, frames.as_mut(), progress)?;
     Ok((h, frames))
 }
 

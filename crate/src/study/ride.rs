@@ -18,8 +18,7 @@ use crate::excitation::{Band, RandomInput, TrackInput, MAX_BAND_HZ};
 use crate::numeric::min_max_envelope;
 use crate::profile::{welch_psd, WelchOptions, Window};
 use crate::simulation::{
-    plan_ride, simulate_with_frames, simulate_with_progress, RideFrames, RideSource, SimCar,
-    RIDE_POINTS,
+    plan_ride, simulate_recording, RideFrames, RideSource, SimCar, RIDE_POINTS,
 };
 use serde::Serialize;
 
@@ -169,44 +168,24 @@ fn study_of(
     with_frames: bool,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<(RideStudy, Option<RideFrames>), InputError> {
-    let RideRun {
-        car,
-        source,
-        speed_mph,
-        duration_s,
-        dt_s,
-        buckets,
-    } = *run;
-    let (sim, ext) = match car {
+    let (sim, ext) = match run.car {
         RideCar::Paper(p) => (SimCar::paper(p)?, ExtendedCar::from_paper(*p)),
         RideCar::Extended(e) => (SimCar::extended(e)?, *e),
     };
-    let plan = plan_ride(&sim, source, speed_mph, duration_s, dt_s)?;
-    let mut share = |f| progress(SIMULATION_SHARE * f);
-    let (h, frames) = if with_frames {
-        let (h, f) = simulate_with_frames(
-            &sim,
-            &plan.profile,
-            &RIDE_POINTS,
-            &plan.settings,
-            &mut share,
-        )?;
-        (h, Some(f))
-    } else {
-        let h = simulate_with_progress(
-            &sim,
-            &plan.profile,
-            &RIDE_POINTS,
-            &plan.settings,
-            &mut share,
-        )?;
-        (h, None)
-    };
+    let plan = plan_ride(&sim, run.source, run.speed_mph, run.duration_s, run.dt_s)?;
+    let (h, frames) = simulate_recording(
+        &sim,
+        &plan.profile,
+        &RIDE_POINTS,
+        &plan.settings,
+        with_frames,
+        &mut |f| progress(SIMULATION_SHARE * f),
+    )?;
     let dt = h.dt_s;
-    let spectrum = match source {
+    let spectrum = match run.source {
         RideSource::Synthetic { spectrum, .. } => Some(RandomInput::Track(TrackInput {
             spectrum: spectrum.clone(),
-            speed_mph,
+            speed_mph: run.speed_mph,
         })),
         _ => None,
     };
@@ -245,8 +224,8 @@ fn study_of(
             iso2631_reaction: comfort_reaction(comfort.a_w_m_s2),
             n_mv_z_rating: mean_comfort_rating(comfort.n_mv_z),
             comfort,
-            acceleration_g: Envelope::of(acc, dt, 0.0, buckets),
-            cc_z_m_s2: Envelope::of(&cc, dt, cc_t0, buckets),
+            acceleration_g: Envelope::of(acc, dt, 0.0, run.buckets),
+            cc_z_m_s2: Envelope::of(&cc, dt, cc_t0, run.buckets),
             block_rms_m_s2: block_rms(&w.wb_m_s2, dt, COMFORT_WINDOW_S),
             frequency_rms_g: frequency_rms[i],
             psd,
