@@ -460,6 +460,8 @@ export function showRide() {
   panel.hidden = false;
   document.getElementById('open-ride')?.setAttribute('aria-expanded', 'true');
   render();
+  // The car animated (animation.js, on demand): its panel under the ride's, fed each new ride.
+  import('./animation.js').then((m) => m.mountAnimation());
 }
 
 /** Closes the panel; the link then carries no ride. */

@@ -5,7 +5,7 @@
 //! q̈ = M⁻¹(K_in s + C_in ṡ − K q − C q̇), with ṡ the central difference of the hold (the mean
 //! of its two one-sided velocities; the forward one at the first sample).
 
-use super::{discretise, RideProfile, SimCar, MAX_SIM_AXLES, MAX_SIM_DOF};
+use super::{discretise, RideFrames, RideProfile, SimCar, MAX_SIM_AXLES, MAX_SIM_DOF};
 use crate::car::extended::ResponsePoint;
 use crate::car::MAX_SPEED_MPH;
 use crate::error::{check_range, InputError};
@@ -217,6 +217,10 @@ struct Kernel<const N: usize> {
     /// Per point: displacement = d_x·x̃ + d_s·s; acceleration = a_x·x̃ + a_s·s + a_v·ṡ.
     rows: Vec<KernelRows<N>>,
     state: [f64; N],
+    /// Q's rows of the coordinates (x = x̃ + Q s), for the frames of an animation.
+    q: [[f64; MAX_SIM_AXLES]; N],
+    /// The car's coordinates (the first half of the state).
+    ndof: usize,
 }
 
 struct KernelRows<const N: usize> {
@@ -243,10 +247,13 @@ impl<const N: usize> Kernel<N> {
             g: [[0.0; MAX_SIM_AXLES]; N],
             rows: Vec::with_capacity(rows.len()),
             state: [0.0; N],
+            q: [[0.0; MAX_SIM_AXLES]; N],
+            ndof: nx / 2,
         };
         for (i, &x0) in x_start.iter().enumerate().take(nx) {
             k.phi[i][..nx].copy_from_slice(&st.phi[i][..nx]);
             k.state[i] = x0 - (0..na).map(|a| st.q[i][a] * s0[a]).sum::<f64>();
+            k.q[i][..na].copy_from_slice(&st.q[i][..na]);
             for a in 0..na {
                 k.g[i][a] = st.p[i][a] + (0..nx).map(|m| st.phi[i][m] * st.q[m][a]).sum::<f64>();
             }
@@ -271,16 +278,20 @@ impl<const N: usize> Kernel<N> {
         k
     }
 
-    /// `samples` samples every `h` of the inputs `inputs(j)`, written to `out`; `progress`
-    /// as [`simulate_with_progress`]'s. `Some(j)` if it asked to stop after sample j.
+    /// `samples` samples every `h` of the inputs `inputs(j)`, written to `out`, the car's
+    /// coordinates x = x̃ + Q s every [`RideFrames::stride`]-th step pushed to `frames` if
+    /// given; `progress` as [`simulate_with_progress`]'s. `Some(j)` if it asked to stop after
+    /// sample j.
     fn run(
         &mut self,
         samples: usize,
         h: f64,
         inputs: &dyn Fn(usize) -> [f64; MAX_SIM_AXLES],
         out: &mut Outputs,
+        mut frames: Option<&mut RideFrames>,
         progress: &mut dyn FnMut(f64) -> bool,
     ) -> Option<usize> {
+        let stride = frames.as_deref().map_or(1, |f| f.stride(h));
         let dot = |a: &[f64; N], b: &[f64; N]| a.iter().zip(b).map(|(a, b)| a * b).sum::<f64>();
         let dot4 = |a: &[f64; MAX_SIM_AXLES], b: &[f64; MAX_SIM_AXLES]| {
             a.iter().zip(b).map(|(a, b)| a * b).sum::<f64>()
@@ -298,6 +309,15 @@ impl<const N: usize> Kernel<N> {
                 };
             }
             let x = &self.state;
+            if let Some(f) = frames.as_deref_mut() {
+                if j % stride == 0 {
+                    let mut q = [0.0; N];
+                    for (i, qi) in q.iter_mut().enumerate().take(self.ndof) {
+                        *qi = x[i] + dot4(&self.q[i], &s_now);
+                    }
+                    f.push(&q[..self.ndof]);
+                }
+            }
             for (r, (d_out, a_out)) in self.rows.iter().zip(
                 out.displacement_ft
                     .iter_mut()
@@ -350,6 +370,48 @@ pub fn simulate_with_progress(
     profile: &RideProfile,
     points: &[ResponsePoint],
     settings: &RideSettings,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<RideHistory, InputError> {
+    run(car, profile, points, settings, None, progress)
+}
+
+/// [`simulate_with_progress`] also recording the car's coordinates for an animation
+/// ([`RideFrames`]: every [`RideFrames::stride`]-th step's exact state, at most
+/// [`super::MAX_FRAME_RATE_HZ`] per simulated second, and the track under the car). The
+/// history is the same as [`simulate`]'s (the same loop).
+pub fn simulate_with_frames(
+    car: &SimCar,
+    profile: &RideProfile,
+    points: &[ResponsePoint],
+    settings: &RideSettings,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<(RideHistory, RideFrames), InputError> {
+    let (h, frames) = simulate_recording(car, profile, points, settings, true, progress)?;
+    Ok((h, frames.unwrap_or_default()))
+}
+
+/// [`simulate_with_frames`] if `record`, else [`simulate_with_progress`] (no frames).
+pub fn simulate_recording(
+    car: &SimCar,
+    profile: &RideProfile,
+    points: &[ResponsePoint],
+    settings: &RideSettings,
+    record: bool,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<(RideHistory, Option<RideFrames>), InputError> {
+    settings.validate()?;
+    let mut frames = record.then(|| RideFrames::plan(car, profile, settings));
+    let h = run(car, profile, points, settings, frames.as_mut(), progress)?;
+    Ok((h, frames))
+}
+
+/// The ride's one loop, recording `frames` if asked.
+fn run(
+    car: &SimCar,
+    profile: &RideProfile,
+    points: &[ResponsePoint],
+    settings: &RideSettings,
+    frames: Option<&mut RideFrames>,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<RideHistory, InputError> {
     settings.validate()?;
@@ -427,11 +489,23 @@ pub fn simulate_with_progress(
         acceleration_g: &mut acceleration_g,
     };
     let stopped = if 2 * n <= 8 {
-        Kernel::<8>::new(&stepper, &rows, &x_start, &s0)
-            .run(samples, h, &inputs, &mut out, progress)
+        Kernel::<8>::new(&stepper, &rows, &x_start, &s0).run(
+            samples,
+            h,
+            &inputs,
+            &mut out,
+            frames,
+            progress,
+        )
     } else {
-        Kernel::<NX>::new(&stepper, &rows, &x_start, &s0)
-            .run(samples, h, &inputs, &mut out, progress)
+        Kernel::<NX>::new(&stepper, &rows, &x_start, &s0).run(
+            samples,
+            h,
+            &inputs,
+            &mut out,
+            frames,
+            progress,
+        )
     };
     if let Some(j) = stopped {
         return Err(InputError::new(

@@ -17,7 +17,9 @@ use crate::error::InputError;
 use crate::excitation::{Band, RandomInput, TrackInput, MAX_BAND_HZ};
 use crate::numeric::min_max_envelope;
 use crate::profile::{welch_psd, WelchOptions, Window};
-use crate::simulation::{plan_ride, simulate_with_progress, RideSource, SimCar, RIDE_POINTS};
+use crate::simulation::{
+    plan_ride, simulate_recording, RideFrames, RideSource, SimCar, RIDE_POINTS,
+};
 use serde::Serialize;
 
 /// The car of a ride: the paper's 3-DOF model or the extended car (its delays at its speed).
@@ -114,6 +116,18 @@ pub struct RideStudy {
     pub points: Vec<RidePointStudy>,
 }
 
+/// What a ride runs: the car at `speed_mph` over `source` for `duration_s` every `dt_s`
+/// ([`plan_ride`]'s defaults when `None`), its histories reduced to at most `buckets` buckets.
+#[derive(Clone, Copy, Debug)]
+pub struct RideRun<'a> {
+    pub car: RideCar<'a>,
+    pub source: &'a RideSource,
+    pub speed_mph: f64,
+    pub duration_s: Option<f64>,
+    pub dt_s: Option<f64>,
+    pub buckets: usize,
+}
+
 /// Runs `car` at `speed_mph` over `source` ([`plan_ride`]'s `duration_s`, `dt_s`) at the
 /// front end, centre, rear end and transformer, with the histories reduced to at most
 /// `buckets` buckets; `progress(fraction)` is called as it goes and may stop the ride by
@@ -128,23 +142,50 @@ pub fn ride_study(
     buckets: usize,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<RideStudy, InputError> {
-    let (sim, ext) = match car {
+    let run = RideRun {
+        car,
+        source,
+        speed_mph,
+        duration_s,
+        dt_s,
+        buckets,
+    };
+    study_of(&run, false, progress).map(|(s, _)| s)
+}
+
+/// [`ride_study`] of `run` with the car's coordinates recorded for an animation
+/// ([`crate::simulation::simulate_with_frames`]).
+pub fn ride_study_with_frames(
+    run: &RideRun,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<(RideStudy, RideFrames), InputError> {
+    let (s, f) = study_of(run, true, progress)?;
+    Ok((s, f.unwrap_or_default()))
+}
+
+fn study_of(
+    run: &RideRun,
+    with_frames: bool,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<(RideStudy, Option<RideFrames>), InputError> {
+    let (sim, ext) = match run.car {
         RideCar::Paper(p) => (SimCar::paper(p)?, ExtendedCar::from_paper(*p)),
         RideCar::Extended(e) => (SimCar::extended(e)?, *e),
     };
-    let plan = plan_ride(&sim, source, speed_mph, duration_s, dt_s)?;
-    let h = simulate_with_progress(
+    let plan = plan_ride(&sim, run.source, run.speed_mph, run.duration_s, run.dt_s)?;
+    let (h, frames) = simulate_recording(
         &sim,
         &plan.profile,
         &RIDE_POINTS,
         &plan.settings,
+        with_frames,
         &mut |f| progress(SIMULATION_SHARE * f),
     )?;
     let dt = h.dt_s;
-    let spectrum = match source {
+    let spectrum = match run.source {
         RideSource::Synthetic { spectrum, .. } => Some(RandomInput::Track(TrackInput {
             spectrum: spectrum.clone(),
-            speed_mph,
+            speed_mph: run.speed_mph,
         })),
         _ => None,
     };
@@ -183,8 +224,8 @@ pub fn ride_study(
             iso2631_reaction: comfort_reaction(comfort.a_w_m_s2),
             n_mv_z_rating: mean_comfort_rating(comfort.n_mv_z),
             comfort,
-            acceleration_g: Envelope::of(acc, dt, 0.0, buckets),
-            cc_z_m_s2: Envelope::of(&cc, dt, cc_t0, buckets),
+            acceleration_g: Envelope::of(acc, dt, 0.0, run.buckets),
+            cc_z_m_s2: Envelope::of(&cc, dt, cc_t0, run.buckets),
             block_rms_m_s2: block_rms(&w.wb_m_s2, dt, COMFORT_WINDOW_S),
             frequency_rms_g: frequency_rms[i],
             psd,
@@ -198,14 +239,15 @@ pub fn ride_study(
         }
     }
     progress(1.0);
-    Ok(RideStudy {
+    let study = RideStudy {
         speed_mph: plan.settings.speed_mph,
         duration_s: plan.settings.duration_s,
         dt_s: dt,
         samples: h.len(),
         synthetic: spectrum.is_some(),
         points,
-    })
+    };
+    Ok((study, frames))
 }
 
 /// The Welch PSD of `acc_g` sampled every `dt_s` beside `frequency(f)`, g²/Hz, from the first
