@@ -59,13 +59,16 @@ pub enum FigureId {
     Diagram,
     /// A ride's acceleration history at one point with EN 12299's C_Cz(t) over it (issue 13);
     /// laid out from a ride ([`crate::figures::ride_history_plot`]), not from a car alone.
+    #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
     #[serde(rename = "ride_history")]
     RideHistory,
     /// The distribution of a ride's 5-s rms values with their 95th percentile a_ZP95 and EN
     /// 12299's scale of N_MV (issue 13).
+    #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
     #[serde(rename = "ride_rms")]
     RideRms,
     /// A ride's simulated acceleration PSD over the frequency-domain PSD (issue 13).
+    #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
     #[serde(rename = "ride_psd")]
     RidePsd,
 }
@@ -100,6 +103,7 @@ pub enum Layout {
     /// The model's diagram ([`crate::figures::model_diagram`]).
     Diagram,
     /// A ride's figures ([`crate::figures::ride_history_plot`] and the others).
+    #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
     Ride,
 }
 
@@ -181,6 +185,7 @@ const fn swept(parameter: Parameter, from: f64, to: f64) -> Option<SweptRange> {
 const FREQUENCY: XAxis = XAxis::Of("frequency", Quantity::Frequency);
 const SPEED: XAxis = XAxis::Of("train speed V", Quantity::Speed);
 const ALONG: XAxis = XAxis::Of("position along the car x", Quantity::Length);
+#[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
 const TIME: XAxis = XAxis::Of("time t (s)", Quantity::Ratio);
 
 /// A vertical axis the same for every input.
@@ -200,8 +205,17 @@ const SINE_PEAKS: YAxis = y(
     Quantity::TransferFunction,
 );
 
+/// How many figures this build has: every build but the page's module has the ride's three
+/// ([`FigureId::RideHistory`] …), which only the on-demand module and the CLI draw (the page's
+/// first load leaves them, their texts and their layouts out).
+pub const FIGURE_COUNT: usize = if cfg!(any(not(target_arch = "wasm32"), feature = "extra")) {
+    21
+} else {
+    18
+};
+
 /// Every figure, in [`FigureId`] order: the one table every question about a figure reads.
-pub const FIGURES: [FigureSpec; 21] = {
+pub const FIGURES: [FigureSpec; FIGURE_COUNT] = {
     use FigureId as F;
     use FigureInput as I;
     use Layout as L;
@@ -384,6 +398,7 @@ pub const FIGURES: [FigureSpec; 21] = {
             x_axis: ALONG,
             y_axis: y("schematic height", Quantity::Ratio),
         },
+        #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
         FigureSpec {
             id: F::RideHistory,
             title: "Ride: acceleration and continuous comfort C_Cz(t)",
@@ -393,6 +408,7 @@ pub const FIGURES: [FigureSpec; 21] = {
             x_axis: TIME,
             y_axis: y("acceleration", Quantity::Ratio),
         },
+        #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
         FigureSpec {
             id: F::RideRms,
             title: "Ride: 5-s rms values and their 95th percentile",
@@ -402,6 +418,7 @@ pub const FIGURES: [FigureSpec; 21] = {
             x_axis: XAxis::Of("5-s rms of the W_b-weighted acceleration", Quantity::Ratio),
             y_axis: y("number of 5-s blocks", Quantity::Ratio),
         },
+        #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
         FigureSpec {
             id: F::RidePsd,
             title: "Ride: simulated acceleration PSD and the frequency domain's",
@@ -438,8 +455,11 @@ impl FigureId {
             F::Filters => "the frequencies where the trucks' delay cancels bounce or pitch input (marked): at this speed the car is not excited in that motion there.",
             F::Modes => "each mode's shape along the car with its frequency and damping ratio: bounce, pitch, bending and the transformer's own.",
             F::Diagram => "what each symbol is and where it acts: the trucks at x_t from each end, the transformer under the body at x_g; a label leads to its control.",
+            #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
             F::RideHistory => "where the ride is roughest in time, and how the 5-s rms C_Cz(t) (thick) follows the acceleration (grey band, each pixel's lowest to highest).",
+            #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
             F::RideRms => "where the 95th percentile a_ZP95 (dashed) falls among EN 12299's ratings of N_MV,z = 6·a_ZP95 (the labelled lines).",
+            #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
             F::RidePsd => "the simulated PSD (thin, with its 95 % band dotted) scattering about the frequency domain's (thick): the time domain and the frequency domain agree.",
         }
     }
@@ -520,8 +540,11 @@ impl FigureId {
             FigureId::Filters => "filters",
             FigureId::Modes => "modes",
             FigureId::Diagram => "diagram",
+            #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
             FigureId::RideHistory => "ride_history",
+            #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
             FigureId::RideRms => "ride_rms",
+            #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
             FigureId::RidePsd => "ride_psd",
         }
     }

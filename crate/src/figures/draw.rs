@@ -339,7 +339,7 @@ fn draw_content<DB: DrawingBackend>(
     draw_legend(
         area,
         &legend,
-        plot.log_axes || plot.id == FigureId::RideRms,
+        plot.log_axes || plot.id.as_str() == "ride_rms",
         tpx(if plot.series.len() > 6 { 10.0 } else { 12.0 }),
         tscale,
     )

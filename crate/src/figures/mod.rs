@@ -30,7 +30,7 @@ pub use animation::{
 };
 pub use catalogue::{
     extended_figure_ids, figure_ids, figure_sweep, figure_title, FigureId, FigureInput, FigureSpec,
-    Layout, SweptRange, XAxis, YAxis, FIGURES,
+    Layout, SweptRange, XAxis, YAxis, FIGURES, FIGURE_COUNT,
 };
 pub use diagram::{
     diagram_frame, diagram_svg, draw_diagram, model_diagram, Align, Diagram, DiagramFrame, Label,
@@ -44,9 +44,11 @@ pub use export::{
 pub use layout::{
     all_plots, criterion_axis, extended_all_plots, extended_figure_plot, extended_front_plot,
     extended_plot, figure_plot, front_plot, ghost_plot, ghostless, mode_label, model_plot,
-    plot_figure, ride_history_plot, ride_psd_plot, ride_rms_plot, CarModel, MODE_SPACING,
-    RIDE_FIGURES,
+    plot_figure, CarModel, MODE_SPACING,
 };
+/// The ride's figures: every build but the page's module ([`FIGURE_COUNT`]).
+#[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
+pub use layout::{ride_history_plot, ride_psd_plot, ride_rms_plot, RIDE_FIGURES};
 pub use plot::{
     off_scale, off_scale_in, with_ghosts, with_y_range, y_view, y_view_in, Dash, FigureError,
     Frame, Mark, Marker, OffScale, Plot, Series, Style,

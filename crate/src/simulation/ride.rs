@@ -489,23 +489,11 @@ fn run(
         acceleration_g: &mut acceleration_g,
     };
     let stopped = if 2 * n <= 8 {
-        Kernel::<8>::new(&stepper, &rows, &x_start, &s0).run(
-            samples,
-            h,
-            &inputs,
-            &mut out,
-            frames,
-            progress,
-        )
+        Kernel::<8>::new(&stepper, &rows, &x_start, &s0)
+            .run(samples, h, &inputs, &mut out, frames, progress)
     } else {
-        Kernel::<NX>::new(&stepper, &rows, &x_start, &s0).run(
-            samples,
-            h,
-            &inputs,
-            &mut out,
-            frames,
-            progress,
-        )
+        Kernel::<NX>::new(&stepper, &rows, &x_start, &s0)
+            .run(samples, h, &inputs, &mut out, frames, progress)
     };
     if let Some(j) = stopped {
         return Err(InputError::new(

@@ -128,6 +128,7 @@ pub fn extended_plot(
     let plot = match spec.layout {
         Layout::Front => return Err(front_refused()),
         Layout::Diagram => return Err(super::diagram_refused()),
+        #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
         Layout::Ride => return Err(super::ride_refused()),
         Layout::Filters => filters_plot(spec, car, s, units)?,
         Layout::Modes => modes_plot(spec, car, units)?,

@@ -5,6 +5,7 @@
 mod comfort;
 mod extended;
 mod front;
+#[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
 mod ride;
 mod spectra;
 mod sweeps;
@@ -14,6 +15,7 @@ pub use extended::{
     model_plot, CarModel, MODE_SPACING,
 };
 pub use front::{criterion_axis, extended_front_plot, front_plot};
+#[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
 pub use ride::{ride_history_plot, ride_psd_plot, ride_rms_plot, RIDE_FIGURES};
 
 use crate::car::{CarParameters, Location, Parameter};
@@ -146,6 +148,7 @@ pub fn plot_figure(
         Layout::ComfortSpeed => comfort::comfort_speed_plot(spec, p, s, units),
         Layout::Front => return Err(front_refused()),
         Layout::Diagram => return Err(diagram_refused()),
+        #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
         Layout::Ride => return Err(ride_refused()),
         Layout::Filters | Layout::Modes => {
             return Err(InputError::new(
@@ -188,6 +191,7 @@ pub(super) fn diagram_refused() -> InputError {
     )
 }
 
+#[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
 pub(super) fn ride_refused() -> InputError {
     InputError::new(
         "figure",
