@@ -48,7 +48,9 @@ test('a1. a ride animated: it advances frames, pause stops it, the slider moves 
   await waitRide(page);
   assert.equal(await page.evaluate(() => document.body.dataset.ride), 'done');
   const fetched = () => page.evaluate(() => performance.getEntriesByType('resource').some((e) => e.name.endsWith('/www/animation.js')));
-  assert.equal(await fetched(), false, 'animation.js is not part of the first load nor of the ride');
+  // Fetched with the ride's panel (ride.js imports it there), not by the first load
+  // (tests/unit/first-load.test.mjs counts what a visit loads).
+  assert.equal(await fetched(), true, 'animation.js fetched with the ride panel');
   // The ride's result carries the recorded frames, compact.
   const frames = await page.evaluate(() => import('/www/ride.js').then((m) => {
     const a = m.lastRide()?.result.animation;
@@ -58,7 +60,6 @@ test('a1. a ride animated: it advances frames, pause stops it, the slider moves 
   assert.ok(frames.frame_s >= 1 / 60 - 1e-12, `at most 60 frames per simulated second: ${frames.frame_s}`);
   assert.ok(Math.abs(frames.frames - (Math.floor(20 / frames.frame_s + 1e-6) + 1)) <= 1, JSON.stringify(frames));
   await mount(page);
-  assert.equal(await fetched(), true);
   await page.locator('#animation-canvas').waitFor({ state: 'visible' });
   let s = await state(page);
   assert.equal(s.kind, 'ride');
