@@ -331,11 +331,16 @@ cmd_build() {
 
     rm -rf "$DIST"
     # Two modules from the one crate: the page's (feature page) and what it loads on demand
-    # (feature extra: profile analysis in a worker, SVG export).
+    # (feature extra: profile analysis in a worker, SVG export). The on-demand module is not
+    # optimised again by wasm-opt (-O0: its debug sections stripped only): measured in session 9,
+    # wasm-opt -O3 (or -O2) made the ride in the time domain 60 % slower under node
+    # (ride_600s_200hz_manchester 109.5 → 171.4 ms, tests/bench_wasm.mjs) and gained nothing
+    # elsewhere (the extended car's figures 126 vs 122 ms, the same within the noise), for 10 KB
+    # gzipped of size (566.9 → 576.6 KB) on a module fetched on demand.
     local name feature profile opt
     for name in railcar railcar_extra; do
         feature=page profile=wasm-release opt=-Oz
-        [ "$name" = railcar_extra ] && feature=extra profile=wasm-extra opt=-O3
+        [ "$name" = railcar_extra ] && feature=extra profile=wasm-extra opt=-O0
         stage "cargo build (wasm, $profile, feature $feature)" \
             cargo build -p railcar --lib --profile "$profile" --target "$WASM_TARGET" \
                 --no-default-features --features "$feature"

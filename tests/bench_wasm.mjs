@@ -44,7 +44,7 @@ function bench(name, fn, { warmup = 3, reps, minReps = 5, budgetMs = 30000 }) {
 const params = rc.paper_parameters();
 // The transfer functions and every figure's data are the on-demand module's bindings since
 // session 8 (the page's module keeps what its first picture needs): railcar_extra.wasm, built
-// with wasm-opt -O3 where the page's is -Oz, the same core code.
+// with no wasm-opt passes (-O0, debug sections stripped; build.sh says why) where the page's is -Oz, the same core code.
 const car = new extra.CarResponse(params);
 
 // tf_eval: one frequency, three locations, inside wasm: a batch of 100000 frequencies over
