@@ -934,6 +934,8 @@ fn extended_keys_are_the_cores_and_default_to_the_paper_with_pitch_and_delay() {
         ]
     );
     assert_eq!(LINK_KEYS[53..], ["pins", "yaxes"]);
+    // The ride's own list is that slice (what the on-demand module checks a link's ride by).
+    assert_eq!(railcar::state::RIDE_KEYS, &LINK_KEYS[46..53]);
     assert_eq!(
         schema().presets,
         ["paper", "paper_pitch_delay", "manchester1"]

@@ -12,14 +12,12 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { DIST, SETTLE_WAIT_MS, base, csvBody, openPage, waitReady, hashParams, profileCsv, setup } from './helpers.mjs';
+import { DIST, SETTLE_WAIT_MS, axeViolations, base, csvBody, openPage, waitReady, hashParams, profileCsv, setup } from './helpers.mjs';
 
 setup();
 
-const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 const TRACK = 'input=random&track=fra4';
 const RIDE_CANVASES = ['history', 'rms', 'psd'];
 
@@ -195,11 +193,7 @@ test('r4. a defect ride: no spectrum to compare with; a bad value refused next t
   assert.equal(h.ride, 'defect');
   assert.equal(h.defect_in, undefined);
   assert.equal(await page.locator('#field-defect_in').inputValue(), '30');
-  await page.evaluate(AXE);
-  const v = await page.evaluate(async () => {
-    const r = await /** @type {any} */ (window).axe.run(document, { resultTypes: ['violations'] });
-    return r.violations.map((/** @type {any} */ x) => ({ id: x.id, nodes: x.nodes.slice(0, 3).map((/** @type {any} */ n) => `${n.target.join(' ')}: ${n.failureSummary}`) }));
-  });
+  const v = await axeViolations(page, { detail: true });
   assert.deepEqual(v, [], JSON.stringify(v, null, 1));
   assert.deepEqual(errors, []);
   await context.close();

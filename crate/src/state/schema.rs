@@ -84,16 +84,9 @@ pub const LINK_KEYS: [&str; 55] = [
 ];
 
 /// The ride's keys (issue 13), in [`LINK_KEYS`]'s order: what it runs over, the synthetic
-/// profile's seed, the defect's kind, length and depth, the duration and the step.
-pub const RIDE_KEYS: [&str; 7] = [
-    "ride",
-    "ride_seed",
-    "defect",
-    "defect_ft",
-    "defect_in",
-    "ride_s",
-    "ride_dt",
-];
+/// profile's seed, the defect's kind, length and depth, the duration and the step. A slice of
+/// [`LINK_KEYS`] (the seven before the compare's two), so that the list is written once.
+pub const RIDE_KEYS: &[&str] = LINK_KEYS.split_at(LINK_KEYS.len() - 9).1.split_at(7).0;
 
 /// The numeric keys whose empty field (or empty link value) means none, stored as 0.
 pub const BLANK_IS_NONE: [&str; 3] = [super::FB_FF, "ride_s", "ride_dt"];

@@ -882,7 +882,7 @@ pub fn ride_link_problems(state_: JsValue) -> Result<JsValue, JsValue> {
     let mut s = state(state_)?;
     let defaults = PageState::default();
     let mut problems = Vec::new();
-    for key in RIDE_KEYS {
+    for &key in RIDE_KEYS {
         let Some(value) = s.get(key) else { continue };
         if let Err(e) = s.check(key, &value, None) {
             problems.push(Problem {
