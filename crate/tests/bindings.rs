@@ -18,6 +18,20 @@ fn value(v: JsValue) -> Value {
     serde_wasm_bindgen::from_value(v).unwrap()
 }
 
+/// A ride's result (`simulate_ride`'s) as JSON: its `animation` (the recorded frames as
+/// Float32Arrays, which JSON cannot hold) checked to hold its coordinates as one, then left out.
+fn ride_value(r: JsValue) -> Value {
+    let animation = js_sys::Reflect::get(&r, &"animation".into()).unwrap();
+    let coordinates = js_sys::Reflect::get(&animation, &"coordinates".into()).unwrap();
+    assert!(coordinates.is_instance_of::<js_sys::Float32Array>());
+    assert!(js_sys::Reflect::delete_property(
+        r.unchecked_ref::<js_sys::Object>(),
+        &"animation".into()
+    )
+    .unwrap());
+    value(r)
+}
+
 fn message(e: JsValue) -> String {
     js_sys::Error::from(e).message().into()
 }
@@ -398,7 +412,7 @@ fn a_ride_through_the_bindings_is_the_cores_and_bad_rides_name_their_field() {
     let run = |s: &JsValue, ride: serde_json::Value, buckets: usize| {
         simulate_ride(s.clone(), js(ride), buckets, None, None, JsValue::UNDEFINED)
     };
-    let r = value(run(&s, ride.clone(), 500).unwrap());
+    let r = ride_value(run(&s, ride.clone(), 500).unwrap());
     assert_eq!(r["model"], "paper");
     let car = SimCar::paper(&railcar::CarParameters::PAPER).unwrap();
     let source = RideSource::Synthetic {
@@ -465,7 +479,7 @@ fn a_ride_over_an_imported_measured_profile_is_the_cores() {
     let s = state_defaults().unwrap();
     js_sys::Reflect::set(&s, &"speed".into(), &JsValue::from_f64(60.0)).unwrap();
     let ride = js(serde_json::json!({ "source": "measured" }));
-    let r = value(
+    let r = ride_value(
         simulate_ride(
             s.clone(),
             ride,
