@@ -17,6 +17,22 @@ use railcar::{ride_study, CarParameters, RideCar, TrackSpectrum, Units, M_S2_PER
 
 const SPEED_MPH: f64 = 110.0;
 
+/// The study of a ride of the paper's car with pitch and delay over FRA class 4 at
+/// [`SPEED_MPH`] (seed `seed`, `duration_s`, plots of `buckets` buckets).
+fn paper_pitch_fra4_study(seed: u64, duration_s: f64, buckets: usize) -> railcar::RideStudy {
+    let ext = ExtendedCar::paper_with_pitch_and_delay(SPEED_MPH);
+    ride_study(
+        RideCar::Extended(&ext),
+        &fra4(seed),
+        SPEED_MPH,
+        Some(duration_s),
+        None,
+        buckets,
+        &mut |_| true,
+    )
+    .expect("valid")
+}
+
 fn fra4(seed: u64) -> RideSource {
     RideSource::Synthetic {
         spectrum: TrackSpectrum::Fra { class: 4 },
@@ -96,18 +112,9 @@ fn progress_is_reported_in_chunks_and_can_stop_the_ride() {
 
 #[test]
 fn the_distributions_percentile_is_the_comfort_indices_and_the_history_band_holds_the_extremes() {
-    let ext = ExtendedCar::paper_with_pitch_and_delay(SPEED_MPH);
-    let study = ride_study(
-        RideCar::Extended(&ext),
-        &fra4(11),
-        SPEED_MPH,
-        Some(120.0),
-        None,
-        600,
-        &mut |_| true,
-    )
-    .expect("valid");
+    let study = paper_pitch_fra4_study(11, 120.0, 600);
     // The same ride run directly.
+    let ext = ExtendedCar::paper_with_pitch_and_delay(SPEED_MPH);
     let car = SimCar::extended(&ext).expect("valid");
     let plan = plan_ride(&car, &fra4(11), SPEED_MPH, Some(120.0), None).expect("valid");
     let h = simulate(&car, &plan.profile, &RIDE_POINTS, &plan.settings).expect("valid");
@@ -183,17 +190,7 @@ fn a_long_rides_simulated_psd_lies_within_its_band_of_the_frequency_domain_psd()
     // deep notches of the trucks' delay, where Welch's leakage fills a single bin. Below
     // 10 Hz the step's error (of order (2πf h)²/3 in power at h = 5 ms: 3 % at 10 Hz) stays
     // inside the band; a wrong scale (a factor 2, Hz against rad/s) falls far outside it.
-    let ext = ExtendedCar::paper_with_pitch_and_delay(SPEED_MPH);
-    let study = ride_study(
-        RideCar::Extended(&ext),
-        &fra4(2026),
-        SPEED_MPH,
-        Some(300.0),
-        None,
-        400,
-        &mut |_| true,
-    )
-    .expect("valid");
+    let study = paper_pitch_fra4_study(2026, 300.0, 400);
     assert!(study.synthetic);
     let m = 11usize;
     for p in study.points.iter() {
