@@ -2,9 +2,10 @@
 // Compare (issue 12), loaded on first use (or when a link carries pins or fixed axes): pinned
 // designs (named, up to the core's max_pins; a pin of the extended car keeps its extended
 // parameters and delay) and the paper's car drawn as thin grey ghost curves under the figures
-// of either model (each ghost in its own model; none on the mode shapes and the filters),
-// optional fixed axes (each figure's vertical
-// range frozen, so a change is seen against the same axes), and the criteria side by side. The
+// of either model (each ghost in its own model; on the filters those with the axles' delay, on
+// the mode shapes row by row, the core's with_ghost_designs), optional fixed axes (the vertical
+// range of every figure of either model frozen, so a change is seen against the same axes),
+// and the criteria side by side. The
 // pins and the fixed axes are the link's `pins` and `yaxes` keys: their texts are read and
 // written by the core (compare_of, compare_link: names sanitised there), the ghosts drawn and
 // the criteria computed by the core (compare_draw_figure, criteria_table). Names are shown only
@@ -189,7 +190,8 @@ export function fixAxes(on) {
   /** @type {FixedAxis[]} */
   const axes = [];
   if (on) {
-    for (const id of schema().figures) {
+    // Every figure of either model (the extended car's list holds the paper's and its filters and modes).
+    for (const id of schema().extended_figures) {
       const r = rangeOf(id);
       if (r && Number.isFinite(r[0]) && Number.isFinite(r[1]) && r[0] < r[1]) axes.push({ figure: id, lo: r[0], hi: r[1] });
     }

@@ -579,9 +579,9 @@ fn compare_bindings_keep_names_as_text_and_compute_the_table() {
         message(compare_link(four, js(json!([]))).unwrap_err()),
         "pins: at most 3 pinned designs, got 4"
     );
-    let bad = js(json!([{ "figure": "modes", "lo": 0.0, "hi": 1.0 }]));
+    let bad = js(json!([{ "figure": "front", "lo": 0.0, "hi": 1.0 }]));
     assert!(message(compare_link(js(json!([])), bad).unwrap_err())
-        .starts_with("yaxes: “modes” is not a figure"));
+        .starts_with("yaxes: “front” is not a figure"));
     let mut unknown = paper();
     unknown["colour"] = "red".into();
     let e = message(

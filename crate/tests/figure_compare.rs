@@ -1,14 +1,21 @@
 //! Compare (issue 12): another design's curves drawn under a figure as ghosts: the same thick
 //! curves as that design's own figure, thin, grey, without symbols, named after the design;
 //! the current design's curves unchanged and drawn over them; the legend names each design
-//! once. Runs natively and in wasm (the SVG check natively).
+//! once. On the extended car's geometric filters a design's own trucks and axles (a closed
+//! form), none for a car without the delay (said why); on its mode shapes each design's modes on
+//! the rows of the modes led by the same coordinate. Runs natively and in wasm (the SVG check
+//! natively).
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 mod svg;
 
-use railcar::figures::{figure_plot, off_scale, with_ghosts, Plot};
-use railcar::{CarParameters, FigureSettings, Units};
+use railcar::extended::{Dof, ExtendedCar};
+use railcar::figures::{
+    extended_figure_plot, figure_plot, mode_rows, off_scale, with_ghost_designs, with_ghosts,
+    CarModel, Plot, Series, MODES_GHOSTS, MODE_SPACING, NO_DELAY_FILTERS,
+};
+use railcar::{CarParameters, FigureSettings, ModeLine, Units, FT_S_PER_MPH};
 
 fn fig(id: &str, p: &CarParameters) -> Plot {
     let s = FigureSettings {
@@ -85,4 +92,283 @@ native_svg_test! {
         // The grey of the first ghost is drawn (#787878).
         assert!(svg.contains("stroke=\"#787878\""));
     }
+}
+
+// --- the extended car's geometric filters and mode shapes (issue 12: ghosts on every figure) ---
+
+/// The figures of an extended car in the settings the page draws them in (41 points).
+fn ext_fig(id: &str, car: &ExtendedCar) -> Plot {
+    let s = FigureSettings {
+        points: 41,
+        draft: true,
+        ..FigureSettings::default()
+    };
+    extended_figure_plot(id, car, &s, Units::Us).unwrap()
+}
+
+/// `ghosts` (name, car) under figure `id` of the extended car `current`.
+fn ext_ghosted(id: &str, current: &ExtendedCar, ghosts: &[(&str, CarModel)]) -> Plot {
+    let s = FigureSettings {
+        points: 41,
+        draft: true,
+        ..FigureSettings::default()
+    };
+    with_ghost_designs(
+        ext_fig(id, current),
+        id,
+        &CarModel::Extended(*current),
+        ghosts,
+        &s,
+        Units::Us,
+    )
+    .unwrap()
+}
+
+fn thick(p: &Plot) -> Vec<&Series> {
+    p.series.iter().filter(|s| !s.faint && !s.ghost).collect()
+}
+
+/// The paper's car with its pitch and the trucks' delay at 110 mph, and another design: its
+/// trucks 20 ft from the ends (a spacing of 45 ft, not 60) on bogies with axles 8.5 ft apart.
+fn two_delayed_cars() -> (ExtendedCar, ExtendedCar) {
+    let current = ExtendedCar::paper_with_pitch_and_delay(110.0);
+    let other = ExtendedCar {
+        car: CarParameters {
+            truck_ft: 20.0,
+            ..CarParameters::PAPER
+        },
+        axle_spacing_ft: 8.5,
+        ..current
+    };
+    (current, other)
+}
+
+#[test]
+fn a_pinned_designs_filters_are_its_own_trucks_and_axles_in_grey() {
+    let (current, other) = two_delayed_cars();
+    let plot = ext_ghosted(
+        "filters",
+        &current,
+        &[("design A", CarModel::Extended(other))],
+    );
+    let own = ext_fig("filters", &other);
+    let ghosts: Vec<&Series> = plot.series.iter().filter(|s| s.ghost).collect();
+    // Its bounce, pitch and bogie-axle filters: its own figure's curves, named after it.
+    assert_eq!(ghosts.len(), 3);
+    for (g, s) in ghosts.iter().zip(thick(&own)) {
+        assert_eq!(g.name, format!("design A: {}", s.name));
+        assert_eq!((&g.x, &g.y), (&s.x, &s.y), "{}", g.name);
+    }
+    // Its geometry, not the current car's: the bounce filter cos²(πfτ) with τ = l/V of its
+    // own spacing l = L − 2x_t = 45 ft (a closed form, not the layout's function).
+    let tau_s = 45.0 / (110.0 * FT_S_PER_MPH);
+    let bounce = ghosts[0];
+    for (f, y) in bounce.x.iter().zip(&bounce.y) {
+        let expected = (std::f64::consts::PI * f * tau_s).cos().powi(2);
+        assert!(
+            (y.unwrap() - expected).abs() < 1e-12,
+            "f = {f}: {y:?} vs {expected}"
+        );
+    }
+    // The current car's curves follow, unchanged, and the description names the ghost.
+    assert_eq!(
+        &plot.series[ghosts.len()..],
+        &ext_fig("filters", &current).series[..]
+    );
+    assert!(plot
+        .description
+        .ends_with("Thin grey: the same curves for design A."));
+}
+
+#[test]
+fn a_design_without_the_delay_is_not_drawn_on_the_filters_and_the_description_says_why() {
+    let (current, other) = two_delayed_cars();
+    let in_phase = ExtendedCar {
+        speed_mph: None,
+        ..other
+    };
+    let plot = ext_ghosted(
+        "filters",
+        &current,
+        &[
+            ("paper’s car", CarModel::Paper(CarParameters::PAPER)),
+            ("design B", CarModel::Extended(in_phase)),
+        ],
+    );
+    assert!(plot.series.iter().all(|s| !s.ghost));
+    assert_eq!(plot.series, ext_fig("filters", &current).series);
+    for name in ["paper’s car", "design B"] {
+        assert!(
+            plot.description
+                .contains(&format!("{name}: {NO_DELAY_FILTERS}.")),
+            "{}",
+            plot.description
+        );
+    }
+    assert!(NO_DELAY_FILTERS.contains("1 at every frequency") && NO_DELAY_FILTERS.contains("(0)"));
+}
+
+/// The label's dominant coordinate: "mode 2: 1.223 Hz, ζ = 0.049 (body pitch)" → "body pitch".
+fn led_by(name: &str) -> &str {
+    let open = name.rfind('(').unwrap();
+    &name[open + 1..name.len() - 1]
+}
+
+#[test]
+fn a_pinned_designs_modes_are_its_own_shapes_on_the_rows_of_the_same_modes() {
+    // A design with more damping: its modes lead in the same order, so each is drawn on its own
+    // row, exactly its own figure's line, named with its own frequency and damping.
+    let current = ExtendedCar::manchester_benchmark_1(110.0);
+    let damped = ExtendedCar {
+        car: CarParameters {
+            ns: 2.0 * current.car.ns,
+            ..current.car
+        },
+        ..current
+    };
+    let plot = ext_ghosted(
+        "modes",
+        &current,
+        &[("design A", CarModel::Extended(damped))],
+    );
+    let own = ext_fig("modes", &damped);
+    let ghosts: Vec<&Series> = plot.series.iter().filter(|s| s.ghost).collect();
+    assert_eq!(ghosts.len(), thick(&own).len());
+    for (g, s) in ghosts.iter().zip(thick(&own)) {
+        assert_eq!(g.name, format!("design A: {}", s.name));
+        assert_eq!((&g.x, &g.y), (&s.x, &s.y), "{}", g.name);
+    }
+    // Its frequencies are not the current car's (the legend tells them apart).
+    let current_plot = ext_fig("modes", &current);
+    let current_names: Vec<&str> = thick(&current_plot)
+        .iter()
+        .map(|s| s.name.as_str())
+        .collect();
+    assert!(ghosts
+        .iter()
+        .any(|g| !current_names.contains(&&g.name["design A: ".len()..])));
+    assert!(
+        plot.description.contains(MODES_GHOSTS),
+        "{}",
+        plot.description
+    );
+    assert!(!plot.description.contains("Not drawn for"));
+}
+
+#[test]
+fn the_paper_cars_modes_sit_on_the_rows_of_the_modes_led_by_the_same_coordinate() {
+    // The Manchester coach (pitch, bending, bogies) against the paper's car (bounce, pitch,
+    // bending and the transformer): each of the paper car's modes on the row of the coach's mode
+    // led by the same coordinate, its shape shifted there unchanged, its transformer's mode not
+    // drawn (the coach has none); the other way round the coach's bogie modes are not drawn on
+    // the paper car's figure, and the description names them.
+    let coach = ExtendedCar::manchester_benchmark_1(110.0);
+    let paper = ExtendedCar::paper();
+    let plot = ext_ghosted(
+        "modes",
+        &coach,
+        &[("paper’s car", CarModel::Paper(CarParameters::PAPER))],
+    );
+    let rows = |p: &Plot| -> Vec<(String, f64)> {
+        thick(p)
+            .iter()
+            .map(|s| (s.name.clone(), s.y[0].unwrap()))
+            .collect()
+    };
+    let coach_modes = rows(&ext_fig("modes", &coach));
+    let paper_own = thick(&ext_fig("modes", &paper))
+        .into_iter()
+        .cloned()
+        .collect::<Vec<_>>();
+    let ghosts: Vec<&Series> = plot.series.iter().filter(|s| s.ghost).collect();
+    assert!(!ghosts.is_empty());
+    for g in &ghosts {
+        let label = &g.name["paper’s car: ".len()..];
+        let own_i = paper_own.iter().position(|s| s.name == label).unwrap();
+        let row = ((g.y[0].unwrap() - paper_own[own_i].y[0].unwrap()) / MODE_SPACING + own_i as f64)
+            .round() as usize;
+        // The shape is the paper car's own, moved by whole rows.
+        for (a, b) in g.y.iter().zip(&paper_own[own_i].y) {
+            let shift = MODE_SPACING * (row as f64 - own_i as f64);
+            assert!((a.unwrap() - b.unwrap() - shift).abs() < 1e-12, "{label}");
+        }
+        // On that row: the coach's mode led by the same coordinate.
+        assert_eq!(
+            led_by(&coach_modes[row].0),
+            led_by(label),
+            "{label} on row {row}"
+        );
+    }
+    // Every paper mode found a row but its transformer's: the coach carries none, and the
+    // description says so.
+    assert_eq!(ghosts.len(), paper_own.len() - 1);
+    assert!(
+        plot.description.contains(
+            "Not drawn for paper’s car (the current car has no mode led by the same coordinate): mode 3: 4.427 Hz, ζ = 0.094 (transformer)."
+        ),
+        "{}",
+        plot.description
+    );
+    // The other way round: the coach's bogie modes have no row on the paper car's figure.
+    let back = ext_ghosted("modes", &paper, &[("coach", CarModel::Extended(coach))]);
+    let bogie_modes = coach_modes
+        .iter()
+        .filter(|(n, _)| n.contains("bogie"))
+        .count();
+    assert!(bogie_modes >= 2);
+    assert_eq!(
+        back.series.iter().filter(|s| s.ghost).count(),
+        coach_modes.len() - bogie_modes
+    );
+    let note = back
+        .description
+        .split("Not drawn for coach (the current car has no mode led by the same coordinate): ")
+        .nth(1)
+        .unwrap_or_else(|| panic!("{}", back.description));
+    assert_eq!(note.matches("bogie").count(), bogie_modes, "{note}");
+}
+
+#[test]
+fn mode_rows_pair_the_kth_mode_led_by_each_coordinate() {
+    let line = |dominant: Dof| ModeLine {
+        f_hz: 1.0,
+        damping_ratio: 0.1,
+        oscillatory: true,
+        dominant,
+        body: vec![],
+        transformer: None,
+        bogies: vec![],
+    };
+    let own = [
+        line(Dof::BodyBounce),
+        line(Dof::BodyPitch),
+        line(Dof::Transformer),
+        line(Dof::Bending),
+        line(Dof::Transformer),
+    ];
+    let other = [
+        line(Dof::BodyBounce),
+        line(Dof::Transformer),
+        line(Dof::Transformer),
+        line(Dof::Transformer),
+        line(Dof::BogieBounce(0)),
+        line(Dof::BodyPitch),
+    ];
+    assert_eq!(
+        mode_rows(&own, &other),
+        [Some(0), Some(2), Some(4), None, None, Some(1)]
+    );
+    // A bogie's mode is paired with a bogie's mode of the same kind, front or rear (a pair of
+    // bogies' modes is their sum and difference; which bogie leads is chance).
+    let own = [
+        line(Dof::BogieBounce(0)),
+        line(Dof::BogieBounce(0)),
+        line(Dof::BogiePitch(1)),
+    ];
+    let other = [
+        line(Dof::BogieBounce(1)),
+        line(Dof::BogiePitch(0)),
+        line(Dof::BogieBounce(0)),
+    ];
+    assert_eq!(mode_rows(&own, &other), [Some(0), Some(2), Some(1)]);
 }

@@ -1821,8 +1821,22 @@ fn fixed_axes_round_trip_and_refuse_bad_ranges() {
         refused("yaxes", "4:0"),
         "yaxes: “4:0”: figure:lo:hi expected"
     );
-    assert!(refused("yaxes", "modes:0:1")
-        .starts_with("yaxes: “modes” is not a figure of the paper’s model (3, 4,"));
+    // The extended car's figures too: its filters and modes (issue 12's fixed axes on every
+    // figure); the Pareto front (its axes are the front's own) and an unknown id are refused.
+    let both = "modes:-1.5:16.5,filters:0:1.05";
+    assert_eq!(yaxes_text(&parse_yaxes(both).unwrap()), both);
+    assert_eq!(
+        decode(&format!("yaxes={both}"), None).problems,
+        Vec::<String>::new()
+    );
+    for bad in ["front", "fig4"] {
+        assert!(
+            refused("yaxes", &format!("{bad}:0:1")).starts_with(&format!(
+                "yaxes: “{bad}” is not a figure (3, filters, modes, 4,"
+            )),
+            "{bad}"
+        );
+    }
 }
 
 #[test]

@@ -2,7 +2,9 @@
 // Browser tests (headless Chromium, playwright-core) of the built page: compare (issue 12):
 // pinned designs kept in the link (ghost curves after pinning and after reopening the link), a
 // pin's name shown only as text, fixed axes, the criteria side by side against the core's own
-// metrics, exports carrying the parameters (SVG, CSV), PNG at a chosen resolution, the report.
+// metrics, exports carrying the parameters (SVG, CSV; PNG, the model's diagram's too, in an
+// iTXt chunk), PNG at a chosen resolution, the report; ghosts and fixed axes on the extended
+// car's filters and mode shapes.
 //   node --test tests/browser/compare.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -267,8 +269,20 @@ test('c4. exports carry the parameters: SVG and CSV; PNG at 2× is twice the siz
   assert.equal(b.w, 2 * a.w, `${b.w} vs ${a.w}`);
   assert.ok(Math.abs(b.h - 2 * a.h) <= 1, `${b.h} vs ${a.h}`);
   assert.ok(two.body.length > 1.5 * one.body.length, 'the 2× PNG has more detail');
-  // Both carry the SVG's notes in an iTXt chunk before IEND, its CRC node's zlib.crc32.
-  for (const png of [one.body, two.body]) {
+  // The model's diagram: its own PNG at the chosen scale too (2×, drawn again at that size).
+  await page.waitForFunction(() => /** @type {HTMLElement | null} */ (document.querySelector('#model-figure'))?.dataset.drawn === 'true', null, { timeout: 20000 });
+  const model = await download(page, 'button[data-model-export=png]');
+  assert.equal(model.name, 'railcar-model@2x.png');
+  const drawing = await page.evaluate(() => {
+    const c = /** @type {HTMLCanvasElement} */ (document.querySelector('#model-figure canvas'));
+    return { css: c.clientWidth, percent: Number(c.dataset.textScale) };
+  });
+  const m = size(model.body);
+  assert.equal(m.w, 2 * drawing.css);
+  // Its height at the page's drawing's aspect (www/model.js: 0.375, taller above 120 % text).
+  assert.ok(Math.abs(m.h - m.w * 0.375 * Math.max(1, drawing.percent / 120)) <= 1, `${m.w} × ${m.h} at ${drawing.percent} %`);
+  // All three carry the SVG's notes in an iTXt chunk before IEND, its CRC node's zlib.crc32.
+  for (const png of [one.body, two.body, model.body]) {
     const c = pngChunks(png);
     assert.deepEqual(c.map((x) => x.type).slice(-2), ['iTXt', 'IEND']);
     const text = itxt(c, 'Description');
@@ -385,20 +399,41 @@ test('c6. the extended car: a pinned extended design and the paper’s car as gh
   await page.check('#ghost-paper');
   await page.waitForFunction(() => /paper’s car/.test(document.querySelector('#fig-3 .desc')?.textContent ?? ''), null, { timeout: 20000 });
   assert.ok((await ghostNames('3')).some((n) => n === 'paper’s car: car end'), String(await ghostNames('3')));
-  // On every figure where a ghost means something; the modes and the filters say why not.
+  // On every figure, the filters and the mode shapes included.
   await drawAllFull(page);
-  for (const id of ['4', '5', '6', '9', '10a', '10b', '11', '12', '13a', '13b', '14']) {
+  for (const id of ['4', '5', '6', '9', '10a', '10b', '11', '12', '13a', '13b', '14', 'filters', 'modes']) {
     assert.match(await desc(page, id), /Thin grey: the same curves for design A \(/, `Fig. ${id}`);
   }
-  assert.match(await desc(page, 'modes'), /The pinned designs are not drawn on the mode shapes/);
-  assert.match(await desc(page, 'filters'), /The pinned designs are not drawn on the geometric filters/);
-  assert.deepEqual(await ghostNames('modes'), []);
+  // The filters: the pin's own (its delay on, at the page's speed); the paper's car, without a
+  // delay, not drawn, and the description says why in words.
+  const filters = await ghostNames('filters');
+  for (const f of ['bounce', 'pitch']) assert.ok(filters.some((n) => n.startsWith('design A (') && n.includes(f)), `${f}: ${filters}`);
+  assert.ok(!filters.some((n) => n.startsWith('paper’s car')), String(filters));
+  assert.match(await desc(page, 'filters'), /paper’s car: not drawn: without a delay between the trucks .* all of the track's profile reaches the bounce \(1 at every frequency\) and none of it the pitch \(0\)/);
+  // The modes: each design's modes on the rows of the current car's, their frequencies in the legend.
+  const modes = await ghostNames('modes');
+  for (const who of ['design A (', 'paper’s car']) {
+    assert.ok(modes.some((n) => n.startsWith(who) && /: mode 1: [\d.]+ Hz, ζ = [\d.]+ \(body bounce\)$/.test(n)), `${who}: ${modes}`);
+  }
+  assert.match(await desc(page, 'modes'), /Each other design’s mode is drawn on the row of the current car’s mode led by the same coordinate/);
+  // The pin (n_s 0.085) is not the current car (n_s 0.2): its bounce mode's shape differs.
+  const bounce = await page.evaluate(async () => {
+    const f = (await import('/www/figures.js')).figures.get('modes');
+    const own = f.plot.series.find((/** @type {any} */ s) => !s.ghost && !s.faint && s.name.startsWith('mode 1:'));
+    const ghost = f.plot.series.find((/** @type {any} */ s) => s.ghost && s.name.startsWith('design A (') && s.name.includes(': mode 1:'));
+    return { own: own.name, ghost: ghost.name, differs: own.y.some((/** @type {number} */ v, /** @type {number} */ i) => Math.abs(v - ghost.y[i]) > 1e-9) };
+  });
+  assert.notEqual(bounce.ghost.slice(bounce.ghost.indexOf(': mode 1:') + 2), bounce.own, 'the ghost has its own frequency and damping');
+  assert.ok(bounce.differs, JSON.stringify(bounce));
   // Fixed axes on the extended figures: Fig. 3's range is kept after another change.
   await page.check('#fix-axes');
   await page.waitForTimeout(SETTLE_WAIT_MS);
   const fixed = (await hashParams(page)).yaxes ?? '';
   const m3 = /(?:^|,)3:([^:,]+):([^:,]+)/.exec(fixed);
   assert.ok(m3, fixed);
+  // The extended car's own figures too.
+  assert.match(fixed, /(?:^|,)filters:[^:,]+:[^:,]+(,|$)/);
+  assert.match(fixed, /(?:^|,)modes:[^:,]+:[^:,]+(,|$)/);
   await page.fill('#field-ns', '0.05');
   await page.press('#field-ns', 'Enter');
   await page.locator('#fig-3').scrollIntoViewIfNeeded();
@@ -406,6 +441,12 @@ test('c6. the extended car: a pinned extended design and the paper’s car as gh
   await page.waitForTimeout(SETTLE_WAIT_MS);
   const y = (await frameOf(page, '3'))?.y_range;
   assert.ok(y && Math.abs(y[0] - Number(m3[1])) <= 1e-9 * Math.max(1, Math.abs(y[0])) && Math.abs(y[1] - Number(m3[2])) <= 1e-9 * y[1], `${y} vs ${m3}`);
+  // And the mode shapes' range (the modes' stack) is kept too.
+  const mm = /(?:^|,)modes:([^:,]+):([^:,]+)/.exec(fixed);
+  await drawAllFull(page);
+  const ym = (await frameOf(page, 'modes'))?.y_range;
+  assert.ok(mm && ym && Math.abs(ym[0] - Number(mm[1])) <= 1e-9 * Math.max(1, Math.abs(ym[0])) && Math.abs(ym[1] - Number(mm[2])) <= 1e-9 * Math.max(1, Math.abs(ym[1])), `${ym} vs ${mm}`);
+  assert.match(await desc(page, 'modes'), /Axes fixed/);
   // The criteria side by side at the extended car's four places, with differences.
   const rows = await page.evaluate(() => [...document.querySelectorAll('#criteria tbody tr')].map((tr) => ({
     head: [tr.children[0].textContent, tr.children[1].textContent],

@@ -274,20 +274,21 @@ pub fn pins_text(pins: &[Pin]) -> String {
 /// One figure's fixed vertical range.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FixedAxis {
-    /// A figure id of the paper's model (the catalogue's).
+    /// A figure id of either model (the catalogue's [`crate::figures::FigureId::EXTENDED`]).
     pub figure: String,
     pub lo: f64,
     pub hi: f64,
 }
 
-/// The fixed axes of a `yaxes` text (empty: none): each a paper figure's id at most once, and
-/// a finite range lo < hi.
+/// The fixed axes of a `yaxes` text (empty: none): each a figure's id (of either model: the
+/// extended car's filters and modes too) at most once, and a finite range lo < hi.
 pub fn parse_yaxes(t: &str) -> Result<Vec<FixedAxis>, String> {
     too_long("yaxes", t)?;
     if t.is_empty() {
         return Ok(Vec::new());
     }
-    let ids = crate::figures::figure_ids();
+    // Either model's figures: the extended car's are the paper's and its filters and modes.
+    let ids = crate::figures::extended_figure_ids();
     let mut out: Vec<FixedAxis> = Vec::new();
     for item in t.split(',') {
         let parts: Vec<&str> = item.split(':').collect();
@@ -299,7 +300,7 @@ pub fn parse_yaxes(t: &str) -> Result<Vec<FixedAxis>, String> {
         };
         if !ids.contains(&id) {
             return Err(format!(
-                "yaxes: “{}” is not a figure of the paper’s model ({})",
+                "yaxes: “{}” is not a figure ({})",
                 js_slice(id, 40),
                 ids.join(", ")
             ));

@@ -383,47 +383,33 @@ fn ghost_model(g: &Ghost, speed_mph: f64) -> figures::CarModel {
     }
 }
 
-/// The ghosts checked: at most [`MAX_GHOSTS`], each name at most 40 characters, each car
-/// valid in its model; each laid out as figure `id` in the same settings and units in its own
-/// model ([`figures::ghost_plot`], at the page's `speed_mph`), with its name. A figure where a
-/// ghost means nothing has none.
-fn ghost_plots(
+/// `plot` (figure `id` of the `current` design) with the ghosts checked (at most
+/// [`MAX_GHOSTS`], each name at most 40 characters, each car valid in its model) under it: each
+/// laid out as figure `id` in the same settings and units in its own model, at the page's
+/// `speed_mph` ([`figures::with_ghost_designs`]: the filters of a design with the axles' delay,
+/// the modes row by row; the description says what is not drawn and why).
+fn ghosted(
+    plot: Plot,
     id: &str,
+    current: &figures::CarModel,
     ghosts: &[Ghost],
     s: &study::FigureSettings,
     units: Units,
     speed_mph: f64,
-) -> Result<Vec<(String, Plot)>, JsValue> {
+) -> Result<Plot, JsValue> {
     if ghosts.len() > MAX_GHOSTS {
         return Err(message_error("ghosts: at most 4 designs"));
     }
-    let mut plots = Vec::with_capacity(ghosts.len());
+    let mut models = Vec::with_capacity(ghosts.len());
     for g in ghosts {
         if g.name.chars().count() > 40 {
             return Err(message_error("ghosts: a name of at most 40 characters"));
         }
         g.validate()
             .map_err(|e| message_error(&format!("ghosts: {}: {e}", g.name)))?;
-        let model = ghost_model(g, speed_mph);
-        if let Some(p) = figures::ghost_plot(id, &model, s, units).map_err(js_error)? {
-            plots.push((g.name.clone(), p));
-        }
+        models.push((g.name.as_str(), ghost_model(g, speed_mph)));
     }
-    Ok(plots)
-}
-
-/// `plot` with the ghosts under it ([`figures::with_ghosts`]), or, on a figure where a ghost
-/// means nothing, the reason in its description.
-fn ghosted(plot: Plot, id: &str, ghosts: &[Ghost], plots: &[(String, Plot)]) -> Plot {
-    let named: Vec<(&str, &Plot)> = plots.iter().map(|(n, p)| (n.as_str(), p)).collect();
-    let mut plot = figures::with_ghosts(plot, &named);
-    let why = figures::FigureId::extended(id)
-        .ok()
-        .and_then(figures::ghostless);
-    if let (false, Some(why)) = (ghosts.is_empty(), why) {
-        plot.description = format!("{} {why}", plot.description.trim_end());
-    }
-    plot
+    figures::with_ghost_designs(plot, id, current, &models, s, units).map_err(js_error)
 }
 
 /// What the compare adds to a figure (either model's): the ghosts and a fixed vertical
@@ -445,7 +431,7 @@ fn checked_range(r: Option<[f64; 2]>) -> Result<Option<[f64; 2]>, JsValue> {
 }
 
 /// Figure `id` of the page state `state_` (either model) as the compare shows it: with
-/// `view`'s ghosts under it (each in its own model, none on the mode shapes and the filters)
+/// `view`'s ghosts under it (each in its own model; on the filters those with the axles' delay)
 /// and against its fixed range. Returns the plot and the range to draw it against.
 fn compare_plot(
     id: &str,
@@ -464,18 +450,24 @@ fn compare_plot(
     };
     let range = checked_range(view.y_range)?;
     let (f, units) = figure_settings(settings.clone())?;
-    let mut plot = if s.model == crate::state::ModelChoice::Extended {
-        extended_plot(id, state_, settings)?
+    let (mut plot, current) = if s.model == crate::state::ModelChoice::Extended {
+        let car = s.extended_car();
+        (
+            extended_plot(id, state_, settings)?,
+            figures::CarModel::Extended(car),
+        )
     } else {
         let car = s.car();
         car.validate().map_err(js_error)?;
-        figures::figure_plot(id, &car, &f, units).map_err(js_error)?
+        (
+            figures::figure_plot(id, &car, &f, units).map_err(js_error)?,
+            figures::CarModel::Paper(car),
+        )
     };
     if let Some(r) = range {
         plot = figures::with_y_range(plot, r);
     }
-    let plots = ghost_plots(id, &view.ghosts, &f, units, s.speed)?;
-    let plot = ghosted(plot, id, &view.ghosts, &plots);
+    let plot = ghosted(plot, id, &current, &view.ghosts, &f, units, s.speed)?;
     Ok((s, plot, range))
 }
 

@@ -19,11 +19,11 @@ use crate::car::CarParameters;
 use crate::error::InputError;
 use crate::excitation::RandomInput;
 use crate::figures::catalogue::{FigureId, FigureSpec, Layout};
-use crate::figures::plot::{fmt_tick, note_off_scale, Marker, Plot, Series, Style};
+use crate::figures::plot::{fmt_tick, note_off_scale, with_ghosts, Marker, Plot, Series, Style};
 use crate::study::{
     ext_comfort_speed_figure, ext_figure_transfer_curves, ext_peak_sweep, ext_rms_sweep,
     ext_seat_profile, ext_speed_figure, geometric_filters, mode_figure, ExtSeatProfile,
-    FigureSettings, SeatQuantity, EXT_COMFORT_POINTS,
+    FigureSettings, ModeLine, SeatQuantity, EXT_COMFORT_POINTS,
 };
 use crate::units::{Quantity, Units, M_S2_PER_G};
 use serde::{Deserialize, Serialize};
@@ -49,43 +49,118 @@ pub fn model_plot(
     }
 }
 
-/// Why figure `id` draws no ghosts of other designs (`None`: it does, [`ghost_plot`]): the
-/// mode shapes (each car's modes are its own, each normalised and at its own frequency, so
-/// another car's grey shapes would not compare) and the geometric filters (they are the axles'
-/// geometry at the train speed, not the suspension's: the same for every design with the same
-/// trucks and axles).
-pub fn ghostless(id: FigureId) -> Option<&'static str> {
-    match id {
-        FigureId::Modes => Some(
-            "The pinned designs are not drawn on the mode shapes: each car's modes are its own, normalised and at its own frequencies.",
-        ),
-        FigureId::Filters => Some(
-            "The pinned designs are not drawn on the geometric filters: they are the axles' geometry at the train speed, not the suspension's.",
-        ),
-        _ => None,
-    }
+/// Why a design without the axles' delay (the paper's car, or a pin with the delay off) is not
+/// drawn on the geometric filters: its filters are flat, the same for every such car.
+pub const NO_DELAY_FILTERS: &str = "not drawn: without a delay between the trucks (both meet a bump at the same moment) the filters are flat: all of the track's profile reaches the bounce (1 at every frequency) and none of it the pitch (0)";
+
+/// What the compare says on the mode shapes when another design is drawn there.
+pub const MODES_GHOSTS: &str = "Each other design’s mode is drawn on the row of the current car’s mode led by the same coordinate, its frequency and damping in the legend.";
+
+/// One other design laid out as a ghost of figure `id` ([`ghost_plot`]): its plot to draw
+/// under the figure (`None`: nothing drawn) and a sentence for the figure's description (why it
+/// is not drawn, or what of it is not).
+#[derive(Clone, Debug, PartialEq)]
+pub struct GhostLayout {
+    pub plot: Option<Plot>,
+    pub note: Option<String>,
 }
 
-/// Figure `id` as a ghost of another design (`model`) is laid out under a figure of either
-/// model: in its own model (a design of the paper's model by the paper's, an extended car by
-/// its own, so that an extended car's ghost shows its front and rear ends); `None` where a
-/// ghost means nothing ([`ghostless`]) or the figure is not one of the model's.
+/// Figure `id` as a ghost of another design (`model`, named `name`) is laid out under the figure
+/// of the `current` design (either model): in its own model (a design of the paper's model by
+/// the paper's, an extended car by its own, so that an extended car's ghost shows its front and
+/// rear ends). On the geometric filters a design with the axles' delay is drawn with its own
+/// truck and axle spacing at its delay's speed (the page's), one without it is not
+/// ([`NO_DELAY_FILTERS`]); on the mode shapes each of its modes is drawn on the row of the
+/// current car's mode led by the same coordinate ([`mode_rows`]; the paper's car as the extended
+/// car with every extension off), one without a counterpart is named in the note. Nothing for
+/// a figure that is not one of the model's, or the Pareto front.
 pub fn ghost_plot(
     id: &str,
+    name: &str,
+    current: &CarModel,
     model: &CarModel,
     s: &FigureSettings,
     units: Units,
-) -> Result<Option<Plot>, InputError> {
-    let id = match model {
-        CarModel::Paper(_) => FigureId::study(id),
-        CarModel::Extended(_) => FigureId::extended(id),
+) -> Result<GhostLayout, InputError> {
+    let drawn = |plot: Plot| GhostLayout {
+        plot: Some(plot),
+        note: None,
     };
-    match id {
-        Ok(id) if ghostless(id).is_none() && id.spec().layout != Layout::Front => {
-            model_plot(id, model, s, units).map(Some)
+    let nothing = GhostLayout {
+        plot: None,
+        note: None,
+    };
+    match (FigureId::extended(id), model) {
+        (Ok(FigureId::Filters), CarModel::Extended(e)) if e.speed_mph.is_some() => {
+            extended_plot(FigureId::Filters, e, s, units).map(drawn)
         }
-        _ => Ok(None),
+        (Ok(FigureId::Filters), _) => Ok(GhostLayout {
+            plot: None,
+            note: Some(format!("{name}: {NO_DELAY_FILTERS}.")),
+        }),
+        (Ok(FigureId::Modes), _) => {
+            let CarModel::Extended(own) = current else {
+                return Ok(nothing);
+            };
+            let other = match model {
+                CarModel::Paper(p) => ExtendedCar::from_paper(*p),
+                CarModel::Extended(e) => *e,
+            };
+            let (plot, left) = modes_ghost(FigureId::Modes.spec(), own, &other, units)?;
+            Ok(GhostLayout {
+                plot: Some(plot),
+                note: (!left.is_empty()).then(|| {
+                    format!(
+                        "Not drawn for {name} (the current car has no mode led by the same coordinate): {}.",
+                        left.join("; ")
+                    )
+                }),
+            })
+        }
+        _ => {
+            let id = match model {
+                CarModel::Paper(_) => FigureId::study(id),
+                CarModel::Extended(_) => FigureId::extended(id),
+            };
+            match id {
+                Ok(id) if id.spec().layout != Layout::Front => {
+                    model_plot(id, model, s, units).map(drawn)
+                }
+                _ => Ok(nothing),
+            }
+        }
     }
+}
+
+/// `plot` (figure `id` of the `current` design) with the other designs `ghosts` (each a name
+/// and its car) drawn under it as ghosts ([`ghost_plot`], [`with_ghosts`]), and what the
+/// compare has to say of them in its description.
+pub fn with_ghost_designs(
+    plot: Plot,
+    id: &str,
+    current: &CarModel,
+    ghosts: &[(&str, CarModel)],
+    s: &FigureSettings,
+    units: Units,
+) -> Result<Plot, InputError> {
+    let mut drawn = Vec::new();
+    let mut notes = Vec::new();
+    for (name, model) in ghosts {
+        let g = ghost_plot(id, name, current, model, s, units)?;
+        if let Some(p) = g.plot {
+            drawn.push((*name, p));
+        }
+        notes.extend(g.note);
+    }
+    let named: Vec<(&str, &Plot)> = drawn.iter().map(|(n, p)| (*n, p)).collect();
+    let mut plot = with_ghosts(plot, &named);
+    if !drawn.is_empty() && FigureId::extended(id) == Ok(FigureId::Modes) {
+        notes.insert(0, MODES_GHOSTS.to_string());
+    }
+    if !notes.is_empty() {
+        plot.description = format!("{} {}", plot.description.trim_end(), notes.join(" "));
+    }
+    Ok(plot)
 }
 
 /// Computes figure `id` (one of [`FigureId::EXTENDED`]: "3", "filters", "modes", "4" … "14")
@@ -353,11 +428,100 @@ fn sig4(v: f64) -> String {
     format!("{v:.digits$}")
 }
 
+/// Points along the car at which the mode figure draws each shape.
+const MODE_POINTS: usize = 81;
+
+/// A mode's line on the mode figure: the body's deflection `m.body` along `x` (display units)
+/// on row `row` (stacked [`MODE_SPACING`] apart).
+fn mode_series(name: String, colour: [u8; 3], x: &[f64], m: &ModeLine, row: usize) -> Series {
+    let base = MODE_SPACING * row as f64;
+    Series {
+        name,
+        colour,
+        width: 2.5,
+        faint: false,
+        ghost: false,
+        style: Style::PLAIN,
+        x: x.to_vec(),
+        y: m.body.iter().map(|v| Some(base + v)).collect(),
+    }
+}
+
+/// The row of each of `other`'s modes on the mode figure of a car whose modes are `own`: the
+/// k-th of `other`'s modes led by a coordinate ([`ModeLine::dominant`]) on the row of the k-th of
+/// `own`'s led by the same kind of coordinate, in order of frequency as both lists are; `None`
+/// where `own` has no such mode. The two bogies' bounce (or pitch) are one kind: their modes
+/// come as a sum and a difference, and which bogie leads each is chance. For a car whose
+/// modes lead in the same order it is each mode's own row.
+pub fn mode_rows(own: &[ModeLine], other: &[ModeLine]) -> Vec<Option<usize>> {
+    let kind = |d: Dof| match d {
+        Dof::BogieBounce(_) => Dof::BogieBounce(0),
+        Dof::BogiePitch(_) => Dof::BogiePitch(0),
+        d => d,
+    };
+    other
+        .iter()
+        .enumerate()
+        .map(|(i, m)| {
+            let led = kind(m.dominant);
+            let k = other[..i]
+                .iter()
+                .filter(|o| kind(o.dominant) == led)
+                .count();
+            own.iter()
+                .enumerate()
+                .filter(|(_, o)| kind(o.dominant) == led)
+                .nth(k)
+                .map(|(row, _)| row)
+        })
+        .collect()
+}
+
+/// The modes of another car (`other`) laid out for the mode figure of `own` (the current car):
+/// each on the row [`mode_rows`] gives it, labelled with its own number, frequency and damping;
+/// and the labels of those with no row.
+fn modes_ghost(
+    spec: &FigureSpec,
+    own: &ExtendedCar,
+    other: &ExtendedCar,
+    units: Units,
+) -> Result<(Plot, Vec<String>), InputError> {
+    let d = mode_figure(other, MODE_POINTS)?;
+    let rows = mode_rows(&mode_figure(own, MODE_POINTS)?.modes, &d.modes);
+    let kx = units.factor(Quantity::Length);
+    let x: Vec<f64> = d.x_ft.iter().map(|v| v * kx).collect();
+    let mut series = Vec::new();
+    let mut left = Vec::new();
+    for (i, (m, row)) in d.modes.iter().zip(rows).enumerate() {
+        let name = mode_label(i, m.f_hz, m.damping_ratio, m.oscillatory, m.dominant);
+        match row {
+            Some(row) => series.push(mode_series(
+                name,
+                PALETTE[(i + 1) % PALETTE.len()],
+                &x,
+                m,
+                row,
+            )),
+            None => left.push(name),
+        }
+    }
+    let plot = linear_plot(
+        spec,
+        x_label(spec, None, units),
+        y_axis(spec, true, units).0,
+        series,
+        vec![],
+        None,
+        String::new(),
+    );
+    Ok((plot, left))
+}
+
 /// Each mode's deflected car along x, normalised to a largest displacement of 1 and stacked
 /// [`MODE_SPACING`] apart (the lowest mode at the bottom); the transformer's and the bogies'
 /// displacements marked at their places.
 fn modes_plot(spec: &FigureSpec, car: &ExtendedCar, units: Units) -> Result<Plot, InputError> {
-    let d = mode_figure(car, 81)?;
+    let d = mode_figure(car, MODE_POINTS)?;
     let kx = units.factor(Quantity::Length);
     let x: Vec<f64> = d.x_ft.iter().map(|v| v * kx).collect();
     let mut series = Vec::new();
@@ -368,16 +532,7 @@ fn modes_plot(spec: &FigureSpec, car: &ExtendedCar, units: Units) -> Result<Plot
         let base = MODE_SPACING * i as f64;
         let colour = PALETTE[(i + 1) % PALETTE.len()];
         let name = mode_label(i, m.f_hz, m.damping_ratio, m.oscillatory, m.dominant);
-        series.push(Series {
-            name: name.clone(),
-            colour,
-            width: 2.5,
-            faint: false,
-            ghost: false,
-            style: Style::PLAIN,
-            x: x.clone(),
-            y: m.body.iter().map(|v| Some(base + v)).collect(),
-        });
+        series.push(mode_series(name.clone(), colour, &x, m, i));
         // The car at rest under each mode, after the modes (one CSV table of the shapes).
         rest.push(Series {
             name: format!("mode {} at rest", i + 1),
