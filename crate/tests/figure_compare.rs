@@ -253,6 +253,14 @@ fn a_pinned_designs_modes_are_its_own_shapes_on_the_rows_of_the_same_modes() {
         plot.description
     );
     assert!(!plot.description.contains("Not drawn for"));
+    // The description lists its modes, as the legend's names (the legend names the design once).
+    let said: Vec<&str> = thick(&own).iter().map(|s| s.name.as_str()).collect();
+    assert!(
+        plot.description
+            .contains(&format!("design A: {}.", said.join("; "))),
+        "{}",
+        plot.description
+    );
 }
 
 #[test]

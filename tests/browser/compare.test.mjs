@@ -410,12 +410,14 @@ test('c6. the extended car: a pinned extended design and the paper’s car as gh
   for (const f of ['bounce', 'pitch']) assert.ok(filters.some((n) => n.startsWith('design A (') && n.includes(f)), `${f}: ${filters}`);
   assert.ok(!filters.some((n) => n.startsWith('paper’s car')), String(filters));
   assert.match(await desc(page, 'filters'), /paper’s car: not drawn: without a delay between the trucks .* all of the track's profile reaches the bounce \(1 at every frequency\) and none of it the pitch \(0\)/);
-  // The modes: each design's modes on the rows of the current car's, their frequencies in the legend.
+  // The modes: each design's modes on the rows of the current car's, their frequencies in the
+  // readout's names and the description.
   const modes = await ghostNames('modes');
   for (const who of ['design A (', 'paper’s car']) {
     assert.ok(modes.some((n) => n.startsWith(who) && /: mode 1: [\d.]+ Hz, ζ = [\d.]+ \(body bounce\)$/.test(n)), `${who}: ${modes}`);
   }
-  assert.match(await desc(page, 'modes'), /Each other design’s mode is drawn on the row of the current car’s mode led by the same coordinate/);
+  assert.match(await desc(page, 'modes'), /Each other design’s mode is drawn thin grey on the row of the current car’s mode led by the same coordinate/);
+  assert.match(await desc(page, 'modes'), /design A \([^)]*\): mode 1: [\d.]+ Hz, ζ = [\d.]+ \(body bounce\); mode 2: /);
   // The pin (n_s 0.085) is not the current car (n_s 0.2): its bounce mode's shape differs.
   const bounce = await page.evaluate(async () => {
     const f = (await import('/www/figures.js')).figures.get('modes');

@@ -54,7 +54,7 @@ pub fn model_plot(
 pub const NO_DELAY_FILTERS: &str = "not drawn: without a delay between the trucks (both meet a bump at the same moment) the filters are flat: all of the track's profile reaches the bounce (1 at every frequency) and none of it the pitch (0)";
 
 /// What the compare says on the mode shapes when another design is drawn there.
-pub const MODES_GHOSTS: &str = "Each other design’s mode is drawn on the row of the current car’s mode led by the same coordinate, its frequency and damping in the legend.";
+pub const MODES_GHOSTS: &str = "Each other design’s mode is drawn thin grey on the row of the current car’s mode led by the same coordinate (pointing at it reads out its frequency and damping).";
 
 /// One other design laid out as a ghost of figure `id` ([`ghost_plot`]): its plot to draw
 /// under the figure (`None`: nothing drawn) and a sentence for the figure's description (why it
@@ -106,15 +106,17 @@ pub fn ghost_plot(
                 CarModel::Paper(p) => ExtendedCar::from_paper(*p),
                 CarModel::Extended(e) => *e,
             };
-            let (plot, left) = modes_ghost(FigureId::Modes.spec(), own, &other, units)?;
+            let (plot, drawn, left) = modes_ghost(FigureId::Modes.spec(), own, &other, units)?;
+            let mut note = format!("{name}: {}.", drawn.join("; "));
+            if !left.is_empty() {
+                note += &format!(
+                    " Not drawn for {name} (the current car has no mode led by the same coordinate): {}.",
+                    left.join("; ")
+                );
+            }
             Ok(GhostLayout {
                 plot: Some(plot),
-                note: (!left.is_empty()).then(|| {
-                    format!(
-                        "Not drawn for {name} (the current car has no mode led by the same coordinate): {}.",
-                        left.join("; ")
-                    )
-                }),
+                note: Some(note),
             })
         }
         _ => {
@@ -284,8 +286,8 @@ fn transfer_plot(
     ))
 }
 
-/// Colours of the filters: bounce, pitch, wheelbase.
-const FILTER_COLOURS: [[u8; 3]; 3] = [[30, 90, 200], [200, 60, 30], [90, 90, 90]];
+/// Colours of the filters: bounce, pitch, wheelbase (none grey: the ghosts are).
+const FILTER_COLOURS: [[u8; 3]; 3] = [[30, 90, 200], [200, 60, 30], [40, 140, 60]];
 
 /// The geometric filters |cos(ωτ/2)|² (bounce) and |sin(ωτ/2)|² (pitch) of the trucks' delay
 /// τ = l/V, and the wheelbase's cos²(ωτ_a/2), against frequency over the peak band at the car's
@@ -479,21 +481,25 @@ pub fn mode_rows(own: &[ModeLine], other: &[ModeLine]) -> Vec<Option<usize>> {
 
 /// The modes of another car (`other`) laid out for the mode figure of `own` (the current car):
 /// each on the row [`mode_rows`] gives it, labelled with its own number, frequency and damping;
-/// and the labels of those with no row.
+/// the labels of those drawn, and of those with no row.
 fn modes_ghost(
     spec: &FigureSpec,
     own: &ExtendedCar,
     other: &ExtendedCar,
     units: Units,
-) -> Result<(Plot, Vec<String>), InputError> {
+) -> Result<(Plot, Vec<String>, Vec<String>), InputError> {
     let d = mode_figure(other, MODE_POINTS)?;
     let rows = mode_rows(&mode_figure(own, MODE_POINTS)?.modes, &d.modes);
     let kx = units.factor(Quantity::Length);
     let x: Vec<f64> = d.x_ft.iter().map(|v| v * kx).collect();
     let mut series = Vec::new();
+    let mut drawn = Vec::new();
     let mut left = Vec::new();
     for (i, (m, row)) in d.modes.iter().zip(rows).enumerate() {
         let name = mode_label(i, m.f_hz, m.damping_ratio, m.oscillatory, m.dominant);
+        if row.is_some() {
+            drawn.push(name.clone());
+        }
         match row {
             Some(row) => series.push(mode_series(
                 name,
@@ -514,7 +520,7 @@ fn modes_ghost(
         None,
         String::new(),
     );
-    Ok((plot, left))
+    Ok((plot, drawn, left))
 }
 
 /// Each mode's deflected car along x, normalised to a largest displacement of 1 and stacked
