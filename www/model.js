@@ -58,7 +58,9 @@ export async function start() {
   new ResizeObserver(schedule).observe(canvas());
   bar().addEventListener('keydown', onKey);
   for (const b of f.querySelectorAll('button[data-model-export]')) {
-    b.addEventListener('click', () => exportAs(/** @type {HTMLElement} */ (b).dataset.modelExport ?? ''));
+    b.addEventListener('click', () => exportAs(/** @type {HTMLElement} */ (b).dataset.modelExport ?? '').catch((e) => {
+      /** @type {HTMLElement} */ (f.querySelector('.desc')).textContent = `Export failed: ${errorText(e)}`;
+    }));
   }
   f.dataset.drawn = 'true';
 }
@@ -77,12 +79,18 @@ export function controlOf(key) {
   return document.getElementById(`field-${key}`) ?? document.getElementById(key);
 }
 
+/**
+ * The drawing's height over its width at a text scale of `percent`: larger text (a phone, a
+ * projector) gets a taller drawing, the core stretching its stack.
+ * @param {number} percent
+ */
+const aspectOf = (percent) => ASPECT * Math.max(1, percent / STRETCH_FROM_PERCENT);
+
 function draw() {
   const c = canvas();
   const dpr = window.devicePixelRatio || 1;
   const percent = textScalePercent(c.clientWidth, document.body.dataset.presentation === 'true');
-  // Larger text (a phone, a projector) gets a taller drawing: the core stretches its stack.
-  const aspect = ASPECT * Math.max(1, percent / STRETCH_FROM_PERCENT);
+  const aspect = aspectOf(percent);
   const w = Math.max(200, Math.round(c.clientWidth * dpr));
   const h = Math.round(w * aspect);
   if (c.width !== w || c.height !== h) {
@@ -161,19 +169,40 @@ function onKey(e) {
   buttons[i].focus();
 }
 
-/** Downloads the model as SVG (drawn by the core's SVG backend) or PNG (the canvas). @param {string} kind */
-function exportAs(kind) {
-  /** @param {Blob | null} blob */
-  const save = (blob) => {
+/**
+ * The model as a PNG at `scale` times its CSS size (the compare bar's PNG size, as the figures'
+ * PNGs), drawn again by the core on an offscreen canvas of that size with the page's text
+ * scale, not the screen's bitmap scaled. @param {number} scale @returns {Promise<Blob | null>}
+ */
+export function modelPng(scale) {
+  const c = /** @type {HTMLCanvasElement} */ (el('canvas'));
+  const percent = Number(canvas().dataset.textScale) || 100;
+  c.width = Math.max(200, Math.round(canvas().clientWidth * scale));
+  c.height = Math.round(c.width * aspectOf(percent));
+  c.dataset.textScale = String(percent);
+  extra.draw_model(c, getState());
+  return new Promise((resolve) => c.toBlob(resolve, 'image/png'));
+}
+
+/**
+ * Downloads the model as SVG (drawn by the core's SVG backend) or PNG (railcar-model@Nx.png at
+ * the chosen scale, carrying the state's parameters in an iTXt chunk as every figure's PNG:
+ * report.js withNotes). @param {string} kind
+ */
+async function exportAs(kind) {
+  /** @param {Blob | null} blob @param {string} name */
+  const save = (blob, name) => {
     if (!blob) return;
     const url = URL.createObjectURL(blob);
-    const a = el('a', { href: url, download: `railcar-model.${kind}` });
+    const a = el('a', { href: url, download: name });
     document.body.append(a);
     a.click();
     a.remove();
     setTimeout(() => URL.revokeObjectURL(url), 1000);
   };
-  if (kind === 'svg') save(new Blob([extra.model_svg(getState(), 1280, 512)], { type: 'image/svg+xml' }));
-  else canvas().toBlob(save, 'image/png');
+  if (kind === 'svg') return save(new Blob([extra.model_svg(getState(), 1280, 512)], { type: 'image/svg+xml' }), 'railcar-model.svg');
+  const scale = Number(/** @type {HTMLSelectElement | null} */ (document.querySelector('#png-scale'))?.value) || 1;
+  const { withNotes } = await import('./report.js');
+  save(await withNotes(await modelPng(scale)), `railcar-model${scale === 1 ? '' : `@${scale}x`}.png`);
 }
 
