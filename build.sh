@@ -466,7 +466,7 @@ cmd_bench() {
     stage "cargo bench (native, criterion)" cargo bench -p railcar --bench core
     stage "wasm bench (node tests/bench_wasm.mjs)" bench_to target/bench_wasm.json node tests/bench_wasm.mjs
     ensure_chromium
-    stage "browser bench (headless chromium: ready, redraw, transfer size)" \
+    stage "browser bench (headless chromium: ready, cold ready and 2× CPU-throttled, redraw, animation frame, transfer size)" \
         bench_to target/bench_browser.json node tests/bench_browser.mjs
     log "summary"
     node tests/bench_summary.mjs target/bench_wasm.json --browser target/bench_browser.json | tee target/bench_summary.json

@@ -2,7 +2,7 @@
 // Browser benchmark of the built page (dist/) in headless Chromium at 1280×800.
 //   node tests/bench_browser.mjs [--ready-only]   (./build.sh bench builds dist/ first and runs it)
 //   RAILCAR_DIST=DIR node tests/bench_browser.mjs  another build (e.g. an older checkout's dist/)
-// --ready-only: the two start-up rows only (for before/after runs interleaved in one session).
+// --ready-only: the three start-up rows only (for before/after runs interleaved in one session).
 // Prints ONE JSON line:
 //   ready_ms               navigation start → body[data-ready=true], median of fresh loads
 //                          (each in a new browser context of one running browser: cold HTTP
@@ -10,8 +10,19 @@
 //   cold_ready_ms          the same, each load in a newly launched browser with a fresh user-data
 //                          directory (nothing cached anywhere: HTTP cache, V8's code cache, the
 //                          wasm cache), median of five
-//   ready_marks, cold_ready_marks   medians of the page's own marks for those loads (ms from
-//                          navigation start): DOMContentLoaded, railcar:wasm-ready, railcar:ready
+//   cold_ready_throttled_ms   cold_ready_ms with Chromium's CPU throttled 2× (CDP
+//                          Emulation.setCPUThrottlingRate, rate 2, set on the blank page before
+//                          the navigation starts): a conservative stand-in for issue 12's 2-core
+//                          2.0 GHz Xeon (≤ 1 s), which is not at hand; median of five
+//   cold_throttle_ratio    how much slower a fixed JS loop ran in those throttled pages than in
+//                          the unthrottled cold ones after ready (medians): the throttle held
+//   ready_marks, cold_ready_marks, cold_ready_throttled_marks   medians of the page's own marks
+//                          for those loads (ms from navigation start): DOMContentLoaded,
+//                          railcar:wasm-ready, railcar:ready
+//   animation_frame_median_ms, animation_frame_p90_ms   issue 13's animation frame (≤ 4 ms):
+//                          the car animated over a 20-s ride at 1× for 3 s, each frame's cost
+//                          (the core's frame and the canvas strokes; tests/animation_frames.mjs,
+//                          as tests/browser/animation.test.mjs measures it)
 //   redraw_median_ms,      input event → the visible figures redrawn at draft resolution
 //   redraw_p95_ms          (the page's own metricsLog), over a sweep of the f_g slider
 //   full_redraw_median_ms  time spent drawing the visible figures at full resolution in the
@@ -29,6 +40,7 @@ import { gzipSync } from 'node:zlib';
 import { chromium } from 'playwright-core';
 import { CHROMIUM, CHROMIUM_ARGS as ARGS, startServer, stopServer } from './serve.mjs';
 import { classify } from '../tools/first-load.mjs';
+import { frameStats, playAndMeasure } from './animation_frames.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const DIST = process.env.RAILCAR_DIST || join(ROOT, 'dist');
@@ -39,6 +51,10 @@ const COLD_LOADS = 5;
 const SWEEP = 100; // slider values, f_g 4.0 → 5.3
 const SWEEP_GAP_MS = 60;
 const FULL_RUNS = 8; // single input events, each followed by the settle redraw
+/** The cold loads' CPU throttling: a CPU this many times slower (CDP Emulation.setCPUThrottlingRate). */
+const THROTTLE_RATE = 2;
+/** The animated ride: the paper's car over FRA class 4, 20 s (as tests/browser/animation.test.mjs). */
+const ANIMATION_RIDE = 'input=random&track=fra4&ride=track&ride_s=20';
 
 const median = (xs) => quantile(xs, 0.5);
 function quantile(xs, q) {
@@ -111,11 +127,19 @@ async function newPage(browser) {
 async function loadOnce({ context, page, errors }, url) {
   await page.goto(url);
   await waitReady(page);
-  const t = await page.evaluate(() => ({
-    ready: performance.getEntriesByName('railcar:ready')[0]?.startTime ?? window.__bench.readyAt,
-    wasm: performance.getEntriesByName('railcar:wasm-ready')[0]?.startTime ?? null,
-    dcl: /** @type {PerformanceNavigationTiming} */ (performance.getEntriesByType('navigation')[0])?.domContentLoadedEventStart ?? null,
-  }));
+  const t = await page.evaluate(() => {
+    // A fixed loop after ready: its time, throttled against not, says the throttle held.
+    const t0 = performance.now();
+    let x = 0;
+    for (let i = 0; i < 2e7; i++) x = (x + i * i) % 1000003;
+    const loop = performance.now() - t0 + (x < 0 ? 1 : 0);
+    return {
+      ready: performance.getEntriesByName('railcar:ready')[0]?.startTime ?? window.__bench.readyAt,
+      wasm: performance.getEntriesByName('railcar:wasm-ready')[0]?.startTime ?? null,
+      dcl: /** @type {PerformanceNavigationTiming} */ (performance.getEntriesByType('navigation')[0])?.domContentLoadedEventStart ?? null,
+      loop,
+    };
+  });
   if (errors.length) throw new Error(`page errors: ${errors.join('; ')}`);
   await context.close();
   return t;
@@ -135,8 +159,13 @@ async function measureReady(browser, url) {
   return loads;
 }
 
-/** A newly launched browser with an empty user-data directory for each load. @param {string} url */
-async function measureColdReady(url) {
+/**
+ * A newly launched browser with an empty user-data directory for each load; with `throttle`, its
+ * CPU `throttle` times slower from before the navigation starts (the CDP session made on the
+ * blank page, the rate set, then the page navigated).
+ * @param {string} url @param {number} [throttle]
+ */
+async function measureColdReady(url, throttle = 1) {
   const loads = [];
   for (let i = 0; i < COLD_LOADS; i++) {
     const dir = mkdtempSync(join(tmpdir(), 'railcar-cold-'));
@@ -145,7 +174,12 @@ async function measureColdReady(url) {
         executablePath: CHROMIUM, args: ARGS, viewport: VIEWPORT, serviceWorkers: 'block',
       });
       try {
-        loads.push(await loadOnce(await pageOf(context), url));
+        const p = await pageOf(context);
+        if (throttle !== 1) {
+          const cdp = await context.newCDPSession(p.page);
+          await cdp.send('Emulation.setCPUThrottlingRate', { rate: throttle });
+        }
+        loads.push(await loadOnce(p, url));
       } finally {
         await context.close();
       }
@@ -211,6 +245,26 @@ async function measureRedraw(browser, url) {
   return { visible, draft, full, settled };
 }
 
+/**
+ * The animation's frame: a 20-s ride run, its animation played at 1× ([`playAndMeasure`]).
+ * @param {import('playwright-core').Browser} browser @param {string} url
+ */
+async function measureAnimation(browser, url) {
+  const { context, page, errors } = await newPage(browser);
+  await page.goto(`${url}#${ANIMATION_RIDE}`);
+  await waitReady(page);
+  await page.waitForFunction(() => ['done', 'refused', 'cancelled'].includes(document.body.dataset.ride ?? ''), null, { timeout: 60000 });
+  const ride = await page.evaluate(() => document.body.dataset.ride);
+  if (ride !== 'done') throw new Error(`the animation's ride: ${ride}`);
+  await page.evaluate(() => import('/www/animation.js').then((m) => m.mountAnimation()));
+  await page.locator('#animation-canvas').waitFor({ state: 'visible' });
+  await page.locator('#animation-canvas').scrollIntoViewIfNeeded();
+  const stats = frameStats(await playAndMeasure(page));
+  if (errors.length) throw new Error(`page errors: ${errors.join('; ')}`);
+  await context.close();
+  return stats;
+}
+
 async function main() {
   for (const f of ['index.html', 'www/app.js', 'railcar_bg.wasm']) {
     if (!existsSync(join(DIST, f))) throw new Error(`dist/${f} missing: run ./build.sh build first`);
@@ -221,13 +275,20 @@ async function main() {
     browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS });
     const ready = await measureReady(browser, url);
     const cold = await measureColdReady(url);
+    const throttled = await measureColdReady(url, THROTTLE_RATE);
+    const loops = (/** @type {{ loop: number }[]} */ loads) => median(loads.map((l) => l.loop));
     const start = {
       ready_ms: r1(median(ready.map((l) => l.ready))),
       cold_ready_ms: r1(median(cold.map((l) => l.ready))),
+      cold_ready_throttled_ms: r1(median(throttled.map((l) => l.ready))),
+      cold_throttle_rate: THROTTLE_RATE,
+      cold_throttle_ratio: Math.round(100 * loops(throttled) / loops(cold)) / 100,
       ready_marks: marks(ready),
       cold_ready_marks: marks(cold),
+      cold_ready_throttled_marks: marks(throttled),
       ready_runs_ms: ready.map((l) => r1(l.ready)),
       cold_ready_runs_ms: cold.map((l) => r1(l.ready)),
+      cold_ready_throttled_runs_ms: throttled.map((l) => r1(l.ready)),
     };
     if (READY_ONLY) {
       console.log(JSON.stringify({ dist: DIST, ...start, viewport: `${VIEWPORT.width}x${VIEWPORT.height}` }));
@@ -236,6 +297,7 @@ async function main() {
     const { visible, draft, full, settled } = await measureRedraw(browser, url);
     // The heaviest figure in view instead: Fig. 11, an rms sweep (201 rms integrals when full).
     const heavy = await measureRedraw(browser, `${url}#view=11`);
+    const animation = await measureAnimation(browser, url);
     const transfer = transferGzipKiB();
     console.log(JSON.stringify({
       ...start,
@@ -247,6 +309,9 @@ async function main() {
       fig11_redraw_p95_ms: r1(quantile(heavy.draft, 0.95)),
       fig11_full_redraw_median_ms: r1(median(heavy.full)),
       settled_median_ms: r1(median(settled)),
+      animation_frame_median_ms: Math.round(1000 * animation.median_ms) / 1000,
+      animation_frame_p90_ms: Math.round(1000 * animation.p90_ms) / 1000,
+      animation_frames: animation.frames,
       transfer_gzip_kb: r1(transfer.kib),
       ready_samples: ready.length,
       cold_ready_samples: cold.length,

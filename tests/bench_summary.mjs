@@ -3,8 +3,8 @@
 // with the wasm medians printed by tests/bench_wasm.mjs (and, when given, the browser numbers
 // printed by tests/bench_browser.mjs) into ONE JSON object on stdout:
 //   {"machine": "...", "native": {tf_eval_ns, figure3_ms, all_figures_ms, reproduce_ms, profile_import_1m_ms}, "wasm": {...},
-//    "browser": {ready_ms, cold_ready_ms, redraw_median_ms, redraw_p95_ms, full_redraw_median_ms, settled_median_ms,
-//                transfer_gzip_kb}}
+//    "browser": {ready_ms, cold_ready_ms, cold_ready_throttled_ms, redraw_median_ms, redraw_p95_ms, full_redraw_median_ms,
+//                settled_median_ms, transfer_gzip_kb, animation_frame_median_ms, animation_frame_p90_ms}}
 // usage: node tests/bench_summary.mjs <bench_wasm.json> [criterion dir] [--browser <bench_browser.json>]
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { availableParallelism, cpus } from 'node:os';
@@ -115,8 +115,11 @@ function browserNumbers(file) {
     console.error(`warning: no browser numbers in ${file}: ${/** @type {Error} */ (e).message}`);
     return null;
   }
-  const keys = ['ready_ms', 'cold_ready_ms', 'redraw_median_ms', 'redraw_p95_ms', 'full_redraw_median_ms', 'settled_median_ms', 'transfer_gzip_kb'];
-  return Object.fromEntries(keys.map((k) => [k, typeof b[k] === 'number' ? dec1(b[k]) : null]));
+  const keys = ['ready_ms', 'cold_ready_ms', 'cold_ready_throttled_ms', 'redraw_median_ms', 'redraw_p95_ms', 'full_redraw_median_ms', 'settled_median_ms', 'transfer_gzip_kb'];
+  const out = Object.fromEntries(keys.map((k) => [k, typeof b[k] === 'number' ? dec1(b[k]) : null]));
+  // The animation's frame is under a millisecond: three significant digits, not one decimal.
+  for (const k of ['animation_frame_median_ms', 'animation_frame_p90_ms']) out[k] = typeof b[k] === 'number' ? sig3(b[k]) : null;
+  return out;
 }
 
 const summary = { machine: machine(), native, wasm };

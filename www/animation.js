@@ -44,8 +44,14 @@ const costs = [];
 
 const reduceMotion = () => window.matchMedia('(prefers-reduced-motion: reduce)').matches;
 
+/** Frames drawn since the module loaded (frameTimes keeps the last KEEP of them). */
+let drawnCount = 0;
+
 /** The last frames' drawing costs (the core's frame and the canvas strokes), ms. */
 export const frameTimes = () => costs.slice();
+
+/** How many frames have been drawn (a reader takes frameTimes' last ones since its count). */
+export const framesDrawn = () => drawnCount;
 
 /** The animation's state, for a reader (a test). */
 export const animationState = () => ({ t, playing, kind: info?.kind ?? null, duration_s: info?.duration_s ?? 0, scale: scale(), speed: speed() });
@@ -239,6 +245,7 @@ function render() {
   sizeCanvas();
   draw(f);
   costs.push(performance.now() - t0);
+  drawnCount++;
   if (costs.length > KEEP) costs.splice(0, costs.length - KEEP);
   ui.readout.textContent = `t = ${fmtNum(t, 3)} s of ${fmtNum(info.duration_s, 3)} s`;
   ui.slider.setAttribute('aria-valuetext', `${fmtNum(t, 3)} seconds`);

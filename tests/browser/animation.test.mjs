@@ -11,6 +11,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { OUT, axeViolations, base, openPage, waitReady, setup } from './helpers.mjs';
+import { frameStats, playAndMeasure } from '../animation_frames.mjs';
 
 setup();
 
@@ -121,14 +122,11 @@ test('a1. a ride animated: it advances frames, pause stops it, the slider moves 
   await page.locator('#animation-scale').dispatchEvent('change');
   assert.match(await page.locator('#animation-panel .field-error').textContent() ?? '', /0 < value ≤ 10000, got -3/);
   assert.equal((await state(page)).scale, 2 * s.scale, 'the refused value changed nothing');
-  // The per-frame cost while playing at 1×.
-  await page.locator('#animation-speed').selectOption('1');
-  await page.locator('#animation-play').click();
-  await page.waitForTimeout(3000);
-  const costs = await page.evaluate(() => import('/www/animation.js').then((m) => m.frameTimes()));
+  // The per-frame cost while playing at 1× (measured as ./build.sh bench measures it).
+  const costs = await playAndMeasure(page);
   assert.ok(costs.length >= 60, `frames drawn: ${costs.length}`);
-  const sorted = [...costs].sort((x, y) => x - y);
-  console.log(`# animation frame (core frame + canvas): median ${sorted[Math.floor(sorted.length / 2)].toFixed(3)} ms, p90 ${sorted[Math.floor(0.9 * sorted.length)].toFixed(3)} ms over ${sorted.length} frames`);
+  const f = frameStats(costs);
+  console.log(`# animation frame (core frame + canvas): median ${f.median_ms.toFixed(3)} ms, p90 ${f.p90_ms.toFixed(3)} ms over ${f.frames} frames`);
   assert.deepEqual(errors, []);
   await context.close();
 });
