@@ -17,13 +17,17 @@ use railcar::figures::{
 };
 use railcar::{CarParameters, FigureSettings, ModeLine, Units, FT_S_PER_MPH};
 
-fn fig(id: &str, p: &CarParameters) -> Plot {
-    let s = FigureSettings {
+/// The settings the tests draw their figures in: a draft of 41 points.
+fn draft() -> FigureSettings {
+    FigureSettings {
         points: 41,
         draft: true,
         ..FigureSettings::default()
-    };
-    figure_plot(id, p, &s, Units::Us).unwrap()
+    }
+}
+
+fn fig(id: &str, p: &CarParameters) -> Plot {
+    figure_plot(id, p, &draft(), Units::Us).unwrap()
 }
 
 fn softer() -> CarParameters {
@@ -96,36 +100,33 @@ native_svg_test! {
 
 // --- the extended car's geometric filters and mode shapes (issue 12: ghosts on every figure) ---
 
-/// The figures of an extended car in the settings the page draws them in (41 points).
+/// Figure `id` of an extended car.
 fn ext_fig(id: &str, car: &ExtendedCar) -> Plot {
-    let s = FigureSettings {
-        points: 41,
-        draft: true,
-        ..FigureSettings::default()
-    };
-    extended_figure_plot(id, car, &s, Units::Us).unwrap()
+    extended_figure_plot(id, car, &draft(), Units::Us).unwrap()
 }
 
 /// `ghosts` (name, car) under figure `id` of the extended car `current`.
 fn ext_ghosted(id: &str, current: &ExtendedCar, ghosts: &[(&str, CarModel)]) -> Plot {
-    let s = FigureSettings {
-        points: 41,
-        draft: true,
-        ..FigureSettings::default()
-    };
-    with_ghost_designs(
-        ext_fig(id, current),
-        id,
-        &CarModel::Extended(*current),
-        ghosts,
-        &s,
-        Units::Us,
-    )
-    .unwrap()
+    let (plot, model) = (ext_fig(id, current), CarModel::Extended(*current));
+    with_ghost_designs(plot, id, &model, ghosts, &draft(), Units::Us).unwrap()
 }
 
 fn thick(p: &Plot) -> Vec<&Series> {
     p.series.iter().filter(|s| !s.faint && !s.ghost).collect()
+}
+
+/// Figure `id` of `current` with `other` as the ghost "design A", and `other`'s own figure: the
+/// ghosts are, in order, that figure's thick curves, named after the design (asserted here).
+fn ghosted_as_own(id: &str, current: &ExtendedCar, other: &ExtendedCar) -> (Plot, Plot) {
+    let plot = ext_ghosted(id, current, &[("design A", CarModel::Extended(*other))]);
+    let own = ext_fig(id, other);
+    let ghosts: Vec<&Series> = plot.series.iter().filter(|s| s.ghost).collect();
+    assert_eq!(ghosts.len(), thick(&own).len(), "{id}");
+    for (g, s) in ghosts.iter().zip(thick(&own)) {
+        assert_eq!(g.name, format!("design A: {}", s.name));
+        assert_eq!((&g.x, &g.y), (&s.x, &s.y), "{}", g.name);
+    }
+    (plot, own)
 }
 
 /// The paper's car with its pitch and the trucks' delay at 110 mph, and another design: its
@@ -146,19 +147,10 @@ fn two_delayed_cars() -> (ExtendedCar, ExtendedCar) {
 #[test]
 fn a_pinned_designs_filters_are_its_own_trucks_and_axles_in_grey() {
     let (current, other) = two_delayed_cars();
-    let plot = ext_ghosted(
-        "filters",
-        &current,
-        &[("design A", CarModel::Extended(other))],
-    );
-    let own = ext_fig("filters", &other);
-    let ghosts: Vec<&Series> = plot.series.iter().filter(|s| s.ghost).collect();
     // Its bounce, pitch and bogie-axle filters: its own figure's curves, named after it.
+    let (plot, _) = ghosted_as_own("filters", &current, &other);
+    let ghosts: Vec<&Series> = plot.series.iter().filter(|s| s.ghost).collect();
     assert_eq!(ghosts.len(), 3);
-    for (g, s) in ghosts.iter().zip(thick(&own)) {
-        assert_eq!(g.name, format!("design A: {}", s.name));
-        assert_eq!((&g.x, &g.y), (&s.x, &s.y), "{}", g.name);
-    }
     // Its geometry, not the current car's: the bounce filter cos²(πfτ) with τ = l/V of its
     // own spacing l = L − 2x_t = 45 ft (a closed form, not the layout's function).
     let tau_s = 45.0 / (110.0 * FT_S_PER_MPH);
@@ -226,18 +218,8 @@ fn a_pinned_designs_modes_are_its_own_shapes_on_the_rows_of_the_same_modes() {
         },
         ..current
     };
-    let plot = ext_ghosted(
-        "modes",
-        &current,
-        &[("design A", CarModel::Extended(damped))],
-    );
-    let own = ext_fig("modes", &damped);
+    let (plot, own) = ghosted_as_own("modes", &current, &damped);
     let ghosts: Vec<&Series> = plot.series.iter().filter(|s| s.ghost).collect();
-    assert_eq!(ghosts.len(), thick(&own).len());
-    for (g, s) in ghosts.iter().zip(thick(&own)) {
-        assert_eq!(g.name, format!("design A: {}", s.name));
-        assert_eq!((&g.x, &g.y), (&s.x, &s.y), "{}", g.name);
-    }
     // Its frequencies are not the current car's (the legend tells them apart).
     let current_plot = ext_fig("modes", &current);
     let current_names: Vec<&str> = thick(&current_plot)

@@ -23,7 +23,7 @@ use crate::figures::plot::{fmt_tick, note_off_scale, with_ghosts, Marker, Plot, 
 use crate::study::{
     ext_comfort_speed_figure, ext_figure_transfer_curves, ext_peak_sweep, ext_rms_sweep,
     ext_seat_profile, ext_speed_figure, geometric_filters, mode_figure, ExtSeatProfile,
-    FigureSettings, ModeLine, SeatQuantity, EXT_COMFORT_POINTS,
+    FigureSettings, ModeFigure, ModeLine, SeatQuantity, EXT_COMFORT_POINTS,
 };
 use crate::units::{Quantity, Units, M_S2_PER_G};
 use serde::{Deserialize, Serialize};
@@ -433,22 +433,6 @@ fn sig4(v: f64) -> String {
 /// Points along the car at which the mode figure draws each shape.
 const MODE_POINTS: usize = 81;
 
-/// A mode's line on the mode figure: the body's deflection `m.body` along `x` (display units)
-/// on row `row` (stacked [`MODE_SPACING`] apart).
-fn mode_series(name: String, colour: [u8; 3], x: &[f64], m: &ModeLine, row: usize) -> Series {
-    let base = MODE_SPACING * row as f64;
-    Series {
-        name,
-        colour,
-        width: 2.5,
-        faint: false,
-        ghost: false,
-        style: Style::PLAIN,
-        x: x.to_vec(),
-        y: m.body.iter().map(|v| Some(base + v)).collect(),
-    }
-}
-
 /// The row of each of `other`'s modes on the mode figure of a car whose modes are `own`: the
 /// k-th of `other`'s modes led by a coordinate ([`ModeLine::dominant`]) on the row of the k-th of
 /// `own`'s led by the same kind of coordinate, in order of frequency as both lists are; `None`
@@ -490,36 +474,16 @@ fn modes_ghost(
 ) -> Result<(Plot, Vec<String>, Vec<String>), InputError> {
     let d = mode_figure(other, MODE_POINTS)?;
     let rows = mode_rows(&mode_figure(own, MODE_POINTS)?.modes, &d.modes);
-    let kx = units.factor(Quantity::Length);
-    let x: Vec<f64> = d.x_ft.iter().map(|v| v * kx).collect();
-    let mut series = Vec::new();
-    let mut drawn = Vec::new();
-    let mut left = Vec::new();
-    for (i, (m, row)) in d.modes.iter().zip(rows).enumerate() {
+    let plot = modes_layout(spec, &d, &rows, units);
+    let (mut drawn, mut left) = (Vec::new(), Vec::new());
+    for (i, (m, row)) in d.modes.iter().zip(&rows).enumerate() {
         let name = mode_label(i, m.f_hz, m.damping_ratio, m.oscillatory, m.dominant);
         if row.is_some() {
-            drawn.push(name.clone());
-        }
-        match row {
-            Some(row) => series.push(mode_series(
-                name,
-                PALETTE[(i + 1) % PALETTE.len()],
-                &x,
-                m,
-                row,
-            )),
-            None => left.push(name),
+            drawn.push(name)
+        } else {
+            left.push(name)
         }
     }
-    let plot = linear_plot(
-        spec,
-        x_label(spec, None, units),
-        y_axis(spec, true, units).0,
-        series,
-        vec![],
-        None,
-        String::new(),
-    );
     Ok((plot, drawn, left))
 }
 
@@ -528,17 +492,35 @@ fn modes_ghost(
 /// displacements marked at their places.
 fn modes_plot(spec: &FigureSpec, car: &ExtendedCar, units: Units) -> Result<Plot, InputError> {
     let d = mode_figure(car, MODE_POINTS)?;
+    let rows: Vec<Option<usize>> = (0..d.modes.len()).map(Some).collect();
+    Ok(modes_layout(spec, &d, &rows, units))
+}
+
+/// The mode figure of `d`'s modes, mode i on row `rows[i]` (none: not drawn), stacked
+/// [`MODE_SPACING`] apart: each mode's line, then the car at rest under each (faint), the
+/// transformer's and the bogies' displacements marked.
+fn modes_layout(spec: &FigureSpec, d: &ModeFigure, rows: &[Option<usize>], units: Units) -> Plot {
     let kx = units.factor(Quantity::Length);
     let x: Vec<f64> = d.x_ft.iter().map(|v| v * kx).collect();
     let mut series = Vec::new();
     let mut rest = Vec::new();
     let mut markers = Vec::new();
     let mut said = Vec::new();
-    for (i, m) in d.modes.iter().enumerate() {
-        let base = MODE_SPACING * i as f64;
+    for (i, (m, row)) in d.modes.iter().zip(rows).enumerate() {
+        let Some(row) = *row else { continue };
+        let base = MODE_SPACING * row as f64;
         let colour = PALETTE[(i + 1) % PALETTE.len()];
         let name = mode_label(i, m.f_hz, m.damping_ratio, m.oscillatory, m.dominant);
-        series.push(mode_series(name.clone(), colour, &x, m, i));
+        series.push(Series {
+            name: name.clone(),
+            colour,
+            width: 2.5,
+            faint: false,
+            ghost: false,
+            style: Style::PLAIN,
+            x: x.clone(),
+            y: m.body.iter().map(|v| Some(base + v)).collect(),
+        });
         // The car at rest under each mode, after the modes (one CSV table of the shapes).
         rest.push(Series {
             name: format!("mode {} at rest", i + 1),
@@ -574,7 +556,7 @@ fn modes_plot(spec: &FigureSpec, car: &ExtendedCar, units: Units) -> Result<Plot
         d.modes.len(),
         said.join("; ")
     );
-    Ok(linear_plot(
+    linear_plot(
         spec,
         x_label(spec, None, units),
         y_axis(spec, true, units).0,
@@ -582,7 +564,7 @@ fn modes_plot(spec: &FigureSpec, car: &ExtendedCar, units: Units) -> Result<Plot
         markers,
         None,
         description,
-    ))
+    )
 }
 
 fn point_name(p: ResponsePoint) -> String {
