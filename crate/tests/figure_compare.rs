@@ -189,10 +189,10 @@ fn a_design_without_the_delay_is_not_drawn_on_the_filters_and_the_description_sa
     );
     assert!(plot.series.iter().all(|s| !s.ghost));
     assert_eq!(plot.series, ext_fig("filters", &current).series);
-    for name in ["paper’s car", "design B"] {
+    for name in ["Paper’s car", "Design B"] {
         assert!(
             plot.description
-                .contains(&format!("{name}: {NO_DELAY_FILTERS}.")),
+                .contains(&format!("{name} {NO_DELAY_FILTERS}.")),
             "{}",
             plot.description
         );

@@ -409,7 +409,7 @@ test('c6. the extended car: a pinned extended design and the paper’s car as gh
   const filters = await ghostNames('filters');
   for (const f of ['bounce', 'pitch']) assert.ok(filters.some((n) => n.startsWith('design A (') && n.includes(f)), `${f}: ${filters}`);
   assert.ok(!filters.some((n) => n.startsWith('paper’s car')), String(filters));
-  assert.match(await desc(page, 'filters'), /paper’s car: not drawn: without a delay between the trucks .* all of the track's profile reaches the bounce \(1 at every frequency\) and none of it the pitch \(0\)/);
+  assert.match(await desc(page, 'filters'), /Paper’s car is not drawn: without a delay between its trucks .* its filters are flat, all of the track's profile reaching the bounce \(1 at every frequency\) and none of it the pitch \(0\)\./);
   // The modes: each design's modes on the rows of the current car's, their frequencies in the
   // readout's names and the description.
   const modes = await ghostNames('modes');

@@ -51,7 +51,7 @@ pub fn model_plot(
 
 /// Why a design without the axles' delay (the paper's car, or a pin with the delay off) is not
 /// drawn on the geometric filters: its filters are flat, the same for every such car.
-pub const NO_DELAY_FILTERS: &str = "not drawn: without a delay between the trucks (both meet a bump at the same moment) the filters are flat: all of the track's profile reaches the bounce (1 at every frequency) and none of it the pitch (0)";
+pub const NO_DELAY_FILTERS: &str = "is not drawn: without a delay between its trucks (both meet a bump at the same moment) its filters are flat, all of the track's profile reaching the bounce (1 at every frequency) and none of it the pitch (0)";
 
 /// What the compare says on the mode shapes when another design is drawn there.
 pub const MODES_GHOSTS: &str = "Each other design’s mode is drawn thin grey on the row of the current car’s mode led by the same coordinate (pointing at it reads out its frequency and damping).";
@@ -96,7 +96,7 @@ pub fn ghost_plot(
         }
         (Ok(FigureId::Filters), _) => Ok(GhostLayout {
             plot: None,
-            note: Some(format!("{name}: {NO_DELAY_FILTERS}.")),
+            note: Some(format!("{} {NO_DELAY_FILTERS}.", capitalised(name))),
         }),
         (Ok(FigureId::Modes), _) => {
             let CarModel::Extended(own) = current else {
@@ -132,6 +132,14 @@ pub fn ghost_plot(
             }
         }
     }
+}
+
+/// `name` with its first letter a capital, to begin a sentence.
+fn capitalised(name: &str) -> String {
+    let mut c = name.chars();
+    c.next()
+        .map(|f| f.to_uppercase().chain(c).collect())
+        .unwrap_or_default()
 }
 
 /// `plot` (figure `id` of the `current` design) with the other designs `ghosts` (each a name
