@@ -247,6 +247,12 @@ test('c4. exports carry the parameters: SVG and CSV; PNG at 2× is twice the siz
   // And visibly, as the footer's text.
   assert.match(svg, />\s*Input: sine \(Figs\. 4–6 sine; 7–12 random: the paper’s K·f\^−n per unit K, n = 2\.07\)/);
   assert.match(svg, />\s*Share link: #fg=4\.4&amp;ns=0\.1(&amp;view=4)?\s*</);
+  // The model's diagram as SVG carries them too, for programs (its desc and metadata).
+  await page.waitForFunction(() => /** @type {HTMLElement | null} */ (document.querySelector('#model-figure'))?.dataset.drawn === 'true', null, { timeout: 20000 });
+  const modelSvg = (await download(page, 'button[data-model-export=svg]')).body.toString('utf8');
+  assert.match(modelSvg, /^<svg[\s\S]*<\/svg>\s*$/);
+  assert.match(modelSvg, /<desc>[^<]*Car: W = 153600 lb, W_g = 13000 lb, L = 85 ft, x_t = 12\.5 ft, f_s = 1 Hz, f_B = 5 Hz, f_g = 4\.4 Hz, n_g = 0\.18, n_s = 0\.1/);
+  assert.match(modelSvg, /<metadata><railcar xmlns="urn:x-railcar:parameters">[^<]*Share link: #fg=4\.4&amp;ns=0\.1/);
   const csv = (await download(page, 'button[data-export=csv][data-figure-id="4"]')).body.toString('utf8');
   const { notes, body } = csvBody(csv);
   assert.ok(notes.length >= 4, notes.join('\n'));

@@ -101,6 +101,15 @@ pub fn plot_svg_in(
         }
         draw_plot_in(&top, plot, 1.0, fixed)?;
     }
+    svg_with_notes(svg, &notes)
+}
+
+/// `svg` (a document plotters wrote) carrying `notes` for programs: in its `<desc>` (one line
+/// each) and its `<metadata>`, right after the root element's start tag, every note cleaned
+/// (as [`plot_svg_in`]'s) and escaped with [`xml_escape`]. No notes: `svg` unchanged. The model's
+/// diagram is exported this way (its picture has no room for a footer).
+pub fn svg_with_notes(mut svg: String, notes: &[String]) -> Result<String, FigureError> {
+    let notes = clean_notes(notes);
     if notes.is_empty() {
         return Ok(svg);
     }
@@ -308,6 +317,32 @@ mod tests {
         assert_eq!(
             png_with_notes(&ONE_PIXEL_PNG[..56], &notes).unwrap_err(),
             "png: no IEND chunk"
+        );
+    }
+
+    #[test]
+    fn an_svg_carries_the_notes_escaped_after_its_root_tag() {
+        let svg = "<svg xmlns=\"http://www.w3.org/2000/svg\">\n<rect/>\n</svg>\n".to_string();
+        let notes = vec![
+            "Car: f_g = 4.65 Hz".to_string(),
+            "Pin: <img src=x onerror=alert(1)> & \"q\"\u{7}".to_string(),
+        ];
+        let out = svg_with_notes(svg.clone(), &notes).unwrap();
+        let desc =
+            "Car: f_g = 4.65 Hz\nPin: &lt;img src=x onerror=alert(1)&gt; &amp; &quot;q&quot; ";
+        assert_eq!(
+            out,
+            format!(
+                "<svg xmlns=\"http://www.w3.org/2000/svg\">\n<desc>{desc}</desc>\n<metadata>\
+                 <railcar xmlns=\"urn:x-railcar:parameters\">{desc}</railcar></metadata>\n\n\
+                 <rect/>\n</svg>\n"
+            )
+        );
+        // No notes: the document as it was; no root element: refused.
+        assert_eq!(svg_with_notes(svg.clone(), &[]).unwrap(), svg);
+        assert_eq!(
+            svg_with_notes("no markup".into(), &notes).unwrap_err(),
+            "SVG without a root element"
         );
     }
 

@@ -38,8 +38,8 @@ pub use diagram::{
 };
 pub use draw::{draw_plot, draw_plot_in, draw_plot_scaled};
 pub use export::{
-    csv_with_notes, plot_csv, plot_svg, plot_svg_in, png_crc32, png_with_notes, xml_escape,
-    MAX_NOTES, MAX_NOTE_CHARS, PNG_NOTES_KEYWORD, PNG_SIGNATURE,
+    csv_with_notes, plot_csv, plot_svg, plot_svg_in, png_crc32, png_with_notes, svg_with_notes,
+    xml_escape, MAX_NOTES, MAX_NOTE_CHARS, PNG_NOTES_KEYWORD, PNG_SIGNATURE,
 };
 pub use layout::{
     all_plots, criterion_axis, extended_all_plots, extended_figure_plot, extended_front_plot,

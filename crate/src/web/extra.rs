@@ -1256,8 +1256,7 @@ impl CarAnimation {
 
 /// The diagram of a page state's car: the paper's model or the extended car (its `model`), in
 /// its `units`; the car checked as the figures check it.
-fn diagram_of(state_: JsValue) -> Result<figures::Diagram, JsValue> {
-    let s = state(state_)?;
+fn diagram_of(s: &crate::state::PageState) -> Result<figures::Diagram, JsValue> {
     let extended = s.model == crate::state::ModelChoice::Extended;
     let car = s.extended_car();
     if extended {
@@ -1275,7 +1274,7 @@ fn diagram_of(state_: JsValue) -> Result<figures::Diagram, JsValue> {
 #[wasm_bindgen]
 pub fn draw_model(canvas: web_sys::HtmlCanvasElement, state_: JsValue) -> Result<JsValue, JsValue> {
     console_error_panic_hook::set_once();
-    let d = diagram_of(state_)?;
+    let d = diagram_of(&state(state_)?)?;
     let percent = text_scale_percent(&canvas);
     let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
         .ok_or_else(|| message_error("canvas: no 2D context"))?;
@@ -1290,7 +1289,8 @@ pub fn draw_model(canvas: web_sys::HtmlCanvasElement, state_: JsValue) -> Result
     to_js(&Drawn { diagram: d, frame })
 }
 
-/// The model's diagram of the page state `state` as an SVG document of `width` × `height`.
+/// The model's diagram of the page state `state` as an SVG document of `width` × `height`,
+/// carrying the state's parameters in its `<desc>` and `<metadata>` ([`figures::svg_with_notes`]).
 #[wasm_bindgen]
 pub fn model_svg(state_: JsValue, width: u32, height: u32) -> Result<String, JsValue> {
     if !(100..=8000).contains(&width) || !(100..=8000).contains(&height) {
@@ -1298,14 +1298,18 @@ pub fn model_svg(state_: JsValue, width: u32, height: u32) -> Result<String, JsV
             "size: width and height must be 100–8000 pixels",
         ));
     }
-    let d = diagram_of(state_)?;
+    let s = state(state_)?;
+    let d = diagram_of(&s)?;
     let document = js_sys::Reflect::get(&js_sys::global(), &JsValue::from_str("document"))?;
     if document.is_undefined() {
         return Err(message_error(
             "an SVG export needs a browser page (plotters measures text with its canvas)",
         ));
     }
-    figures::diagram_svg(&d, (width, height)).map_err(|e| message_error(&e))
+    let notes = crate::state::export_notes(&s);
+    figures::diagram_svg(&d, (width, height))
+        .and_then(|svg| figures::svg_with_notes(svg, &notes))
+        .map_err(|e| message_error(&e))
 }
 
 // --- moved out of the page's module (session 8: its first load back within 200 KiB) ------------
