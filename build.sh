@@ -294,7 +294,9 @@ $(node_modules/.bin/wasm-opt --version) $opt ${WASM_OPT_FEATURES[*]}"
         echo "    $name: cargo's output unchanged, wasm-bindgen and wasm-opt output reused ($cache)"
     else
         "$WASM_BINDGEN" --target web --no-typescript --out-dir "$DIST" --out-name "$name" "$input"
-        node_modules/.bin/wasm-opt "$opt" "${WASM_OPT_FEATURES[@]}" --strip-debug --strip-producers \
+        # $opt unquoted: the level and, for the page's module, its flags (cmd_build).
+        # shellcheck disable=SC2086
+        node_modules/.bin/wasm-opt $opt "${WASM_OPT_FEATURES[@]}" --strip-debug --strip-producers \
             "$DIST/${name}_bg.wasm" -o "$DIST/${name}_bg.opt.wasm"
         mv "$DIST/${name}_bg.opt.wasm" "$DIST/${name}_bg.wasm"
         rm -rf "$cache"
@@ -337,9 +339,14 @@ cmd_build() {
     # (ride_600s_200hz_manchester 109.5 → 171.4 ms, tests/bench_wasm.mjs) and gained nothing
     # elsewhere (the extended car's figures 126 vs 122 ms, the same within the noise), for 10 KB
     # gzipped of size (566.9 → 576.6 KB) on a module fetched on demand.
+    # The page's module is -Oz with --low-memory-unused (binaryen may fold a pointer's constant
+    # additions into load/store offsets, assuming no access below address 1024: rustc's wasm32
+    # layout puts the 1-MiB stack first, growing down from 1 MiB, and the data above it, so only
+    # a stack within 1 KiB of overflowing reaches there): 1.7 KiB gzipped off the first load
+    # (session 10, docs/benchmarks.md).
     local name feature profile opt
     for name in railcar railcar_extra; do
-        feature=page profile=wasm-release opt=-Oz
+        feature=page profile=wasm-release opt="-Oz --low-memory-unused"
         [ "$name" = railcar_extra ] && feature=extra profile=wasm-extra opt=-O0
         stage "cargo build (wasm, $profile, feature $feature)" \
             cargo build -p railcar --lib --profile "$profile" --target "$WASM_TARGET" \
