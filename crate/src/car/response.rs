@@ -8,7 +8,7 @@
 
 use crate::car::{mode_shape, CarParameters, Location, SystemMatrices, CENTRE_SHAPE};
 
-use crate::numeric::sort_by_f64_key;
+use crate::numeric::{sort_by_f64_key, symmetric_eigen3};
 use crate::units::GRAVITY_FT_S2;
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use num_complex::Complex64;
@@ -216,10 +216,10 @@ impl Response {
     pub fn modes(&self) -> [Mode; 3] {
         // M̄ is diagonal: solve the symmetric problem M̄^{-1/2} K̄ M̄^{-1/2}.
         let scale = Matrix3::from_diagonal(&self.m.mass.map_diagonal(|m| 1.0 / m.sqrt()));
-        let eig = (scale * self.m.stiffness * scale).symmetric_eigen();
+        let (eigenvalues, eigenvectors) = symmetric_eigen3(&(scale * self.m.stiffness * scale));
         let mut out = [0, 1, 2].map(|k| {
-            let w = eig.eigenvalues[k].max(0.0).sqrt();
-            let shape: Vector3<f64> = scale * eig.eigenvectors.column(k);
+            let w = eigenvalues[k].max(0.0).sqrt();
+            let shape: Vector3<f64> = scale * eigenvectors.column(k);
             let c = (shape.transpose() * self.m.damping * shape)[(0, 0)];
             Mode {
                 f_hz: w / (2.0 * PI),

@@ -84,7 +84,7 @@ struct Piece<const N: usize> {
     error: [f64; N],
 }
 
-fn gauss_kronrod<const N: usize>(f: &mut impl FnMut(f64) -> [f64; N], a: f64, b: f64) -> Piece<N> {
+fn gauss_kronrod<const N: usize>(f: &mut dyn FnMut(f64) -> [f64; N], a: f64, b: f64) -> Piece<N> {
     let centre = 0.5 * (a + b);
     let half = 0.5 * (b - a);
     let fc = f(centre);
@@ -144,10 +144,22 @@ pub fn integrate<const N: usize>(
     rel_tol: f64,
     max_pieces: usize,
 ) -> Integral<N> {
+    integrate_dyn(&mut f, breaks, rel_tol, max_pieces)
+}
+
+/// [`integrate`] through a `dyn` integrand: one copy of the rule and its bisection per N, not
+/// one per integrand (three in the page's wasm module), for the cost of an
+/// indirect call beside each evaluation of a frequency response.
+fn integrate_dyn<const N: usize>(
+    f: &mut dyn FnMut(f64) -> [f64; N],
+    breaks: &[f64],
+    rel_tol: f64,
+    max_pieces: usize,
+) -> Integral<N> {
     let mut pieces: Vec<Piece<N>> = breaks
         .windows(2)
         .filter(|w| w[1] > w[0])
-        .map(|w| gauss_kronrod(&mut f, w[0], w[1]))
+        .map(|w| gauss_kronrod(f, w[0], w[1]))
         .collect();
     let (mut round_off_same, mut round_off_worse) = (0, 0);
     loop {
@@ -187,10 +199,7 @@ pub fn integrate<const N: usize>(
                 converged: false,
             };
         }
-        let (left, right) = (
-            gauss_kronrod(&mut f, p.a, mid),
-            gauss_kronrod(&mut f, mid, p.b),
-        );
+        let (left, right) = (gauss_kronrod(f, p.a, mid), gauss_kronrod(f, mid, p.b));
         let (v2, e2) = (
             left.value[c] + right.value[c],
             left.error[c] + right.error[c],
