@@ -7,6 +7,7 @@ use crate::car::{CarParameters, Location};
 use crate::excitation::{Band, Input};
 use crate::units::Units;
 use crate::web::js::{car, drawn, from_js, js_error, plot, to_js};
+use js_sys::{Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -34,49 +35,35 @@ pub fn paper_parameters() -> Result<JsValue, JsValue> {
 }
 
 /// Display factors and symbols of each quantity in `units` ("us" or "si"): a value in the
-/// paper's units times `factor` is the value shown.
+/// paper's units times `factor` is the value shown. `{frequency: {factor, symbol}, ratio, …}`,
+/// written key by key with `Reflect` (serde's derived code for the twelve entries was 0.4 KiB
+/// gzipped of this module).
 #[wasm_bindgen]
 pub fn units_table(units: JsValue) -> Result<JsValue, JsValue> {
     use crate::units::Quantity as Q;
-    #[derive(Serialize)]
-    struct Entry {
-        factor: f64,
-        symbol: &'static str,
-    }
     let units: Units = from_js("units", units)?;
-    let entry = |q: Q| Entry {
-        factor: units.factor(q),
-        symbol: units.symbol(q),
-    };
-    #[derive(Serialize)]
-    struct Table {
-        frequency: Entry,
-        ratio: Entry,
-        weight: Entry,
-        length: Entry,
-        transfer_function: Entry,
-        output_psd: Entry,
-        rms: Entry,
-        speed: Entry,
-        output_psd_abs: Entry,
-        rms_abs: Entry,
-        spatial_frequency: Entry,
-        roughness_psd: Entry,
+    let table = Object::new();
+    for (key, q) in [
+        ("frequency", Q::Frequency),
+        ("ratio", Q::Ratio),
+        ("weight", Q::Weight),
+        ("length", Q::Length),
+        ("transfer_function", Q::TransferFunction),
+        ("output_psd", Q::OutputPsdPerK),
+        ("rms", Q::RmsPerRootK),
+        ("speed", Q::Speed),
+        ("output_psd_abs", Q::OutputPsd),
+        ("rms_abs", Q::Rms),
+        ("spatial_frequency", Q::SpatialFrequency),
+        ("roughness_psd", Q::RoughnessPsd),
+    ] {
+        let entry = Object::new();
+        // Setting a data property on a fresh plain object cannot fail.
+        let _ = Reflect::set(&entry, &"factor".into(), &units.factor(q).into());
+        let _ = Reflect::set(&entry, &"symbol".into(), &units.symbol(q).into());
+        let _ = Reflect::set(&table, &key.into(), &entry);
     }
-    to_js(&Table {
-        frequency: entry(Q::Frequency),
-        ratio: entry(Q::Ratio),
-        weight: entry(Q::Weight),
-        length: entry(Q::Length),
-        transfer_function: entry(Q::TransferFunction),
-        output_psd: entry(Q::OutputPsdPerK),
-        rms: entry(Q::RmsPerRootK),
-        speed: entry(Q::Speed),
-        output_psd_abs: entry(Q::OutputPsd),
-        rms_abs: entry(Q::Rms),
-        spatial_frequency: entry(Q::SpatialFrequency),
-        roughness_psd: entry(Q::RoughnessPsd),
-    })
+    Ok(table.into())
 }
 
 /// A validated car, prepared for repeated evaluation: the summary line's peaks and rms. Its
