@@ -36,7 +36,7 @@ pub fn paper_parameters() -> Result<JsValue, JsValue> {
 
 /// Display factors and symbols of each quantity in `units` ("us" or "si"): a value in the
 /// paper's units times `factor` is the value shown. `{frequency: {factor, symbol}, ratio, …}`,
-/// written key by key with `Reflect` (serde's derived code for the twelve entries was 0.4 KiB
+/// written key by key with `Reflect` (serde's derived code for the twelve entries was 0.1 KiB
 /// gzipped of this module).
 #[wasm_bindgen]
 pub fn units_table(units: JsValue) -> Result<JsValue, JsValue> {
