@@ -12,8 +12,11 @@ import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, normalize, relative, sep } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
-/** The first load's budget, KiB gzipped (issue 12; docs/benchmarks.md). */
-export const FIRST_LOAD_BUDGET_KIB = 200;
+/**
+ * The first load's budget, bytes gzipped: issue 12's "200 KB", read as 200 kB = 200,000 bytes
+ * (the stricter of its two readings; 200 KiB would be 204,800). docs/benchmarks.md.
+ */
+export const FIRST_LOAD_BUDGET_BYTES = 200_000;
 
 /** Every file under `dir`, as paths relative to it with '/' separators, sorted. @param {string} dir */
 export function listFiles(dir) {

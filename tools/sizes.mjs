@@ -7,7 +7,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { classify } from './first-load.mjs';
+import { FIRST_LOAD_BUDGET_BYTES, classify } from './first-load.mjs';
 
 const root = process.argv[2] || 'dist';
 const groups = classify(root);
@@ -26,3 +26,5 @@ for (const [f, group] of groups) {
 }
 console.log('    ' + 'page (a visit loads these)'.padEnd(36) + kib(sums.page[0]) + kib(sums.page[1]));
 console.log('    ' + 'on demand (import, SVG export)'.padEnd(36) + kib(sums.import[0]) + kib(sums.import[1]));
+const bytes = (n) => n.toLocaleString('en-US');
+console.log(`    the first load: ${bytes(sums.page[1])} bytes gzipped; its budget ${bytes(FIRST_LOAD_BUDGET_BYTES)} (200 kB, tests/unit/first-load.test.mjs)`);
