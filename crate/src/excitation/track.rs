@@ -9,7 +9,6 @@
 
 use crate::error::{check_range, InputError, WireError};
 use crate::excitation::{check_slope, MeasuredSpectrum};
-use crate::numeric::exponential;
 use crate::units::{FT_S_PER_MPH, M_PER_FT};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -198,9 +197,7 @@ impl TrackSpectrum {
     /// What a reader needs to know of its source, for legends and descriptions.
     pub fn label(&self) -> String {
         match self {
-            TrackSpectrum::PowerLaw { k, n } => {
-                format!("K·ν^−n, K = {}, n = {n}", exponential(*k, 4))
-            }
+            TrackSpectrum::PowerLaw { k, n } => format!("K·ν^−n, K = {k:.4e}, n = {n}"),
             TrackSpectrum::Fra { class } => format!("FRA class {class}"),
             TrackSpectrum::Erri {
                 level: Disturbance::Low,

@@ -5,7 +5,6 @@ use crate::figures::plot::{
     self, fmt_tick, y_view_in, Dash, FigureError, Frame, Mark, Plot, Style,
 };
 use crate::figures::FigureId;
-use crate::numeric::exponential;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
@@ -450,7 +449,7 @@ pub fn draw_plot_in<DB: DrawingBackend>(
                 .axis_desc_style((FONT, desc_px))
                 .light_line_style(RGBColor(236, 236, 236));
             if plot.log_axes {
-                mesh.y_label_formatter(&|v| exponential(*v, 0));
+                mesh.y_label_formatter(&|v| format!("{v:.0e}"));
             }
             if plot.log_axes {
                 mesh.x_label_formatter(&|v| format!("{v}"));

@@ -1,10 +1,9 @@
 //! Numerical methods with no knowledge of cars or track: grids, quadrature, one-dimensional
-//! and simplex minimisation, the symmetric 3×3 eigenproblem, the special functions of
-//! statistics, and numbers in exponential notation (as Rust writes them, with less code).
+//! and simplex minimisation, the symmetric 3×3 eigenproblem, and the special functions of
+//! statistics.
 
 mod brent;
 mod eigen;
-mod format;
 mod grid;
 mod nelder_mead;
 mod parabolic;
@@ -14,7 +13,6 @@ mod special;
 
 pub use brent::*;
 pub use eigen::*;
-pub use format::*;
 pub use grid::*;
 pub use nelder_mead::*;
 pub use parabolic::*;

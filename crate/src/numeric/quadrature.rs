@@ -84,7 +84,10 @@ struct Piece<const N: usize> {
     error: [f64; N],
 }
 
-fn gauss_kronrod<const N: usize>(f: &mut dyn FnMut(f64) -> [f64; N], a: f64, b: f64) -> Piece<N> {
+fn gauss_kronrod<const N: usize, F>(f: &mut F, a: f64, b: f64) -> Piece<N>
+where
+    F: FnMut(f64) -> [f64; N] + ?Sized,
+{
     let centre = 0.5 * (a + b);
     let half = 0.5 * (b - a);
     let fc = f(centre);
@@ -144,18 +147,27 @@ pub fn integrate<const N: usize>(
     rel_tol: f64,
     max_pieces: usize,
 ) -> Integral<N> {
-    integrate_dyn(&mut f, breaks, rel_tol, max_pieces)
+    // The page's wasm module takes the integrand as `dyn`: one copy of the rule and its
+    // bisection per N instead of one per integrand (three there), 1.5 KB gzipped of its first
+    // load for 1.7 % more instructions in drawing its figures (session 10, docs/benchmarks.md);
+    // every other build keeps each integrand inlined into the rule.
+    #[cfg(all(target_arch = "wasm32", not(feature = "extra")))]
+    let f: &mut dyn FnMut(f64) -> [f64; N] = &mut f;
+    #[cfg(not(all(target_arch = "wasm32", not(feature = "extra"))))]
+    let f = &mut f;
+    integrate_in(f, breaks, rel_tol, max_pieces)
 }
 
-/// [`integrate`] through a `dyn` integrand: one copy of the rule and its bisection per N, not
-/// one per integrand (three in the page's wasm module), for the cost of an
-/// indirect call beside each evaluation of a frequency response.
-fn integrate_dyn<const N: usize>(
-    f: &mut dyn FnMut(f64) -> [f64; N],
+/// [`integrate`] of the integrand `f`, a closure or (in the page's module) a `dyn` one.
+fn integrate_in<const N: usize, F>(
+    f: &mut F,
     breaks: &[f64],
     rel_tol: f64,
     max_pieces: usize,
-) -> Integral<N> {
+) -> Integral<N>
+where
+    F: FnMut(f64) -> [f64; N] + ?Sized,
+{
     let mut pieces: Vec<Piece<N>> = breaks
         .windows(2)
         .filter(|w| w[1] > w[0])
