@@ -1,7 +1,9 @@
 //! Numerical methods with no knowledge of cars or track: grids, quadrature, one-dimensional
-//! and simplex minimisation, and the special functions of statistics.
+//! and simplex minimisation, the symmetric 3×3 eigenproblem, and the special functions of
+//! statistics.
 
 mod brent;
+mod eigen;
 mod grid;
 mod nelder_mead;
 mod parabolic;
@@ -10,6 +12,7 @@ mod sort;
 mod special;
 
 pub use brent::*;
+pub use eigen::*;
 pub use grid::*;
 pub use nelder_mead::*;
 pub use parabolic::*;

@@ -84,7 +84,10 @@ struct Piece<const N: usize> {
     error: [f64; N],
 }
 
-fn gauss_kronrod<const N: usize>(f: &mut impl FnMut(f64) -> [f64; N], a: f64, b: f64) -> Piece<N> {
+fn gauss_kronrod<const N: usize, F>(f: &mut F, a: f64, b: f64) -> Piece<N>
+where
+    F: FnMut(f64) -> [f64; N] + ?Sized,
+{
     let centre = 0.5 * (a + b);
     let half = 0.5 * (b - a);
     let fc = f(centre);
@@ -144,10 +147,31 @@ pub fn integrate<const N: usize>(
     rel_tol: f64,
     max_pieces: usize,
 ) -> Integral<N> {
+    // The page's wasm module takes the integrand as `dyn`: one copy of the rule and its
+    // bisection per N instead of one per integrand (three there), 1.5 KB gzipped of its first
+    // load for 1.7 % more instructions in drawing its figures (session 10, docs/benchmarks.md);
+    // every other build keeps each integrand inlined into the rule.
+    #[cfg(all(target_arch = "wasm32", not(feature = "extra")))]
+    let f: &mut dyn FnMut(f64) -> [f64; N] = &mut f;
+    #[cfg(not(all(target_arch = "wasm32", not(feature = "extra"))))]
+    let f = &mut f;
+    integrate_in(f, breaks, rel_tol, max_pieces)
+}
+
+/// [`integrate`] of the integrand `f`, a closure or (in the page's module) a `dyn` one.
+fn integrate_in<const N: usize, F>(
+    f: &mut F,
+    breaks: &[f64],
+    rel_tol: f64,
+    max_pieces: usize,
+) -> Integral<N>
+where
+    F: FnMut(f64) -> [f64; N] + ?Sized,
+{
     let mut pieces: Vec<Piece<N>> = breaks
         .windows(2)
         .filter(|w| w[1] > w[0])
-        .map(|w| gauss_kronrod(&mut f, w[0], w[1]))
+        .map(|w| gauss_kronrod(f, w[0], w[1]))
         .collect();
     let (mut round_off_same, mut round_off_worse) = (0, 0);
     loop {
@@ -187,10 +211,7 @@ pub fn integrate<const N: usize>(
                 converged: false,
             };
         }
-        let (left, right) = (
-            gauss_kronrod(&mut f, p.a, mid),
-            gauss_kronrod(&mut f, mid, p.b),
-        );
+        let (left, right) = (gauss_kronrod(f, p.a, mid), gauss_kronrod(f, mid, p.b));
         let (v2, e2) = (
             left.value[c] + right.value[c],
             left.error[c] + right.error[c],
