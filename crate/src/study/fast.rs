@@ -26,6 +26,16 @@ pub struct PointEvaluator {
     points: usize,
 }
 
+/// The force K_in,k + iω C_in,k that one or more axles exert on a block's coordinates, each
+/// axle k with the sign (±1) its input enters with.
+#[derive(Clone, Debug)]
+struct Force {
+    ks: [f64; MAX_DOF],
+    cs: [f64; MAX_DOF],
+    axles: [(usize, f64); MAX_AXLES],
+    count: usize,
+}
+
 /// One group of coordinates coupled to each other and to no other, with the points'
 /// weights on them.
 #[derive(Clone, Debug)]
@@ -34,8 +44,8 @@ struct Block {
     mass: [f64; MAX_DOF],
     stiffness: [[f64; MAX_DOF]; MAX_DOF],
     damping: [[f64; MAX_DOF]; MAX_DOF],
-    /// The axles that force the block, with their K_in,k and C_in,k on its coordinates.
-    axles: Vec<(usize, [f64; MAX_DOF], [f64; MAX_DOF])>,
+    /// The distinct force vectors of the axles that force the block.
+    forces: Vec<Force>,
     /// Per point: its displacement Σ_i w_i q_i over the block's coordinates.
     weights: Vec<[f64; MAX_DOF]>,
 }
@@ -86,7 +96,7 @@ impl PointEvaluator {
                 mass: [0.0; MAX_DOF],
                 stiffness: [[0.0; MAX_DOF]; MAX_DOF],
                 damping: [[0.0; MAX_DOF]; MAX_DOF],
-                axles: Vec::new(),
+                forces: Vec::new(),
                 weights: weights
                     .iter()
                     .map(|w| {
@@ -111,12 +121,36 @@ impl PointEvaluator {
                     ks[a] = m.input_stiffness[(i, k)];
                     cs[a] = m.input_damping[(i, k)];
                 }
-                if ks.iter().chain(&cs).any(|&v| v != 0.0) {
-                    b.axles.push((k, ks, cs));
+                if ks.iter().chain(&cs).all(|&v| v == 0.0) {
+                    continue;
+                }
+                // An axle that pushes the block exactly as an earlier one, or exactly
+                // oppositely (the two trucks of a symmetric car), shares its force vector:
+                // (K_in + iω C_in)(e^(−iωτ₁) ± e^(−iωτ₂)), one product per coordinate.
+                let same = |f: &Force, sign: f64| {
+                    (0..MAX_DOF).all(|i| f.ks[i] == sign * ks[i] && f.cs[i] == sign * cs[i])
+                };
+                let shared = b.forces.iter_mut().find_map(|f| {
+                    [1.0, -1.0]
+                        .into_iter()
+                        .find(|&sign| same(f, sign))
+                        .map(|sign| (f, sign))
+                });
+                match shared {
+                    Some((f, sign)) => {
+                        f.axles[f.count] = (k, sign);
+                        f.count += 1;
+                    }
+                    None => b.forces.push(Force {
+                        ks,
+                        cs,
+                        axles: [(k, 1.0); MAX_AXLES],
+                        count: 1,
+                    }),
                 }
             }
             // A group that moves no point, or that no axle forces, adds nothing.
-            if moves_a_point && !b.axles.is_empty() {
+            if moves_a_point && !b.forces.is_empty() {
                 blocks.push(b);
             }
         }
@@ -166,10 +200,7 @@ impl PointEvaluator {
             *o = ZERO;
         }
         for b in &self.blocks {
-            let q = b.amplitudes(w, &phases);
-            for (o, wt) in out.iter_mut().zip(&b.weights) {
-                *o += b.weigh(&q, wt);
-            }
+            b.add_displacements(w, &phases, None, out);
         }
         for o in out.iter_mut() {
             *o *= to_g;
@@ -180,107 +211,289 @@ impl PointEvaluator {
     pub fn acceleration(&self, f_hz: f64, k: usize) -> Complex64 {
         let w = 2.0 * PI * f_hz;
         let phases = self.phases(w);
-        let x: Complex64 = self
+        let mut x = [ZERO];
+        for b in self
             .blocks
             .iter()
             .filter(|b| b.weights[k][..b.n].iter().any(|&v| v != 0.0))
-            .map(|b| b.weigh(&b.amplitudes(w, &phases), &b.weights[k]))
-            .sum();
-        x * -(w * w / GRAVITY_FT_S2)
+        {
+            b.add_displacements(w, &phases, Some(k), &mut x);
+        }
+        x[0] * -(w * w / GRAVITY_FT_S2)
     }
 }
 
 impl Block {
-    /// Σ_i w_i q_i.
-    fn weigh(&self, q: &[Complex64; MAX_DOF], wt: &[f64; MAX_DOF]) -> Complex64 {
-        let (mut re, mut im) = (0.0, 0.0);
-        for i in 0..self.n {
-            re += q[i].re * wt[i];
-            im += q[i].im * wt[i];
-        }
-        Complex64::new(re, im)
-    }
-
-    /// The coordinates' complex amplitudes per ft of track at ω (infinite at an undamped
-    /// resonance), by the elimination of [`Self::solve`] sized for the block's n.
-    fn amplitudes(&self, w: f64, phases: &[Complex64; MAX_AXLES]) -> [Complex64; MAX_DOF] {
+    /// Adds the block's share Σ_i w_i q_i of every point's displacement to `out` (of point
+    /// `only` alone to `out[0]` when given), from the elimination of [`Self::solve`] sized for
+    /// the block's n.
+    fn add_displacements(
+        &self,
+        w: f64,
+        phases: &[Complex64; MAX_AXLES],
+        only: Option<usize>,
+        out: &mut [Complex64],
+    ) {
         match self.n {
-            1 => self.solve::<1>(w, phases),
-            2 => self.solve::<2>(w, phases),
-            3 => self.solve::<3>(w, phases),
-            4 => self.solve::<4>(w, phases),
-            5 => self.solve::<5>(w, phases),
-            6 => self.solve::<6>(w, phases),
-            7 => self.solve::<7>(w, phases),
-            _ => self.solve::<MAX_DOF>(w, phases),
+            1 => self.solve1(w, phases, only, out),
+            2 => self.solve::<2>(w, phases, only, out),
+            3 => self.solve3(w, phases, only, out),
+            4 => self.solve::<4>(w, phases, only, out),
+            5 => self.solve::<5>(w, phases, only, out),
+            6 => self.solve::<6>(w, phases, only, out),
+            7 => self.solve::<7>(w, phases, only, out),
+            _ => self.solve::<MAX_DOF>(w, phases, only, out),
         }
     }
 
-    /// D(ω) q = Σ_k (K_in,k + iω C_in,k) e^(−iωτ_k) for an N × N block (N = n): D built in an
-    /// N × N array (nothing else to clear), Gaussian elimination with partial pivoting on
-    /// |re| + |im|.
+    /// The phase factor Σ ± e^(−iωτ_k) of each force vector: the axles sharing it.
+    #[inline(always)]
+    fn force_phases(&self, phases: &[Complex64; MAX_AXLES]) -> [Complex64; MAX_AXLES] {
+        let mut out = [ZERO; MAX_AXLES];
+        for (o, f) in out.iter_mut().zip(&self.forces) {
+            for &(k, sign) in &f.axles[..f.count.min(MAX_AXLES)] {
+                o.re += sign * phases[k % MAX_AXLES].re;
+                o.im += sign * phases[k % MAX_AXLES].im;
+            }
+        }
+        out
+    }
+
+    /// The force Σ_k (K_in,k + iω C_in,k) e^(−iωτ_k) on coordinate i, from the phase factors
+    /// of [`Self::force_phases`].
+    #[inline(always)]
+    fn force(&self, w: f64, s: &[Complex64; MAX_AXLES], i: usize) -> Complex64 {
+        let (mut br, mut bi) = (0.0, 0.0);
+        for (f, s) in self.forces.iter().zip(s) {
+            let (kr, ki) = (f.ks[i], w * f.cs[i]);
+            br += kr * s.re - ki * s.im;
+            bi += kr * s.im + ki * s.re;
+        }
+        Complex64::new(br, bi)
+    }
+
+    /// D_ij(ω) = K_ij − δ_ij ω² M_i + iω C_ij.
+    #[inline(always)]
+    fn entry(&self, w: f64, i: usize, j: usize) -> Complex64 {
+        let mut re = self.stiffness[i][j];
+        if i == j {
+            re -= w * w * self.mass[i];
+        }
+        Complex64::new(re, w * self.damping[i][j])
+    }
+
+    /// Adds Σ_i w_i q_i of every point (of point `only`) to `out`.
+    #[inline(always)]
+    fn add_weighed(&self, q: &[Complex64], only: Option<usize>, out: &mut [Complex64]) {
+        let weigh = |wt: &[f64; MAX_DOF], o: &mut Complex64| {
+            let (mut re, mut im) = (0.0, 0.0);
+            for (x, &v) in q.iter().zip(wt) {
+                re += x.re * v;
+                im += x.im * v;
+            }
+            o.re += re;
+            o.im += im;
+        };
+        match only {
+            Some(k) => weigh(&self.weights[k], &mut out[0]),
+            None => {
+                for (o, wt) in out.iter_mut().zip(&self.weights) {
+                    weigh(wt, o);
+                }
+            }
+        }
+    }
+
+    /// [`Self::solve`] for one coordinate: q = f/D.
+    fn solve1(
+        &self,
+        w: f64,
+        phases: &[Complex64; MAX_AXLES],
+        only: Option<usize>,
+        out: &mut [Complex64],
+    ) {
+        let d = self.entry(w, 0, 0);
+        let q = if d.re == 0.0 && d.im == 0.0 {
+            Complex64::new(f64::INFINITY, 0.0)
+        } else {
+            self.force(w, &self.force_phases(phases), 0) * reciprocal(d)
+        };
+        self.add_weighed(&[q], only, out);
+    }
+
+    /// [`Self::solve`] for three coordinates, written out: the rows in local variables (no
+    /// array indexed by a pivot), the same pivots and operations as the general elimination.
+    fn solve3(
+        &self,
+        w: f64,
+        phases: &[Complex64; MAX_AXLES],
+        only: Option<usize>,
+        out: &mut [Complex64],
+    ) {
+        let s = self.force_phases(phases);
+        let row = |i: usize| {
+            [
+                self.entry(w, i, 0),
+                self.entry(w, i, 1),
+                self.entry(w, i, 2),
+                self.force(w, &s, i),
+            ]
+        };
+        let (mut r0, mut r1, mut r2) = (row(0), row(1), row(2));
+        let size = |z: Complex64| z.re.abs() + z.im.abs();
+        let infinite = [Complex64::new(f64::INFINITY, 0.0); 3];
+        // Column 0: the first largest of the three.
+        let (s0, s1, s2) = (size(r0[0]), size(r1[0]), size(r2[0]));
+        if s1 > s0 && s2 <= s1 {
+            std::mem::swap(&mut r0, &mut r1);
+        } else if s2 > s0 && s2 > s1.max(s0) {
+            std::mem::swap(&mut r0, &mut r2);
+        }
+        if s0.max(s1).max(s2) == 0.0 {
+            return self.add_weighed(&infinite, only, out);
+        }
+        let inv0 = reciprocal(r0[0]);
+        for r in [&mut r1, &mut r2] {
+            let f = r[0] * inv0;
+            if f.re != 0.0 || f.im != 0.0 {
+                r[1] -= f * r0[1];
+                r[2] -= f * r0[2];
+                r[3] -= f * r0[3];
+            }
+        }
+        // Column 1.
+        if size(r2[1]) > size(r1[1]) {
+            std::mem::swap(&mut r1, &mut r2);
+        }
+        if size(r1[1]) == 0.0 {
+            return self.add_weighed(&infinite, only, out);
+        }
+        let inv1 = reciprocal(r1[1]);
+        let f = r2[1] * inv1;
+        if f.re != 0.0 || f.im != 0.0 {
+            r2[2] -= f * r1[2];
+            r2[3] -= f * r1[3];
+        }
+        if size(r2[2]) == 0.0 {
+            return self.add_weighed(&infinite, only, out);
+        }
+        let q2 = r2[3] * reciprocal(r2[2]);
+        let q1 = (r1[3] - r1[2] * q2) * inv1;
+        let q0 = (r0[3] - r0[1] * q1 - r0[2] * q2) * inv0;
+        self.add_weighed(&[q0, q1, q2], only, out);
+    }
+
+    /// D(ω) q = Σ_k (K_in,k + iω C_in,k) e^(−iωτ_k) for an N × N block (N = n), then each
+    /// point's Σ_i w_i q_i added to `out`: D built in N × N arrays of real and imaginary parts
+    /// (nothing else to clear), Gaussian elimination with partial pivoting on |re| + |im|, each
+    /// pivot inverted once (one division) for the back substitution. An exactly singular D (an
+    /// undamped resonance) gives q = +∞ (as [`ExtendedResponse::amplitudes`]).
     fn solve<const N: usize>(
         &self,
         w: f64,
         phases: &[Complex64; MAX_AXLES],
-    ) -> [Complex64; MAX_DOF] {
-        let mut a = [[ZERO; N]; N];
-        let mut b = [ZERO; N];
+        only: Option<usize>,
+        out: &mut [Complex64],
+    ) {
+        let mut ar = [[0.0f64; N]; N];
+        let mut ai = [[0.0f64; N]; N];
+        let w2 = w * w;
         for i in 0..N {
             for j in 0..N {
-                a[i][j] = Complex64::new(self.stiffness[i][j], w * self.damping[i][j]);
+                ar[i][j] = self.stiffness[i][j];
+                ai[i][j] = w * self.damping[i][j];
             }
-            a[i][i].re -= w * w * self.mass[i];
+            ar[i][i] -= w2 * self.mass[i];
         }
-        for (k, ks, cs) in &self.axles {
-            let ph = phases[*k];
-            for i in 0..N {
-                // (k + iωc)(cos + i sin)
-                b[i] += Complex64::new(ks[i], w * cs[i]) * ph;
-            }
+        let (mut br, mut bi) = ([0.0f64; N], [0.0f64; N]);
+        let s = self.force_phases(phases);
+        for i in 0..N {
+            let b = self.force(w, &s, i);
+            br[i] = b.re;
+            bi[i] = b.im;
         }
-        let size = |z: Complex64| z.re.abs() + z.im.abs();
-        // 1/pivot of each column, kept for the back substitution (a product, not a division).
-        let mut inverse = [ZERO; N];
+        let (mut inv_r, mut inv_i) = ([0.0f64; N], [0.0f64; N]);
+        let mut singular = false;
         for col in 0..N {
             let mut p = col;
+            let mut best = ar[col][col].abs() + ai[col][col].abs();
             for r in col + 1..N {
-                if size(a[r][col]) > size(a[p][col]) {
+                let s = ar[r][col].abs() + ai[r][col].abs();
+                if s > best {
+                    best = s;
                     p = r;
                 }
             }
-            if size(a[p][col]) == 0.0 {
-                return [Complex64::new(f64::INFINITY, 0.0); MAX_DOF];
+            if best == 0.0 {
+                singular = true;
+                break;
             }
             if p != col {
-                a.swap(col, p);
-                b.swap(col, p);
+                ar.swap(col, p);
+                ai.swap(col, p);
+                br.swap(col, p);
+                bi.swap(col, p);
             }
-            let inv = a[col][col].inv();
-            inverse[col] = inv;
+            // 1/(pr + i pi) = (pr − i pi)/(pr² + pi²).
+            let (pr, pi) = (ar[col][col], ai[col][col]);
+            let d = 1.0 / (pr * pr + pi * pi);
+            let (ir, ii) = (pr * d, -pi * d);
+            inv_r[col] = ir;
+            inv_i[col] = ii;
             for row in col + 1..N {
-                let factor = a[row][col] * inv;
-                if factor == ZERO {
+                let (xr, xi) = (ar[row][col], ai[row][col]);
+                if xr == 0.0 && xi == 0.0 {
                     continue;
                 }
+                let (fr, fi) = (xr * ir - xi * ii, xr * ii + xi * ir);
                 for j in col + 1..N {
-                    let v = a[col][j];
-                    a[row][j] -= factor * v;
+                    let (vr, vi) = (ar[col][j], ai[col][j]);
+                    ar[row][j] -= fr * vr - fi * vi;
+                    ai[row][j] -= fr * vi + fi * vr;
                 }
-                let v = b[col];
-                b[row] -= factor * v;
+                let (vr, vi) = (br[col], bi[col]);
+                br[row] -= fr * vr - fi * vi;
+                bi[row] -= fr * vi + fi * vr;
             }
         }
-        let mut q = [ZERO; MAX_DOF];
-        for col in (0..N).rev() {
-            let mut v = b[col];
-            for j in col + 1..N {
-                v -= a[col][j] * q[j];
+        let (mut qr, mut qi) = ([f64::INFINITY; N], [0.0f64; N]);
+        if !singular {
+            for col in (0..N).rev() {
+                let (mut vr, mut vi) = (br[col], bi[col]);
+                for j in col + 1..N {
+                    let (ur, ui) = (ar[col][j], ai[col][j]);
+                    vr -= ur * qr[j] - ui * qi[j];
+                    vi -= ur * qi[j] + ui * qr[j];
+                }
+                qr[col] = vr * inv_r[col] - vi * inv_i[col];
+                qi[col] = vr * inv_i[col] + vi * inv_r[col];
             }
-            q[col] = v * inverse[col];
         }
-        q
+        let weigh = |wt: &[f64; MAX_DOF], o: &mut Complex64| {
+            let (mut re, mut im) = (0.0, 0.0);
+            for i in 0..N {
+                re += qr[i] * wt[i];
+                im += qi[i] * wt[i];
+            }
+            o.re += re;
+            o.im += im;
+        };
+        match only {
+            Some(k) => weigh(&self.weights[k], &mut out[0]),
+            None => {
+                for (o, wt) in out.iter_mut().zip(&self.weights) {
+                    weigh(wt, o);
+                }
+            }
+        }
     }
+}
+
+/// 1/z = z̄/|z|² with one division.
+#[inline(always)]
+fn reciprocal(z: Complex64) -> Complex64 {
+    let d = 1.0 / (z.re * z.re + z.im * z.im);
+    Complex64::new(z.re * d, -z.im * d)
 }
 
 #[cfg(test)]
