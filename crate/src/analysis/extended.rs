@@ -14,7 +14,9 @@ use crate::analysis::metrics::{integrate_pieces, search_grid};
 use crate::analysis::{
     sperling_from_weighted_ms, sperling_weighting, wk_weighting, Peak, Rms, PEAK_F_TOL,
 };
-use crate::car::extended::{ExtendedCar, ExtendedResponse, ResponsePoint, UNDAMPED_RATIO};
+use crate::car::extended::{
+    ExtMode, ExtendedCar, ExtendedResponse, ResponsePoint, REPEATED_EIGENVALUE_REL, UNDAMPED_RATIO,
+};
 use crate::excitation::{Band, Input, RandomInput};
 use crate::numeric::{brent_minimise_bracketed, parabolic_peak, Integral};
 use crate::units::M_S2_PER_G;
@@ -155,14 +157,7 @@ pub fn ext_peaks(
     band: Band,
     points: &[ResponsePoint],
 ) -> Vec<Vec<Peak>> {
-    let modes = r.modes();
-    let grid = search_grid(
-        modes
-            .iter()
-            .filter(|m| m.oscillatory)
-            .map(|m| (m.f_hz, m.damping_ratio)),
-        band,
-    );
+    let grid = peak_grid(&r.modes(), band);
     points
         .iter()
         .map(|&p| {
@@ -176,6 +171,25 @@ pub fn ext_peaks(
             )
         })
         .collect()
+}
+
+/// The extended car's peak-search grid ([`search_grid`]) over `band` from its oscillatory
+/// `modes`, a repeated eigenvalue ([`REPEATED_EIGENVALUE_REL`]: two identical bogies) counted
+/// once: its cluster of grid points twice would put points 1e-15 Hz apart, and a peak bracketed
+/// by two of them is refined from a degenerate parabola (the Manchester coach's front end at
+/// n_s = 0.21, Fig. 6: 2.3e-5 below its peak). Shared by [`ext_peaks`] and the sweeps.
+pub(crate) fn peak_grid(modes: &[ExtMode], band: Band) -> Vec<f64> {
+    let mut distinct: Vec<&ExtMode> = Vec::with_capacity(modes.len());
+    for m in modes.iter().filter(|m| m.oscillatory) {
+        let size = m.eigenvalue.norm();
+        if !distinct
+            .iter()
+            .any(|d| (d.eigenvalue - m.eigenvalue).norm() <= REPEATED_EIGENVALUE_REL * size)
+        {
+            distinct.push(m);
+        }
+    }
+    search_grid(distinct.iter().map(|m| (m.f_hz, m.damping_ratio)), band)
 }
 
 /// The peaks of a response sampled at `y[i]` on `grid` (ascending frequencies, at least two):

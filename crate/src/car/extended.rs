@@ -73,6 +73,11 @@ pub const COUPLING_REL: f64 = 1e-13;
 /// frequency is unbounded, and so is the mean square of every point it moves.
 pub const UNDAMPED_RATIO: f64 = 1e-12;
 
+/// Eigenvalues closer than this fraction of |λ| are one repeated eigenvalue (two identical
+/// decoupled bogies give the same λ twice, to rounding): its modes get independent shapes,
+/// and the peak search's grid counts it once.
+pub const REPEATED_EIGENVALUE_REL: f64 = 1e-8;
+
 /// Most axles (track inputs): two bogies of two axles.
 pub const MAX_AXLES: usize = 4;
 
@@ -675,15 +680,17 @@ pub struct ExtendedResponse {
     n: usize,
     n_axles: usize,
     dofs: [Dof; MAX_DOF],
-    mass: [f64; MAX_DOF],
-    stiffness: [[f64; MAX_DOF]; MAX_DOF],
-    damping: [[f64; MAX_DOF]; MAX_DOF],
+    // The packed matrices are read in place by the figures' fast evaluator
+    // (`study::fast::PointEvaluator`), which copies them per sweep value.
+    pub(crate) mass: [f64; MAX_DOF],
+    pub(crate) stiffness: [[f64; MAX_DOF]; MAX_DOF],
+    pub(crate) damping: [[f64; MAX_DOF]; MAX_DOF],
     /// Column k: K_in and C_in of axle k.
-    input_stiffness: [[f64; MAX_DOF]; MAX_AXLES],
-    input_damping: [[f64; MAX_DOF]; MAX_AXLES],
+    pub(crate) input_stiffness: [[f64; MAX_DOF]; MAX_AXLES],
+    pub(crate) input_damping: [[f64; MAX_DOF]; MAX_AXLES],
     ground_stiffness: [[f64; MAX_AXLES]; MAX_AXLES],
     ground_damping: [[f64; MAX_AXLES]; MAX_AXLES],
-    delays_s: [f64; MAX_AXLES],
+    pub(crate) delays_s: [f64; MAX_AXLES],
     axle_x_ft: [f64; MAX_AXLES],
     transformer: Option<usize>,
     length_ft: f64,
@@ -767,8 +774,9 @@ impl ExtendedResponse {
         let mut kf = [[0.0; NY]; NY];
         let mut cf = [[0.0; NY]; NY];
         let mut add = |k: f64, c: f64, link: &[f64; NY]| {
-            for i in 0..NY {
-                for j in 0..NY {
+            // An element links a few coordinates: only their rows and columns change.
+            for i in (0..NY).filter(|&i| link[i] != 0.0) {
+                for j in (0..NY).filter(|&j| link[j] != 0.0) {
                     let ll = link[i] * link[j];
                     kf[i][j] += k * ll;
                     cf[i][j] += c * ll;
@@ -1065,8 +1073,18 @@ impl ExtendedResponse {
         let mut out = Vec::with_capacity(2 * self.n);
         for g in self.coupled_groups() {
             let a = self.group_state_matrix(&g);
-            let schur = Schur::try_new(a, f64::EPSILON, 10_000)?;
-            out.extend(schur.complex_eigenvalues().iter().copied());
+            if g.len() == 3 {
+                // The commonest group (a symmetric car's bounce, bending and transformer; the
+                // body with its bogies' bounce): the same decomposition on a fixed-size matrix,
+                // without the heap and the dynamic strides (the same operations, so the same
+                // eigenvalues).
+                let a6 = nalgebra::SMatrix::<f64, 6, 6>::from_fn(|i, j| a[(i, j)]);
+                let schur = Schur::try_new(a6, f64::EPSILON, 10_000)?;
+                out.extend(schur.complex_eigenvalues().iter().copied());
+            } else {
+                let schur = Schur::try_new(a, f64::EPSILON, 10_000)?;
+                out.extend(schur.complex_eigenvalues().iter().copied());
+            }
         }
         Some(out)
     }
@@ -1145,7 +1163,7 @@ impl ExtendedResponse {
             // Shapes already found for (nearly) the same eigenvalue, to stay independent of.
             let earlier: Vec<&[Complex64]> = out
                 .iter()
-                .filter(|m| (m.eigenvalue - lam).norm() <= 1e-8 * size)
+                .filter(|m| (m.eigenvalue - lam).norm() <= REPEATED_EIGENVALUE_REL * size)
                 .map(|m| m.shape.as_slice())
                 .collect();
             let damping_ratio = if real {

@@ -8,6 +8,7 @@ mod parabolic;
 mod quadrature;
 mod sort;
 mod special;
+mod trig;
 
 pub use brent::*;
 pub use grid::*;
@@ -16,3 +17,4 @@ pub use parabolic::*;
 pub use quadrature::*;
 pub use sort::*;
 pub use special::*;
+pub use trig::sin_cos;

@@ -13,10 +13,10 @@
 //! the rms), the same adaptive Gauss–Kronrod quadrature as [`crate::rms_acceleration`] started
 //! from pieces cut at f_k (1 ± 3ζ_k) around every mode.
 
-use crate::analysis::extended::peaks_of_samples;
+use crate::analysis::extended::{peak_grid, peaks_of_samples};
 use crate::analysis::{
-    integrate_pieces_at_tol, search_grid, sperling_from_weighted_ms, sperling_weighting,
-    wk_weighting, Peak, PEAK_F_TOL,
+    integrate_pieces_at_tol, sperling_from_weighted_ms, sperling_weighting, wk_weighting, Peak,
+    PEAK_F_TOL,
 };
 use crate::car::extended::{
     bounce_input_factor, pitch_input_factor, Dof, ExtMode, ExtendedCar, ExtendedResponse,
@@ -497,15 +497,13 @@ pub fn ext_sweep_peaks(
     peak_tol: f64,
 ) -> Vec<Vec<Peak>> {
     assert!(points.len() <= MAX_POINTS_PER_SOLVE);
-    let grid = search_grid(
-        modes
-            .iter()
-            .filter(|m| m.oscillatory)
-            .map(|m| (m.f_hz, m.damping_ratio)),
-        band,
-    );
+    let grid = peak_grid(modes, band);
     let e = PointEvaluator::new(r, car, points);
-    let mut ys = vec![Vec::with_capacity(grid.len()); points.len()];
+    // (Not `vec![Vec::with_capacity(..); n]`: its clones would not keep the capacity.)
+    let mut ys: Vec<Vec<f64>> = points
+        .iter()
+        .map(|_| Vec::with_capacity(grid.len()))
+        .collect();
     let mut h = [Complex64::new(0.0, 0.0); MAX_POINTS_PER_SOLVE];
     for &f in &grid {
         let phi = input.spectral_weight(f);

@@ -10,6 +10,7 @@
 
 use crate::car::extended::{Dof, ExtendedCar, ExtendedResponse, ResponsePoint, MAX_AXLES, MAX_DOF};
 use crate::car::mode_shape;
+use crate::numeric::sin_cos;
 use crate::units::GRAVITY_FT_S2;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -53,16 +54,7 @@ struct Block {
 impl PointEvaluator {
     /// The evaluator of `r` (assembled from `car`) at `points`.
     pub fn new(r: &ExtendedResponse, car: &ExtendedCar, points: &[ResponsePoint]) -> Self {
-        let m = r.matrices();
-        let (n, na) = (m.dofs.len(), m.delays_s.len());
-        let mut stiffness = [[0.0; MAX_DOF]; MAX_DOF];
-        let mut damping = [[0.0; MAX_DOF]; MAX_DOF];
-        for i in 0..n {
-            for j in 0..n {
-                stiffness[i][j] = m.stiffness[(i, j)];
-                damping[i][j] = m.damping[(i, j)];
-            }
-        }
+        let (na, stiffness, damping) = (r.axle_count(), &r.stiffness, &r.damping);
         let l = car.car.length_ft;
         let body = |x: f64| {
             let mut w = [0.0; MAX_DOF];
@@ -109,7 +101,7 @@ impl PointEvaluator {
                     .collect(),
             };
             for (a, &i) in coords.iter().enumerate() {
-                b.mass[a] = m.mass[(i, i)];
+                b.mass[a] = r.mass[i];
                 for (c, &j) in coords.iter().enumerate() {
                     b.stiffness[a][c] = stiffness[i][j];
                     b.damping[a][c] = damping[i][j];
@@ -118,8 +110,8 @@ impl PointEvaluator {
             for k in 0..na {
                 let (mut ks, mut cs) = ([0.0; MAX_DOF], [0.0; MAX_DOF]);
                 for (a, &i) in coords.iter().enumerate() {
-                    ks[a] = m.input_stiffness[(i, k)];
-                    cs[a] = m.input_damping[(i, k)];
+                    ks[a] = r.input_stiffness[k][i];
+                    cs[a] = r.input_damping[k][i];
                 }
                 if ks.iter().chain(&cs).all(|&v| v == 0.0) {
                     continue;
@@ -154,12 +146,10 @@ impl PointEvaluator {
                 blocks.push(b);
             }
         }
-        let mut delays_s = [0.0; MAX_AXLES];
-        delays_s[..na].copy_from_slice(&m.delays_s);
         PointEvaluator {
             blocks,
             n_axles: na,
-            delays_s,
+            delays_s: r.delays_s,
             points: points.len(),
         }
     }
@@ -184,7 +174,7 @@ impl PointEvaluator {
         let mut out = [Complex64::new(1.0, 0.0); MAX_AXLES];
         for (o, &tau) in out.iter_mut().zip(&self.delays_s[..self.n_axles]) {
             if tau != 0.0 {
-                let (s, c) = (-w * tau).sin_cos();
+                let (s, c) = sin_cos(-w * tau);
                 *o = Complex64::new(c, s);
             }
         }
