@@ -1070,14 +1070,20 @@ impl ExtendedResponse {
     /// ([`Self::coupled_groups`]: the state matrix is block diagonal in them, so its
     /// eigenvalues are theirs, at a fraction of the cost); `None` if one does not converge.
     pub fn eigenvalues(&self) -> Option<Vec<Complex64>> {
+        self.eigenvalues_of(false)
+    }
+
+    /// [`Self::eigenvalues`]; with `fixed_size` the 3-coordinate groups (the commonest: a
+    /// symmetric car's bounce, bending and transformer) are decomposed on a fixed-size 6 × 6
+    /// matrix, without the heap and the dynamic strides: the same operations, so the same
+    /// eigenvalues, at three quarters of the cost. Only the figures' sweeps ask for it (through
+    /// [`Self::sweep_modes`]), so that the page's module, which draws the modes, does not carry
+    /// a second copy of the decomposition.
+    fn eigenvalues_of(&self, fixed_size: bool) -> Option<Vec<Complex64>> {
         let mut out = Vec::with_capacity(2 * self.n);
         for g in self.coupled_groups() {
             let a = self.group_state_matrix(&g);
-            if g.len() == 3 {
-                // The commonest group (a symmetric car's bounce, bending and transformer; the
-                // body with its bogies' bounce): the same decomposition on a fixed-size matrix,
-                // without the heap and the dynamic strides (the same operations, so the same
-                // eigenvalues).
+            if fixed_size && g.len() == 3 {
                 let a6 = nalgebra::SMatrix::<f64, 6, 6>::from_fn(|i, j| a[(i, j)]);
                 let schur = Schur::try_new(a6, f64::EPSILON, 10_000)?;
                 out.extend(schur.complex_eigenvalues().iter().copied());
@@ -1145,7 +1151,7 @@ impl ExtendedResponse {
     }
 
     fn modes_shaped(&self, every_shape: bool) -> Vec<ExtMode> {
-        let Some(lambdas) = self.eigenvalues() else {
+        let Some(lambdas) = self.eigenvalues_of(!every_shape) else {
             return Vec::new();
         };
         let mut out: Vec<ExtMode> = Vec::with_capacity(self.n * 2);

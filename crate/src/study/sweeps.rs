@@ -236,9 +236,7 @@ pub(super) fn trace_curves(per_value: &[&[Peak]]) -> Vec<PeakCurve> {
                 }
             }
         }
-        // Stable, as `sort_by_f64_key` (the same pairing), but O(n log n): a sweep value of the
-        // extended car has tens of peaks against tens of curves, hundreds of pairs.
-        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        sort_by_f64_key(&mut pairs, |p| p.0);
         let mut peak_used = vec![false; peaks.len()];
         let mut curve_used = vec![false; curves.len()];
         for (_, pi, ci) in pairs {
