@@ -48,7 +48,14 @@ pub fn parabolic_peak(
             break;
         }
         if (u - best.0).abs() <= x_tol {
-            return best;
+            // The vertex on the best point says the peak is there only if the parabola is
+            // the function's near it: with the bracket still wide (a far grid point kept at
+            // one side) it may not be (the extended car's Fig. 9 at n_s = 0.38 stopped
+            // 8.7e-4 Hz off its peak, 2.3e-6 below it), so Brent's method finishes.
+            if hi.0 - lo.0 <= 1e3 * x_tol {
+                return best;
+            }
+            break;
         }
         // The value the parabola promises there.
         let promised = 1.0 / (g2 - slope * slope / (4.0 * c));
