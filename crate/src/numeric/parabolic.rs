@@ -26,6 +26,8 @@ pub fn parabolic_peak(
     x_tol: f64,
 ) -> (f64, f64) {
     let (mut lo, mut best, mut hi) = (a, x, b);
+    // Whether the last vertex evaluated had the value its parabola promised.
+    let mut promise_kept = false;
     for _ in 0..MAX_VERTICES {
         if !best.1.is_finite() {
             return best;
@@ -48,11 +50,12 @@ pub fn parabolic_peak(
             break;
         }
         if (u - best.0).abs() <= x_tol {
-            // The vertex on the best point says the peak is there only if the parabola is
-            // the function's near it: with the bracket still wide (a far grid point kept at
-            // one side) it may not be (the extended car's Fig. 9 at n_s = 0.38 stopped
-            // 8.7e-4 Hz off its peak, 2.3e-6 below it), so Brent's method finishes.
-            if hi.0 - lo.0 <= 1e3 * x_tol {
+            // A vertex on the best point says the peak is there only if the parabola is the
+            // function's near it: if the last vertex evaluated kept the parabola's promise, or
+            // the bracket is already narrow. Else (a far grid point kept at one side: the
+            // extended car's Fig. 9 at n_s = 0.38 stopped 8.7e-4 Hz off its peak, 2.3e-6 below
+            // it) Brent's method finishes.
+            if promise_kept || hi.0 - lo.0 <= 1e3 * x_tol {
                 return best;
             }
             break;
@@ -63,6 +66,7 @@ pub fn parabolic_peak(
         if !fu.is_finite() {
             return (u, fu);
         }
+        promise_kept = (promised - fu).abs() <= value_rel_tol * fu;
         if fu >= best.1 {
             let gain = fu - best.1;
             if u < best.0 {
@@ -72,7 +76,7 @@ pub fn parabolic_peak(
             }
             best = (u, fu);
             // Both the step's gain and what the parabola promised are within the tolerance.
-            if gain <= value_rel_tol * fu && (promised - fu).abs() <= value_rel_tol * fu {
+            if gain <= value_rel_tol * fu && promise_kept {
                 return best;
             }
         } else if u < best.0 {

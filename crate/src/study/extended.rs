@@ -905,6 +905,58 @@ mod tests {
     }
 
     #[test]
+    fn the_figures_refinement_reaches_a_peak_bracketed_by_a_far_grid_point() {
+        // Fig. 9 of the car with the delay at n_s = 0.38 (the paper's high spectrum): the
+        // front end's peak near 5.67 Hz lies between grid points 0.16 Hz apart, and a parabola
+        // through them once put its vertex on the best point 8.7e-4 Hz off the peak (2.3e-6
+        // below it). Every peak by parabolas to FIGURE_PEAK_TOL against Brent's method.
+        use crate::excitation::PowerLawSpectrum;
+        let mut car = ExtendedCar::paper_with_pitch_and_delay(110.0);
+        car.car.ns = 0.38;
+        let r = ExtendedResponse::new(&car).unwrap();
+        let input = Input::Random(PowerLawSpectrum::HIGH.into());
+        let points = [ResponsePoint::FrontEnd];
+        let modes = r.sweep_modes();
+        let peaks = |tol: f64| ext_sweep_peaks(&r, &car, &modes, &input, Band::PEAKS, &points, tol);
+        let (loose, tight) = (peaks(FIGURE_PEAK_TOL), peaks(0.0));
+        assert_eq!(loose[0].len(), tight[0].len());
+        assert!(tight[0].iter().any(|p| (p.f_hz - 5.6718).abs() < 1e-3));
+        for (a, b) in loose[0].iter().zip(&tight[0]) {
+            let (x, y) = (a.value.unwrap(), b.value.unwrap());
+            assert!((x / y - 1.0).abs() <= 1e-7, "{a:?} vs {b:?}");
+        }
+    }
+
+    #[test]
+    fn a_repeated_eigenvalue_puts_one_cluster_in_the_peak_grid() {
+        // The Manchester coach's two bogies are identical and decoupled: their modes repeat to
+        // rounding. The grid of every mode has points 1e-15 apart; the peak grid does not.
+        use crate::analysis::extended::peak_grid;
+        let r = ExtendedResponse::new(&ExtendedCar::manchester_benchmark_1(110.0)).unwrap();
+        let modes = r.sweep_modes();
+        let close = |g: &[f64]| {
+            g.windows(2)
+                .map(|w| (w[1] - w[0]) / w[1])
+                .fold(f64::INFINITY, f64::min)
+        };
+        let every = crate::analysis::search_grid(
+            modes
+                .iter()
+                .filter(|m| m.oscillatory)
+                .map(|m| (m.f_hz, m.damping_ratio)),
+            Band::PEAKS,
+        );
+        let grid = peak_grid(&modes, Band::PEAKS);
+        assert!(close(&every) < 1e-12, "{}", close(&every));
+        assert!(close(&grid) > 1e-6, "{}", close(&grid));
+        assert_eq!(
+            every.len() - grid.len(),
+            9,
+            "one mode's cluster of nine points fewer"
+        );
+    }
+
+    #[test]
     fn a_car_without_speed_has_no_filter_figure() {
         let e = geometric_filters(&ExtendedCar::paper(), Band::PEAKS, 11).unwrap_err();
         assert_eq!(e.field, "figure");
