@@ -7,6 +7,9 @@
 //! arguments the sweeps meet (|x| ≤ [`FAST_TRIG_LIMIT`]); larger or non-finite arguments go to
 //! the standard library.
 
+// msun's constants as it publishes them (more digits than an f64 holds; the nearest f64 is meant).
+#![allow(clippy::excessive_precision)]
+
 /// The largest |x| reduced here: n ≤ 2^20 keeps n · PIO2_HI exact (PIO2_HI has 33 significant
 /// bits), as in msun's medium-size path.
 pub const FAST_TRIG_LIMIT: f64 = 1.0e6;
@@ -40,7 +43,7 @@ const C: [f64; 6] = [
 
 /// (sin x, cos x).
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() <= FAST_TRIG_LIMIT) {
+    if x.is_nan() || x.abs() > FAST_TRIG_LIMIT {
         return x.sin_cos();
     }
     // The nearest integer, ties to even (1.5 · 2^52 added and taken away: no call to rint).
