@@ -446,36 +446,22 @@ impl Block {
                 bi[row] -= fr * vi + fi * vr;
             }
         }
-        let (mut qr, mut qi) = ([f64::INFINITY; N], [0.0f64; N]);
+        let mut q = [Complex64::new(f64::INFINITY, 0.0); N];
         if !singular {
             for col in (0..N).rev() {
                 let (mut vr, mut vi) = (br[col], bi[col]);
                 for j in col + 1..N {
                     let (ur, ui) = (ar[col][j], ai[col][j]);
-                    vr -= ur * qr[j] - ui * qi[j];
-                    vi -= ur * qi[j] + ui * qr[j];
+                    vr -= ur * q[j].re - ui * q[j].im;
+                    vi -= ur * q[j].im + ui * q[j].re;
                 }
-                qr[col] = vr * inv_r[col] - vi * inv_i[col];
-                qi[col] = vr * inv_i[col] + vi * inv_r[col];
+                q[col] = Complex64::new(
+                    vr * inv_r[col] - vi * inv_i[col],
+                    vr * inv_i[col] + vi * inv_r[col],
+                );
             }
         }
-        let weigh = |wt: &[f64; MAX_DOF], o: &mut Complex64| {
-            let (mut re, mut im) = (0.0, 0.0);
-            for i in 0..N {
-                re += qr[i] * wt[i];
-                im += qi[i] * wt[i];
-            }
-            o.re += re;
-            o.im += im;
-        };
-        match only {
-            Some(k) => weigh(&self.weights[k], &mut out[0]),
-            None => {
-                for (o, wt) in out.iter_mut().zip(&self.weights) {
-                    weigh(wt, o);
-                }
-            }
-        }
+        self.add_weighed(&q, only, out);
     }
 }
 
