@@ -10,6 +10,7 @@ mod parabolic;
 mod quadrature;
 mod sort;
 mod special;
+mod trig;
 
 pub use brent::*;
 pub use eigen::*;
@@ -19,3 +20,4 @@ pub use parabolic::*;
 pub use quadrature::*;
 pub use sort::*;
 pub use special::*;
+pub use trig::sin_cos;
