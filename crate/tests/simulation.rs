@@ -10,8 +10,8 @@ use num_complex::Complex64;
 use railcar::extended::{acceleration_g, ExtendedCar, ExtendedResponse, ResponsePoint};
 use railcar::extended_analysis::ext_rms_acceleration;
 use railcar::simulation::{
-    simulate, synthetic_profile_in_band, Defect, DefectKind, RideHistory, RideProfile,
-    RideSettings, SimCar, Stepper, MAX_SIM_AXLES,
+    simulate, simulate_accelerations, synthetic_profile, synthetic_profile_in_band, Defect,
+    DefectKind, RideHistory, RideProfile, RideSettings, SimCar, Stepper, MAX_SIM_AXLES,
 };
 use railcar::{
     Band, CarParameters, Location, RandomInput, Response, TrackInput, TrackSpectrum, FT_S_PER_MPH,
@@ -370,6 +370,85 @@ fn a_long_rides_rms_agrees_with_the_frequency_domain_within_its_confidence_inter
             "{p:?}: time {got} g vs frequency {want} g ({rel:+.4}; B_s = {bandwidth:.3} Hz, \
              95 % interval ±{:.4})",
             1.96 * sigma
+        );
+    }
+}
+
+#[test]
+fn the_kernel_gives_the_steppers_history_and_the_accelerations_alone_the_same_bits() {
+    // The Manchester coach (16 states) and the paper's car (6, zero-padded to 8) over FRA
+    // class 4 at five points (two blocks of output lanes, the second one lane full), 20 s at
+    // 200 Hz. A second method: the state stepped by Stepper::step (row by row, x = (q, q̇),
+    // the inputs' two matrices) from the same start, its displacement c·q at each point; the
+    // kernel's (by columns, in the shifted state) agrees to 1e-12 of the largest. And the
+    // accelerations without the displacements are the full ride's to the bit.
+    let fra4 = TrackSpectrum::Fra { class: 4 };
+    let points = [
+        ResponsePoint::FrontEnd,
+        ResponsePoint::Centre,
+        ResponsePoint::RearEnd,
+        ResponsePoint::Transformer,
+        ResponsePoint::Body(20.0),
+    ];
+    let settings = RideSettings {
+        speed_mph: SPEED_MPH,
+        duration_s: 20.0,
+        dt_s: 0.005,
+    };
+    let ext = ExtendedCar::manchester_benchmark_1(SPEED_MPH);
+    let cars = [
+        SimCar::extended(&ext).expect("valid"),
+        SimCar::paper(&CarParameters::PAPER).expect("valid"),
+    ];
+    for car in &cars {
+        let length = 60.0 * v_ft_s() + car.axle_span_ft();
+        let sampled = synthetic_profile(&fra4, length, v_ft_s() * settings.dt_s, 5).expect("ok");
+        let profile = RideProfile::Sampled(sampled);
+        let full = simulate(car, &profile, &points, &settings).expect("a valid ride");
+        let (acc, frames) =
+            simulate_accelerations(car, &profile, &points, &settings, false, &mut |_| true)
+                .expect("a valid ride");
+        assert!(frames.is_none());
+        assert!(acc.displacement_ft.iter().all(Vec::is_empty));
+        assert_eq!(acc.acceleration_g.len(), points.len());
+        for (a, b) in acc.acceleration_g.iter().zip(&full.acceleration_g) {
+            assert_eq!(a.len(), b.len());
+            assert!(a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()));
+        }
+
+        let (n, na) = (car.dof_count(), car.axle_count());
+        let v = settings.speed_ft_s();
+        let x0 = profile.lead_start_ft(car.axle_span_ft(), v);
+        let inputs = |j: usize| {
+            let mut s = [0.0; MAX_SIM_AXLES];
+            for k in 0..na {
+                s[k] = profile
+                    .elevation_ft(x0 + v * (j as f64 * settings.dt_s) - car.axle_offset_ft[k]);
+            }
+            s
+        };
+        let rows: Vec<Vec<f64>> = points
+            .iter()
+            .map(|&p| car.output_row(p).expect("on the car"))
+            .collect();
+        let mut st = Stepper::new(car, settings.dt_s);
+        st.state[..n].copy_from_slice(&car.static_deflection(&inputs(0)[..na]));
+        let scale = full
+            .displacement_ft
+            .iter()
+            .flatten()
+            .fold(0.0f64, |m, d| m.max(d.abs()));
+        let mut worst = 0.0f64;
+        for j in 0..full.len() {
+            for (row, d) in rows.iter().zip(&full.displacement_ft) {
+                let want: f64 = (0..n).map(|i| row[i] * st.state[i]).sum();
+                worst = worst.max((d[j] - want).abs());
+            }
+            st.step(&inputs(j), &inputs(j + 1));
+        }
+        assert!(
+            scale > 0.0 && worst < 1e-12 * scale,
+            "{worst:e} of {scale:e}"
         );
     }
 }

@@ -16,7 +16,7 @@
 //! not have: only its vertical term N_MV,z = 6·a_ZP95^Wb is computed here, a lower bound of N_MV.
 
 use super::comfort::AnnexAWeighting;
-use crate::numeric::sort_f64;
+use crate::numeric::{running_max, sort_f64};
 use crate::units::M_S2_PER_G;
 use num_complex::Complex64;
 
@@ -121,41 +121,110 @@ impl WeightingFilter {
     /// Re(ρ z_j) = Re(ρ w_j) + Re(ρβ₁) u_j, the latter folded into the direct term. The modes
     /// go four at a time through one pass over the history (the Annex A weightings: one pass).
     pub fn apply(&self, u: &[f64]) -> Vec<f64> {
-        const LANES: usize = 4;
         let mut direct = self.d;
         let mut out = vec![0.0; u.len()];
         let u0 = u.first().copied().unwrap_or(0.0);
         for chunk in self.modes.chunks(LANES) {
-            // Per lane: E, γ = Eβ₁ + β₀, ρ and the state w (from rest, z₀ = 0: w₀ = −β₁u₀);
-            // a missing lane is zero throughout.
-            let mut e = [Complex64::new(0.0, 0.0); LANES];
-            let mut gamma = e;
-            let mut rho = e;
-            let mut w = e;
-            for (l, m) in chunk.iter().enumerate() {
-                e[l] = m.e;
-                gamma[l] = m.e * m.beta1 + m.beta0;
-                rho[l] = m.rho;
-                w[l] = -m.beta1 * u0;
+            // Per lane: E, γ = Eβ₁ + β₀, ρ and the state w (from rest, z₀ = 0: w₀ = −β₁u₀),
+            // real and imaginary parts in arrays of their own; a missing lane is zero
+            // throughout.
+            let mut l = ModeLanes::default();
+            for (k, m) in chunk.iter().enumerate() {
+                let gamma = m.e * m.beta1 + m.beta0;
+                let w0 = -m.beta1 * u0;
+                (l.er[k], l.ei[k]) = (m.e.re, m.e.im);
+                (l.gr[k], l.gi[k]) = (gamma.re, gamma.im);
+                (l.rr[k], l.ri[k]) = (m.rho.re, m.rho.im);
+                (l.wr[k], l.wi[k]) = (w0.re, w0.im);
                 direct += (m.rho * m.beta1).re;
             }
-            for (o, &uj) in out.iter_mut().zip(u) {
-                let mut y = 0.0;
-                for l in 0..LANES {
-                    let (wr, wi) = (w[l].re, w[l].im);
-                    y += rho[l].re * wr - rho[l].im * wi;
-                    w[l] = Complex64::new(
-                        e[l].re * wr - e[l].im * wi + gamma[l].re * uj,
-                        e[l].re * wi + e[l].im * wr + gamma[l].im * uj,
-                    );
-                }
-                *o += y;
-            }
+            l.pass(&mut out, u);
         }
         for (o, &uj) in out.iter_mut().zip(u) {
             *o += direct * uj;
         }
         out
+    }
+}
+
+/// Modes stepped together in one pass over a history.
+const LANES: usize = 4;
+
+/// [`LANES`] modes of a [`WeightingFilter`] by parts: E = er + i·ei, γ = gr + i·gi,
+/// ρ = rr + i·ri and the state w = wr + i·wi (see [`WeightingFilter::apply`]).
+#[derive(Default)]
+struct ModeLanes {
+    er: [f64; LANES],
+    ei: [f64; LANES],
+    gr: [f64; LANES],
+    gi: [f64; LANES],
+    rr: [f64; LANES],
+    ri: [f64; LANES],
+    wr: [f64; LANES],
+    wi: [f64; LANES],
+}
+
+impl ModeLanes {
+    /// Adds Σ_l Re(ρ_l w_l) (summed lane by lane in order) to each `out[j]` while stepping
+    /// w_l ← E_l w_l + γ_l u_j: Re = rr·wr − ri·wi, wr ← (er·wr − ei·wi) + gr·u,
+    /// wi ← (er·wi + ei·wr) + gi·u.
+    #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+    fn pass(&mut self, out: &mut [f64], u: &[f64]) {
+        let ModeLanes {
+            er,
+            ei,
+            gr,
+            gi,
+            rr,
+            ri,
+            wr,
+            wi,
+        } = self;
+        for (o, &uj) in out.iter_mut().zip(u) {
+            let mut share = [0.0; LANES];
+            for l in 0..LANES {
+                share[l] = rr[l] * wr[l] - ri[l] * wi[l];
+                (wr[l], wi[l]) = (
+                    er[l] * wr[l] - ei[l] * wi[l] + gr[l] * uj,
+                    er[l] * wi[l] + ei[l] * wr[l] + gi[l] * uj,
+                );
+            }
+            *o += share.iter().fold(0.0, |y, v| y + v);
+        }
+    }
+
+    /// The same arithmetic two lanes to a wasm simd128 vector (each lane's operations the
+    /// same IEEE 754 ones in the same order: the same bits as the portable pass).
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    fn pass(&mut self, out: &mut [f64], u: &[f64]) {
+        use core::arch::wasm32::{
+            f64x2, f64x2_add, f64x2_extract_lane, f64x2_mul, f64x2_splat, f64x2_sub, v128,
+        };
+        let pair = |a: &[f64; LANES]| [f64x2(a[0], a[1]), f64x2(a[2], a[3])];
+        let (er, ei, gr, gi) = (
+            pair(&self.er),
+            pair(&self.ei),
+            pair(&self.gr),
+            pair(&self.gi),
+        );
+        let (rr, ri) = (pair(&self.rr), pair(&self.ri));
+        let (mut wr, mut wi) = (pair(&self.wr), pair(&self.wi));
+        for (o, &uj) in out.iter_mut().zip(u) {
+            let us = f64x2_splat(uj);
+            let mut share: [v128; 2] = [us; 2];
+            for k in 0..2 {
+                share[k] = f64x2_sub(f64x2_mul(rr[k], wr[k]), f64x2_mul(ri[k], wi[k]));
+                let re = f64x2_sub(f64x2_mul(er[k], wr[k]), f64x2_mul(ei[k], wi[k]));
+                let im = f64x2_add(f64x2_mul(er[k], wi[k]), f64x2_mul(ei[k], wr[k]));
+                wr[k] = f64x2_add(re, f64x2_mul(gr[k], us));
+                wi[k] = f64x2_add(im, f64x2_mul(gi[k], us));
+            }
+            *o += 0.0
+                + f64x2_extract_lane::<0>(share[0])
+                + f64x2_extract_lane::<1>(share[0])
+                + f64x2_extract_lane::<0>(share[1])
+                + f64x2_extract_lane::<1>(share[1]);
+        }
     }
 }
 
@@ -186,7 +255,9 @@ pub fn running_rms(x: &[f64], dt_s: f64, window_s: f64) -> Vec<f64> {
 /// is shorter than a window.
 pub fn max_running_rms(x: &[f64], dt_s: f64, window_s: f64) -> f64 {
     let mut top = 0.0f64;
-    for_each_running_mean_square(x, window_samples(dt_s, window_s), |ms| top = top.max(ms));
+    for_each_running_mean_square(x, window_samples(dt_s, window_s), |ms| {
+        top = running_max(top, ms);
+    });
     top.sqrt()
 }
 
@@ -220,7 +291,7 @@ fn for_each_running_mean_square(x: &[f64], m: usize, mut f: impl FnMut(f64)) {
         let mut prefix = 0.0;
         for (s, v) in suffix[1..=last].iter().zip(&x[b + m..b + m + last]) {
             prefix += v * v;
-            f(((s + prefix) * inv_m).max(0.0));
+            f(running_max(0.0, (s + prefix) * inv_m));
         }
         b += m;
     }
@@ -301,7 +372,7 @@ pub fn time_comfort(acc_g: &[f64], dt_s: f64) -> TimeComfort {
 pub fn time_comfort_of(acc_g: &[f64], w: &WeightedHistories, dt_s: f64) -> TimeComfort {
     let (wk, wb) = (&w.wk_m_s2, &w.wb_m_s2);
     let a_w = rms_of(wk);
-    let peak = wk.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let peak = wk.iter().fold(0.0f64, |m, v| running_max(m, v.abs()));
     let mtvv = max_running_rms(wk, dt_s, RUNNING_RMS_S);
     let p95 = percentile(&block_rms(wb, dt_s, COMFORT_WINDOW_S), COMFORT_PERCENTILE);
     TimeComfort {

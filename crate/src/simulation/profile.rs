@@ -118,6 +118,7 @@ pub struct SampledProfile {
 
 impl SampledProfile {
     /// u(x), ft: linear interpolation between the samples.
+    #[inline]
     pub fn elevation_ft(&self, x_ft: f64) -> f64 {
         let n = self.elevation_ft.len();
         if n == 0 {
@@ -252,6 +253,18 @@ impl RideProfile {
         }
     }
 
+    /// u(x − d_k), ft, into `out[k]` for each offset d_k of `offsets_ft` (the axles of a car
+    /// whose leading axle is at `x_ft`): [`RideProfile::elevation_ft`] of each, to the bit,
+    /// with the kind of profile matched once for all of them (a ride's 120,000 steps × 4
+    /// axles: the lookup was 5 % of its time in wasm as one call per axle).
+    pub fn elevations_ft(&self, x_ft: f64, offsets_ft: &[f64], out: &mut [f64]) {
+        let pairs = out.iter_mut().zip(offsets_ft);
+        match self {
+            RideProfile::Sampled(p) => pairs.for_each(|(u, d)| *u = p.elevation_ft(x_ft - d)),
+            _ => pairs.for_each(|(u, d)| *u = self.elevation_ft(x_ft - d)),
+        }
+    }
+
     /// Where the leading axle starts, ft, for a car whose last axle is `span_ft` behind it:
     /// a sampled profile with its last axle on the first sample, a defect
     /// [`DEFECT_LEAD_IN_S`] ahead at `speed_ft_s`, a sine at 0.
@@ -319,6 +332,37 @@ mod tests {
         };
         let e = bad.validate().unwrap_err();
         assert_eq!(e.field, "defect_length");
+    }
+
+    #[test]
+    fn the_axles_elevations_are_each_axles_lookup() {
+        // A sampled profile (inside, between samples, before and beyond its ends), a defect
+        // and a sine: elevations_ft gives elevation_ft(x − d_k) to the bit for every axle.
+        let fra4 = TrackSpectrum::Fra { class: 4 };
+        let sampled = synthetic_profile(&fra4, 2000.0, 0.8, 3).expect("valid");
+        let profiles = [
+            RideProfile::Sampled(sampled),
+            RideProfile::Defect(Defect {
+                kind: DefectKind::Cosine,
+                length_ft: 12.0,
+                depth_ft: 0.05,
+                start_ft: 100.0,
+            }),
+            RideProfile::Sine {
+                amplitude_ft: 0.01,
+                wavelength_ft: 39.0,
+            },
+        ];
+        let offsets = [0.0, 8.5, 59.5, 68.0];
+        for p in &profiles {
+            for x in [-50.0, 0.0, 0.3, 68.0, 104.7, 777.77, 1999.9, 2100.0, 5000.0] {
+                let mut got = [0.0; 4];
+                p.elevations_ft(x, &offsets, &mut got);
+                for (k, d) in offsets.iter().enumerate() {
+                    assert_eq!(got[k].to_bits(), p.elevation_ft(x - d).to_bits(), "{x} {d}");
+                }
+            }
+        }
     }
 
     #[test]

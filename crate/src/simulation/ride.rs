@@ -105,7 +105,8 @@ pub fn default_step_s(car: &SimCar, profile: &RideProfile, speed_ft_s: f64) -> f
 pub struct RideHistory {
     pub dt_s: f64,
     pub points: Vec<ResponsePoint>,
-    /// Displacement at each point, ft (index: point, then sample).
+    /// Displacement at each point, ft (index: point, then sample); empty for each point when
+    /// the ride was asked for its accelerations only ([`simulate_accelerations`]).
     pub displacement_ft: Vec<Vec<f64>>,
     /// Acceleration at each point, g.
     pub acceleration_g: Vec<Vec<f64>>,
@@ -200,9 +201,10 @@ struct OutputRows {
     acc_v: [f64; MAX_SIM_AXLES],
 }
 
-/// Where a ride's kernel writes: each point's displacement, ft, and acceleration, g.
+/// Where a ride's kernel writes: each point's displacement, ft (unless `None`: not asked
+/// for), and acceleration, g.
 struct Outputs<'a> {
-    displacement_ft: &'a mut [Vec<f64>],
+    displacement_ft: Option<&'a mut [Vec<f64>]>,
     acceleration_g: &'a mut [Vec<f64>],
 }
 
@@ -211,11 +213,20 @@ struct Outputs<'a> {
 /// state x̃ = x − Q s: from x_{j+1} = Φ x_j + P s_j + Q s_{j+1},
 /// x̃_{j+1} = Φ x̃_j + G s_j with G = ΦQ + P, one input matrix instead of two; the outputs read
 /// x_j = x̃_j + Q s_j through rows with Q folded in (the same history to round-off).
+///
+/// Every product is stored by columns and summed as y += column_m · x_m, m = 0, 1, …: each
+/// element of y gets the same sum in the same order as a row-by-row dot product (the same bits),
+/// and the elements are independent, so LLVM does them two at a time where the target has
+/// vectors of two f64 (wasm's simd128, x86's SSE2) without reordering a sum.
 struct Kernel<const N: usize> {
-    phi: [[f64; N]; N],
-    g: [[f64; MAX_SIM_AXLES]; N],
-    /// Per point: displacement = d_x·x̃ + d_s·s; acceleration = a_x·x̃ + a_s·s + a_v·ṡ.
-    rows: Vec<KernelRows<N>>,
+    /// Φ by columns: `phi_t[m][i]` = Φ_im.
+    phi_t: [[f64; N]; N],
+    /// G by columns: `g_t[a][i]` = G_ia.
+    g_t: [[f64; N]; MAX_SIM_AXLES],
+    /// The points' rows, [`OUTPUT_LANES`] points at a time, by columns.
+    blocks: Vec<OutputBlock<N>>,
+    /// How many points there are (the last block's lanes beyond them are zero).
+    points: usize,
     state: [f64; N],
     /// Q's rows of the coordinates (x = x̃ + Q s), for the frames of an animation.
     q: [[f64; MAX_SIM_AXLES]; N],
@@ -223,12 +234,50 @@ struct Kernel<const N: usize> {
     ndof: usize,
 }
 
-struct KernelRows<const N: usize> {
-    d_x: [f64; N],
-    d_s: [f64; MAX_SIM_AXLES],
-    a_x: [f64; N],
-    a_s: [f64; MAX_SIM_AXLES],
-    a_v: [f64; MAX_SIM_AXLES],
+/// Points whose outputs the kernel forms together, one lane each.
+const OUTPUT_LANES: usize = 4;
+
+/// [`OUTPUT_LANES`] points' rows by columns, lane p the point's: displacement
+/// d_x·x̃ + d_s·s, acceleration a_x·x̃ + a_s·s + a_v·ṡ.
+struct OutputBlock<const N: usize> {
+    d_x: [[f64; OUTPUT_LANES]; N],
+    d_s: [[f64; OUTPUT_LANES]; MAX_SIM_AXLES],
+    a_x: [[f64; OUTPUT_LANES]; N],
+    a_s: [[f64; OUTPUT_LANES]; MAX_SIM_AXLES],
+    a_v: [[f64; OUTPUT_LANES]; MAX_SIM_AXLES],
+}
+
+/// y = Σ_m columns_m · x_m (from 0, in the order of m), lane by lane.
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+#[inline(always)]
+fn by_columns<const R: usize, const C: usize>(columns: &[[f64; R]; C], x: &[f64; C]) -> [f64; R] {
+    let mut y = [0.0; R];
+    for (col, &xm) in columns.iter().zip(x) {
+        for (yi, &c) in y.iter_mut().zip(col) {
+            *yi += c * xm;
+        }
+    }
+    y
+}
+
+/// y = Σ_m columns_m · x_m as above, two lanes to a wasm simd128 vector (each lane the same
+/// multiplications and additions in the same order: the same bits). R is even (the state's 8
+/// or 16, the 4 output lanes).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+fn by_columns<const R: usize, const C: usize>(columns: &[[f64; R]; C], x: &[f64; C]) -> [f64; R] {
+    use core::arch::wasm32::{f64x2, f64x2_add, f64x2_extract_lane, f64x2_mul, f64x2_splat};
+    const { assert!(R.is_multiple_of(2)) };
+    let mut y = [0.0; R];
+    for i in (0..R).step_by(2) {
+        let mut acc = f64x2_splat(0.0);
+        for (col, &xm) in columns.iter().zip(x) {
+            acc = f64x2_add(acc, f64x2_mul(f64x2(col[i], col[i + 1]), f64x2_splat(xm)));
+        }
+        y[i] = f64x2_extract_lane::<0>(acc);
+        y[i + 1] = f64x2_extract_lane::<1>(acc);
+    }
+    y
 }
 
 impl<const N: usize> Kernel<N> {
@@ -243,37 +292,50 @@ impl<const N: usize> Kernel<N> {
         let (nx, na) = (st.nx, st.na);
         debug_assert!(nx <= N);
         let mut k = Kernel {
-            phi: [[0.0; N]; N],
-            g: [[0.0; MAX_SIM_AXLES]; N],
-            rows: Vec::with_capacity(rows.len()),
+            phi_t: [[0.0; N]; N],
+            g_t: [[0.0; N]; MAX_SIM_AXLES],
+            blocks: Vec::with_capacity(rows.len().div_ceil(OUTPUT_LANES)),
+            points: rows.len(),
             state: [0.0; N],
             q: [[0.0; MAX_SIM_AXLES]; N],
             ndof: nx / 2,
         };
         for (i, &x0) in x_start.iter().enumerate().take(nx) {
-            k.phi[i][..nx].copy_from_slice(&st.phi[i][..nx]);
+            for m in 0..nx {
+                k.phi_t[m][i] = st.phi[i][m];
+            }
             k.state[i] = x0 - (0..na).map(|a| st.q[i][a] * s0[a]).sum::<f64>();
             k.q[i][..na].copy_from_slice(&st.q[i][..na]);
             for a in 0..na {
-                k.g[i][a] = st.p[i][a] + (0..nx).map(|m| st.phi[i][m] * st.q[m][a]).sum::<f64>();
+                k.g_t[a][i] = st.p[i][a] + (0..nx).map(|m| st.phi[i][m] * st.q[m][a]).sum::<f64>();
             }
         }
         let ndof = nx / 2;
-        for r in rows {
-            let mut kr = KernelRows {
-                d_x: [0.0; N],
-                d_s: [0.0; MAX_SIM_AXLES],
-                a_x: [0.0; N],
-                a_s: r.acc_s,
-                a_v: r.acc_v,
+        for chunk in rows.chunks(OUTPUT_LANES) {
+            let mut b = OutputBlock {
+                d_x: [[0.0; OUTPUT_LANES]; N],
+                d_s: [[0.0; OUTPUT_LANES]; MAX_SIM_AXLES],
+                a_x: [[0.0; OUTPUT_LANES]; N],
+                a_s: [[0.0; OUTPUT_LANES]; MAX_SIM_AXLES],
+                a_v: [[0.0; OUTPUT_LANES]; MAX_SIM_AXLES],
             };
-            kr.d_x[..ndof].copy_from_slice(&r.disp[..ndof]);
-            kr.a_x[..nx].copy_from_slice(&r.acc_x[..nx]);
-            for a in 0..na {
-                kr.d_s[a] = (0..ndof).map(|m| r.disp[m] * st.q[m][a]).sum();
-                kr.a_s[a] += (0..nx).map(|m| r.acc_x[m] * st.q[m][a]).sum::<f64>();
+            for (p, r) in chunk.iter().enumerate() {
+                for m in 0..ndof {
+                    b.d_x[m][p] = r.disp[m];
+                }
+                for m in 0..nx {
+                    b.a_x[m][p] = r.acc_x[m];
+                }
+                for a in 0..MAX_SIM_AXLES {
+                    b.a_s[a][p] = r.acc_s[a];
+                    b.a_v[a][p] = r.acc_v[a];
+                }
+                for a in 0..na {
+                    b.d_s[a][p] = (0..ndof).map(|m| r.disp[m] * st.q[m][a]).sum();
+                    b.a_s[a][p] += (0..nx).map(|m| r.acc_x[m] * st.q[m][a]).sum::<f64>();
+                }
             }
-            k.rows.push(kr);
+            k.blocks.push(b);
         }
         k
     }
@@ -292,7 +354,6 @@ impl<const N: usize> Kernel<N> {
         progress: &mut dyn FnMut(f64) -> bool,
     ) -> Option<usize> {
         let stride = frames.as_deref().map_or(1, |f| f.stride(h));
-        let dot = |a: &[f64; N], b: &[f64; N]| a.iter().zip(b).map(|(a, b)| a * b).sum::<f64>();
         let dot4 = |a: &[f64; MAX_SIM_AXLES], b: &[f64; MAX_SIM_AXLES]| {
             a.iter().zip(b).map(|(a, b)| a * b).sum::<f64>()
         };
@@ -318,19 +379,28 @@ impl<const N: usize> Kernel<N> {
                     f.push(&q[..self.ndof]);
                 }
             }
-            for (r, (d_out, a_out)) in self.rows.iter().zip(
-                out.displacement_ft
+            for (bi, b) in self.blocks.iter().enumerate() {
+                let lanes = (self.points - bi * OUTPUT_LANES).min(OUTPUT_LANES);
+                let first = bi * OUTPUT_LANES;
+                if let Some(d_out) = out.displacement_ft.as_deref_mut() {
+                    let (d_x, d_s) = (by_columns(&b.d_x, x), by_columns(&b.d_s, &s_now));
+                    for (p, d) in d_out[first..first + lanes].iter_mut().enumerate() {
+                        d.push(d_x[p] + d_s[p]);
+                    }
+                }
+                let (a_x, a_s) = (by_columns(&b.a_x, x), by_columns(&b.a_s, &s_now));
+                let a_v = by_columns(&b.a_v, &sdot);
+                for (p, a) in out.acceleration_g[first..first + lanes]
                     .iter_mut()
-                    .zip(out.acceleration_g.iter_mut()),
-            ) {
-                d_out.push(dot(&r.d_x, x) + dot4(&r.d_s, &s_now));
-                a_out.push(dot(&r.a_x, x) + dot4(&r.a_s, &s_now) + dot4(&r.a_v, &sdot));
+                    .enumerate()
+                {
+                    a.push(a_x[p] + a_s[p] + a_v[p]);
+                }
             }
-            let mut next = [0.0; N];
-            for (i, nx) in next.iter_mut().enumerate() {
-                *nx = dot(&self.phi[i], x) + dot4(&self.g[i], &s_now);
+            let (state, input) = (by_columns(&self.phi_t, x), by_columns(&self.g_t, &s_now));
+            for (x, (a, b)) in self.state.iter_mut().zip(state.iter().zip(&input)) {
+                *x = a + b;
             }
-            self.state = next;
             s_prev = s_now;
             s_now = s_next;
             if (j + 1) % PROGRESS_STEPS == 0 && !progress((j + 1) as f64 / samples as f64) {
@@ -372,7 +442,7 @@ pub fn simulate_with_progress(
     settings: &RideSettings,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<RideHistory, InputError> {
-    run(car, profile, points, settings, None, progress)
+    run(car, profile, points, settings, None, true, progress)
 }
 
 /// [`simulate_with_progress`] also recording the car's coordinates for an animation
@@ -401,17 +471,53 @@ pub fn simulate_recording(
 ) -> Result<(RideHistory, Option<RideFrames>), InputError> {
     settings.validate()?;
     let mut frames = record.then(|| RideFrames::plan(car, profile, settings));
-    let h = run(car, profile, points, settings, frames.as_mut(), progress)?;
+    let h = run(
+        car,
+        profile,
+        points,
+        settings,
+        frames.as_mut(),
+        true,
+        progress,
+    )?;
     Ok((h, frames))
 }
 
-/// The ride's one loop, recording `frames` if asked.
+/// [`simulate_recording`] without the displacements (each point's `displacement_ft` empty):
+/// the accelerations only, the same as [`simulate`]'s to the bit (the same loop, the
+/// displacement rows skipped), for a study that reads nothing else (a sixth of the step's
+/// products saved: the 4 points' displacement rows of the 8-coordinate coach, 64 of 416
+/// multiply-adds).
+pub fn simulate_accelerations(
+    car: &SimCar,
+    profile: &RideProfile,
+    points: &[ResponsePoint],
+    settings: &RideSettings,
+    record: bool,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<(RideHistory, Option<RideFrames>), InputError> {
+    settings.validate()?;
+    let mut frames = record.then(|| RideFrames::plan(car, profile, settings));
+    let h = run(
+        car,
+        profile,
+        points,
+        settings,
+        frames.as_mut(),
+        false,
+        progress,
+    )?;
+    Ok((h, frames))
+}
+
+/// The ride's one loop, recording `frames` if asked, the displacements if `displacement`.
 fn run(
     car: &SimCar,
     profile: &RideProfile,
     points: &[ResponsePoint],
     settings: &RideSettings,
     frames: Option<&mut RideFrames>,
+    displacement: bool,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<RideHistory, InputError> {
     settings.validate()?;
@@ -470,9 +576,7 @@ fn run(
     let inputs = |j: usize| {
         let x = x0 + v * (j as f64 * h);
         let mut s = [0.0; MAX_SIM_AXLES];
-        for k in 0..na {
-            s[k] = profile.elevation_ft(x - offsets[k]);
-        }
+        profile.elevations_ft(x, &offsets[..na], &mut s[..na]);
         s
     };
 
@@ -482,10 +586,11 @@ fn run(
     x_start[..n].copy_from_slice(&car.static_deflection(&s0[..na]));
 
     let samples = settings.samples();
-    let mut displacement_ft = vec![Vec::with_capacity(samples); points.len()];
+    let mut displacement_ft =
+        vec![Vec::with_capacity(if displacement { samples } else { 0 }); points.len()];
     let mut acceleration_g = vec![Vec::with_capacity(samples); points.len()];
     let mut out = Outputs {
-        displacement_ft: &mut displacement_ft,
+        displacement_ft: displacement.then_some(&mut displacement_ft[..]),
         acceleration_g: &mut acceleration_g,
     };
     let stopped = if 2 * n <= 8 {
