@@ -29,6 +29,8 @@ RAILCAR_TEST_COUNTS="${RAILCAR_TEST_COUNTS:-enforce}"
 # them or it refuses the module / lowers it badly.  All are supported by every current browser and node.
 WASM_OPT_FEATURES=(--enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext
                    --enable-mutable-globals --enable-reference-types --enable-multivalue)
+# Features of one module beside those (cmd_build sets them: --enable-simd for the on-demand one).
+WASM_OPT_MODULE_FEATURES=()
 
 log() { printf '==> %s\n' "$*"; }
 die() { printf 'error: %s\n' "$*" >&2; exit 1; }
@@ -286,7 +288,7 @@ wasm_module() {
     local name="$1" profile="$2" opt="$3"
     local input="target/$WASM_TARGET/$profile/railcar.wasm" cache="target/wasm-cache/$name" key
     key="$(sha256sum "$input" | cut -d' ' -f1) $("$WASM_BINDGEN" --version) \
-$(node_modules/.bin/wasm-opt --version) $opt ${WASM_OPT_FEATURES[*]}"
+$(node_modules/.bin/wasm-opt --version) $opt ${WASM_OPT_FEATURES[*]} ${WASM_OPT_MODULE_FEATURES[*]}"
     if [ -f "$cache/key" ] && [ "$(cat "$cache/key")" = "$key" ] \
         && [ -f "$cache/$name.js" ] && [ -f "$cache/${name}_bg.wasm" ]; then
         mkdir -p "$DIST"
@@ -294,7 +296,8 @@ $(node_modules/.bin/wasm-opt --version) $opt ${WASM_OPT_FEATURES[*]}"
         echo "    $name: cargo's output unchanged, wasm-bindgen and wasm-opt output reused ($cache)"
     else
         "$WASM_BINDGEN" --target web --no-typescript --out-dir "$DIST" --out-name "$name" "$input"
-        node_modules/.bin/wasm-opt "$opt" "${WASM_OPT_FEATURES[@]}" --strip-debug --strip-producers \
+        node_modules/.bin/wasm-opt "$opt" "${WASM_OPT_FEATURES[@]}" "${WASM_OPT_MODULE_FEATURES[@]}" \
+            --strip-debug --strip-producers \
             "$DIST/${name}_bg.wasm" -o "$DIST/${name}_bg.opt.wasm"
         mv "$DIST/${name}_bg.opt.wasm" "$DIST/${name}_bg.wasm"
         rm -rf "$cache"
@@ -337,11 +340,20 @@ cmd_build() {
     # (ride_600s_200hz_manchester 109.5 → 171.4 ms, tests/bench_wasm.mjs) and gained nothing
     # elsewhere (the extended car's figures 126 vs 122 ms, the same within the noise), for 10 KB
     # gzipped of size (566.9 → 576.6 KB) on a module fetched on demand.
-    local name feature profile opt
+    # The on-demand module is built with wasm's 128-bit SIMD (rustc's simd128 target feature and
+    # the crate's feature simd: the ride's step, its weighting filters and rustfft's FFTs two f64
+    # at a time; session 10, docs/benchmarks.md); the page's module without it, as before.
+    local name feature profile opt rustflags
     for name in railcar railcar_extra; do
-        feature=page profile=wasm-release opt=-Oz
-        [ "$name" = railcar_extra ] && feature=extra profile=wasm-extra opt=-O0
-        stage "cargo build (wasm, $profile, feature $feature)" \
+        feature=page profile=wasm-release opt=-Oz rustflags="${RUSTFLAGS:-}"
+        WASM_OPT_MODULE_FEATURES=()
+        if [ "$name" = railcar_extra ]; then
+            feature=extra,simd profile=wasm-extra opt=-O0
+            rustflags="${RUSTFLAGS:+$RUSTFLAGS }-C target-feature=+simd128"
+            WASM_OPT_MODULE_FEATURES=(--enable-simd)
+        fi
+        stage "cargo build (wasm, $profile, feature $feature${rustflags:+, RUSTFLAGS $rustflags})" \
+            env RUSTFLAGS="$rustflags" \
             cargo build -p railcar --lib --profile "$profile" --target "$WASM_TARGET" \
                 --no-default-features --features "$feature"
         stage "wasm-bindgen $("$WASM_BINDGEN" --version | cut -d' ' -f2), wasm-opt $opt, load in node: $name" \

@@ -421,9 +421,9 @@ fn the_kernel_gives_the_steppers_history_and_the_accelerations_alone_the_same_bi
         let x0 = profile.lead_start_ft(car.axle_span_ft(), v);
         let inputs = |j: usize| {
             let mut s = [0.0; MAX_SIM_AXLES];
-            for k in 0..na {
-                s[k] = profile
-                    .elevation_ft(x0 + v * (j as f64 * settings.dt_s) - car.axle_offset_ft[k]);
+            let x = x0 + v * (j as f64 * settings.dt_s);
+            for (sk, d) in s.iter_mut().zip(&car.axle_offset_ft) {
+                *sk = profile.elevation_ft(x - d);
             }
             s
         };
