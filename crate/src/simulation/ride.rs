@@ -469,18 +469,7 @@ pub fn simulate_recording(
     record: bool,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<(RideHistory, Option<RideFrames>), InputError> {
-    settings.validate()?;
-    let mut frames = record.then(|| RideFrames::plan(car, profile, settings));
-    let h = run(
-        car,
-        profile,
-        points,
-        settings,
-        frames.as_mut(),
-        true,
-        progress,
-    )?;
-    Ok((h, frames))
+    recorded(car, profile, points, settings, record, true, progress)
 }
 
 /// [`simulate_recording`] without the displacements (each point's `displacement_ft` empty):
@@ -496,6 +485,19 @@ pub fn simulate_accelerations(
     record: bool,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<(RideHistory, Option<RideFrames>), InputError> {
+    recorded(car, profile, points, settings, record, false, progress)
+}
+
+/// [`run`] with the frames planned if `record`.
+fn recorded(
+    car: &SimCar,
+    profile: &RideProfile,
+    points: &[ResponsePoint],
+    settings: &RideSettings,
+    record: bool,
+    displacement: bool,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<(RideHistory, Option<RideFrames>), InputError> {
     settings.validate()?;
     let mut frames = record.then(|| RideFrames::plan(car, profile, settings));
     let h = run(
@@ -504,7 +506,7 @@ pub fn simulate_accelerations(
         points,
         settings,
         frames.as_mut(),
-        false,
+        displacement,
         progress,
     )?;
     Ok((h, frames))
