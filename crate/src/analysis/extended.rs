@@ -10,7 +10,7 @@
 //! The axles' delays use the car's own speed ([`ExtendedCar::speed_mph`]): for a track run over
 //! at a speed it must be the track's speed, which [`car_at_input_speed`] sets.
 
-use crate::analysis::metrics::{integrate_pieces, search_grid};
+use crate::analysis::metrics::integrate_pieces;
 use crate::analysis::{
     sperling_from_weighted_ms, sperling_weighting, wk_weighting, Peak, Rms, PEAK_F_TOL,
 };
@@ -173,11 +173,12 @@ pub fn ext_peaks(
         .collect()
 }
 
-/// The extended car's peak-search grid ([`search_grid`]) over `band` from its oscillatory
-/// `modes`, a repeated eigenvalue ([`REPEATED_EIGENVALUE_REL`]: two identical bogies) counted
-/// once: its cluster of grid points twice would put points 1e-15 Hz apart, and a peak bracketed
-/// by two of them is refined from a degenerate parabola (the Manchester coach's front end at
-/// n_s = 0.21, Fig. 6: 2.3e-5 below its peak). Shared by [`ext_peaks`] and the sweeps.
+/// The extended car's peak-search grid ([`crate::analysis::metrics::search_grid`], built in order
+/// outside the page's module) over `band` from its oscillatory `modes`, a repeated eigenvalue
+/// ([`REPEATED_EIGENVALUE_REL`]: two identical bogies) counted once: its cluster of grid points
+/// twice would put points 1e-15 Hz apart, and a peak bracketed by two of them is refined from a
+/// degenerate parabola (the Manchester coach's front end at n_s = 0.21, Fig. 6: 2.3e-5 below its
+/// peak). Shared by [`ext_peaks`] and the sweeps.
 pub(crate) fn peak_grid(modes: &[ExtMode], band: Band) -> Vec<f64> {
     let mut distinct: Vec<&ExtMode> = Vec::with_capacity(modes.len());
     for m in modes.iter().filter(|m| m.oscillatory) {
@@ -189,7 +190,13 @@ pub(crate) fn peak_grid(modes: &[ExtMode], band: Band) -> Vec<f64> {
             distinct.push(m);
         }
     }
-    search_grid(distinct.iter().map(|m| (m.f_hz, m.damping_ratio)), band)
+    #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
+    {
+        let pairs: Vec<(f64, f64)> = distinct.iter().map(|m| (m.f_hz, m.damping_ratio)).collect();
+        crate::analysis::metrics::search_grid_in_order(&pairs, band)
+    }
+    #[cfg(not(any(not(target_arch = "wasm32"), feature = "extra")))]
+    crate::analysis::metrics::search_grid(distinct.iter().map(|m| (m.f_hz, m.damping_ratio)), band)
 }
 
 /// The peaks of a response sampled at `y[i]` on `grid` (ascending frequencies, at least two):

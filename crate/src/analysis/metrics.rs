@@ -47,15 +47,63 @@ pub(crate) fn search_grid(modes: impl IntoIterator<Item = (f64, f64)>, band: Ban
         .map(|i| band.lo_hz + span * i as f64 / GRID_INTERVALS as f64)
         .collect();
     for (f_hz, damping_ratio) in modes {
-        let step = f_hz * (0.5 * damping_ratio).clamp(1e-5, 0.03);
-        for j in -MODE_POINTS..=MODE_POINTS {
-            let x = f_hz + j as f64 * step;
-            if x > band.lo_hz && x < band.hi_hz {
-                grid.push(x);
-            }
-        }
+        push_mode_cluster(&mut grid, f_hz, damping_ratio, band);
     }
     sort_f64(&mut grid);
+    grid.dedup();
+    grid
+}
+
+/// Pushes [`search_grid`]'s cluster around a mode at `f_hz` with `damping_ratio` onto `grid`:
+/// `MODE_POINTS` either side, spaced by f ζ/2 (clamped to [1e-5, 0.03] of f), ascending,
+/// strictly inside `band`.
+#[inline]
+fn push_mode_cluster(grid: &mut Vec<f64>, f_hz: f64, damping_ratio: f64, band: Band) {
+    let step = f_hz * (0.5 * damping_ratio).clamp(1e-5, 0.03);
+    for j in -MODE_POINTS..=MODE_POINTS {
+        let x = f_hz + j as f64 * step;
+        if x > band.lo_hz && x < band.hi_hz {
+            grid.push(x);
+        }
+    }
+}
+
+/// [`search_grid`] built in order (the same values, bit for bit): the modes by frequency, their
+/// clusters (each ascending, so only neighbouring clusters overlap) by insertion sort, merged
+/// with the uniform part; no sort of the whole grid (the heapsort was 3.6 % of the extended
+/// car's figures). Kept out of the page's module (which keeps [`search_grid`]).
+#[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
+pub(crate) fn search_grid_in_order(modes: &[(f64, f64)], band: Band) -> Vec<f64> {
+    /// Insertion sort in total order: linear on a sequence that is almost in order.
+    fn insertion_sort<T: Copy>(v: &mut [T], key: impl Fn(&T) -> f64) {
+        for i in 1..v.len() {
+            let item = v[i];
+            let mut j = i;
+            while j > 0 && key(&v[j - 1]).total_cmp(&key(&item)).is_gt() {
+                v[j] = v[j - 1];
+                j -= 1;
+            }
+            v[j] = item;
+        }
+    }
+    let mut by_f = modes.to_vec();
+    insertion_sort(&mut by_f, |m| m.0);
+    let mut cluster = Vec::with_capacity(modes.len() * (2 * MODE_POINTS as usize + 1));
+    for &(f_hz, damping_ratio) in &by_f {
+        push_mode_cluster(&mut cluster, f_hz, damping_ratio, band);
+    }
+    insertion_sort(&mut cluster, |&x| x);
+    let span = band.hi_hz - band.lo_hz;
+    let mut grid = Vec::with_capacity(GRID_INTERVALS + 1 + cluster.len());
+    let mut rest = cluster.iter().copied().peekable();
+    for i in 0..=GRID_INTERVALS {
+        let u = band.lo_hz + span * i as f64 / GRID_INTERVALS as f64;
+        while let Some(x) = rest.next_if(|x| x.total_cmp(&u).is_lt()) {
+            grid.push(x);
+        }
+        grid.push(u);
+    }
+    grid.extend(rest);
     grid.dedup();
     grid
 }
@@ -329,6 +377,50 @@ mod tests {
     use crate::excitation::PowerLawSpectrum;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
+    #[test]
+    fn the_grid_built_in_order_is_the_sorted_grid_bit_for_bit() {
+        // Every preset's modes (in their own order and reversed, so that the modes' sort does
+        // something), over the peak band and a narrow one that cuts clusters off; and
+        // overlapping clusters (two modes 1 % apart, one nearly undamped, one on a uniform
+        // point) whose points interleave.
+        let mut cases: Vec<Vec<(f64, f64)>> = ExtendedCar::presets(110.0)
+            .iter()
+            .map(|(_, car)| {
+                ExtendedResponse::new(car)
+                    .unwrap()
+                    .sweep_modes()
+                    .iter()
+                    .filter(|m| m.oscillatory)
+                    .map(|m| (m.f_hz, m.damping_ratio))
+                    .collect()
+            })
+            .collect();
+        assert!(cases.iter().all(|c| c.len() >= 4), "{cases:?}");
+        cases.extend(cases.clone().into_iter().map(|mut c| {
+            c.reverse();
+            c
+        }));
+        cases.push(vec![
+            (1.01, 0.05),
+            (1.0, 0.08),
+            (2.0, 1e-7),
+            (2.5, 0.3),
+            (0.0, 0.1),
+        ]);
+        cases.push(Vec::new());
+        let narrow = Band::new(0.9, 2.2).unwrap();
+        for modes in &cases {
+            for band in [Band::PEAKS, Band::RMS, narrow] {
+                let sorted = search_grid(modes.iter().copied(), band);
+                let merged = search_grid_in_order(modes, band);
+                let bits = |g: &[f64]| g.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&merged), bits(&sorted), "{modes:?} on {band:?}");
+                assert!(sorted.windows(2).all(|w| w[0] < w[1]));
+            }
+        }
+    }
 
     #[test]
     fn the_implausible_cars_rms_sweeps_converge_quickly_to_the_extended_models_values() {

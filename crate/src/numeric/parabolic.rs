@@ -12,7 +12,9 @@ const MAX_VERTICES: usize = 12;
 
 /// The maximum of a positive `f` on the bracket `a` < `x` < `b` (each (abscissa, value),
 /// f(x) ≥ f(a), f(b)) by successive parabolic interpolation on 1/f, stopped when a vertex raises
-/// the best value by at most `value_rel_tol` of it or lands within `x_tol` of the best point.
+/// the best value by at most `value_rel_tol` of it or lands within `x_tol` of the best point, or
+/// (after a vertex that kept its parabola's promise to `value_rel_tol`) when the next parabola
+/// promises at most `value_rel_tol` more than the best value.
 /// Where a parabola fails (not convex, its vertex outside the bracket, a value not positive) or
 /// [`MAX_VERTICES`] are spent, Brent's method ([`brent_minimise_bracketed`]) finishes on the
 /// current bracket to `x_tol`. Returns (x, f(x)); an infinite f(x) (an undamped resonance) is
@@ -62,6 +64,13 @@ pub fn parabolic_peak(
         }
         // The value the parabola promises there.
         let promised = 1.0 / (g2 - slope * slope / (4.0 * c));
+        // The last vertex had the value its parabola promised and this parabola (through it)
+        // promises at most the tolerance more: the best value is the peak's to about the
+        // tolerance, without the evaluation that would confirm it (6 % of the extended car's
+        // refinement evaluations).
+        if promise_kept && promised - best.1 <= value_rel_tol * best.1 {
+            return best;
+        }
         let fu = f(u);
         if !fu.is_finite() {
             return (u, fu);
@@ -105,22 +114,34 @@ mod tests {
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
 
+    /// [`parabolic_peak`] of `f` from the bracket sampled at `a` < `x` < `b`, and how many
+    /// evaluations of `f` it made.
+    fn counted_peak(
+        f: impl Fn(f64) -> f64,
+        [a, x, b]: [f64; 3],
+        value_rel_tol: f64,
+        x_tol: f64,
+    ) -> ((f64, f64), usize) {
+        let mut calls = 0;
+        let peak = parabolic_peak(
+            |t| {
+                calls += 1;
+                f(t)
+            },
+            (a, f(a)),
+            (x, f(x)),
+            (b, f(b)),
+            value_rel_tol,
+            x_tol,
+        );
+        (peak, calls)
+    }
+
     #[test]
     fn a_lorentzian_peak_is_found_at_the_first_vertex() {
         // 1/f = (1 + ((x − 0.3)/0.2)²)/2 is a parabola: its vertex is the peak, f = 2 at 0.3.
-        let mut calls = 0;
         let f = |x: f64| 2.0 / (1.0 + ((x - 0.3) / 0.2).powi(2));
-        let (x, v) = parabolic_peak(
-            |x| {
-                calls += 1;
-                f(x)
-            },
-            (0.0, f(0.0)),
-            (0.25, f(0.25)),
-            (0.5, f(0.5)),
-            1e-12,
-            1e-12,
-        );
+        let ((x, v), calls) = counted_peak(f, [0.0, 0.25, 0.5], 1e-12, 1e-12);
         assert!(
             (x - 0.3).abs() < 1e-14 && (v - 2.0).abs() < 1e-14,
             "{x} {v}"
@@ -153,21 +174,33 @@ mod tests {
             (x0 + step, -h2(x0 + step)),
             1e-10,
         );
-        let mut calls = 0;
-        let (x, v) = parabolic_peak(
-            |x| {
-                calls += 1;
-                h2(x)
-            },
-            (x0 - step, h2(x0 - step)),
-            (x0, h2(x0)),
-            (x0 + step, h2(x0 + step)),
-            1e-10,
-            1e-12,
-        );
+        let ((x, v), calls) = counted_peak(h2, [x0 - step, x0, x0 + step], 1e-10, 1e-12);
         assert!((v / -bv - 1.0).abs() < 1e-9, "{v} vs {}", -bv);
         assert!((x - bx).abs() < 1e-4, "{x} vs {bx}");
         assert!(calls <= 5, "{calls} evaluations");
+    }
+
+    #[test]
+    fn the_stop_on_a_kept_promise_keeps_the_peak_value_to_the_tolerance() {
+        // A sine-input |H| of one damped mode (1 Hz, ζ 0.05; 1/|H| is not a parabola) from 41
+        // brackets as the grid would give them (a quarter of the half-power bandwidth either
+        // side of a point anywhere within a spacing of the peak): every value to 3 × 1e-9 of
+        // the closed form, the peak |H| = 1/(2ζ√(1 − ζ²)), in at most 7 evaluations, 170 in all.
+        let z: f64 = 0.05;
+        let h = |f: f64| 1.0 / ((1.0 - f * f).powi(2) + (2.0 * z * f).powi(2)).sqrt();
+        let want = 1.0 / (2.0 * z * (1.0 - z * z).sqrt());
+        let step = 0.5 * z;
+        let mut total = 0;
+        for k in 0..=40 {
+            let f_peak = (1.0 - 2.0 * z * z).sqrt();
+            let x0 = f_peak + step * (k as f64 / 40.0 - 0.5);
+            let ((_, v), calls) = counted_peak(h, [x0 - step, x0, x0 + step], 1e-9, 1e-7);
+            assert!((v / want - 1.0).abs() <= 3e-9, "from {x0}: {v} vs {want}");
+            assert!(calls <= 7, "from {x0}: {calls} evaluations");
+            total += calls;
+        }
+        // 166 with the stop (most brackets 4); each confirming evaluation would add one.
+        assert!(total <= 170, "{total} evaluations");
     }
 
     #[test]
