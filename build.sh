@@ -31,6 +31,10 @@ WASM_OPT_FEATURES=(--enable-bulk-memory --enable-nontrapping-float-to-int --enab
                    --enable-mutable-globals --enable-reference-types --enable-multivalue)
 # Features of one module beside those (cmd_build sets them: --enable-simd for the on-demand one).
 WASM_OPT_MODULE_FEATURES=()
+# rustc's flags for the on-demand module (wasm's 128-bit SIMD, with the crate's feature simd), and
+# for the wasm tests and the wasm clippy run, so that they test and check the code as it ships
+# there (the page's module, built without them, has no code of its own under simd128).
+WASM_SIMD_RUSTFLAGS="${RUSTFLAGS:+$RUSTFLAGS }-C target-feature=+simd128"
 
 log() { printf '==> %s\n' "$*"; }
 die() { printf 'error: %s\n' "$*" >&2; exit 1; }
@@ -356,7 +360,7 @@ cmd_build() {
         WASM_OPT_MODULE_FEATURES=()
         if [ "$name" = railcar_extra ]; then
             feature=extra,simd profile=wasm-extra opt=-O0
-            rustflags="${RUSTFLAGS:+$RUSTFLAGS }-C target-feature=+simd128"
+            rustflags="$WASM_SIMD_RUSTFLAGS"
             WASM_OPT_MODULE_FEATURES=(--enable-simd)
         fi
         stage "cargo build (wasm, $profile, feature $feature${rustflags:+, RUSTFLAGS $rustflags})" \
@@ -400,8 +404,9 @@ cmd_check() {
     # Under the test profile: the build scripts and proc macros it compiles (serde_derive,
     # wasm-bindgen-macro, clap_derive, …) are the ones the test builds reuse, and the reverse.
     stage "cargo clippy (native, all targets)" cargo clippy --all-targets --profile "$TEST_PROFILE" -- -D warnings
-    stage "cargo clippy (wasm lib, features page,extra)" \
-        cargo clippy -p railcar --lib --target "$WASM_TARGET" --no-default-features --features page,extra \
+    stage "cargo clippy (wasm lib, features page,extra,simd, simd128)" \
+        env RUSTFLAGS="$WASM_SIMD_RUSTFLAGS" \
+        cargo clippy -p railcar --lib --target "$WASM_TARGET" --no-default-features --features page,extra,simd \
             --profile "$TEST_PROFILE" -- -D warnings
     npm_check lint
     npm_check typecheck
@@ -422,10 +427,11 @@ cargo_test() {
 }
 
 # cargo_test_wasm LOG ARGS...: the same through tools/wasm-test-runner.sh, which also keeps each test
-# binary's output in $LOGS/wasm/NAME.log for the count check.
+# binary's output in $LOGS/wasm/NAME.log for the count check; built with WASM_SIMD_RUSTFLAGS.
 cargo_test_wasm() {
     local -x CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER="$ROOT/tools/wasm-test-runner.sh"
     local -x WASM_BINDGEN_TEST_RUNNER="$WASM_BINDGEN_TEST_RUNNER" RAILCAR_WASM_LOGS="$ROOT/$LOGS/wasm"
+    local -x RUSTFLAGS="$WASM_SIMD_RUSTFLAGS"
     rm -rf "$RAILCAR_WASM_LOGS"
     cargo_test "$@"
 }
@@ -445,9 +451,9 @@ cmd_test() {
 
     stage "cargo test (native, profile $TEST_PROFILE)" \
         cargo_test "$LOGS/native.log" --workspace --profile "$TEST_PROFILE"
-    stage "cargo test (wasm, profile $TEST_PROFILE, node via wasm-bindgen-test-runner)" \
+    stage "cargo test (wasm with simd128 as the on-demand module ships, profile $TEST_PROFILE, node via wasm-bindgen-test-runner)" \
         cargo_test_wasm "$LOGS/wasm.log" \
-            -p railcar --target "$WASM_TARGET" --no-default-features --features page,extra --profile "$TEST_PROFILE"
+            -p railcar --target "$WASM_TARGET" --no-default-features --features page,extra,simd --profile "$TEST_PROFILE"
     stage "test counts, native vs wasm (tools/test-counts.mjs)" test_counts
 
     cmd_build
