@@ -42,16 +42,19 @@ const MODE_POINTS: i32 = 4;
 /// (frequency in Hz, damping ratio), spaced by a fraction of the mode's bandwidth, so that a
 /// lightly damped peak is never stepped over. Shared by the paper's car and the extended one.
 pub(crate) fn search_grid(modes: impl IntoIterator<Item = (f64, f64)>, band: Band) -> Vec<f64> {
-    let span = band.hi_hz - band.lo_hz;
-    let mut grid: Vec<f64> = (0..=GRID_INTERVALS)
-        .map(|i| band.lo_hz + span * i as f64 / GRID_INTERVALS as f64)
-        .collect();
+    let mut grid: Vec<f64> = (0..=GRID_INTERVALS).map(|i| grid_point(band, i)).collect();
     for (f_hz, damping_ratio) in modes {
         push_mode_cluster(&mut grid, f_hz, damping_ratio, band);
     }
     sort_f64(&mut grid);
     grid.dedup();
     grid
+}
+
+/// The uniform part's point `i` of [`search_grid`] (0 ..= `GRID_INTERVALS`).
+#[inline]
+fn grid_point(band: Band, i: usize) -> f64 {
+    band.lo_hz + (band.hi_hz - band.lo_hz) * i as f64 / GRID_INTERVALS as f64
 }
 
 /// Pushes [`search_grid`]'s cluster around a mode at `f_hz` with `damping_ratio` onto `grid`:
@@ -74,30 +77,18 @@ fn push_mode_cluster(grid: &mut Vec<f64>, f_hz: f64, damping_ratio: f64, band: B
 /// car's figures). Kept out of the page's module (which keeps [`search_grid`]).
 #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
 pub(crate) fn search_grid_in_order(modes: &[(f64, f64)], band: Band) -> Vec<f64> {
-    /// Insertion sort in total order: linear on a sequence that is almost in order.
-    fn insertion_sort<T: Copy>(v: &mut [T], key: impl Fn(&T) -> f64) {
-        for i in 1..v.len() {
-            let item = v[i];
-            let mut j = i;
-            while j > 0 && key(&v[j - 1]).total_cmp(&key(&item)).is_gt() {
-                v[j] = v[j - 1];
-                j -= 1;
-            }
-            v[j] = item;
-        }
-    }
+    // `sort_by_f64_key` is an insertion sort: linear on a sequence that is almost in order.
     let mut by_f = modes.to_vec();
-    insertion_sort(&mut by_f, |m| m.0);
+    sort_by_f64_key(&mut by_f, |m| m.0);
     let mut cluster = Vec::with_capacity(modes.len() * (2 * MODE_POINTS as usize + 1));
     for &(f_hz, damping_ratio) in &by_f {
         push_mode_cluster(&mut cluster, f_hz, damping_ratio, band);
     }
-    insertion_sort(&mut cluster, |&x| x);
-    let span = band.hi_hz - band.lo_hz;
+    sort_by_f64_key(&mut cluster, |&x| x);
     let mut grid = Vec::with_capacity(GRID_INTERVALS + 1 + cluster.len());
     let mut rest = cluster.iter().copied().peekable();
     for i in 0..=GRID_INTERVALS {
-        let u = band.lo_hz + span * i as f64 / GRID_INTERVALS as f64;
+        let u = grid_point(band, i);
         while let Some(x) = rest.next_if(|x| x.total_cmp(&u).is_lt()) {
             grid.push(x);
         }
