@@ -18,7 +18,9 @@
 //                          the unthrottled cold ones after ready (medians): the throttle held
 //   ready_marks, cold_ready_marks, cold_ready_throttled_marks   medians of the page's own marks
 //                          for those loads (ms from navigation start): DOMContentLoaded,
-//                          railcar:wasm-ready, railcar:ready
+//                          railcar:wasm-ready, railcar:ready (the first picture: the figures in
+//                          view drawn, the controls live), railcar:complete (every figure drawn,
+//                          those out of view as drafts when idle, and the kept profile read)
 //   animation_frame_median_ms, animation_frame_p90_ms   issue 13's animation frame (≤ 4 ms):
 //                          the car animated over a 20-s ride at 1× for 3 s, each frame's cost
 //                          (the core's frame and the canvas strokes; tests/animation_frames.mjs,
@@ -100,8 +102,9 @@ function instrument() {
   });
 }
 
+/** Until the page is ready and complete (www/app.js: data-ready, then data-complete). */
 async function waitReady(page) {
-  await page.waitForFunction(() => document.body?.dataset.ready === 'true', null, { timeout: 30000 });
+  await page.waitForFunction(() => document.body?.dataset.ready === 'true' && document.body.dataset.complete === 'true', null, { timeout: 30000 });
 }
 
 /** @param {import('playwright-core').BrowserContext} context */
@@ -136,6 +139,7 @@ async function loadOnce({ context, page, errors }, url) {
     return {
       ready: performance.getEntriesByName('railcar:ready')[0]?.startTime ?? window.__bench.readyAt,
       wasm: performance.getEntriesByName('railcar:wasm-ready')[0]?.startTime ?? null,
+      complete: performance.getEntriesByName('railcar:complete')[0]?.startTime ?? null,
       dcl: /** @type {PerformanceNavigationTiming} */ (performance.getEntriesByType('navigation')[0])?.domContentLoadedEventStart ?? null,
       loop,
     };
@@ -145,11 +149,12 @@ async function loadOnce({ context, page, errors }, url) {
   return t;
 }
 
-/** @param {{ ready: number, wasm: number | null, dcl: number | null }[]} loads */
+/** @param {{ ready: number, wasm: number | null, dcl: number | null, complete: number | null }[]} loads */
 const marks = (loads) => ({
   dcl_ms: r1(median(loads.map((l) => l.dcl).filter((x) => x != null))),
   wasm_ready_ms: r1(median(loads.map((l) => l.wasm).filter((x) => x != null))),
   ready_ms: r1(median(loads.map((l) => l.ready))),
+  complete_ms: r1(median(loads.map((l) => l.complete).filter((x) => x != null))),
 });
 
 /** Warm browser, fresh context each load. @param {import('playwright-core').Browser} browser @param {string} url */

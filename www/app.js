@@ -11,7 +11,7 @@ import { getDefaults, getState, initState, onStateChange, replaceState, schema, 
 import { errorText, session } from './session.js';
 import { dom, el, lookupDom } from './dom.js';
 import { buildParameterFields, renderControls, wireControls } from './controls.js';
-import { buildFigures, drawFigure, figureElement, figureIds, onScreen, scrollToView, syncCompare } from './figures.js';
+import { buildFigures, drawFigure, drawOutOfView, figureElement, figureIds, layoutFigure, onScreen, scrollToView, syncCompare } from './figures.js';
 import { dropResult, reopenRun, wireDesign } from './design.js';
 import { renderProfile, showProfileOptions, wireProfile } from './profile-panel.js';
 import { renderSummary } from './summary.js';
@@ -63,20 +63,29 @@ function useKept(kept) {
 }
 
 /**
- * Every figure and the summary for the current state: the figures in view at full resolution
- * first, the rest as drafts, refined when they scroll into view (the page is ready, every figure
- * drawn, sooner). Which figures are in view is read once, before any is drawn: one layout
- * instead of one per figure (each draw writes the figure's description, and a read after that
- * write lays the page out again); a figure the descriptions move into view is refined when it is
- * reported visible, as after a scroll. Each draw is a performance measure `railcar:figure:ID`.
+ * The figures and the summary for the current state: the figures in view at full resolution;
+ * those out of view, with `later`, only laid out (shown or hidden, their canvases sized) and
+ * left for drawOutOfView (drafts when the page is idle, after `ready`), else drawn as drafts now;
+ * either way a figure out of view is refined when it scrolls into view. Which figures are in
+ * view is read once, before any is drawn: one layout instead of one per figure (each draw writes
+ * the figure's description, and a read after that write lays the page out again); a figure the
+ * descriptions move into view is refined when it is reported visible, as after a scroll. A link
+ * to a view further down draws everything now (`later` is ignored), so that the page above the
+ * view is laid out before it is scrolled to. Each draw is a performance measure
+ * `railcar:figure:ID[:draft]`.
+ * @param {boolean} later
  */
-function drawAll() {
+function drawAll(later) {
   const target = viewTarget();
   const moved = getState().view !== getDefaults().view;
   if (moved) scrollToView(target);
   const ids = figureIds().filter((id) => id !== schema().front);
   const inView = new Set(ids.filter(onScreen));
   for (const id of ids) {
+    if (later && !moved && !inView.has(id)) {
+      layoutFigure(id);
+      continue;
+    }
     const t0 = performance.now();
     drawFigure(id, !inView.has(id));
     performance.measure(`railcar:figure:${id}${inView.has(id) ? '' : ':draft'}`, { start: t0 });
@@ -131,8 +140,7 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
     // answer would wait behind every figure's drawing and the frame after, so the figures come
     // first if the link needs no profile: read without one, it refuses nothing (a profile
     // enters the reading only through a measured track, which is refused without one).
-    // Otherwise the page waits for the profile first; and should the link read with the kept
-    // profile differ after all, it is applied and every figure drawn again, before `ready`.
+    // Otherwise the page waits for the profile first.
     let link = stateFromHash(location.hash, null);
     const early = !keptRead && link.problems.length === 0;
     if (!early) {
@@ -143,23 +151,34 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
     applyState(link.s);
     showMessages(link.problems);
     performance.mark('railcar:link');
-    drawAll();
+    drawAll(true);
     performance.mark('railcar:figures');
-    if (early) {
-      const kept = await keptProfile;
-      performance.mark('railcar:kept-profile');
-      if (useKept(kept)) {
-        const again = stateFromHash(location.hash, session.profile);
-        if (JSON.stringify(again) === JSON.stringify(link)) renderControls(); // the measured track can be chosen now
-        else {
-          applyState(again.s);
-          showMessages(again.problems);
-          drawAll();
-        }
-      }
-    }
+    // `ready`: the first picture (the figures in view, in full, and the summary) is on the screen
+    // and the controls answer. What is not in it comes after, and `complete` says when it is all
+    // there (the tests wait for both): the figures out of view as drafts, when the page is idle,
+    // and a kept profile not yet read: it makes the measured track a choice; should the link
+    // read with it differ after all, it is applied and every figure drawn again.
     performance.mark('railcar:ready');
     document.body.dataset.ready = 'true';
+    const settle = async () => {
+      if (early) {
+        const kept = await keptProfile;
+        performance.mark('railcar:kept-profile');
+        if (useKept(kept)) {
+          const again = stateFromHash(location.hash, session.profile);
+          if (JSON.stringify(again) === JSON.stringify(link)) renderControls(); // the measured track can be chosen now
+          else {
+            applyState(again.s);
+            showMessages(again.problems);
+            drawAll(false);
+          }
+        }
+      }
+      await drawOutOfView();
+      performance.mark('railcar:complete');
+      document.body.dataset.complete = 'true';
+    };
+    settle().catch((e) => fatal(errorText(e)));
     reopenRun();
     showPanels();
     // On a phone the figure in use is docked at the top (www/phone.js, fetched on a narrow screen).

@@ -263,13 +263,24 @@ export function currentSettings(draft) {
   return settings(draft, getState(), session.profile, d?.kind === 'joint' ? d.result.joint.optimum : null);
 }
 
+/**
+ * A figure shown or hidden as the model asks (the extended car's own figures only for it), its
+ * canvas sized: its place on the page as it will be drawn, without drawing it.
+ * @param {string} id @returns {boolean} whether it is shown
+ */
+export function layoutFigure(id) {
+  const f = figure(id);
+  if (id !== schema().front) f.element.hidden = extendedOnly(id) && !isExtended(getState());
+  if (f.element.hidden) return false;
+  sizeCanvas(f.canvas);
+  return true;
+}
+
 /** @param {string} id @param {boolean} draft */
 export function drawFigure(id, draft) {
+  if (!layoutFigure(id)) return;
   const f = figure(id);
   const ext = isExtended(getState());
-  if (id !== schema().front) f.element.hidden = extendedOnly(id) && !ext;
-  if (f.element.hidden) return;
-  sizeCanvas(f.canvas);
   let res;
   if (id === schema().front) res = drawFront(f);
   else if (!ext) res = drawPaper(f.canvas, id, draft);
@@ -372,6 +383,20 @@ export function scheduleDraw(draft, event) {
 
 /** @type {string[] | null} the figures out of view still to refresh, one per idle moment */
 let hiddenQueue = null;
+/** @type {(() => void)[]} who waits for the refresh of the figures out of view to end */
+const hiddenDone = [];
+
+/**
+ * The figures out of view (dirty: never drawn, or drawn before a change) drawn as drafts when
+ * the page is idle, as after a change; resolves once none is left to draw.
+ * @returns {Promise<void>}
+ */
+export function drawOutOfView() {
+  return new Promise((resolve) => {
+    hiddenDone.push(resolve);
+    refreshHidden();
+  });
+}
 
 /**
  * The figures out of view drawn as drafts when the page is idle, one at a time: their text
@@ -394,6 +419,7 @@ function refreshHidden() {
     if (id === undefined) {
       hiddenQueue = null;
       document.body.dataset.offscreen = 'done';
+      for (const done of hiddenDone.splice(0)) done();
       return;
     }
     if (figure(id).dirty && !visible.has(id)) drawFigure(id, true);

@@ -97,9 +97,14 @@ export async function axeViolations(page, { detail = false } = {}) {
   }, detail);
 }
 
+/**
+ * Until the page is ready and complete: its first picture drawn (`data-ready`), then every figure
+ * out of view drawn and a kept profile read (`data-complete`, www/app.js).
+ * @param {import('playwright-core').Page} page @param {number} [timeout]
+ */
 export async function waitReady(page, timeout = 20000) {
   try {
-    await page.waitForFunction(() => document.body?.dataset.ready === 'true', null, { timeout });
+    await page.waitForFunction(() => document.body?.dataset.ready === 'true' && document.body.dataset.complete === 'true', null, { timeout });
   } catch (e) {
     const banner = await page.evaluate(() => document.querySelector('#banner')?.textContent).catch(() => '?');
     /** @type {Error} */ (e).message += ` (url ${page.url()}, banner: ${JSON.stringify(banner)})`;

@@ -118,3 +118,37 @@ test('7. after one visit the app works offline (service worker)', { timeout: 450
     await context.close();
   }
 });
+
+test('8. ready is the first picture (the figures in view drawn), complete every figure after it', { timeout: 40000 }, async () => {
+  const { context, page, errors } = await openPage();
+  // At the moment body[data-ready] turns "true": which shown figures are in the viewport and
+  // which have been drawn (a drawn figure has its description under it).
+  await page.addInitScript(() => {
+    new MutationObserver((_, obs) => {
+      if (document.body?.dataset.ready !== 'true') return;
+      obs.disconnect();
+      /** @type {any} */ (window).__atReady = [...document.querySelectorAll('figure.figure')]
+        .filter((f) => !(/** @type {HTMLElement} */ (f)).hidden)
+        .map((f) => {
+          const r = f.querySelector('canvas')?.getBoundingClientRect();
+          return { id: f.id, inView: !!r && r.bottom > 0 && r.top < innerHeight, drawn: (f.querySelector('p.desc')?.textContent ?? '') !== '' };
+        });
+    }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
+  });
+  await page.goto(base);
+  await waitReady(page);
+  const atReady = /** @type {{ id: string, inView: boolean, drawn: boolean }[]} */ (await page.evaluate(() => /** @type {any} */ (window).__atReady));
+  const inView = atReady.filter((f) => f.inView);
+  assert.ok(inView.length >= 1, `a figure in view at ready: ${JSON.stringify(atReady)}`);
+  assert.deepEqual(inView.filter((f) => !f.drawn), [], 'every figure in view is drawn at ready');
+  // What is out of view waits for after ready (drawn when the page is idle).
+  assert.ok(atReady.some((f) => !f.inView && !f.drawn), `figures out of view wait: ${JSON.stringify(atReady)}`);
+  // At complete, every shown figure is drawn, after ready.
+  const undrawn = await page.$$eval('figure.figure:not([hidden])', (fs) => fs.filter((f) => (f.querySelector('p.desc')?.textContent ?? '') === '').map((f) => f.id));
+  assert.deepEqual(undrawn, []);
+  assertDrawn(await canvasStats(page));
+  const [ready, complete] = await page.evaluate(() => ['railcar:ready', 'railcar:complete'].map((n) => performance.getEntriesByName(n)[0]?.startTime ?? NaN));
+  assert.ok(ready < complete, `ready ${ready} ms before complete ${complete} ms`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
