@@ -102,9 +102,13 @@ function instrument() {
   });
 }
 
-/** Until the page is ready and complete (www/app.js: data-ready, then data-complete). */
+/**
+ * Until the page is ready and complete (www/app.js: data-ready, then data-complete, which is
+ * "false" from ready on until then; a build before session 11 has no data-complete: its ready
+ * came with every figure drawn).
+ */
 async function waitReady(page) {
-  await page.waitForFunction(() => document.body?.dataset.ready === 'true' && document.body.dataset.complete === 'true', null, { timeout: 30000 });
+  await page.waitForFunction(() => document.body?.dataset.ready === 'true' && document.body.dataset.complete !== 'false', null, { timeout: 30000 });
 }
 
 /** @param {import('playwright-core').BrowserContext} context */

@@ -159,6 +159,7 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
     // and a kept profile not yet read: it makes the measured track a choice; should the link
     // read with it differ after all, it is applied and every figure drawn again.
     performance.mark('railcar:ready');
+    document.body.dataset.complete = 'false';
     document.body.dataset.ready = 'true';
     const settle = async () => {
       if (early) {
