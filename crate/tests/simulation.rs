@@ -10,8 +10,9 @@ use num_complex::Complex64;
 use railcar::extended::{acceleration_g, ExtendedCar, ExtendedResponse, ResponsePoint};
 use railcar::extended_analysis::ext_rms_acceleration;
 use railcar::simulation::{
-    simulate, simulate_accelerations, synthetic_profile, synthetic_profile_in_band, Defect,
-    DefectKind, RideHistory, RideProfile, RideSettings, SimCar, Stepper, MAX_SIM_AXLES,
+    simulate, simulate_accelerations, simulate_recording, synthetic_profile,
+    synthetic_profile_in_band, Defect, DefectKind, Ride, RideHistory, RideProfile, RideSettings,
+    SimCar, Stepper, MAX_SIM_AXLES,
 };
 use railcar::{
     Band, CarParameters, Location, RandomInput, Response, TrackInput, TrackSpectrum, FT_S_PER_MPH,
@@ -374,6 +375,14 @@ fn a_long_rides_rms_agrees_with_the_frequency_domain_within_its_confidence_inter
     }
 }
 
+/// Whether two histories (index: point, then sample) hold the same samples to the bit.
+fn same_bits(a: &[Vec<f64>], b: &[Vec<f64>]) -> bool {
+    a.len() == b.len()
+        && a.iter().zip(b).all(|(a, b)| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+        })
+}
+
 #[test]
 fn the_kernel_gives_the_steppers_history_and_the_accelerations_alone_the_same_bits() {
     // The Manchester coach (16 states) and the paper's car (6, zero-padded to 8) over FRA
@@ -405,16 +414,32 @@ fn the_kernel_gives_the_steppers_history_and_the_accelerations_alone_the_same_bi
         let sampled = synthetic_profile(&fra4, length, v_ft_s() * settings.dt_s, 5).expect("ok");
         let profile = RideProfile::Sampled(sampled);
         let full = simulate(car, &profile, &points, &settings).expect("a valid ride");
+        let ride = Ride {
+            car,
+            profile: &profile,
+            points: &points,
+            settings: &settings,
+        };
         let (acc, frames) =
-            simulate_accelerations(car, &profile, &points, &settings, false, &mut |_| true)
-                .expect("a valid ride");
+            simulate_accelerations(&ride, false, &mut |_| true).expect("a valid ride");
         assert!(frames.is_none());
         assert!(acc.displacement_ft.iter().all(Vec::is_empty));
         assert_eq!(acc.acceleration_g.len(), points.len());
-        for (a, b) in acc.acceleration_g.iter().zip(&full.acceleration_g) {
-            assert_eq!(a.len(), b.len());
-            assert!(a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()));
-        }
+        assert!(same_bits(&acc.acceleration_g, &full.acceleration_g));
+        // Both recording the same ride's frames: the recording's history is the full one's,
+        // the accelerations alone the recording's, and their frames are one another's, to the
+        // bit (the one set-up and loop).
+        let (rec, rec_frames) =
+            simulate_recording(&ride, true, &mut |_| true).expect("a valid ride");
+        let (acc, acc_frames) =
+            simulate_accelerations(&ride, true, &mut |_| true).expect("a valid ride");
+        assert!(same_bits(&rec.displacement_ft, &full.displacement_ft));
+        assert!(same_bits(&rec.acceleration_g, &full.acceleration_g));
+        assert!(acc.displacement_ft.iter().all(Vec::is_empty));
+        assert!(same_bits(&acc.acceleration_g, &rec.acceleration_g));
+        let (rec_frames, acc_frames) = (rec_frames.expect("asked"), acc_frames.expect("asked"));
+        assert!(!rec_frames.is_empty());
+        assert_eq!(rec_frames, acc_frames);
 
         let (n, na) = (car.dof_count(), car.axle_count());
         let v = settings.speed_ft_s();

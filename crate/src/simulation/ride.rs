@@ -411,6 +411,33 @@ impl<const N: usize> Kernel<N> {
     }
 }
 
+/// What a ride runs: the car, the profile under it, the points it reports and its settings
+/// (the four arguments of every `simulate*` function, in one value for those that also take
+/// what to record).
+#[derive(Clone, Copy, Debug)]
+pub struct Ride<'a> {
+    pub car: &'a SimCar,
+    pub profile: &'a RideProfile,
+    pub points: &'a [ResponsePoint],
+    pub settings: &'a RideSettings,
+}
+
+impl<'a> Ride<'a> {
+    pub fn new(
+        car: &'a SimCar,
+        profile: &'a RideProfile,
+        points: &'a [ResponsePoint],
+        settings: &'a RideSettings,
+    ) -> Self {
+        Ride {
+            car,
+            profile,
+            points,
+            settings,
+        }
+    }
+}
+
 /// Runs `car` over `profile` with `settings`, reporting every point of `points`. The car's
 /// delays are its own ([`SimCar::axle_offset_ft`]); the speed is the ride's. Refused, naming
 /// the flag and its range: bad settings, a point off the car, or a ride longer than the
@@ -442,7 +469,8 @@ pub fn simulate_with_progress(
     settings: &RideSettings,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<RideHistory, InputError> {
-    run(car, profile, points, settings, None, true, progress)
+    let ride = Ride::new(car, profile, points, settings);
+    run(&ride, false, true, progress).map(|(h, _)| h)
 }
 
 /// [`simulate_with_progress`] also recording the car's coordinates for an animation
@@ -456,72 +484,47 @@ pub fn simulate_with_frames(
     settings: &RideSettings,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<(RideHistory, RideFrames), InputError> {
-    let (h, frames) = simulate_recording(car, profile, points, settings, true, progress)?;
+    let ride = Ride::new(car, profile, points, settings);
+    let (h, frames) = simulate_recording(&ride, true, progress)?;
     Ok((h, frames.unwrap_or_default()))
 }
 
-/// [`simulate_with_frames`] if `record`, else [`simulate_with_progress`] (no frames).
+/// [`simulate_with_frames`] of `ride` if `record`, else [`simulate_with_progress`] (no frames).
 pub fn simulate_recording(
-    car: &SimCar,
-    profile: &RideProfile,
-    points: &[ResponsePoint],
-    settings: &RideSettings,
+    ride: &Ride,
     record: bool,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<(RideHistory, Option<RideFrames>), InputError> {
-    recorded(car, profile, points, settings, record, true, progress)
+    run(ride, record, true, progress)
 }
 
 /// [`simulate_recording`] without the displacements (each point's `displacement_ft` empty):
-/// the accelerations only, the same as [`simulate`]'s to the bit (the same loop, the
+/// the accelerations and frames the same as its own to the bit (the same loop, the
 /// displacement rows skipped), for a study that reads nothing else (a sixth of the step's
 /// products saved: the 4 points' displacement rows of the 8-coordinate coach, 64 of 416
 /// multiply-adds).
 pub fn simulate_accelerations(
-    car: &SimCar,
-    profile: &RideProfile,
-    points: &[ResponsePoint],
-    settings: &RideSettings,
+    ride: &Ride,
     record: bool,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<(RideHistory, Option<RideFrames>), InputError> {
-    recorded(car, profile, points, settings, record, false, progress)
+    run(ride, record, false, progress)
 }
 
-/// [`run`] with the frames planned if `record`.
-fn recorded(
-    car: &SimCar,
-    profile: &RideProfile,
-    points: &[ResponsePoint],
-    settings: &RideSettings,
+/// The ride's one set-up and loop, every public entry's: checked, then the frames planned if
+/// `record` ([`RideFrames::plan`]), the displacements kept if `displacement`.
+fn run(
+    ride: &Ride,
     record: bool,
     displacement: bool,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<(RideHistory, Option<RideFrames>), InputError> {
-    settings.validate()?;
-    let mut frames = record.then(|| RideFrames::plan(car, profile, settings));
-    let h = run(
+    let &Ride {
         car,
         profile,
         points,
         settings,
-        frames.as_mut(),
-        displacement,
-        progress,
-    )?;
-    Ok((h, frames))
-}
-
-/// The ride's one loop, recording `frames` if asked, the displacements if `displacement`.
-fn run(
-    car: &SimCar,
-    profile: &RideProfile,
-    points: &[ResponsePoint],
-    settings: &RideSettings,
-    frames: Option<&mut RideFrames>,
-    displacement: bool,
-    progress: &mut dyn FnMut(f64) -> bool,
-) -> Result<RideHistory, InputError> {
+    } = ride;
     settings.validate()?;
     if !super::model::check_sizes(car) {
         return Err(InputError::new(
@@ -595,6 +598,8 @@ fn run(
         displacement_ft: displacement.then_some(&mut displacement_ft[..]),
         acceleration_g: &mut acceleration_g,
     };
+    let mut planned = record.then(|| RideFrames::plan(car, profile, settings));
+    let frames = planned.as_mut();
     let stopped = if 2 * n <= 8 {
         Kernel::<8>::new(&stepper, &rows, &x_start, &s0)
             .run(samples, h, &inputs, &mut out, frames, progress)
@@ -609,10 +614,11 @@ fn run(
         ));
     }
     progress(1.0);
-    Ok(RideHistory {
+    let history = RideHistory {
         dt_s: h,
         points: points.to_vec(),
         displacement_ft,
         acceleration_g,
-    })
+    };
+    Ok((history, planned))
 }

@@ -18,7 +18,7 @@ use crate::excitation::{Band, RandomInput, TrackInput, MAX_BAND_HZ};
 use crate::numeric::min_max_envelope;
 use crate::profile::{welch_psd, WelchOptions, Window};
 use crate::simulation::{
-    plan_ride, simulate_accelerations, RideFrames, RideSource, SimCar, RIDE_POINTS,
+    plan_ride, simulate_accelerations, Ride, RideFrames, RideSource, SimCar, RIDE_POINTS,
 };
 use serde::Serialize;
 
@@ -173,14 +173,14 @@ fn study_of(
         RideCar::Extended(e) => (SimCar::extended(e)?, *e),
     };
     let plan = plan_ride(&sim, run.source, run.speed_mph, run.duration_s, run.dt_s)?;
-    let (h, frames) = simulate_accelerations(
-        &sim,
-        &plan.profile,
-        &RIDE_POINTS,
-        &plan.settings,
-        with_frames,
-        &mut |f| progress(SIMULATION_SHARE * f),
-    )?;
+    let ride = Ride {
+        car: &sim,
+        profile: &plan.profile,
+        points: &RIDE_POINTS,
+        settings: &plan.settings,
+    };
+    let (h, frames) =
+        simulate_accelerations(&ride, with_frames, &mut |f| progress(SIMULATION_SHARE * f))?;
     let dt = h.dt_s;
     let spectrum = match run.source {
         RideSource::Synthetic { spectrum, .. } => Some(RandomInput::Track(TrackInput {
