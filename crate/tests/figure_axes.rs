@@ -8,7 +8,7 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-mod svg;
+mod figure;
 
 use railcar::figures::{figure_plot, off_scale, plot_csv, y_view, Plot};
 use railcar::{CarParameters, FigureSettings, Units};
@@ -93,43 +93,13 @@ fn a_figure_inside_its_range_says_nothing_of_scale() {
     );
 }
 
-/// The points of each `<polyline>` stroked in `colour` (e.g. "#C83C1E").
-#[cfg(not(target_arch = "wasm32"))]
-fn polylines(svg: &str, colour: &str) -> Vec<Vec<(f64, f64)>> {
-    svg.split("<polyline")
-        .skip(1)
-        .filter(|p| {
-            p.split('>')
-                .next()
-                .unwrap()
-                .contains(&format!("stroke=\"{colour}\""))
-        })
-        .map(|p| {
-            let pts = p
-                .split("points=\"")
-                .nth(1)
-                .unwrap()
-                .split('"')
-                .next()
-                .unwrap();
-            pts.split_whitespace()
-                .map(|xy| {
-                    let (x, y) = xy.split_once(',').unwrap();
-                    (x.parse().unwrap(), y.parse().unwrap())
-                })
-                .collect()
-        })
-        .collect()
-}
-
 /// Draws `plot` to SVG and checks the curves in `colour`: none runs along the top of the
 /// plotting area, and a ▲ (a polygon filled in that colour, its tip on the frame) marks each
 /// exit. Returns the number of marks.
-#[cfg(not(target_arch = "wasm32"))]
 fn check_cut(plot: &Plot, colour: &str) -> usize {
-    let (svg, frame) = svg::draw_svg(plot, 1.0);
+    let (svg, frame) = figure::draw_svg(plot, 1.0);
     let top_px = f64::from(frame.area_px[1]);
-    let lines = polylines(&svg, colour);
+    let lines = figure::polylines(&svg, colour);
     assert!(!lines.is_empty(), "{}: no curve in {colour}", plot.id);
     for line in &lines {
         for w in line.windows(2) {
@@ -140,44 +110,14 @@ fn check_cut(plot: &Plot, colour: &str) -> usize {
             );
         }
     }
-    let marks: Vec<&str> = svg
-        .split("<polygon")
-        .skip(1)
-        .filter(|p| {
-            p.split('>')
-                .next()
-                .unwrap()
-                .contains(&format!("fill=\"{colour}\""))
-        })
-        // The ▲s: triangles (the transformer's diamonds, its symbol, have four corners).
-        .filter(|p| {
-            let pts = p
-                .split("points=\"")
-                .nth(1)
-                .unwrap()
-                .split('"')
-                .next()
-                .unwrap();
-            pts.split_whitespace().count() == 3
-        })
+    // The ▲s: triangles (the transformer's diamonds, its symbol, have four corners).
+    let marks: Vec<Vec<(f64, f64)>> = figure::elements_with(&svg, "polygon", "fill", colour)
+        .into_iter()
+        .map(figure::points)
+        .filter(|m| m.len() == 3)
         .collect();
     for m in &marks {
-        let pts = m
-            .split("points=\"")
-            .nth(1)
-            .unwrap()
-            .split('"')
-            .next()
-            .unwrap();
-        let tip_y: f64 = pts
-            .split_whitespace()
-            .next()
-            .unwrap()
-            .split(',')
-            .nth(1)
-            .unwrap()
-            .parse()
-            .unwrap();
+        let tip_y = m[0].1;
         assert!(
             (tip_y - top_px).abs() <= 1.0,
             "{}: mark's tip at {tip_y}, top {top_px}",

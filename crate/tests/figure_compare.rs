@@ -8,27 +8,14 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-mod svg;
+mod figure;
 
 use railcar::extended::{Dof, ExtendedCar};
 use railcar::figures::{
-    extended_figure_plot, figure_plot, mode_rows, off_scale, with_ghost_designs, with_ghosts,
-    CarModel, Plot, Series, MODES_GHOSTS, MODE_SPACING, NO_DELAY_FILTERS,
+    extended_figure_plot, mode_rows, off_scale, with_ghost_designs, with_ghosts, CarModel, Plot,
+    Series, MODES_GHOSTS, MODE_SPACING, NO_DELAY_FILTERS,
 };
-use railcar::{CarParameters, FigureSettings, ModeLine, Units, FT_S_PER_MPH};
-
-/// The settings the tests draw their figures in: a draft of 41 points.
-fn draft() -> FigureSettings {
-    FigureSettings {
-        points: 41,
-        draft: true,
-        ..FigureSettings::default()
-    }
-}
-
-fn fig(id: &str, p: &CarParameters) -> Plot {
-    figure_plot(id, p, &draft(), Units::Us).unwrap()
-}
+use railcar::{CarParameters, ModeLine, Units, FT_S_PER_MPH};
 
 fn softer() -> CarParameters {
     CarParameters {
@@ -40,8 +27,8 @@ fn softer() -> CarParameters {
 
 #[test]
 fn ghosts_are_the_other_designs_thick_curves_in_grey() {
-    let current = fig("10a", &softer());
-    let paper = fig("10a", &CarParameters::PAPER);
+    let current = figure::plot("10a", &softer());
+    let paper = figure::plot("10a", &CarParameters::PAPER);
     let both = with_ghosts(current.clone(), &[("paper’s car", &paper)]);
     let ghosts: Vec<_> = both.series.iter().filter(|s| s.ghost).collect();
     let thick: Vec<_> = paper.series.iter().filter(|s| !s.faint).collect();
@@ -68,8 +55,8 @@ fn ghosts_are_the_other_designs_thick_curves_in_grey() {
         .ends_with("Thin grey: the same curves for paper’s car."));
     // Ghosts are references: they never count as the figure's curves off scale.
     let fig9 = with_ghosts(
-        fig("9", &softer()),
-        &[("paper’s car", &fig("9", &CarParameters::PAPER))],
+        figure::plot("9", &softer()),
+        &[("paper’s car", &figure::plot("9", &CarParameters::PAPER))],
     );
     assert!(off_scale(&fig9)
         .iter()
@@ -80,16 +67,16 @@ fn ghosts_are_the_other_designs_thick_curves_in_grey() {
 
 native_svg_test! {
     fn the_legend_names_each_ghost_design_once() {
-        let a = fig("10a", &CarParameters::PAPER);
-        let b = fig(
+        let a = figure::plot("10a", &CarParameters::PAPER);
+        let b = figure::plot(
             "10a",
             &CarParameters {
                 ns: 0.05,
                 ..CarParameters::PAPER
             },
         );
-        let plot = with_ghosts(fig("10a", &softer()), &[("design A", &a), ("design B", &b)]);
-        let (svg, _) = svg::draw_svg(&plot, 1.0);
+        let plot = with_ghosts(figure::plot("10a", &softer()), &[("design A", &a), ("design B", &b)]);
+        let (svg, _) = figure::draw_svg(&plot, 1.0);
         for name in ["design A", "design B"] {
             assert_eq!(svg.matches(&format!(">\n{name}\n<")).count(), 1, "{name}");
         }
@@ -102,13 +89,13 @@ native_svg_test! {
 
 /// Figure `id` of an extended car.
 fn ext_fig(id: &str, car: &ExtendedCar) -> Plot {
-    extended_figure_plot(id, car, &draft(), Units::Us).unwrap()
+    extended_figure_plot(id, car, &figure::draft(), Units::Us).unwrap()
 }
 
 /// `ghosts` (name, car) under figure `id` of the extended car `current`.
 fn ext_ghosted(id: &str, current: &ExtendedCar, ghosts: &[(&str, CarModel)]) -> Plot {
     let (plot, model) = (ext_fig(id, current), CarModel::Extended(*current));
-    with_ghost_designs(plot, id, &model, ghosts, &draft(), Units::Us).unwrap()
+    with_ghost_designs(plot, id, &model, ghosts, &figure::draft(), Units::Us).unwrap()
 }
 
 fn thick(p: &Plot) -> Vec<&Series> {

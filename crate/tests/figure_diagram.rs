@@ -8,6 +8,8 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
+mod figure;
+
 use railcar::extended::ExtendedCar;
 use railcar::figures::{diagram_frame, model_diagram, Diagram, FigureId};
 use railcar::state::LINK_KEYS;
@@ -267,55 +269,48 @@ fn a_car_of_any_allowed_size_lays_out() {
     }
 }
 
-#[cfg(not(target_arch = "wasm32"))]
-#[test]
-fn the_svg_draws_a_wheel_at_every_axle_and_every_label() {
-    use railcar::figures::diagram_svg;
-    let car = bogie_car();
-    let d = model_diagram(&car, true, Units::Us);
-    let size = (1280, 512);
-    let svg = diagram_svg(&d, size).unwrap();
-    let f = diagram_frame(&d, size, 1.0);
-    let circles: Vec<f64> = svg
-        .split("<circle cx=\"")
-        .skip(1)
-        .filter_map(|c| c.split('"').next()?.parse().ok())
-        .collect();
-    for x in &f.marks_px.axles {
+native_svg_test! {
+    fn the_svg_draws_a_wheel_at_every_axle_and_every_label() {
+        use railcar::figures::diagram_svg;
+        let car = bogie_car();
+        let d = model_diagram(&car, true, Units::Us);
+        let size = (1280, 512);
+        let svg = diagram_svg(&d, size).unwrap();
+        let f = diagram_frame(&d, size, 1.0);
+        let circles: Vec<f64> = svg
+            .split("<circle cx=\"")
+            .skip(1)
+            .filter_map(|c| c.split('"').next()?.parse().ok())
+            .collect();
+        for x in &f.marks_px.axles {
+            assert!(
+                circles.iter().any(|c| (c - x).abs() <= 1.0),
+                "no wheel at {x}: {circles:?}"
+            );
+        }
+        for l in &d.labels {
+            assert!(svg.contains(&l.text.replace('\'', "&apos;")), "{}", l.text);
+        }
+        // Moving x_g moves the transformer's box (its fill, at its new x).
+        let fill_x = |svg: &str| -> f64 {
+            let at = svg
+                .find("#C4E2C8")
+                .or_else(|| svg.find("#c4e2c8"))
+                .expect("transformer fill");
+            let rect = &svg[svg[..at].rfind("<rect").unwrap()..at];
+            figure::attribute(rect, "x").unwrap().parse().unwrap()
+        };
+        let mut moved = car;
+        moved.transformer_x_ft += 20.0;
+        let m = model_diagram(&moved, true, Units::Us);
+        let per_ft = (f.marks_px.body[1] - f.marks_px.body[0]) / car.car.length_ft;
+        let shift = fill_x(&diagram_svg(&m, size).unwrap()) - fill_x(&svg);
         assert!(
-            circles.iter().any(|c| (c - x).abs() <= 1.0),
-            "no wheel at {x}: {circles:?}"
+            (shift - 20.0 * per_ft).abs() <= 1.0,
+            "moved by {shift}, want {}",
+            20.0 * per_ft
         );
     }
-    for l in &d.labels {
-        assert!(svg.contains(&l.text.replace('\'', "&apos;")), "{}", l.text);
-    }
-    // Moving x_g moves the transformer's box (its fill, at its new x).
-    let fill_x = |svg: &str| -> f64 {
-        let at = svg
-            .find("#C4E2C8")
-            .or_else(|| svg.find("#c4e2c8"))
-            .expect("transformer fill");
-        let rect = &svg[svg[..at].rfind("<rect").unwrap()..at];
-        let x = rect
-            .split("x=\"")
-            .nth(1)
-            .unwrap()
-            .split('"')
-            .next()
-            .unwrap();
-        x.parse().unwrap()
-    };
-    let mut moved = car;
-    moved.transformer_x_ft += 20.0;
-    let m = model_diagram(&moved, true, Units::Us);
-    let per_ft = (f.marks_px.body[1] - f.marks_px.body[0]) / car.car.length_ft;
-    let shift = fill_x(&diagram_svg(&m, size).unwrap()) - fill_x(&svg);
-    assert!(
-        (shift - 20.0 * per_ft).abs() <= 1.0,
-        "moved by {shift}, want {}",
-        20.0 * per_ft
-    );
 }
 
 /// The springs of a diagram (secondaries, the transformer's, and the primaries if drawn).

@@ -6,26 +6,13 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-mod svg;
+mod figure;
 
 use railcar::figures::{
-    csv_with_notes, figure_plot, off_scale, off_scale_in, plot_csv, with_y_range, y_view,
-    y_view_in, Plot,
+    csv_with_notes, off_scale, off_scale_in, plot_csv, with_y_range, y_view, y_view_in, Plot,
 };
 use railcar::{criteria_table, output_psd, CriteriaRow, CriteriaTable, Response};
 use railcar::{CarParameters, FigureSettings, Location, RandomInput, Units, M_PER_FT};
-
-fn settings() -> FigureSettings {
-    FigureSettings {
-        points: 41,
-        draft: true,
-        ..FigureSettings::default()
-    }
-}
-
-fn fig(id: &str, p: &CarParameters) -> Plot {
-    figure_plot(id, p, &settings(), Units::Us).unwrap()
-}
 
 /// The criteria table's row of the criterion beginning `c` at location `l`.
 fn row_of<'a>(t: &'a CriteriaTable, c: &str, l: &str) -> &'a CriteriaRow {
@@ -46,12 +33,12 @@ fn max_of(plot: &Plot, name: &str) -> f64 {
 #[test]
 fn fixed_axes_keep_the_range_and_say_what_leaves_it() {
     // Fig. 4 of the paper's car, frozen; then the car damped less: its curves rise higher.
-    let frozen = y_view(&fig("4", &CarParameters::PAPER));
+    let frozen = y_view(&figure::plot("4", &CarParameters::PAPER));
     let softer = CarParameters {
         ns: 0.04,
         ..CarParameters::PAPER
     };
-    let own = fig("4", &softer);
+    let own = figure::plot("4", &softer);
     assert_ne!(
         y_view(&own),
         frozen,
@@ -108,7 +95,7 @@ fn fixed_axes_keep_the_range_and_say_what_leaves_it() {
         assert_eq!(y_view_in(&own, Some(bad)), y_view(&own));
     }
     // On log axes a range must be above zero.
-    let fig8 = fig("8", &CarParameters::PAPER);
+    let fig8 = figure::plot("8", &CarParameters::PAPER);
     assert_eq!(y_view_in(&fig8, Some([0.0, 1.0])), y_view(&fig8));
     assert_eq!(y_view_in(&fig8, Some([1e-6, 1.0])), [1e-6, 1.0]);
     // Without a fixed range, the figure's own off-scale list.
@@ -129,7 +116,7 @@ fn sig4(v: f64) -> String {
 
 #[test]
 fn a_csv_export_carries_its_notes_as_comment_lines_above_the_header() {
-    let plot = fig("3", &CarParameters::PAPER);
+    let plot = figure::plot("3", &CarParameters::PAPER);
     let csv = plot_csv(&plot);
     let notes = vec![
         "Car: f_g = 4.65 Hz".to_string(),
@@ -159,7 +146,7 @@ fn a_csv_export_carries_its_notes_as_comment_lines_above_the_header() {
 native_svg_test! {
     fn an_svg_export_carries_its_notes_escaped_in_a_footer_desc_and_metadata() {
         use railcar::figures::{plot_svg, plot_svg_in};
-        let plot = fig("4", &CarParameters::PAPER);
+        let plot = figure::plot("4", &CarParameters::PAPER);
         let notes = vec![
             "Car: f_g = 4.65 Hz, n_g = 0.18, n_s = 0.085".to_string(),
             "Pinned designs: <img src=x onerror=alert(1)> \"q\" 's'".to_string(),

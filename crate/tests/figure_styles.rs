@@ -7,18 +7,10 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-mod svg;
+mod figure;
 
 use railcar::figures::{all_plots, figure_plot, y_view, Dash, Mark, Plot, Series, Style};
-use railcar::{comfort_speed_figure, CarParameters, FigureSettings, Units};
-
-fn settings() -> FigureSettings {
-    FigureSettings {
-        points: 41,
-        draft: true,
-        ..FigureSettings::default()
-    }
-}
+use railcar::{comfort_speed_figure, CarParameters, Units};
 
 /// The paper's locations by the start of a series' name, with their line style.
 const LOCATIONS: [(&str, Dash, Mark); 3] = [
@@ -31,7 +23,7 @@ const LOCATIONS: [(&str, Dash, Mark); 3] = [
 fn every_location_curve_has_its_pattern_and_symbol_in_every_figure() {
     let mut seen = [0usize; 3];
     for units in [Units::Us, Units::Si] {
-        for plot in all_plots(&CarParameters::PAPER, &settings(), units).unwrap() {
+        for plot in all_plots(&CarParameters::PAPER, &figure::draft(), units).unwrap() {
             for s in &plot.series {
                 for (i, (name, dash, mark)) in LOCATIONS.iter().enumerate() {
                     if s.name.starts_with(name) {
@@ -53,7 +45,7 @@ fn every_location_curve_has_its_pattern_and_symbol_in_every_figure() {
 }
 
 fn fig14(units: Units) -> Plot {
-    figure_plot("14", &CarParameters::PAPER, &settings(), units).unwrap()
+    figure_plot("14", &CarParameters::PAPER, &figure::draft(), units).unwrap()
 }
 
 fn boundaries(plot: &Plot) -> Vec<&Series> {
@@ -99,7 +91,7 @@ fn fig14s_comfort_boundaries_are_labelled_dark_lines() {
 
 #[test]
 fn a_w_is_in_m_s2_on_its_axes_in_either_system() {
-    let s = settings();
+    let s = figure::draft();
     let truth = comfort_speed_figure(&CarParameters::PAPER, &s);
     for units in [Units::Us, Units::Si] {
         let plot = fig14(units);
@@ -141,59 +133,32 @@ fn the_pareto_plots_axes_lie_around_its_front() {
         "{lo}…{hi}"
     );
     // Every other linear figure keeps zero in view.
-    let fig4 = figure_plot("4", &CarParameters::PAPER, &settings(), Units::Us).unwrap();
+    let fig4 = figure::plot("4", &CarParameters::PAPER);
     assert_eq!(y_view(&fig4)[0], 0.0);
     // A plot sent without styles (an older worker's) reads as plain lines.
     assert_eq!(plot.series[0].style, Style::PLAIN);
 }
 
-#[cfg(not(target_arch = "wasm32"))]
+/// `plot` drawn as the page's SVG export, its text `text_scale` times larger.
 fn svg(plot: &Plot, text_scale: f64) -> String {
-    svg::draw_svg(plot, text_scale).0
-}
-
-/// The font sizes of the `<text>` elements whose content is `text`.
-#[cfg(not(target_arch = "wasm32"))]
-fn font_sizes(svg: &str, text: &str) -> Vec<f64> {
-    svg.split("<text")
-        .skip(1)
-        .filter(|t| {
-            t.split('>')
-                .nth(1)
-                .is_some_and(|c| c.trim_start().starts_with(text))
-        })
-        .filter_map(|t| {
-            let at = t.find("font-size=\"")? + 11;
-            t[at..].split('"').next()?.parse().ok()
-        })
-        .collect()
+    figure::draw_svg(plot, text_scale).0
 }
 
 native_svg_test! {
     fn drawn_symbols_labels_and_text_scale() {
-        let fig4 = figure_plot("4", &CarParameters::PAPER, &settings(), Units::Us).unwrap();
+        let fig4 = figure::plot("4", &CarParameters::PAPER);
         let one = svg(&fig4, 1.0);
         // Circles for the end (red), squares for the centre (blue), diamonds for the
         // transformer (green), along the curves and in the legend.
         assert!(one.contains("<circle") && one.contains("fill=\"#C83C1E\""));
-        assert!(one
-            .split("<rect")
-            .skip(1)
-            .any(|r| r.contains("fill=\"#1E5AC8\"")));
-        assert!(one
-            .split("<polygon")
-            .skip(1)
-            .any(|r| r.contains("fill=\"#288C3C\"")));
+        assert!(!figure::elements_with(&one, "rect", "fill", "#1E5AC8").is_empty());
+        assert!(!figure::elements_with(&one, "polygon", "fill", "#288C3C").is_empty());
         // The centre's dashes: many short blue lines.
-        let dashes = one
-            .split("<polyline")
-            .skip(1)
-            .filter(|p| p.contains("stroke=\"#1E5AC8\""))
-            .count();
+        let dashes = figure::polylines(&one, "#1E5AC8").len();
         assert!(dashes > 20, "{dashes} blue lines");
         // Twice the text scale, twice the legend's font.
         let name = "car end maximum function";
-        let (a, b) = (font_sizes(&one, name), font_sizes(&svg(&fig4, 2.0), name));
+        let (a, b) = (figure::font_sizes(&one, name), figure::font_sizes(&svg(&fig4, 2.0), name));
         assert!(!a.is_empty() && !b.is_empty(), "{a:?} {b:?}");
         assert!((b[0] / a[0] - 2.0).abs() < 0.1, "{a:?} → {b:?}");
         // Fig. 14's boundary names are written on the plot.
