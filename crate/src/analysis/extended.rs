@@ -15,7 +15,8 @@ use crate::analysis::{
     sperling_from_weighted_ms, sperling_weighting, wk_weighting, Peak, Rms, PEAK_F_TOL,
 };
 use crate::car::extended::{
-    ExtMode, ExtendedCar, ExtendedResponse, ResponsePoint, REPEATED_EIGENVALUE_REL, UNDAMPED_RATIO,
+    quadrature_breaks_of, ExtMode, ExtendedCar, ExtendedResponse, ResponsePoint,
+    REPEATED_EIGENVALUE_REL,
 };
 use crate::excitation::{Band, Input, RandomInput};
 use crate::numeric::{brent_minimise_bracketed, parabolic_peak, Integral};
@@ -46,20 +47,13 @@ pub fn ext_weighted_rms(
     points: &[ResponsePoint],
     weighting: &dyn Fn(f64) -> f64,
 ) -> Vec<Rms> {
-    let breaks = r.quadrature_breaks(band.lo_hz, band.hi_hz);
-    let undamped: Vec<_> = r
-        .modes()
-        .into_iter()
-        .filter(|m| {
-            m.oscillatory
-                && m.damping_ratio <= UNDAMPED_RATIO
-                && m.f_hz >= band.lo_hz
-                && m.f_hz <= band.hi_hz
-        })
-        .collect();
+    let modes = r.modes();
+    let breaks = quadrature_breaks_of(&modes, band.lo_hz, band.hi_hz);
+    let unbounded = r.unbounded_points(&modes, band.lo_hz, band.hi_hz, points);
     points
         .chunks(CHUNK)
-        .flat_map(|chunk| {
+        .zip(unbounded.chunks(CHUNK))
+        .flat_map(|(chunk, unbounded)| {
             let integrand = |f: f64| {
                 let mut h = [Complex64::new(0.0, 0.0); CHUNK];
                 r.accelerations(f, chunk, &mut h[..chunk.len()]);
@@ -70,13 +64,9 @@ pub fn ext_weighted_rms(
             chunk
                 .iter()
                 .enumerate()
-                .map(|(c, &p)| {
-                    let moves = undamped.iter().any(|m| {
-                        let amp = m.shape.iter().map(|v| v.norm()).fold(0.0, f64::max);
-                        r.displacement(&m.shape, p).norm() > 1e-9 * amp
-                    });
+                .map(|(c, _)| {
                     let ms = res.value[c];
-                    if moves || !ms.is_finite() {
+                    if unbounded[c] || !ms.is_finite() {
                         return Rms {
                             rms_g: None,
                             rel_error: 0.0,
@@ -277,6 +267,7 @@ pub fn ext_largest_peaks(
 mod tests {
     use super::*;
     use crate::analysis::{largest_peaks, rms_acceleration, sperling_wz, weighted_rms_m_s2};
+    use crate::car::extended::UNDAMPED_RATIO;
     use crate::car::{CarParameters, Location, Response};
     use crate::excitation::{PowerLawSpectrum, TrackInput, TrackSpectrum};
     #[cfg(target_arch = "wasm32")]
@@ -386,5 +377,53 @@ mod tests {
             &[Location::Transformer],
         );
         assert_eq!(core[0].rms_g, None);
+    }
+
+    #[test]
+    fn an_undamped_mode_is_unbounded_only_where_it_moves() {
+        // The paper's car without secondary or transformer damping: its rigid pitch, at the
+        // closed form f_θ = f_s (L/2 − x_t)/r, is undamped and the only mode within 2 % of it.
+        // In that band the ends are unbounded and the centre and the transformer above it (the
+        // pitch's node) are not; outside every mode's band nothing is.
+        let car = ExtendedCar {
+            car: CarParameters {
+                ng: 0.0,
+                ns: 0.0,
+                ..CarParameters::PAPER
+            },
+            ..ExtendedCar::paper()
+        };
+        let p = car.car;
+        let f_pitch = p.fs_hz * (0.5 * p.length_ft - p.truck_ft) / car.pitch_radius_ft;
+        let r = ExtendedResponse::new(&car).unwrap();
+        let modes = r.modes();
+        let (lo, hi) = (0.98 * f_pitch, 1.02 * f_pitch);
+        let within: Vec<&ExtMode> = modes
+            .iter()
+            .filter(|m| m.oscillatory && m.f_hz >= lo && m.f_hz <= hi)
+            .collect();
+        assert_eq!(within.len(), 1, "{modes:?}");
+        assert!(within[0].damping_ratio <= UNDAMPED_RATIO);
+        assert!((within[0].f_hz / f_pitch - 1.0).abs() < 1e-9);
+        let points = [
+            ResponsePoint::FrontEnd,
+            ResponsePoint::Centre,
+            ResponsePoint::RearEnd,
+            ResponsePoint::Transformer,
+        ];
+        assert_eq!(
+            r.unbounded_points(&modes, lo, hi, &points),
+            [true, false, true, false]
+        );
+        let highest = modes.iter().map(|m| m.f_hz).fold(0.0, f64::max);
+        assert_eq!(
+            r.unbounded_points(&modes, 1.1 * highest, 2.0 * highest, &points),
+            [false; 4]
+        );
+        // The rms there: unbounded at the ends alone.
+        let input = RandomInput::Paper(PowerLawSpectrum::HIGH);
+        let got = ext_rms_acceleration(&r, &input, Band::new(lo, hi).unwrap(), &points);
+        assert_eq!(got[0].rms_g, None);
+        assert_eq!(got[2].rms_g, None);
     }
 }

@@ -1252,15 +1252,51 @@ impl ExtendedResponse {
     /// Frequencies at which to split a quadrature of a response spectrum over [lo, hi] Hz:
     /// the band's ends and f_k (1 ± 3ζ_k) around every oscillatory mode ([`resonance_breaks`]).
     pub fn quadrature_breaks(&self, lo_hz: f64, hi_hz: f64) -> Vec<f64> {
-        resonance_breaks(
-            self.modes()
-                .iter()
-                .filter(|m| m.oscillatory)
-                .map(|m| (m.f_hz, m.damping_ratio)),
-            lo_hz,
-            hi_hz,
-        )
+        quadrature_breaks_of(&self.modes(), lo_hz, hi_hz)
     }
+
+    /// Which of `points` a mean square over [lo, hi] Hz is unbounded at: those that an
+    /// undamped mode of `modes` in the band moves (oscillatory, damping ratio at most
+    /// [`UNDAMPED_RATIO`], f in [lo, hi]; its displacement at the point above 1e-9 of its
+    /// shape's largest component), the response there having a pole on the real frequency axis.
+    pub fn unbounded_points(
+        &self,
+        modes: &[ExtMode],
+        lo_hz: f64,
+        hi_hz: f64,
+        points: &[ResponsePoint],
+    ) -> Vec<bool> {
+        let undamped: Vec<&ExtMode> = modes
+            .iter()
+            .filter(|m| {
+                m.oscillatory
+                    && m.damping_ratio <= UNDAMPED_RATIO
+                    && m.f_hz >= lo_hz
+                    && m.f_hz <= hi_hz
+            })
+            .collect();
+        points
+            .iter()
+            .map(|&p| {
+                undamped.iter().any(|m| {
+                    let amp = m.shape.iter().map(|v| v.norm()).fold(0.0, f64::max);
+                    self.displacement(&m.shape, p).norm() > 1e-9 * amp
+                })
+            })
+            .collect()
+    }
+}
+
+/// [`ExtendedResponse::quadrature_breaks`] from the car's `modes` (computed once).
+pub fn quadrature_breaks_of(modes: &[ExtMode], lo_hz: f64, hi_hz: f64) -> Vec<f64> {
+    resonance_breaks(
+        modes
+            .iter()
+            .filter(|m| m.oscillatory)
+            .map(|m| (m.f_hz, m.damping_ratio)),
+        lo_hz,
+        hi_hz,
+    )
 }
 
 /// −ω² X / G: the acceleration in the paper's g of a displacement amplitude X (ft) at `f_hz`.

@@ -19,13 +19,13 @@ use crate::analysis::{
     PEAK_F_TOL,
 };
 use crate::car::extended::{
-    bounce_input_factor, pitch_input_factor, Dof, ExtMode, ExtendedCar, ExtendedResponse,
-    ResponsePoint, UNDAMPED_RATIO,
+    bounce_input_factor, pitch_input_factor, quadrature_breaks_of, Dof, ExtMode, ExtendedCar,
+    ExtendedResponse, ResponsePoint,
 };
 use crate::car::{mode_shape, Location};
 use crate::error::InputError;
 use crate::excitation::{Band, Input, RandomInput, TrackInput};
-use crate::numeric::{lin_space, resonance_breaks};
+use crate::numeric::lin_space;
 use crate::study::fast::PointEvaluator;
 use crate::study::figure_data::comfort_speeds_mph;
 use crate::study::sweeps::{peak_sweep_of, rms_sweep_of};
@@ -359,20 +359,6 @@ pub fn mode_figure(car: &ExtendedCar, points: usize) -> Result<ModeFigure, Input
 /// Points integrated together (one solve of the car per frequency serves them all).
 const CHUNK: usize = 8;
 
-/// Where the quadrature of a response spectrum over `band` is split: the band's ends and
-/// f_k (1 ± 3ζ_k) around every oscillatory mode (as [`ExtendedResponse::quadrature_breaks`],
-/// from modes computed once).
-fn breaks_of(modes: &[ExtMode], band: Band) -> Vec<f64> {
-    resonance_breaks(
-        modes
-            .iter()
-            .filter(|m| m.oscillatory)
-            .map(|m| (m.f_hz, m.damping_ratio)),
-        band.lo_hz,
-        band.hi_hz,
-    )
-}
-
 /// Mean squares ∫_band w(f)² |H(f)|² φ(f) df at each point, g² (per unit K for the paper's
 /// input), to the relative tolerance `rel_tol`, from the car's `modes` (computed once: they do
 /// not depend on the delay); `None` where an undamped mode in the band moves the point.
@@ -387,26 +373,12 @@ pub fn ext_mean_squares(
     weighting: &dyn Fn(f64) -> f64,
     rel_tol: f64,
 ) -> Vec<Option<f64>> {
-    let breaks = breaks_of(modes, band);
-    let undamped: Vec<&ExtMode> = modes
-        .iter()
-        .filter(|m| {
-            m.oscillatory
-                && m.damping_ratio <= UNDAMPED_RATIO
-                && m.f_hz >= band.lo_hz
-                && m.f_hz <= band.hi_hz
-        })
-        .collect();
-    let moves = |p: ResponsePoint| {
-        undamped.iter().any(|m| {
-            let amp = m.shape.iter().map(|v| v.norm()).fold(0.0, f64::max);
-            r.displacement(&m.shape, p).norm() > 1e-9 * amp
-        })
-    };
+    let breaks = quadrature_breaks_of(modes, band.lo_hz, band.hi_hz);
+    let unbounded = r.unbounded_points(modes, band.lo_hz, band.hi_hz, points);
     points
         .chunks(CHUNK)
-        .flat_map(|chunk| {
-            let moved: Vec<bool> = chunk.iter().map(|&p| moves(p)).collect();
+        .zip(unbounded.chunks(CHUNK))
+        .flat_map(|(chunk, moved)| {
             if moved.iter().all(|&m| m) {
                 // Every point unbounded: no integral to take (it would not converge).
                 return vec![None; chunk.len()];
@@ -418,7 +390,7 @@ pub fn ext_mean_squares(
                 let w = spectrum.spectral_weight(f) * weighting(f).powi(2);
                 let mut out = h.map(|v| v.norm_sqr() * w);
                 // An unbounded point's pole must not drive the refinement of the others.
-                for (o, _) in out.iter_mut().zip(&moved).filter(|(_, &m)| m) {
+                for (o, _) in out.iter_mut().zip(moved).filter(|(_, &m)| m) {
                     *o = 0.0;
                 }
                 out
