@@ -356,16 +356,21 @@ mod tests {
         assert!(rel(ends[1].rms_g.unwrap(), got[2].rms_g.unwrap()) < 1e-12);
     }
 
-    #[test]
-    fn an_undamped_mode_in_the_band_is_unbounded() {
-        let car = ExtendedCar {
+    /// The paper's car without secondary or transformer damping.
+    fn undamped_paper() -> ExtendedCar {
+        ExtendedCar {
             car: CarParameters {
                 ng: 0.0,
                 ns: 0.0,
                 ..CarParameters::PAPER
             },
             ..ExtendedCar::paper()
-        };
+        }
+    }
+
+    #[test]
+    fn an_undamped_mode_in_the_band_is_unbounded() {
+        let car = undamped_paper();
         let r = ExtendedResponse::new(&car).unwrap();
         let input = RandomInput::Paper(PowerLawSpectrum::HIGH);
         let got = ext_rms_acceleration(&r, &input, Band::RMS, &[ResponsePoint::Transformer]);
@@ -381,18 +386,11 @@ mod tests {
 
     #[test]
     fn an_undamped_mode_is_unbounded_only_where_it_moves() {
-        // The paper's car without secondary or transformer damping: its rigid pitch, at the
+        // Without secondary or transformer damping the paper's car's rigid pitch, at the
         // closed form f_θ = f_s (L/2 − x_t)/r, is undamped and the only mode within 2 % of it.
         // In that band the ends are unbounded and the centre and the transformer above it (the
         // pitch's node) are not; outside every mode's band nothing is.
-        let car = ExtendedCar {
-            car: CarParameters {
-                ng: 0.0,
-                ns: 0.0,
-                ..CarParameters::PAPER
-            },
-            ..ExtendedCar::paper()
-        };
+        let car = undamped_paper();
         let p = car.car;
         let f_pitch = p.fs_hz * (0.5 * p.length_ft - p.truck_ft) / car.pitch_radius_ft;
         let r = ExtendedResponse::new(&car).unwrap();
