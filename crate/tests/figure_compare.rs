@@ -3,7 +3,7 @@
 //! the current design's curves unchanged and drawn over them; the legend names each design
 //! once. On the extended car's geometric filters a design's own trucks and axles (a closed
 //! form), none for a car without the delay (said why); on its mode shapes each design's modes on
-//! the rows of the modes led by the same coordinate. Runs natively and in wasm (the SVG check
+//! the rows of the modes led by the same coordinate, at the signs of those modes. Runs natively and in wasm (the SVG check
 //! natively).
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -12,10 +12,10 @@ mod svg;
 
 use railcar::extended::{Dof, ExtendedCar};
 use railcar::figures::{
-    extended_figure_plot, figure_plot, mode_rows, off_scale, with_ghost_designs, with_ghosts,
-    CarModel, Plot, Series, MODES_GHOSTS, MODE_SPACING, NO_DELAY_FILTERS,
+    extended_figure_plot, figure_plot, match_mode_signs, mode_rows, off_scale, with_ghost_designs,
+    with_ghosts, CarModel, Plot, Series, MODES_GHOSTS, MODE_SPACING, NO_DELAY_FILTERS,
 };
-use railcar::{CarParameters, FigureSettings, ModeLine, Units, FT_S_PER_MPH};
+use railcar::{mode_figure, CarParameters, FigureSettings, ModeLine, Units, FT_S_PER_MPH};
 
 /// The settings the tests draw their figures in: a draft of 41 points.
 fn draft() -> FigureSettings {
@@ -361,4 +361,96 @@ fn mode_rows_pair_the_kth_mode_led_by_each_coordinate() {
         line(Dof::BogieBounce(0)),
     ];
     assert_eq!(mode_rows(&own, &other), [Some(0), Some(2), Some(1)]);
+}
+
+/// A mode's drawn body on `row` of the mode figure, the row's base taken off.
+fn on_row(s: &Series, row: usize) -> Vec<f64> {
+    let base = MODE_SPACING * row as f64;
+    s.y.iter().map(|v| v.unwrap() - base).collect()
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(p, q)| p * q).sum()
+}
+
+#[test]
+fn a_pinned_designs_mode_is_drawn_with_the_sign_of_the_current_mode_on_its_row() {
+    // The review's case: the paper's car with pitch and the trucks' delay, a design pinned at
+    // f_g = 4.65 Hz, the current car's f_g moved (3.5 Hz as reported, and stiffer mounts). An
+    // eigenvector's sign is the solver's chance: natively the pinned car's transformer and
+    // bending modes come out mirrored against the current car's at f_g = 5.5 and 6.5 Hz (the
+    // pitch, reported from the page, at 3.5 Hz). Every ghost is the pinned car's own shape at
+    // one sign or the other, its body overlapping the current mode on its row positively; at
+    // least one had to be turned (so the test fails without the turn).
+    let pinned = ExtendedCar::paper_with_pitch_and_delay(110.0);
+    let own_plot = ext_fig("modes", &pinned);
+    let own = thick(&own_plot);
+    let mut turned = Vec::new();
+    for fg_hz in [3.5, 5.5, 6.5] {
+        let current = ExtendedCar {
+            car: CarParameters {
+                fg_hz,
+                ..pinned.car
+            },
+            ..pinned
+        };
+        let plot = ext_ghosted(
+            "modes",
+            &current,
+            &[("design A", CarModel::Extended(pinned))],
+        );
+        let current_plot = ext_fig("modes", &current);
+        let current_modes = thick(&current_plot);
+        let ghosts: Vec<&Series> = plot.series.iter().filter(|s| s.ghost).collect();
+        assert_eq!(ghosts.len(), own.len());
+        for g in &ghosts {
+            let label = &g.name["design A: ".len()..];
+            let i = own.iter().position(|s| s.name == label).unwrap();
+            // Each shape lies within ±1 of its row's base, the rows MODE_SPACING apart.
+            let row = (g.y[0].unwrap() / MODE_SPACING).round() as usize;
+            let (shape, mine) = (on_row(g, row), on_row(own[i], i));
+            let current_shape = on_row(current_modes[row], row);
+            assert!(
+                dot(&shape, &current_shape) > 0.0,
+                "f_g {fg_hz} Hz: {label} on row {row} mirrored against {}",
+                current_modes[row].name
+            );
+            let same = shape.iter().zip(&mine).all(|(a, b)| (a - b).abs() < 1e-12);
+            let negated = shape.iter().zip(&mine).all(|(a, b)| (a + b).abs() < 1e-12);
+            assert!(same || negated, "{label}: its own shape at either sign");
+            if negated && !same {
+                // Drawn as its own figure has it, it would be mirrored.
+                assert!(dot(&mine, &current_shape) < 0.0, "{label}");
+                turned.push(format!("f_g {fg_hz} Hz: {label}"));
+            }
+        }
+    }
+    assert!(!turned.is_empty(), "no ghost was turned");
+}
+
+#[test]
+fn match_mode_signs_turns_a_negated_mode_back_and_leaves_the_rest() {
+    // A car's modes against themselves with one negated (body, transformer, bogies): that one
+    // comes back to the current sign, the others are untouched, and a mode with no row stays
+    // negated.
+    let car = ExtendedCar::manchester_benchmark_1(110.0);
+    let own = mode_figure(&car, 41).unwrap().modes;
+    let negate = |m: &ModeLine| ModeLine {
+        body: m.body.iter().map(|v| -v).collect(),
+        transformer: m.transformer.map(|(x, v)| (x, -v)),
+        bogies: m.bogies.iter().map(|&(x, v)| (x, -v)).collect(),
+        ..m.clone()
+    };
+    assert!(own.len() >= 3 && !own[1].bogies.is_empty());
+    let mut other = own.clone();
+    other[1] = negate(&own[1]);
+    other[2] = negate(&own[2]);
+    let rows: Vec<Option<usize>> = (0..own.len())
+        .map(|i| if i == 2 { None } else { Some(i) })
+        .collect();
+    match_mode_signs(&own, &mut other, &rows);
+    assert_eq!(other[0], own[0]);
+    assert_eq!(other[1], own[1]);
+    assert_eq!(other[2], negate(&own[2]));
+    assert_eq!(&other[3..], &own[3..]);
 }

@@ -43,8 +43,8 @@ pub use export::{
 };
 pub use layout::{
     all_plots, criterion_axis, extended_all_plots, extended_figure_plot, extended_front_plot,
-    extended_plot, figure_plot, front_plot, ghost_plot, mode_label, mode_rows, model_plot,
-    plot_figure, with_ghost_designs, CarModel, GhostLayout, MODES_GHOSTS, MODE_SPACING,
+    extended_plot, figure_plot, front_plot, ghost_plot, match_mode_signs, mode_label, mode_rows,
+    model_plot, plot_figure, with_ghost_designs, CarModel, GhostLayout, MODES_GHOSTS, MODE_SPACING,
     NO_DELAY_FILTERS,
 };
 /// The ride's figures: every build but the page's module ([`FIGURE_COUNT`]).

@@ -54,7 +54,7 @@ pub fn model_plot(
 pub const NO_DELAY_FILTERS: &str = "is not drawn: without a delay between its trucks (both meet a bump at the same moment) its filters are flat, all of the track's profile reaching the bounce (1 at every frequency) and none of it the pitch (0)";
 
 /// What the compare says on the mode shapes when another design is drawn there.
-pub const MODES_GHOSTS: &str = "Each other design’s mode is drawn thin grey on the row of the current car’s mode led by the same coordinate (pointing at it reads out its frequency and damping).";
+pub const MODES_GHOSTS: &str = "Each other design’s mode is drawn thin grey on the row of the current car’s mode led by the same coordinate, at that mode’s sign (a mode shape’s sign is arbitrary; pointing at it reads out its frequency and damping).";
 
 /// One other design laid out as a ghost of figure `id` ([`ghost_plot`]): its plot to draw
 /// under the figure (`None`: nothing drawn) and a sentence for the figure's description (why it
@@ -72,8 +72,9 @@ pub struct GhostLayout {
 /// truck and axle spacing at its delay's speed (the page's), one without it is not
 /// ([`NO_DELAY_FILTERS`]); on the mode shapes each of its modes is drawn on the row of the
 /// current car's mode led by the same coordinate ([`mode_rows`]; the paper's car as the extended
-/// car with every extension off), one without a counterpart is named in the note. Nothing for
-/// a figure that is not one of the model's, or the Pareto front.
+/// car with every extension off) at that mode's sign ([`match_mode_signs`]), one without a
+/// counterpart is named in the note. Nothing for a figure that is not one of the model's, or
+/// the Pareto front.
 pub fn ghost_plot(
     id: &str,
     name: &str,
@@ -471,17 +472,63 @@ pub fn mode_rows(own: &[ModeLine], other: &[ModeLine]) -> Vec<Option<usize>> {
         .collect()
 }
 
+/// The overlap of two drawn modes, ⟨a, b⟩ = Σ_k a_body(x_k) b_body(x_k) + a_g b_g + Σ_j a_j b_j:
+/// the body's samples (the k-th of each car's [`MODE_POINTS`], at the same fraction of its
+/// length: the same x for two cars of one length), the transformers' values where both carry
+/// one, and the bogies' point by point where both have as many (the same axles). The body's 81
+/// samples outweigh the few markers unless it barely moves (a bogie's or the transformer's own
+/// mode): a ghost is drawn by its body alone ([`with_ghosts`] keeps no markers).
+fn drawn_overlap(a: &ModeLine, b: &ModeLine) -> f64 {
+    let body: f64 = a.body.iter().zip(&b.body).map(|(p, q)| p * q).sum();
+    let transformer = match (a.transformer, b.transformer) {
+        (Some((_, p)), Some((_, q))) => p * q,
+        _ => 0.0,
+    };
+    let bogies: f64 = if a.bogies.len() == b.bogies.len() {
+        a.bogies.iter().zip(&b.bogies).map(|(p, q)| p.1 * q.1).sum()
+    } else {
+        0.0
+    };
+    body + transformer + bogies
+}
+
+/// Turns each of another car's modes (`other`, on the rows `rows` of [`mode_rows`]) to the sign
+/// of the current car's mode on its row (`own[row]`): a mode whose overlap with that one
+/// ([`drawn_overlap`], the body along x, the transformer and the bogies) is negative has every
+/// value negated (body, transformer, bogies). An eigenvector is defined up to a factor, its
+/// sign chance (the solver's), so without this a design's pitch could be drawn mirrored against
+/// the current car's pitch; a mode is the same mode at either sign. Modes with no row, or an
+/// overlap of 0 (orthogonal), are left as they are.
+pub fn match_mode_signs(own: &[ModeLine], other: &mut [ModeLine], rows: &[Option<usize>]) {
+    for (m, row) in other.iter_mut().zip(rows) {
+        let Some(current) = row.and_then(|r| own.get(r)) else {
+            continue;
+        };
+        if drawn_overlap(m, current) < 0.0 {
+            m.body.iter_mut().for_each(|v| *v = -*v);
+            if let Some((_, v)) = &mut m.transformer {
+                *v = -*v;
+            }
+            m.bogies.iter_mut().for_each(|(_, v)| *v = -*v);
+        }
+    }
+}
+
 /// The modes of another car (`other`) laid out for the mode figure of `own` (the current car):
-/// each on the row [`mode_rows`] gives it, labelled with its own number, frequency and damping;
-/// the labels of those drawn, and of those with no row.
+/// each on the row [`mode_rows`] gives it (matched to the current car's modes by the kind of
+/// coordinate that leads them and their order in frequency among those, not by index), turned
+/// to the sign of the current mode on that row ([`match_mode_signs`]), labelled with its own
+/// number, frequency and damping; the labels of those drawn, and of those with no row.
 fn modes_ghost(
     spec: &FigureSpec,
     own: &ExtendedCar,
     other: &ExtendedCar,
     units: Units,
 ) -> Result<(Plot, Vec<String>, Vec<String>), InputError> {
-    let d = mode_figure(other, MODE_POINTS)?;
-    let rows = mode_rows(&mode_figure(own, MODE_POINTS)?.modes, &d.modes);
+    let mut d = mode_figure(other, MODE_POINTS)?;
+    let own_modes = mode_figure(own, MODE_POINTS)?.modes;
+    let rows = mode_rows(&own_modes, &d.modes);
+    match_mode_signs(&own_modes, &mut d.modes, &rows);
     let plot = modes_layout(spec, &d, &rows, units);
     let (mut drawn, mut left) = (Vec::new(), Vec::new());
     for (i, (m, row)) in d.modes.iter().zip(&rows).enumerate() {

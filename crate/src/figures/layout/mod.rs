@@ -11,9 +11,9 @@ mod spectra;
 mod sweeps;
 
 pub use extended::{
-    extended_all_plots, extended_figure_plot, extended_plot, ghost_plot, mode_label, mode_rows,
-    model_plot, with_ghost_designs, CarModel, GhostLayout, MODES_GHOSTS, MODE_SPACING,
-    NO_DELAY_FILTERS,
+    extended_all_plots, extended_figure_plot, extended_plot, ghost_plot, match_mode_signs,
+    mode_label, mode_rows, model_plot, with_ghost_designs, CarModel, GhostLayout, MODES_GHOSTS,
+    MODE_SPACING, NO_DELAY_FILTERS,
 };
 pub use front::{criterion_axis, extended_front_plot, front_plot};
 #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
