@@ -122,7 +122,9 @@ where
         asc *= half.abs();
         let raw = ((kronrod[c] - gauss[c]) * half).abs();
         error[c] = if asc > 0.0 && raw > 0.0 {
-            asc * (200.0 * raw / asc).powf(1.5).min(1.0)
+            // x^1.5 as x √x: a square root (one instruction in wasm) for libm's pow.
+            let x = 200.0 * raw / asc;
+            asc * (x * x.sqrt()).min(1.0)
         } else {
             raw
         };
@@ -168,11 +170,15 @@ fn integrate_in<const N: usize, F>(
 where
     F: FnMut(f64) -> [f64; N] + ?Sized,
 {
-    let mut pieces: Vec<Piece<N>> = breaks
-        .windows(2)
-        .filter(|w| w[1] > w[0])
-        .map(|w| gauss_kronrod(f, w[0], w[1]))
-        .collect();
+    // Room for the bisections a figure's integral typically takes, so that the list is not
+    // regrown piece by piece (the same pieces in the same order).
+    let mut pieces: Vec<Piece<N>> = Vec::with_capacity(breaks.len() + 32);
+    pieces.extend(
+        breaks
+            .windows(2)
+            .filter(|w| w[1] > w[0])
+            .map(|w| gauss_kronrod(f, w[0], w[1])),
+    );
     let (mut round_off_same, mut round_off_worse) = (0, 0);
     loop {
         let mut value = [0.0; N];
