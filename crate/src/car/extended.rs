@@ -714,9 +714,6 @@ pub struct ExtMode {
     /// Shape: the null vector of λ²M + λC + K over the coordinates, scaled so that its
     /// largest component is 1.
     pub shape: Vec<Complex64>,
-    /// The uncoupled group of coordinates ([`ExtendedResponse::coupled_groups`], its index)
-    /// whose own state matrix has this eigenvalue: the mode moves those coordinates only.
-    pub group: usize,
 }
 
 impl ExtendedResponse {
@@ -1074,7 +1071,6 @@ impl ExtendedResponse {
     /// eigenvalues are theirs, at a fraction of the cost); `None` if one does not converge.
     pub fn eigenvalues(&self) -> Option<Vec<Complex64>> {
         self.eigenvalues_of(false)
-            .map(|v| v.into_iter().map(|(_, lam)| lam).collect())
     }
 
     /// [`Self::eigenvalues`]; with `fixed_size` the 3-coordinate groups (the commonest: a
@@ -1082,19 +1078,18 @@ impl ExtendedResponse {
     /// matrix, without the heap and the dynamic strides: the same operations, so the same
     /// eigenvalues, at three quarters of the cost. Only the figures' sweeps ask for it (through
     /// [`Self::sweep_modes`]), so that the page's module, which draws the modes, does not carry
-    /// a second copy of the decomposition. Each eigenvalue comes with the index of its group.
-    fn eigenvalues_of(&self, fixed_size: bool) -> Option<Vec<(usize, Complex64)>> {
+    /// a second copy of the decomposition.
+    fn eigenvalues_of(&self, fixed_size: bool) -> Option<Vec<Complex64>> {
         let mut out = Vec::with_capacity(2 * self.n);
-        for (k, g) in self.coupled_groups().into_iter().enumerate() {
+        for g in self.coupled_groups() {
             let a = self.group_state_matrix(&g);
-            let tagged = |lam: &Complex64| (k, *lam);
             if fixed_size && g.len() == 3 {
                 let a6 = nalgebra::SMatrix::<f64, 6, 6>::from_fn(|i, j| a[(i, j)]);
                 let schur = Schur::try_new(a6, f64::EPSILON, 10_000)?;
-                out.extend(schur.complex_eigenvalues().iter().map(tagged));
+                out.extend(schur.complex_eigenvalues().iter().copied());
             } else {
                 let schur = Schur::try_new(a, f64::EPSILON, 10_000)?;
-                out.extend(schur.complex_eigenvalues().iter().map(tagged));
+                out.extend(schur.complex_eigenvalues().iter().copied());
             }
         }
         Some(out)
@@ -1160,7 +1155,7 @@ impl ExtendedResponse {
             return Vec::new();
         };
         let mut out: Vec<ExtMode> = Vec::with_capacity(self.n * 2);
-        for (group, lam) in lambdas {
+        for lam in lambdas {
             let size = lam.norm();
             let real = lam.im.abs() <= 1e-9 * size;
             if !real && lam.im < 0.0 {
@@ -1196,7 +1191,6 @@ impl ExtendedResponse {
                 damping_ratio,
                 oscillatory: !real,
                 shape,
-                group,
             });
         }
         sort_by_f64_key(&mut out, |m| m.f_hz);
@@ -1276,15 +1270,11 @@ pub fn acceleration_g(f_hz: f64, displacement: Complex64) -> Complex64 {
 }
 
 /// Row permutation of an in-place LU factorisation.
-pub(crate) type Pivots = [usize; MAX_DOF];
+type Pivots = [usize; MAX_DOF];
 
 /// LU with partial pivoting of the leading n × n block of `a`, in place; pivots smaller than
 /// `tiny` are replaced by `tiny` (inverse iteration on a singular matrix).
-pub(crate) fn factor_in_place(
-    a: &mut [[Complex64; MAX_DOF]; MAX_DOF],
-    n: usize,
-    tiny: f64,
-) -> Pivots {
+fn factor_in_place(a: &mut [[Complex64; MAX_DOF]; MAX_DOF], n: usize, tiny: f64) -> Pivots {
     let mut piv = [0; MAX_DOF];
     for col in 0..n {
         let mut best = col;
@@ -1315,7 +1305,7 @@ pub(crate) fn factor_in_place(
 }
 
 /// Solves with a factorisation of [`factor_in_place`], `b` overwritten by x.
-pub(crate) fn lu_solve(
+fn lu_solve(
     a: &[[Complex64; MAX_DOF]; MAX_DOF],
     piv: &Pivots,
     b: &mut [Complex64; MAX_DOF],

@@ -498,7 +498,7 @@ pub fn ext_sweep_peaks(
 ) -> Vec<Vec<Peak>> {
     assert!(points.len() <= MAX_POINTS_PER_SOLVE);
     let grid = peak_grid(modes, band);
-    let e = PointEvaluator::with_modes(r, car, points, modes);
+    let e = PointEvaluator::new(r, car, points);
     // (Not `vec![Vec::with_capacity(..); n]`: its clones would not keep the capacity.)
     let mut ys: Vec<Vec<f64>> = points
         .iter()

@@ -6,40 +6,9 @@
 //! on the coordinates (no sine per call), the axles' phases computed once per frequency, and
 //! one small complex elimination per group and frequency with partial pivoting on |re| + |im|
 //! (no square roots). It gives [`ExtendedResponse::accelerations`] to rounding (a test).
-//!
-//! Built from the car's modes ([`PointEvaluator::with_modes`]), a group of two or more
-//! coordinates is evaluated instead in pole–residue (modal) form, computed once per design.
-//! With P(s) = s²M + sC + K (M, C, K symmetric), its 2n eigenvalues λ_j simple and φ_j the null
-//! vector of P(λ_j) (right and left alike, P being complex symmetric),
-//!
-//! ```text
-//! P(s)⁻¹ = Σ_j φ_j φ_jᵀ / (d_j (s − λ_j)),    d_j = φ_jᵀ P'(λ_j) φ_j,  P'(λ) = 2λM + C
-//! ```
-//!
-//! the partial fractions of a rational matrix that vanishes like M⁻¹/s² as s → ∞, whose
-//! residue at a simple eigenvalue is φφᵀ/d (Tisseur & Meerbergen, "The quadratic eigenvalue
-//! problem", SIAM Review 43 (2001) 235–286, §3.5). For the force F(s) = K_in + s C_in, of
-//! degree one, F(s) = F(λ_j) + (s − λ_j) C_in in the j-th term, and the constant part
-//! Σ_j φ_j φ_jᵀ C_in / d_j = lim_{s→∞} s P(s)⁻¹ C_in vanishes, so a point with weights w moves
-//!
-//! ```text
-//! X(s) = Σ_j c_j / (s − λ_j),    c_j = (wᵀφ_j)(φ_jᵀ F(λ_j)) / d_j        (exact)
-//! ```
-//!
-//! and a conjugate pair (λ, λ̄; c, c̄) at s = iω adds
-//! (a + i b ω) / ((|λ|² − ω²) − i 2 Re λ ω) with a = −2 Re(c λ̄), b = 2 Re c: one complex
-//! division per pair and frequency, shared by every point, instead of an elimination. The form
-//! is used only where it is well conditioned: every eigenvalue simple (no two within 10⁻⁶ of
-//! |λ|, no nearly critically damped pair), damped (ζ > [`UNDAMPED_RATIO`]), no d_j vanishing,
-//! and agreeing with the elimination at test frequencies (each pole's damped frequency and a
-//! tenth of the lowest natural frequency) to 10⁻⁹ of each point's value; otherwise the group
-//! keeps the elimination (tests compare the two, natively and in wasm).
 #![allow(clippy::needless_range_loop)] // dense n × n elimination on fixed-size arrays
 
-use crate::car::extended::{
-    factor_in_place, lu_solve, Dof, ExtMode, ExtendedCar, ExtendedResponse, ResponsePoint,
-    MAX_AXLES, MAX_DOF, UNDAMPED_RATIO,
-};
+use crate::car::extended::{Dof, ExtendedCar, ExtendedResponse, ResponsePoint, MAX_AXLES, MAX_DOF};
 use crate::car::mode_shape;
 use crate::numeric::sin_cos;
 use crate::units::GRAVITY_FT_S2;
@@ -72,8 +41,6 @@ struct Force {
 /// weights on them.
 #[derive(Clone, Debug)]
 struct Block {
-    /// Its index in [`ExtendedResponse::coupled_groups`].
-    group: usize,
     n: usize,
     mass: [f64; MAX_DOF],
     stiffness: [[f64; MAX_DOF]; MAX_DOF],
@@ -82,56 +49,7 @@ struct Block {
     forces: Vec<Force>,
     /// Per point: its displacement Σ_i w_i q_i over the block's coordinates.
     weights: Vec<[f64; MAX_DOF]>,
-    /// The pole–residue form, where it is used instead of the elimination.
-    modal: Option<Modal>,
 }
-
-/// Most poles of a block's pole–residue form: one per conjugate pair or real root.
-const MAX_POLES: usize = 2 * MAX_DOF;
-
-/// A pole of a block's pole–residue form as the denominator of its term,
-/// D(ω) = (α + β ω²) + i γ ω: for a conjugate pair λ, λ̄ (α, β, γ) = (|λ|², −1, −2 Re λ), so
-/// that D = (s − λ)(s − λ̄) at s = iω; for a real root λ of an overdamped motion
-/// (α, β, γ) = (−λ, 0, 1), D = s − λ.
-#[derive(Clone, Copy, Debug)]
-struct Pole {
-    alpha: f64,
-    beta: f64,
-    gamma: f64,
-}
-
-/// A block's displacements in pole–residue form (see the module's documentation): the poles
-/// and, per point, force vector and pole, the numerator a + i b ω (b = 0 for a real root).
-/// Poles past `count` have D = 1 and forces past the block's zero numerators, so that a sum over
-/// more of them than there are adds nothing.
-#[derive(Clone, Debug)]
-struct Modal {
-    poles: [Pole; MAX_POLES],
-    count: usize,
-    /// (a, b) at `[point][force][pole]`.
-    numerators: Vec<Numerators>,
-}
-
-/// One point's numerators (a, b) of a block's pole–residue form, `[force][pole]`.
-type Numerators = [[[f64; 2]; MAX_POLES]; MAX_AXLES];
-
-/// Eigenvalues of one group closer than this fraction of the larger |λ| count as repeated: the
-/// pole–residue form is not used (its residues grow without bound as two poles merge).
-const MODAL_DISTINCT_REL: f64 = 1e-6;
-
-/// How closely the pole–residue form must agree with the elimination at its test frequencies,
-/// relative to each point's value (plus [`MODAL_CHECK_FLOOR`] of the largest point's), to be
-/// used: far below the figures' 1e-6.
-const MODAL_CHECK_REL: f64 = 1e-9;
-
-/// See [`MODAL_CHECK_REL`]: a point the block hardly moves is compared on the largest one's
-/// scale.
-const MODAL_CHECK_FLOOR: f64 = 1e-13;
-
-/// The pole–residue form gives a point's displacement only where its terms add up to at least
-/// this fraction of their sizes' sum |t_j|: its relative rounding error, about 1e-16 of that
-/// sum over the result, then stays below 1e-10 (well inside a figure's 1e-6).
-const MODAL_CANCELLATION: f64 = 1e-6;
 
 impl PointEvaluator {
     /// The evaluator of `r` (assembled from `car`) at `points`.
@@ -163,10 +81,9 @@ impl PointEvaluator {
             })
             .collect();
         let mut blocks = Vec::new();
-        for (group, coords) in r.coupled_groups().into_iter().enumerate() {
+        for coords in r.coupled_groups() {
             let moves_a_point = weights.iter().any(|w| coords.iter().any(|&i| w[i] != 0.0));
             let mut b = Block {
-                group,
                 n: coords.len(),
                 mass: [0.0; MAX_DOF],
                 stiffness: [[0.0; MAX_DOF]; MAX_DOF],
@@ -182,7 +99,6 @@ impl PointEvaluator {
                         v
                     })
                     .collect(),
-                modal: None,
             };
             for (a, &i) in coords.iter().enumerate() {
                 b.mass[a] = r.mass[i];
@@ -236,33 +152,6 @@ impl PointEvaluator {
             delays_s: r.delays_s,
             points: points.len(),
         }
-    }
-
-    /// [`Self::new`], each group of two or more coordinates evaluated in pole–residue form
-    /// (see the module's documentation) where that is well conditioned, from the car's `modes`
-    /// ([`ExtendedResponse::sweep_modes`] or [`ExtendedResponse::modes`] of `r`, or of the
-    /// same car at another speed: the modes do not depend on the delay).
-    pub fn with_modes(
-        r: &ExtendedResponse,
-        car: &ExtendedCar,
-        points: &[ResponsePoint],
-        modes: &[ExtMode],
-    ) -> Self {
-        let mut e = PointEvaluator::new(r, car, points);
-        for b in e.blocks.iter_mut().filter(|b| b.n >= 2) {
-            let poles: Vec<Complex64> = modes
-                .iter()
-                .filter(|m| m.group == b.group)
-                .map(|m| m.eigenvalue)
-                .collect();
-            b.modal = Modal::new(b, &poles);
-        }
-        e
-    }
-
-    /// How many of the solved groups are evaluated in pole–residue form.
-    pub fn modal_blocks(&self) -> usize {
-        self.blocks.iter().filter(|b| b.modal.is_some()).count()
     }
 
     /// The number of points.
@@ -335,93 +224,16 @@ impl Block {
         only: Option<usize>,
         out: &mut [Complex64],
     ) {
-        let s = self.force_phases(phases);
-        // The pole–residue form pays for one point (the peaks' refinement): there it replaces a
-        // whole elimination by a division per pole. For every point at once it costs as much
-        // as the elimination and its weighing (a product per point, pole and force vector
-        // against one per point and coordinate), which stay.
-        if let (Some(m), Some(k)) = (&self.modal, only) {
-            if let Some(x) = self.modal_point(m, w, &s, k) {
-                out[0] += x;
-                return;
-            }
-        }
-        self.eliminate(w, &s, only, out)
-    }
-
-    /// [`Self::add_displacements`] by elimination, from the force vectors' phase factors `s`.
-    fn eliminate(
-        &self,
-        w: f64,
-        s: &[Complex64; MAX_AXLES],
-        only: Option<usize>,
-        out: &mut [Complex64],
-    ) {
         match self.n {
-            1 => self.solve1(w, s, only, out),
-            2 => self.solve::<2>(w, s, only, out),
-            3 => self.solve3(w, s, only, out),
-            4 => self.solve::<4>(w, s, only, out),
-            5 => self.solve::<5>(w, s, only, out),
-            6 => self.solve::<6>(w, s, only, out),
-            7 => self.solve::<7>(w, s, only, out),
-            _ => self.solve::<MAX_DOF>(w, s, only, out),
+            1 => self.solve1(w, phases, only, out),
+            2 => self.solve::<2>(w, phases, only, out),
+            3 => self.solve3(w, phases, only, out),
+            4 => self.solve::<4>(w, phases, only, out),
+            5 => self.solve::<5>(w, phases, only, out),
+            6 => self.solve::<6>(w, phases, only, out),
+            7 => self.solve::<7>(w, phases, only, out),
+            _ => self.solve::<MAX_DOF>(w, phases, only, out),
         }
-    }
-
-    /// Point `k`'s displacement in pole–residue form, X = Σ_f s_f Σ_j (a + i b ω)/D_j(ω),
-    /// sized for the numbers of poles and force vectors; `None` where its terms cancel to less
-    /// than [`MODAL_CANCELLATION`] of their sizes' sum (a point the motion hardly moves, whose
-    /// value the rounding of the terms would swamp: the elimination then gives it).
-    fn modal_point(
-        &self,
-        m: &Modal,
-        w: f64,
-        s: &[Complex64; MAX_AXLES],
-        k: usize,
-    ) -> Option<Complex64> {
-        match (m.count, self.forces.len()) {
-            (2, 1) => self.modal_point_sized::<2, 1>(m, w, s, k),
-            (3, 1) => self.modal_point_sized::<3, 1>(m, w, s, k),
-            (4, 1) => self.modal_point_sized::<4, 1>(m, w, s, k),
-            (5, 1) => self.modal_point_sized::<5, 1>(m, w, s, k),
-            (3, 2) => self.modal_point_sized::<3, 2>(m, w, s, k),
-            (5, 2) => self.modal_point_sized::<5, 2>(m, w, s, k),
-            _ => self.modal_point_sized::<MAX_POLES, MAX_AXLES>(m, w, s, k),
-        }
-    }
-
-    /// [`Self::modal_point`] over the first `P` poles and `F` force vectors (at least the
-    /// form's; see [`Modal`]), on fixed-size arrays: per pole z = 1/D = D̄/|D|², per force and
-    /// pole u = s_f z and v = ω u, and the term (a + i b ω) s_f z = (a Re u − b Im v) +
-    /// i (a Im u + b Re v).
-    #[inline(always)]
-    fn modal_point_sized<const P: usize, const F: usize>(
-        &self,
-        m: &Modal,
-        w: f64,
-        s: &[Complex64; MAX_AXLES],
-        k: usize,
-    ) -> Option<Complex64> {
-        let w2 = w * w;
-        let ab = &m.numerators[k];
-        let (mut xr, mut xi, mut size) = (0.0, 0.0, 0.0);
-        for j in 0..P {
-            let p = m.poles[j];
-            let (dr, di) = (p.alpha + p.beta * w2, p.gamma * w);
-            let inv = 1.0 / (dr * dr + di * di);
-            let (zr, zi) = (dr * inv, -di * inv);
-            for f in 0..F {
-                let (ur, ui) = (s[f].re * zr - s[f].im * zi, s[f].re * zi + s[f].im * zr);
-                let [a, b] = ab[f][j];
-                let (tr, ti) = (a * ur - b * w * ui, a * ui + b * w * ur);
-                xr += tr;
-                xi += ti;
-                size += tr.abs() + ti.abs();
-            }
-        }
-        let x = Complex64::new(xr, xi);
-        (l1(x) >= MODAL_CANCELLATION * size).then_some(x)
     }
 
     /// The phase factor Σ ± e^(−iωτ_k) of each force vector: the axles sharing it.
@@ -486,7 +298,7 @@ impl Block {
     fn solve1(
         &self,
         w: f64,
-        s: &[Complex64; MAX_AXLES],
+        phases: &[Complex64; MAX_AXLES],
         only: Option<usize>,
         out: &mut [Complex64],
     ) {
@@ -494,7 +306,7 @@ impl Block {
         let q = if d.re == 0.0 && d.im == 0.0 {
             Complex64::new(f64::INFINITY, 0.0)
         } else {
-            self.force(w, s, 0) * reciprocal(d)
+            self.force(w, &self.force_phases(phases), 0) * reciprocal(d)
         };
         self.add_weighed(&[q], only, out);
     }
@@ -504,16 +316,17 @@ impl Block {
     fn solve3(
         &self,
         w: f64,
-        s: &[Complex64; MAX_AXLES],
+        phases: &[Complex64; MAX_AXLES],
         only: Option<usize>,
         out: &mut [Complex64],
     ) {
+        let s = self.force_phases(phases);
         let row = |i: usize| {
             [
                 self.entry(w, i, 0),
                 self.entry(w, i, 1),
                 self.entry(w, i, 2),
-                self.force(w, s, i),
+                self.force(w, &s, i),
             ]
         };
         let (mut r0, mut r1, mut r2) = (row(0), row(1), row(2));
@@ -568,7 +381,7 @@ impl Block {
     fn solve<const N: usize>(
         &self,
         w: f64,
-        s: &[Complex64; MAX_AXLES],
+        phases: &[Complex64; MAX_AXLES],
         only: Option<usize>,
         out: &mut [Complex64],
     ) {
@@ -583,8 +396,9 @@ impl Block {
             ar[i][i] -= w2 * self.mass[i];
         }
         let (mut br, mut bi) = ([0.0f64; N], [0.0f64; N]);
+        let s = self.force_phases(phases);
         for i in 0..N {
-            let b = self.force(w, s, i);
+            let b = self.force(w, &s, i);
             br[i] = b.re;
             bi[i] = b.im;
         }
@@ -649,179 +463,6 @@ impl Block {
         }
         self.add_weighed(&q, only, out);
     }
-}
-
-impl Modal {
-    /// The pole–residue form of block `b` from its eigenvalues `lambdas` (one per conjugate
-    /// pair, Im λ > 0, and every real root), or `None` where it is not well conditioned (see
-    /// the module's documentation): the block then keeps the elimination.
-    fn new(b: &Block, lambdas: &[Complex64]) -> Option<Modal> {
-        let n = b.n;
-        let count: usize = lambdas
-            .iter()
-            .map(|l| if l.im != 0.0 { 2 } else { 1 })
-            .sum();
-        if count != 2 * n {
-            return None;
-        }
-        for (i, l) in lambdas.iter().enumerate() {
-            let damped = if l.im != 0.0 {
-                -l.re > UNDAMPED_RATIO * l.norm()
-            } else {
-                l.re < 0.0
-            };
-            // A pair so nearly critically damped that it almost meets its conjugate, or two
-            // nearly equal eigenvalues.
-            let merging = 2.0 * l.im.abs() <= MODAL_DISTINCT_REL * l.norm() && l.im != 0.0;
-            let repeated = lambdas[i + 1..].iter().any(|m| {
-                let close = MODAL_DISTINCT_REL * l.norm().max(m.norm());
-                (l - m).norm() <= close || (l - m.conj()).norm() <= close
-            });
-            if !damped || merging || repeated {
-                return None;
-            }
-        }
-        let mut numerators = vec![[[[0.0; 2]; MAX_POLES]; MAX_AXLES]; b.weights.len()];
-        // Unused poles: D = 1 with zero numerators.
-        let mut poles = [Pole {
-            alpha: 1.0,
-            beta: 0.0,
-            gamma: 0.0,
-        }; MAX_POLES];
-        for (j, &lam) in lambdas.iter().enumerate() {
-            let phi = b.null_vector(lam)?;
-            // d = φᵀ P'(λ) φ, P'(λ) = 2λM + C (no conjugate: P is complex symmetric).
-            let (mut d, mut scale) = (ZERO, 0.0);
-            for i in 0..n {
-                for k in 0..n {
-                    let mut dp = Complex64::new(b.damping[i][k], 0.0);
-                    if i == k {
-                        dp += 2.0 * lam * b.mass[i];
-                    }
-                    d += phi[i] * dp * phi[k];
-                    scale += l1(phi[i]) * l1(dp) * l1(phi[k]);
-                }
-            }
-            if !(l1(d) > 1e-8 * scale) {
-                return None;
-            }
-            let inv_d = reciprocal(d);
-            for (f, force) in b.forces.iter().enumerate() {
-                // φᵀ F(λ), F(λ) = K_in + λ C_in.
-                let pf: Complex64 = (0..n)
-                    .map(|i| phi[i] * (force.ks[i] + lam * force.cs[i]))
-                    .sum();
-                for (p, wt) in b.weights.iter().enumerate() {
-                    let wphi: Complex64 = (0..n).map(|i| phi[i] * wt[i]).sum();
-                    let c = wphi * pf * inv_d;
-                    numerators[p][f][j] = if lam.im != 0.0 {
-                        [-2.0 * (c * lam.conj()).re, 2.0 * c.re]
-                    } else {
-                        // A real root's residue is real (φ real up to a factor).
-                        [c.re, 0.0]
-                    };
-                }
-            }
-            poles[j] = if lam.im != 0.0 {
-                Pole {
-                    alpha: lam.norm_sqr(),
-                    beta: -1.0,
-                    gamma: -2.0 * lam.re,
-                }
-            } else {
-                Pole {
-                    alpha: -lam.re,
-                    beta: 0.0,
-                    gamma: 1.0,
-                }
-            };
-        }
-        let m = Modal {
-            poles,
-            count: lambdas.len(),
-            numerators,
-        };
-        m.agrees_with_elimination(b, lambdas).then_some(m)
-    }
-
-    /// Whether the form gives the elimination's displacement of every point (for the force
-    /// vectors together, at unequal phases) to [`MODAL_CHECK_REL`] at each pole's damped frequency (Im λ, where the response peaks
-    /// and an error in a pole or its residue shows most; |λ| for a real root) and at a tenth of
-    /// the lowest natural frequency (near the static response, where the terms add up to the
-    /// quasi-static displacement).
-    fn agrees_with_elimination(&self, b: &Block, lambdas: &[Complex64]) -> bool {
-        let lowest = lambdas
-            .iter()
-            .map(|l| l.norm())
-            .fold(f64::INFINITY, f64::min);
-        let at = lambdas
-            .iter()
-            .map(|l| if l.im != 0.0 { l.im.abs() } else { l.norm() })
-            .chain([0.1 * lowest]);
-        // Every force vector at once, with unequal phases e^(0.7 i f) (so that an error in one
-        // is not cancelled by another's).
-        let mut s = [ZERO; MAX_AXLES];
-        for (f, x) in s.iter_mut().enumerate().take(b.forces.len()) {
-            *x = Complex64::from_polar(1.0, 0.7 * f as f64);
-        }
-        let mut direct = vec![ZERO; b.weights.len()];
-        for w in at {
-            direct.fill(ZERO);
-            b.eliminate(w, &s, None, &mut direct);
-            let top = direct.iter().map(|&x| l1(x)).fold(0.0, f64::max);
-            for (k, &x) in direct.iter().enumerate() {
-                // A point whose terms cancel is left to the elimination anyway.
-                if let Some(y) = b.modal_point(self, w, &s, k) {
-                    if !(l1(x - y) <= MODAL_CHECK_REL * l1(x) + MODAL_CHECK_FLOOR * top) {
-                        return false;
-                    }
-                }
-            }
-        }
-        true
-    }
-}
-
-impl Block {
-    /// The null vector of P(λ) = λ²M + λC + K (the block's), by inverse iteration from a
-    /// generic start (as [`ExtendedResponse::modes`]); `None` if it does not stay finite.
-    fn null_vector(&self, lam: Complex64) -> Option<[Complex64; MAX_DOF]> {
-        let n = self.n;
-        let mut p = [[ZERO; MAX_DOF]; MAX_DOF];
-        let mut scale = 0.0f64;
-        for i in 0..n {
-            for j in 0..n {
-                let mut x = lam * self.damping[i][j] + self.stiffness[i][j];
-                if i == j {
-                    x += lam * lam * self.mass[i];
-                }
-                p[i][j] = x;
-                scale = scale.max(l1(x));
-            }
-        }
-        let mut v = [ZERO; MAX_DOF];
-        for (i, x) in v.iter_mut().enumerate().take(n) {
-            *x = Complex64::new(1.0 + 0.1 * i as f64, 0.05 * (i * i) as f64);
-        }
-        let lu = factor_in_place(&mut p, n, scale * 1e-14);
-        for _ in 0..3 {
-            lu_solve(&p, &lu, &mut v, n);
-            let big = v[..n].iter().map(|&x| l1(x)).fold(0.0, f64::max);
-            if !(big > 0.0 && big.is_finite()) {
-                return None;
-            }
-            for x in v.iter_mut().take(n) {
-                *x /= big;
-            }
-        }
-        Some(v)
-    }
-}
-
-/// |re| + |im|: a size of z within √2 of |z|, without a square root.
-#[inline(always)]
-fn l1(z: Complex64) -> f64 {
-    z.re.abs() + z.im.abs()
 }
 
 /// 1/z = z̄/|z|² with one division.
