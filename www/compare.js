@@ -160,16 +160,20 @@ function store(pins, yaxes) {
   redraw();
 }
 
-/** Pins the current design under a name (the oldest pin goes beyond the most). */
-export function pinCurrent() {
-  const p = carParameters(getState());
+/**
+ * Pins the design of `s` (the state when "Pin this design" was pressed; the current one unless
+ * given) under a name (the oldest pin goes beyond the most).
+ * @param {import('./state.js').State} [s]
+ */
+export function pinCurrent(s = getState()) {
+  const p = carParameters(s);
   const pins = [...current().pins];
   const taken = new Set(pins.map((x) => x.name.slice(0, 8)));
   let letter = 0;
   while (taken.has(`design ${String.fromCharCode(65 + letter)}`) && letter < 25) letter++;
   const name = `design ${String.fromCharCode(65 + letter)} (f_g ${fmtNum(p.fg_hz, 3)}, n_g ${fmtNum(p.ng, 3)}, n_s ${fmtNum(p.ns, 3)})`;
   // The core's pin of the state: with the extended model, the extended car and its delay too.
-  pins.push(extra.compare_pin(getState(), name.slice(0, schema().max_pin_name_chars)));
+  pins.push(extra.compare_pin(s, name.slice(0, schema().max_pin_name_chars)));
   while (pins.length > schema().max_pins) pins.shift();
   store(pins, current().yaxes);
 }

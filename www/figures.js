@@ -113,7 +113,12 @@ function buildCompareBar() {
   const bar = el('div', { id: 'compare-bar', class: 'compare-bar', role: 'group', 'aria-label': 'compare designs' });
   const fail = (/** @type {unknown} */ e) => dom.messages.replaceChildren(el('p', {}, `Compare failed to load: ${errorText(e)}`));
   const pin = el('button', { type: 'button', id: 'pin-design' }, 'Pin this design');
-  pin.addEventListener('click', () => needCompare().then((m) => m.pinCurrent()).catch(fail));
+  // The design as it is at the click: the compare module may still be loading when a control
+  // changes the car after it.
+  pin.addEventListener('click', () => {
+    const s = getState();
+    needCompare().then((m) => m.pinCurrent(s)).catch(fail);
+  });
   bar.append(pin);
   for (const [id, text, act] of [['ghost-paper', ' the paper’s car as a ghost', 'showPaper'], ['fix-axes', ' fixed axes', 'fixAxes']]) {
     const box = /** @type {HTMLInputElement} */ (el('input', { type: 'checkbox', id }));

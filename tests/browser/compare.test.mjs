@@ -137,6 +137,25 @@ test('c1. pins: ghosts after pinning and after reopening the link; a markup name
   await context.close();
 });
 
+test('c1b. a pin is the design at the click, though a control changes the car while the compare module loads', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openReady('');
+  // The click and the change (an input event, as typing gives) in one task: the first pin's module (compare.js and the on-demand
+  // wasm) cannot have arrived in between.
+  await page.evaluate(() => {
+    /** @type {HTMLButtonElement} */ (document.querySelector('#pin-design')).click();
+    const fg = /** @type {HTMLInputElement} */ (document.querySelector('input[name="fg"]'));
+    fg.value = '5';
+    fg.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await page.waitForFunction(() => document.querySelector('.pins li input') !== null, null, { timeout: 20000 });
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const h = await hashParams(page);
+  assert.equal(h.fg, '5', 'the change took');
+  assert.match(h.pins ?? '', /^design A \(f_g 4\.65, n_g 0\.18, n_s 0\.085\)~153600~13000~85~12\.5~1~5~4\.65~0\.18~0\.085$/, h.pins);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('c2. fixed axes keep the range after a change, and mark what leaves it', { timeout: 60000 }, async () => {
   const { context, page, errors } = await openReady('view=4');
   await page.waitForTimeout(SETTLE_WAIT_MS);
