@@ -40,7 +40,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS as ARGS, startServer, stopServer } from './serve.mjs';
+import { CHROMIUM, CHROMIUM_ARGS as ARGS, startServer, stopServer, waitReady } from './serve.mjs';
 import { classify } from '../tools/first-load.mjs';
 import { frameStats, playAndMeasure } from './animation_frames.mjs';
 
@@ -103,13 +103,10 @@ function instrument() {
 }
 
 /**
- * Until the page is ready and complete (www/app.js: data-ready, then data-complete, which is
- * "false" from ready on until then; a build before session 11 has no data-complete: its ready
- * came with every figure drawn).
+ * Ready and complete, or ready for a build older than session 11 (no data-complete).
+ * @param {import('playwright-core').Page} page
  */
-async function waitReady(page) {
-  await page.waitForFunction(() => document.body?.dataset.ready === 'true' && document.body.dataset.complete !== 'false', null, { timeout: 30000 });
-}
+const waitStarted = (page) => waitReady(page, { timeout: 30000, beforeComplete: true });
 
 /** @param {import('playwright-core').BrowserContext} context */
 async function pageOf(context) {
@@ -133,7 +130,7 @@ async function newPage(browser) {
  */
 async function loadOnce({ context, page, errors }, url) {
   await page.goto(url);
-  await waitReady(page);
+  await waitStarted(page);
   const t = await page.evaluate(() => {
     // A fixed loop after ready: its time, throttled against not, says the throttle held.
     const t0 = performance.now();
@@ -202,7 +199,7 @@ async function measureColdReady(url, throttle = 1) {
 async function measureRedraw(browser, url) {
   const { context, page, errors } = await newPage(browser);
   await page.goto(url);
-  await waitReady(page);
+  await waitStarted(page);
   await page.waitForTimeout(800); // the first settle / visibility redraws are done
   const visible = await page.evaluate(() => [...document.querySelectorAll('canvas[data-figure]')]
     .filter((c) => {
@@ -261,7 +258,7 @@ async function measureRedraw(browser, url) {
 async function measureAnimation(browser, url) {
   const { context, page, errors } = await newPage(browser);
   await page.goto(`${url}#${ANIMATION_RIDE}`);
-  await waitReady(page);
+  await waitStarted(page);
   await page.waitForFunction(() => ['done', 'refused', 'cancelled'].includes(document.body.dataset.ride ?? ''), null, { timeout: 60000 });
   const ride = await page.evaluate(() => document.body.dataset.ride);
   if (ride !== 'done') throw new Error(`the animation's ride: ${ride}`);

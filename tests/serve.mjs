@@ -1,6 +1,7 @@
 // @ts-check
-// Shared by the browser tests and the browser benchmark: Debian's Chromium and its flags, and
-// python3's http.server on a free loopback port serving a folder (stopped by PID).
+// Shared by the browser tests and the browser benchmark: Debian's Chromium and its flags,
+// python3's http.server on a free loopback port serving a folder (stopped by PID), and the wait
+// for the page's start-up signals.
 import { spawn } from 'node:child_process';
 import { createServer } from 'node:net';
 
@@ -45,4 +46,25 @@ export async function startServer(dir) {
 
 export function stopServer(child) {
   if (child && child.exitCode === null && child.signalCode === null) process.kill(child.pid, 'SIGTERM');
+}
+
+/**
+ * Until the page is ready and complete (www/app.js): its first picture drawn (`data-ready`),
+ * then every figure out of view drawn and a kept profile read (`data-complete`, "false" from
+ * ready on until then). `beforeComplete`: also accept a build older than session 11, which has
+ * no data-complete (its ready came with every figure drawn), for before/after benchmarks.
+ * @param {import('playwright-core').Page} page
+ * @param {{ timeout?: number, beforeComplete?: boolean }} [options]
+ */
+export async function waitReady(page, { timeout = 20000, beforeComplete = false } = {}) {
+  try {
+    await page.waitForFunction((old) => {
+      const d = document.body?.dataset;
+      return d?.ready === 'true' && (d.complete === 'true' || (old && d.complete === undefined));
+    }, beforeComplete, { timeout });
+  } catch (e) {
+    const banner = await page.evaluate(() => document.querySelector('#banner')?.textContent).catch(() => '?');
+    /** @type {Error} */ (e).message += ` (url ${page.url()}, banner: ${JSON.stringify(banner)})`;
+    throw e;
+  }
 }

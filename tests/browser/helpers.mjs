@@ -10,7 +10,9 @@ import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS as ARGS, startServer, stopServer } from '../serve.mjs';
+import { CHROMIUM, CHROMIUM_ARGS as ARGS, startServer, stopServer, waitReady } from '../serve.mjs';
+
+export { waitReady };
 
 export const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 export const DIST = process.env.RAILCAR_DIST || join(ROOT, 'dist'); // RAILCAR_DIST: test another build
@@ -95,21 +97,6 @@ export async function axeViolations(page, { detail = false } = {}) {
     const r = await /** @type {any} */ (window).axe.run(document, { resultTypes: ['violations'] });
     return r.violations.map((/** @type {any} */ v) => `${v.id}: ${v.nodes.slice(0, 3).map((/** @type {any} */ n) => (detail ? `${n.target.join(' ')}: ${n.failureSummary}` : n.target.join(' '))).join('; ')}`);
   }, detail);
-}
-
-/**
- * Until the page is ready and complete: its first picture drawn (`data-ready`), then every figure
- * out of view drawn and a kept profile read (`data-complete`, www/app.js).
- * @param {import('playwright-core').Page} page @param {number} [timeout]
- */
-export async function waitReady(page, timeout = 20000) {
-  try {
-    await page.waitForFunction(() => document.body?.dataset.ready === 'true' && document.body.dataset.complete === 'true', null, { timeout });
-  } catch (e) {
-    const banner = await page.evaluate(() => document.querySelector('#banner')?.textContent).catch(() => '?');
-    /** @type {Error} */ (e).message += ` (url ${page.url()}, banner: ${JSON.stringify(banner)})`;
-    throw e;
-  }
 }
 
 // Per canvas: size, pixels that are not (near-)white background, distinct colours (capped) and a

@@ -93,15 +93,14 @@ const PALETTE: [[u8; 3]; 10] = [
     [20, 20, 20],
 ];
 
-/// Computes figure `id` ("3" … "14", "10a") for the car `p` and lays it out in `units`.
+/// Computes figure `id` ("3" … "14", "10a") for the car `p` and lays it out in `units`
+/// ([`plot_figure`] validates the car and the settings).
 pub fn figure_plot(
     id: &str,
     p: &CarParameters,
     s: &FigureSettings,
     units: Units,
 ) -> Result<Plot, InputError> {
-    p.validate()?;
-    s.validate()?;
     plot_figure(FigureId::study(id)?, p, s, units)
 }
 
