@@ -63,35 +63,55 @@ function useKept(kept) {
 }
 
 /**
- * The figures and the summary for the current state: the figures in view at full resolution;
- * those out of view, with `later`, only laid out (shown or hidden, their canvases sized) and
- * left for drawOutOfView (drafts when the page is idle, after `ready`), else drawn as drafts now;
- * either way a figure out of view is refined when it scrolls into view. Which figures are in
- * view is read once, before any is drawn: one layout instead of one per figure (each draw writes
- * the figure's description, and a read after that write lays the page out again); a figure the
- * descriptions move into view is refined when it is reported visible, as after a scroll. A link
- * to a view further down draws everything now (`later` is ignored), so that the page above the
- * view is laid out before it is scrolled to. Each draw is a performance measure
- * `railcar:figure:ID[:draft]`.
- * @param {boolean} later
+ * The first picture, at start-up: the figures in view at full resolution and the summary; those
+ * out of view only laid out (shown or hidden, their canvases sized) and left for drawOutOfView
+ * (drafts when the page is idle, after `ready`). A link to a view further down draws the figures
+ * out of view as drafts now instead, so that the page above the view is laid out before it is
+ * scrolled to.
  */
-function drawAll(later) {
+function drawFirstPicture() {
+  drawFigures(getState().view === getDefaults().view ? layoutFigure : draftFigure);
+}
+
+/** Every figure for the current state: those in view at full resolution, the others as drafts. */
+function drawEveryFigure() {
+  drawFigures(draftFigure);
+}
+
+/**
+ * The figures and the summary for the current state: the figures in view at full resolution,
+ * `outOfView` done to the others; either way a figure out of view is refined when it scrolls
+ * into view. Which figures are in view is read once, before any is drawn: one layout instead of
+ * one per figure (each draw writes the figure's description, and a read after that write lays
+ * the page out again); a figure the descriptions move into view is refined when it is reported
+ * visible, as after a scroll.
+ * @param {(id: string) => unknown} outOfView
+ */
+function drawFigures(outOfView) {
   const target = viewTarget();
   const moved = getState().view !== getDefaults().view;
   if (moved) scrollToView(target);
   const ids = figureIds().filter((id) => id !== schema().front);
   const inView = new Set(ids.filter(onScreen));
   for (const id of ids) {
-    if (later && !moved && !inView.has(id)) {
-      layoutFigure(id);
-      continue;
-    }
-    const t0 = performance.now();
-    drawFigure(id, !inView.has(id));
-    performance.measure(`railcar:figure:${id}${inView.has(id) ? '' : ':draft'}`, { start: t0 });
+    if (inView.has(id)) drawTimed(id, false);
+    else outOfView(id);
   }
   renderSummary();
   if (moved) scrollToView(target); // again, now that the text above is laid out
+}
+
+/** @param {string} id */
+const draftFigure = (id) => drawTimed(id, true);
+
+/**
+ * Figure `id` drawn, as the performance measure `railcar:figure:ID[:draft]`.
+ * @param {string} id @param {boolean} draft
+ */
+function drawTimed(id, draft) {
+  const t0 = performance.now();
+  drawFigure(id, draft);
+  performance.measure(`railcar:figure:${id}${draft ? ':draft' : ''}`, { start: t0 });
 }
 
 /** The figure (or the reproduction) a state's view names. */
@@ -151,7 +171,7 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
     applyState(link.s);
     showMessages(link.problems);
     performance.mark('railcar:link');
-    drawAll(true);
+    drawFirstPicture();
     performance.mark('railcar:figures');
     // `ready`: the first picture (the figures in view, in full, and the summary) is on the screen
     // and the controls answer. What is not in it comes after, and `complete` says when it is all
@@ -171,7 +191,7 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
           else {
             applyState(again.s);
             showMessages(again.problems);
-            drawAll(false);
+            drawEveryFigure();
           }
         }
       }
