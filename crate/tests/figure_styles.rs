@@ -168,3 +168,87 @@ native_svg_test! {
         }
     }
 }
+
+/// The number that follows `label ` in the part of `text` after `from` (a figure's description
+/// quoting a value at a marked place).
+fn quoted(text: &str, from: &str, label: &str) -> f64 {
+    let part = &text[text
+        .find(from)
+        .unwrap_or_else(|| panic!("no {from:?} in {text}"))..];
+    let at = part
+        .find(&format!("{label} "))
+        .unwrap_or_else(|| panic!("no {label:?} after {from:?} in {text}"))
+        + label.len()
+        + 1;
+    let number: String = part[at..]
+        .chars()
+        .take_while(|c| c.is_ascii_digit() || *c == '.' || *c == 'e' || *c == '-')
+        .collect();
+    number
+        .parse()
+        .unwrap_or_else(|_| panic!("{number:?} after {label:?} in {text}"))
+}
+
+#[test]
+fn the_seat_figures_mark_and_quote_their_places_for_both_models() {
+    use railcar::extended::ExtendedCar;
+    use railcar::figures::extended_figure_plot;
+    let s = figure::draft();
+    // The paper's car and the coach (pitch, bogies, delay): the curves' seats at the ends and
+    // the centre are the marked points; the text quotes the a_w and the rms at every point.
+    let paper = |id: &str| figure_plot(id, &CarParameters::PAPER, &s, Units::Si).unwrap();
+    let coach = ExtendedCar::manchester_benchmark_1(110.0);
+    let extended = |id: &str| extended_figure_plot(id, &coach, &s, Units::Si).unwrap();
+    type FigureOf<'a> = &'a dyn Fn(&str) -> Plot;
+    let cases: [(&str, FigureOf, &[&str]); 2] = [
+        ("paper", &paper, &["car end", "car centre", "transformer"]),
+        (
+            "extended",
+            &extended,
+            &["front end", "car centre", "rear end", "transformer"],
+        ),
+    ];
+    for (model, plot_of, labels) in cases {
+        let aw = plot_of("13a");
+        let labels_drawn: Vec<&str> = aw.markers.iter().map(|m| m.label.as_str()).collect();
+        assert_eq!(labels_drawn, labels.to_vec(), "{model}");
+        let [rms, weighted] = [0, 1].map(|i| &aw.series[i]);
+        assert!(weighted.name.contains("a_w"), "{model}: {}", weighted.name);
+        let n = weighted.y.len();
+        // The ends and the centre lie on the curve (an odd number of seats, one at L/2).
+        let on_curve = [(0, 0), (1, n / 2)]
+            .into_iter()
+            .chain((labels.len() == 4).then_some((2, n - 1)));
+        for (k, seat) in on_curve {
+            let m = &aw.markers[k];
+            assert!((m.x - weighted.x[seat]).abs() < 1e-9, "{model} {}", m.label);
+            assert!(
+                (m.y - weighted.y[seat].unwrap()).abs() <= 1e-12 * m.y,
+                "{model}"
+            );
+            // Quoted to the display's few digits.
+            let rms_quoted = quoted(&aw.description, "rms (m/s²): ", &m.label);
+            let rms_drawn = rms.y[seat].unwrap();
+            assert!(
+                (rms_quoted - rms_drawn).abs() <= 0.01 * rms_drawn,
+                "{model} {}: rms {rms_quoted} against {rms_drawn}",
+                m.label
+            );
+        }
+        for m in &aw.markers {
+            let said = quoted(&aw.description, "a_w: ", &m.label);
+            assert!(
+                (said - m.y).abs() <= 0.01 * m.y,
+                "{model} {}: a_w {said} against {}",
+                m.label,
+                m.y
+            );
+        }
+        let wz = plot_of("13b");
+        assert_eq!(wz.markers.len(), labels.len(), "{model}");
+        for m in &wz.markers {
+            let said = quoted(&wz.description, "along the car", &m.label);
+            assert!((said - m.y).abs() <= 0.01 * m.y, "{model} {}", m.label);
+        }
+    }
+}

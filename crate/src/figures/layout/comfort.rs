@@ -155,13 +155,12 @@ pub(super) fn seat_plot(
     s: &FigureSettings,
     units: Units,
 ) -> Result<Plot, InputError> {
-    let kx = units.factor(Quantity::Length);
-    let ka = AW_UNITS.factor(Quantity::Rms);
-    let at = seat_input_text(s, units);
     // The paper's three locations: the end, the centre and the transformer under it.
-    let marked = |c: &SeatProfile, to: &dyn Fn(f64) -> f64| {
-        let half = 0.5 * p.length_ft * kx;
-        [
+    let half = 0.5 * p.length_ft;
+    let curve = |c: &SeatProfile| SeatCurve {
+        x_ft: c.x_ft.clone(),
+        value: c.value.clone(),
+        marked: [
             ("car end", 0.0),
             ("car centre", half),
             ("transformer", half),
@@ -169,62 +168,128 @@ pub(super) fn seat_plot(
         .into_iter()
         .zip(c.at_locations)
         .zip(LOCATION_COLOURS)
-        .map(|(((label, x), v), colour)| Marker {
-            label: label.into(),
-            colour,
-            x,
-            y: to(v),
-        })
-        .collect::<Vec<_>>()
+        .map(|(((label, x_ft), v), colour)| (label.to_string(), colour, x_ft, v))
+        .collect(),
     };
-    let series = |name: &str, colour: [u8; 3], c: &SeatProfile, to: &dyn Fn(f64) -> f64| {
+    let curves = if spec.layout == Layout::SeatsAw {
+        SeatCurves::Aw {
+            rms: curve(&seat_profile(p, s, SeatQuantity::RmsG)?),
+            aw: curve(&seat_profile(p, s, SeatQuantity::AwG)?),
+        }
+    } else {
+        SeatCurves::Wz(curve(&seat_profile(p, s, SeatQuantity::Wz)?))
+    };
+    Ok(seat_layout(
+        spec,
+        s,
+        units,
+        curves,
+        &SeatWords {
+            places: "the paper's three locations",
+            car_text: String::new(),
+        },
+    ))
+}
+
+/// One curve of Figs. 13a–b: `value` at each seat `x_ft` along the car (g, or W_z), and the
+/// points marked on it: (label, colour, x in ft, value).
+pub(super) struct SeatCurve {
+    pub x_ft: Vec<f64>,
+    pub value: Vec<f64>,
+    pub marked: Vec<(String, [u8; 3], f64, f64)>,
+}
+
+/// What Fig. 13a or 13b draws: the rms and a_w (g), or W_z.
+pub(super) enum SeatCurves {
+    Aw { rms: SeatCurve, aw: SeatCurve },
+    Wz(SeatCurve),
+}
+
+/// The car's part of a seat figure's description: its marked points in words and, after the
+/// input (", for …"), what else names the car.
+pub(super) struct SeatWords {
+    pub places: &'static str,
+    pub car_text: String,
+}
+
+/// Figs. 13a–b laid out from their curves, of either car model: on Fig. 13a the rms and the
+/// ISO 2631-1 a_w along the car in m/s² ([`AW_UNITS`], a_w's points marked), on Fig. 13b
+/// Sperling's W_z; the description quotes the marked points (a_w with its Annex C reaction and
+/// the rms beside it, W_z on Sperling's scale).
+pub(super) fn seat_layout(
+    spec: &FigureSpec,
+    s: &FigureSettings,
+    units: Units,
+    curves: SeatCurves,
+    words: &SeatWords,
+) -> Plot {
+    let kx = units.factor(Quantity::Length);
+    let ka = AW_UNITS.factor(Quantity::Rms);
+    let at = seat_input_text(s, units);
+    let car = &words.car_text;
+    let marked = |c: &SeatCurve, to: &dyn Fn(f64) -> f64| {
+        c.marked
+            .iter()
+            .map(|(label, colour, x_ft, v)| Marker {
+                label: label.clone(),
+                colour: *colour,
+                x: x_ft * kx,
+                y: to(*v),
+            })
+            .collect::<Vec<_>>()
+    };
+    let series = |name: &str, colour: [u8; 3], c: &SeatCurve, to: &dyn Fn(f64) -> f64| {
         seat_series(name, colour, &c.x_ft, &c.value, kx, to)
     };
-    let (y_label, series, markers, description) = if spec.layout == Layout::SeatsAw {
-        let rms = seat_profile(p, s, SeatQuantity::RmsG)?;
-        let aw = seat_profile(p, s, SeatQuantity::AwG)?;
-        let display = |g: f64| g * ka;
-        let markers = marked(&aw, &display);
-        let said: Vec<String> = marked(&aw, &|g| g * M_S2_PER_G)
-            .iter()
-            .map(aw_said)
-            .collect();
-        (
-            y_axis(spec, true, AW_UNITS).0,
-            vec![
-                series("rms acceleration", PALETTE[0], &rms, &display),
-                series("ISO 2631-1 a_w (W_k)", PALETTE[4], &aw, &display),
-            ],
-            markers,
-            format!(
-                "rms acceleration and the ISO 2631-1 frequency-weighted a_w (W_k; dots: a_w at the paper's three locations) at every seat along the car, {at}. a_w: {}.",
-                said.join(", ")
-            ),
-        )
-    } else {
-        let wz = seat_profile(p, s, SeatQuantity::Wz)?;
-        let same = |v: f64| v;
-        let markers = marked(&wz, &same);
-        let said: Vec<String> = markers.iter().map(wz_said).collect();
-        (
-            y_axis(spec, true, units).0,
-            vec![series("W_z", PALETTE[5], &wz, &same)],
-            markers,
-            format!(
-                "Sperling's ride index W_z (vertical weighting) at every seat along the car, {at}: {}.",
-                said.join(", ")
-            ),
-        )
+    let (series, markers, description) = match &curves {
+        SeatCurves::Aw { rms, aw } => {
+            let display = |g: f64| g * ka;
+            let said: Vec<String> = marked(aw, &|g| g * M_S2_PER_G)
+                .iter()
+                .map(aw_said)
+                .collect();
+            let rms_said: Vec<String> = marked(rms, &display)
+                .iter()
+                .map(|m| format!("{} {}", m.label, fmt(Some(m.y))))
+                .collect();
+            (
+                vec![
+                    series("rms acceleration", PALETTE[0], rms, &display),
+                    series("ISO 2631-1 a_w (W_k)", PALETTE[4], aw, &display),
+                ],
+                marked(aw, &display),
+                format!(
+                    "rms acceleration and the ISO 2631-1 frequency-weighted a_w (W_k; dots: a_w at {}) at every seat along the car, {at}{car}. rms ({}): {}. a_w: {}.",
+                    words.places,
+                    AW_UNITS.symbol(Quantity::Rms),
+                    rms_said.join(", "),
+                    said.join(", ")
+                ),
+            )
+        }
+        SeatCurves::Wz(wz) => {
+            let markers = marked(wz, &|v| v);
+            let said: Vec<String> = markers.iter().map(wz_said).collect();
+            (
+                vec![series("W_z", PALETTE[5], wz, &|v| v)],
+                markers,
+                format!(
+                    "Sperling's ride index W_z (vertical weighting) at every seat along the car, {at}{car}: {}.",
+                    said.join(", ")
+                ),
+            )
+        }
     };
-    Ok(linear_plot(
+    linear_plot(
         spec,
         x_label(spec, None, units),
-        y_label,
+        // a_w in m/s² (W_z has no unit).
+        y_axis(spec, true, AW_UNITS).0,
         series,
         markers,
         None,
         description,
-    ))
+    )
 }
 
 /// ISO 2631-1 Annex C's first comfort boundaries, m/s², drawn on Fig. 14 when in range.

@@ -6,13 +6,13 @@
 //! figures are then the paper model's, to the last digit.
 
 use super::comfort::{
-    aw_said, comfort_speed_layout, seat_input_text, seat_series, wz_said, ComfortLooks,
+    comfort_speed_layout, seat_layout, ComfortLooks, SeatCurve, SeatCurves, SeatWords,
 };
 use super::spectra::{input_plot, roughness_plot};
 use super::sweeps::{peak_plot, rms_plot};
 use super::{
     figure_settings_sweep, fmt, front_refused, linear_plot, peak_input, plot_figure, speed_text,
-    transfer_layout, x_label, y_axis, AW_UNITS, EXT_COLOURS, EXT_LOOKS, EXT_STYLES, PALETTE,
+    transfer_layout, x_label, y_axis, EXT_COLOURS, EXT_LOOKS, EXT_STYLES, PALETTE,
 };
 use crate::car::extended::{Dof, ExtendedCar, ResponsePoint};
 use crate::car::CarParameters;
@@ -25,7 +25,7 @@ use crate::study::{
     ext_seat_profile, ext_speed_figure, geometric_filters, mode_figure, ExtSeatProfile,
     FigureSettings, ModeFigure, ModeLine, SeatQuantity, EXT_COMFORT_POINTS,
 };
-use crate::units::{Quantity, Units, M_S2_PER_G};
+use crate::units::{Quantity, Units};
 use serde::{Deserialize, Serialize};
 
 /// The car a figure is drawn for: the paper's 3-DOF model or the extended car.
@@ -706,77 +706,36 @@ fn seat_plot(
     s: &FigureSettings,
     units: Units,
 ) -> Result<Plot, InputError> {
-    let kx = units.factor(Quantity::Length);
-    let ka = AW_UNITS.factor(Quantity::Rms);
     let l = car.car.length_ft;
-    let at = seat_input_text(s, units);
-    let marked = |c: &ExtSeatProfile, to: &dyn Fn(f64) -> f64| {
-        [0.0, 0.5 * l, l, c.transformer_x_ft]
+    let curve = |c: ExtSeatProfile| SeatCurve {
+        marked: [0.0, 0.5 * l, l, c.transformer_x_ft]
             .into_iter()
             .zip(ResponsePoint::MAIN)
             .zip(c.at_points)
             .zip(EXT_COLOURS)
-            .map(|(((x, p), v), colour)| Marker {
-                label: point_name(p),
-                colour,
-                x: x * kx,
-                y: to(v),
-            })
-            .collect::<Vec<_>>()
+            .map(|(((x_ft, p), v), colour)| (point_name(p), colour, x_ft, v))
+            .collect(),
+        x_ft: c.x_ft,
+        value: c.value,
     };
-    let series = |name: &str, colour: [u8; 3], c: &ExtSeatProfile, to: &dyn Fn(f64) -> f64| {
-        seat_series(name, colour, &c.x_ft, &c.value, kx, to)
-    };
-    let (series, markers, description) = if spec.layout == Layout::SeatsAw {
-        let rms = ext_seat_profile(car, s, SeatQuantity::RmsG, s.rms_rel_tol())?;
-        let aw = ext_seat_profile(car, s, SeatQuantity::AwG, s.rms_rel_tol())?;
-        let display = |g: f64| g * ka;
-        let said: Vec<String> = marked(&aw, &|g| g * M_S2_PER_G)
-            .iter()
-            .map(aw_said)
-            .collect();
-        let rms_said: Vec<String> = marked(&rms, &display)
-            .iter()
-            .map(|m| format!("{} {}", m.label, fmt(Some(m.y))))
-            .collect();
-        (
-            vec![
-                series("rms acceleration", PALETTE[0], &rms, &display),
-                series("ISO 2631-1 a_w (W_k)", PALETTE[4], &aw, &display),
-            ],
-            marked(&aw, &display),
-            format!(
-                "rms acceleration and the ISO 2631-1 frequency-weighted a_w (W_k; dots: a_w at the front end, centre, rear end and the transformer at its x_g) at every seat along the car, {at}, for {}. rms ({}): {}. a_w: {}.",
-                delay_text(car, units),
-                AW_UNITS.symbol(Quantity::Rms),
-                rms_said.join(", "),
-                said.join(", ")
-            ),
-        )
+    let profile = |q| ext_seat_profile(car, s, q, s.rms_rel_tol()).map(curve);
+    let curves = if spec.layout == Layout::SeatsAw {
+        SeatCurves::Aw {
+            rms: profile(SeatQuantity::RmsG)?,
+            aw: profile(SeatQuantity::AwG)?,
+        }
     } else {
-        let wz = ext_seat_profile(car, s, SeatQuantity::Wz, s.rms_rel_tol())?;
-        let same = |v: f64| v;
-        let markers = marked(&wz, &same);
-        let said: Vec<String> = markers.iter().map(wz_said).collect();
-        (
-            vec![series("W_z", PALETTE[5], &wz, &same)],
-            markers,
-            format!(
-                "Sperling's ride index W_z (vertical weighting) at every seat along the car, {at}, for {}: {}.",
-                delay_text(car, units),
-                said.join(", ")
-            ),
-        )
+        SeatCurves::Wz(profile(SeatQuantity::Wz)?)
     };
-    Ok(linear_plot(
+    Ok(seat_layout(
         spec,
-        x_label(spec, None, units),
-        // a_w in m/s² (W_z has no unit).
-        y_axis(spec, true, AW_UNITS).0,
-        series,
-        markers,
-        None,
-        description,
+        s,
+        units,
+        curves,
+        &SeatWords {
+            places: "the front end, centre, rear end and the transformer at its x_g",
+            car_text: format!(", for {}", delay_text(car, units)),
+        },
     ))
 }
 
