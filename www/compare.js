@@ -246,11 +246,30 @@ export function useSettings(f) {
   render();
 }
 
+/** The pins the list shows (their JSON): it is built again only when they change. */
+let listed = '';
+
 function render() {
   if (!list || !tableBox) return;
   if (fixBox) fixBox.checked = fixed();
   const pins = current().pins;
-  list.replaceChildren(
+  // The same pins keep their list, so that a name being typed is not swept away by a render
+  // that follows (the state's settling, a redraw's settings).
+  const key = JSON.stringify(pins);
+  if (key !== listed) showPins(pins);
+  listed = key;
+  const settings = settingsOf(false);
+  if (!settings) return;
+  try {
+    tableBox.replaceChildren(tableElement(criteria(settings)));
+  } catch (e) {
+    tableBox.replaceChildren(el('p', { class: 'note' }, `The criteria: ${errorText(e)}`));
+  }
+}
+
+/** The list of pins: each name editable, each with its Unpin button. @param {Ghost[]} pins */
+function showPins(pins) {
+  /** @type {HTMLElement} */ (list).replaceChildren(
     ...pins.map((p, i) => {
       const name = /** @type {HTMLInputElement} */ (el('input', { type: 'text', maxlength: String(schema().max_pin_name_chars), 'aria-label': `name of pinned design ${i + 1}` }));
       name.value = p.name;
@@ -265,11 +284,4 @@ function render() {
       return li;
     }),
   );
-  const settings = settingsOf(false);
-  if (!settings) return;
-  try {
-    tableBox.replaceChildren(tableElement(criteria(settings)));
-  } catch (e) {
-    tableBox.replaceChildren(el('p', { class: 'note' }, `The criteria: ${errorText(e)}`));
-  }
 }

@@ -156,6 +156,32 @@ test('c1b. a pin is the design at the click, though a control changes the car wh
   await context.close();
 });
 
+test('c1c. a pin\'s name being typed survives a render that follows (the state changed and settled)', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openReady('');
+  await page.click('#pin-design');
+  await page.waitForFunction(() => document.querySelector('.pins li input') !== null, null, { timeout: 20000 });
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  // A name typed, and before it is committed the state changes under it (a control, a link): the
+  // compare renders again once the state settles (300 ms), with the same pins, and keeps the
+  // input typed into, with what was typed in it.
+  await page.fill('.pins li input', 'softer car');
+  const typedInto = await page.evaluateHandle(() => document.querySelector('.pins li input'));
+  await page.evaluate(() => {
+    const fg = /** @type {HTMLInputElement} */ (document.querySelector('input[name="fg"]'));
+    fg.value = '5';
+    fg.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  assert.equal(await page.evaluate((i) => /** @type {HTMLInputElement} */ (i).isConnected && /** @type {HTMLInputElement} */ (i).value, typedInto), 'softer car', 'the input typed into is still in the list, with its text');
+  await page.press('.pins li input', 'Enter');
+  await page.waitForTimeout(SETTLE_WAIT_MS);
+  const h = await hashParams(page);
+  assert.equal(h.fg, '5', 'the change took');
+  assert.match(h.pins ?? '', /^softer car~153600~13000~85~12\.5~1~5~4\.65~0\.18~0\.085$/, h.pins);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('c2. fixed axes keep the range after a change, and mark what leaves it', { timeout: 60000 }, async () => {
   const { context, page, errors } = await openReady('view=4');
   await page.waitForTimeout(SETTLE_WAIT_MS);
