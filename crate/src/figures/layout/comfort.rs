@@ -243,11 +243,10 @@ pub(super) fn seat_layout(
     };
     let (series, markers, description) = match &curves {
         SeatCurves::Aw { rms, aw } => {
+            // g in m/s² (AW_UNITS), as drawn and as the standard's boundaries are quoted.
             let display = |g: f64| g * ka;
-            let said: Vec<String> = marked(aw, &|g| g * M_S2_PER_G)
-                .iter()
-                .map(aw_said)
-                .collect();
+            let markers = marked(aw, &display);
+            let said: Vec<String> = markers.iter().map(aw_said).collect();
             let rms_said: Vec<String> = marked(rms, &display)
                 .iter()
                 .map(|m| format!("{} {}", m.label, fmt(Some(m.y))))
@@ -257,7 +256,7 @@ pub(super) fn seat_layout(
                     series("rms acceleration", PALETTE[0], rms, &display),
                     series("ISO 2631-1 a_w (W_k)", PALETTE[4], aw, &display),
                 ],
-                marked(aw, &display),
+                markers,
                 format!(
                     "rms acceleration and the ISO 2631-1 frequency-weighted a_w (W_k; dots: a_w at {}) at every seat along the car, {at}{car}. rms ({}): {}. a_w: {}.",
                     words.places,
