@@ -130,20 +130,29 @@ export function syncDock() {
     markAllDirty();
     scheduleDraw(false);
   }
-  // The docked canvas's shape follows its label (a figure, the units).
-  const canvas = docked && figureElement(docked.id)?.querySelector('canvas');
-  if (docked && canvas) {
-    const aspect = dockAspect(docked.id, canvas);
-    if (canvas.dataset.aspect !== aspect) {
-      canvas.dataset.aspect = aspect;
-      markAllDirty();
-      scheduleDraw(false);
-    }
-  }
+  fitDock();
   dock.hidden = !media.matches || document.body.dataset.presentation === 'true';
   document.body.dataset.dock = docked ? 'on' : 'off';
   fillPicker();
   padScroll();
+}
+
+/**
+ * The docked canvas's shape to its vertical axis label (dockAspect: a figure, the units), and a
+ * redraw when it changes. Called on docking and after each draw of the docked figure: an
+ * extended car's figures are drawn by the on-demand module after the dock took them, so their
+ * label is not known at docking (the modes' "normalised deflection, each mode 2.5 above the
+ * last" was cut at both ends in the list's shape).
+ */
+function fitDock() {
+  const canvas = docked && figureElement(docked.id)?.querySelector('canvas');
+  if (!docked || !canvas) return;
+  const aspect = dockAspect(docked.id, canvas);
+  if (canvas.dataset.aspect !== aspect) {
+    canvas.dataset.aspect = aspect;
+    markAllDirty();
+    scheduleDraw(false);
+  }
 }
 
 /**
@@ -191,6 +200,8 @@ export function startPhone() {
   window.addEventListener('hashchange', () => queueMicrotask(syncDock));
   new MutationObserver(() => syncDock()).observe(document.body, { attributes: true, attributeFilter: ['data-presentation', 'data-walk'] });
   media.addEventListener('change', syncDock);
+  // Each draw of the docked figure sets its canvas's aria-label (figures.js drawFigure).
+  new MutationObserver(fitDock).observe(dock, { subtree: true, attributes: true, attributeFilter: ['aria-label'] });
   new ResizeObserver(padScroll).observe(dock);
   syncDock();
 }

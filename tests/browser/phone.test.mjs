@@ -3,7 +3,8 @@
 // 12): at 390×844 the figure in use is docked at the top and stays in view while a slider moves
 // (and redraws); its plot text is at least 11 CSS px as the core draws it; a tap reads a point
 // out with the core's numbers and marks it; the readout follows a redraw under a still pointer;
-// an off-screen figure's text alternative follows a change; presentation mode undocks.
+// an off-screen figure's text alternative follows a change; presentation mode undocks; docked,
+// every figure's vertical axis label lies inside its canvas (either model).
 //   node --test tests/browser/phone.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -262,6 +263,46 @@ test('p7. the walkthrough’s drawer beside a docked figure: they do not overlap
     assert.ok(c.top >= dock.bottom - 1 && c.bottom <= drawer.top + 1, `${key}'s slider at ${c.top}–${c.bottom}, between ${dock.bottom} and ${drawer.top}?`);
   }
   await page.screenshot({ path: docScreenshot('phone-walkthrough.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+/**
+ * Waits until the docked figure `id` is drawn in full at the dock's shape as the page itself
+ * draws it (no draw pending: its plot there, not dirty, the canvas's height over width its
+ * data-aspect), and returns its recorded vertical label (recordRotated).
+ * @param {import('playwright-core').Page} page @param {string} id
+ */
+async function settledLabel(page, id) {
+  await page.waitForFunction(async (id) => {
+    const f = /** @type {any} */ ((await import('/www/figures.js')).figures.get(id));
+    const c = /** @type {HTMLCanvasElement | null} */ (document.querySelector(`#dock #fig-${id} canvas`));
+    const r = /** @type {any} */ (window).__rotated[id];
+    return !!(f?.plot && !f.dirty && c && r && Math.abs(c.height / c.width - (+(c.dataset.aspect ?? 0) || 0.62)) < 0.01 && r.size[0] === c.width && r.size[1] === c.height);
+  }, id);
+  return page.evaluate((id) => /** @type {any} */ (window).__rotated[id], id);
+}
+
+test('p8. docked on the phone, each extended figure’s vertical axis label lies inside its canvas (the modes’, drawn after docking, was cut at both ends)', { timeout: 180000 }, async () => {
+  const { context, page, errors } = await openReady('model=extended&view=modes', { viewport: PHONE, context: MOBILE, init: recordRotated });
+  await waitDock(page);
+  await page.waitForFunction(() => document.querySelector('#dock .figure')?.id === 'fig-modes');
+  // The picker offers every figure shown: the extended car's.
+  const ids = await page.evaluate(() => [...document.querySelectorAll('#dock-pick option')].map((o) => /** @type {HTMLOptionElement} */ (o).value).filter(Boolean));
+  assert.ok(ids.includes('modes') && ids.includes('filters') && ids.includes('13b'), String(ids));
+  for (const id of ['modes', ...ids.filter((/** @type {string} */ i) => i !== 'modes')]) {
+    if (id !== 'modes') {
+      await page.selectOption('#dock-pick', id);
+      await page.waitForFunction((id) => document.querySelector('#dock .figure')?.id === `fig-${id}`, id);
+    }
+    // The modes as the page drew them on its own: the extended car's figures arrive with the
+    // on-demand module, after the dock took the figure (the dock's shape then follows).
+    const r = await settledLabel(page, id);
+    const [x0, y0, x1, y1] = r.box;
+    const [w, h] = r.size;
+    assert.ok(x0 >= 0 && y0 >= 0 && x1 <= w && y1 <= h, `Fig. ${id}: “${r.text}” at ${r.box.map((/** @type {number} */ v) => v.toFixed(1))} outside the ${w}×${h} canvas`);
+    if (id === 'modes') assert.match(r.text, /^normalised deflection, each mode 2\.5 above the last$/);
+  }
   assert.deepEqual(errors, []);
   await context.close();
 });
