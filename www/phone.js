@@ -10,7 +10,7 @@
 
 import { el } from './dom.js';
 import { getState, onStateChange, schema, setState } from './state.js';
-import { figureElement, figureIds, figures, markAllDirty, scheduleDraw, textScalePercent } from './figures.js';
+import { drawFigure, figureElement, figureIds, figures, markAllDirty, scheduleDraw, textScalePercent } from './figures.js';
 import { scheduleHash } from './links.js';
 
 /** The width below which the layout is one column (style.css's breakpoint). */
@@ -130,7 +130,10 @@ export function syncDock() {
     markAllDirty();
     scheduleDraw(false);
   }
-  fitDock();
+  if (fitDock()) {
+    markAllDirty();
+    scheduleDraw(false);
+  }
   dock.hidden = !media.matches || document.body.dataset.presentation === 'true';
   document.body.dataset.dock = docked ? 'on' : 'off';
   fillPicker();
@@ -138,21 +141,31 @@ export function syncDock() {
 }
 
 /**
- * The docked canvas's shape to its vertical axis label (dockAspect: a figure, the units), and a
- * redraw when it changes. Called on docking and after each draw of the docked figure: an
- * extended car's figures are drawn by the on-demand module after the dock took them, so their
- * label is not known at docking (the modes' "normalised deflection, each mode 2.5 above the
- * last" was cut at both ends in the list's shape).
+ * The docked canvas's shape to its vertical axis label (dockAspect: a figure, the units);
+ * whether it changed. An extended car's figures are drawn by the on-demand module after the
+ * dock took them, so their label is not known at docking (the modes' "normalised deflection,
+ * each mode 2.5 above the last" was cut at both ends in the list's shape).
  */
 function fitDock() {
   const canvas = docked && figureElement(docked.id)?.querySelector('canvas');
-  if (!docked || !canvas) return;
+  if (!docked || !canvas) return false;
   const aspect = dockAspect(docked.id, canvas);
-  if (canvas.dataset.aspect !== aspect) {
-    canvas.dataset.aspect = aspect;
-    markAllDirty();
-    scheduleDraw(false);
-  }
+  if (canvas.dataset.aspect === aspect) return false;
+  canvas.dataset.aspect = aspect;
+  return true;
+}
+
+/**
+ * After a draw of the docked figure (its canvas's aria-label set, figures.js drawFigure): the
+ * canvas refitted to the label just drawn and, if its shape changed, the figure drawn again at
+ * once, in the same task (a mutation observer's callback runs before the frame is painted), as
+ * a draft if the draw was one: the label cut by the former shape is never shown.
+ */
+function refitAfterDraw() {
+  if (!docked || !fitDock()) return;
+  const f = figures.get(docked.id);
+  drawFigure(docked.id, !!f?.dirty);
+  if (f?.dirty) scheduleDraw(false);
 }
 
 /**
@@ -201,7 +214,7 @@ export function startPhone() {
   new MutationObserver(() => syncDock()).observe(document.body, { attributes: true, attributeFilter: ['data-presentation', 'data-walk'] });
   media.addEventListener('change', syncDock);
   // Each draw of the docked figure sets its canvas's aria-label (figures.js drawFigure).
-  new MutationObserver(fitDock).observe(dock, { subtree: true, attributes: true, attributeFilter: ['aria-label'] });
+  new MutationObserver(refitAfterDraw).observe(dock, { subtree: true, attributes: true, attributeFilter: ['aria-label'] });
   new ResizeObserver(padScroll).observe(dock);
   syncDock();
 }

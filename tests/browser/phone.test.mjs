@@ -30,11 +30,17 @@ function recordFonts() {
 
 /**
  * Records the box (device px, from the context's transform) of every rotated text the core
- * draws on a figure's canvas (its vertical axis label), with the canvas's size.
+ * draws on a figure's canvas (its vertical axis label), with the canvas's size: the latest in
+ * `__rotated`; in `__painted`, for a canvas in the dock, the latest of each task that drew one
+ * (what that task leaves to be painted: a draw undone at once by a redraw in the same task is
+ * not shown).
  */
 function recordRotated() {
   const w = /** @type {any} */ (window);
   w.__rotated = {};
+  w.__painted = {};
+  /** @type {Map<string, unknown> | null} the dock's labels of the current task */
+  let task = null;
   const fill = CanvasRenderingContext2D.prototype.fillText;
   CanvasRenderingContext2D.prototype.fillText = function (text, x, y, ...rest) {
     const id = this.canvas.dataset?.figure;
@@ -47,6 +53,17 @@ function recordRotated() {
       const xs = pts.map((p) => p[0]);
       const ys = pts.map((p) => p[1]);
       w.__rotated[id] = { text, box: [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)], size: [this.canvas.width, this.canvas.height] };
+      if (this.canvas.closest('#dock')) {
+        if (!task) {
+          const drawn = (task = new Map());
+          // A new task, after this one's microtasks (the page's mutation observers) have run.
+          setTimeout(() => {
+            for (const [k, v] of drawn) (w.__painted[k] ??= []).push(v);
+            task = null;
+          });
+        }
+        task.set(id, w.__rotated[id]);
+      }
     }
     return fill.call(this, text, x, y, ...rest);
   };
@@ -270,18 +287,28 @@ test('p7. the walkthrough’s drawer beside a docked figure: they do not overlap
 /**
  * Waits until the docked figure `id` is drawn in full at the dock's shape as the page itself
  * draws it (no draw pending: its plot there, not dirty, the canvas's height over width its
- * data-aspect), and returns its recorded vertical label (recordRotated).
+ * data-aspect), and returns its recorded vertical label (recordRotated). The wait's predicate
+ * is synchronous: Playwright's waitForFunction takes the promise an async one returns as true
+ * and did not wait (p8 then read the label drawn in the list, 724×449 px, whenever the dock's
+ * redraw came a frame late: under load).
  * @param {import('playwright-core').Page} page @param {string} id
  */
 async function settledLabel(page, id) {
-  await page.waitForFunction(async (id) => {
-    const f = /** @type {any} */ ((await import('/www/figures.js')).figures.get(id));
+  await page.evaluate(async () => {
+    /** @type {any} */ (window).__figures = (await import('/www/figures.js')).figures;
+  });
+  await page.waitForFunction((id) => {
+    const w = /** @type {any} */ (window);
+    const f = w.__figures.get(id);
     const c = /** @type {HTMLCanvasElement | null} */ (document.querySelector(`#dock #fig-${id} canvas`));
-    const r = /** @type {any} */ (window).__rotated[id];
+    const r = w.__rotated[id];
     return !!(f?.plot && !f.dirty && c && r && Math.abs(c.height / c.width - (+(c.dataset.aspect ?? 0) || 0.62)) < 0.01 && r.size[0] === c.width && r.size[1] === c.height);
   }, id);
   return page.evaluate((id) => /** @type {any} */ (window).__rotated[id], id);
 }
+
+/** @param {{ box: number[], size: number[] }} r */
+const labelInside = ({ box: [x0, y0, x1, y1], size: [w, h] }) => x0 >= 0 && y0 >= 0 && x1 <= w && y1 <= h;
 
 test('p8. docked on the phone, each extended figure’s vertical axis label lies inside its canvas (the modes’, drawn after docking, was cut at both ends)', { timeout: 180000 }, async () => {
   const { context, page, errors } = await openReady('model=extended&view=modes', { viewport: PHONE, context: MOBILE, init: recordRotated });
@@ -298,10 +325,15 @@ test('p8. docked on the phone, each extended figure’s vertical axis label lies
     // The modes as the page drew them on its own: the extended car's figures arrive with the
     // on-demand module, after the dock took the figure (the dock's shape then follows).
     const r = await settledLabel(page, id);
-    const [x0, y0, x1, y1] = r.box;
-    const [w, h] = r.size;
-    assert.ok(x0 >= 0 && y0 >= 0 && x1 <= w && y1 <= h, `Fig. ${id}: “${r.text}” at ${r.box.map((/** @type {number} */ v) => v.toFixed(1))} outside the ${w}×${h} canvas`);
+    assert.ok(labelInside(r), `Fig. ${id}: “${r.text}” at ${r.box.map((/** @type {number} */ v) => v.toFixed(1))} outside the ${r.size.join('×')} canvas`);
     if (id === 'modes') assert.match(r.text, /^normalised deflection, each mode 2\.5 above the last$/);
+  }
+  // Every draw in the dock as its task left it (the modes' first, before its label was known,
+  // was drawn at 0.62 and refitted only in the next frame).
+  const painted = await page.evaluate(() => /** @type {any} */ (window).__painted);
+  assert.ok(painted.modes?.length, 'the modes drawn in the dock');
+  for (const [id, list] of Object.entries(painted)) {
+    for (const r of list) assert.ok(labelInside(r), `Fig. ${id}: a draw in the dock left “${r.text}” at ${r.box.map((/** @type {number} */ v) => v.toFixed(1))} outside the ${r.size.join('×')} canvas`);
   }
   assert.deepEqual(errors, []);
   await context.close();
