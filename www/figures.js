@@ -184,7 +184,8 @@ export function buildFigures() {
   list.addEventListener('click', (e) => {
     const b = /** @type {HTMLElement} */ (e.target).closest('button[data-export]');
     if (b instanceof HTMLElement) {
-      exportFigure(b.dataset.figureId ?? '', b.dataset.export ?? '')
+      // The exports live in the report's module (on demand), as the SVG backend in the core's.
+      import('./report.js').then((m) => m.exportFigure(b.dataset.figureId ?? '', b.dataset.export ?? ''))
         .catch((err) => dom.messages.replaceChildren(el('p', {}, `Export failed: ${errorText(err)}`)));
     }
   });
@@ -309,7 +310,7 @@ export function drawFigure(id, draft) {
  * on-demand module (loaded with the compare module), else by the page's.
  * @param {HTMLCanvasElement} canvas @param {string} id @param {boolean} draft
  */
-function drawPaper(canvas, id, draft) {
+export function drawPaper(canvas, id, draft) {
   const view = compare?.view(id);
   return view && extra
     ? extra.compare_draw_figure(canvas, id, getState(), currentSettings(draft), view)
@@ -605,58 +606,8 @@ export function download(name, blob) {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
-/**
- * Figure `id` (any but the front) as an SVG document carrying the state's parameters, as the
- * page shows it (ghosts, fixed axes): for the exports and the report. @param {string} id
- */
-export async function figureSvg(id) {
-  const m = await extraModule();
-  return m.export_figure_svg(id, getState(), currentSettings(false), compare?.view(id), 1280, 794);
-}
-
-/**
- * A PNG of figure `id` at `scale` times its CSS size, drawn again by the core on an offscreen
- * canvas of that size (not the screen's bitmap scaled), its text scaled as on the page.
- * @param {string} id @param {number} scale
- * @returns {Promise<Blob | null>}
- */
-export async function figurePng(id, scale) {
-  const f = figure(id);
-  const canvas = /** @type {HTMLCanvasElement} */ (el('canvas'));
-  canvas.width = Math.max(200, Math.round(f.canvas.clientWidth * scale));
-  canvas.height = Math.round(canvas.width * 0.62);
-  canvas.dataset.textScale = f.canvas.dataset.textScale ?? '100';
-  if (id === schema().front) {
-    const d = session.design;
-    if (d?.kind === 'front' && d.drawer) d.drawer.draw_plot(canvas, d.result[getState().units].plot);
-  } else if (isExtended(getState())) (await extraModule()).compare_draw_figure(canvas, id, getState(), currentSettings(false), compare?.view(id));
-  else drawPaper(canvas, id, false);
-  return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
-}
-
-/** @param {string} id @param {string} kind svg, png or csv */
-async function exportFigure(id, kind) {
-  const name = `railcar-fig${id}`;
-  // The PNG's size and its parameters are the report module's (on demand).
-  if (kind === 'png') return (await import('./report.js')).exportPng(id, name);
-  if (id === schema().front) return exportFront(name, kind);
-  // The SVG backend and the CSV writer live in the on-demand module, loaded on the first export.
-  const m = await extraModule();
-  const text = kind === 'svg'
-    ? await figureSvg(id)
-    : m.export_figure_csv(id, getState(), currentSettings(false), compare?.view(id));
-  download(`${name}.${kind}`, new Blob([text], { type: kind === 'svg' ? 'image/svg+xml' : 'text/csv' }));
-}
-
-/** @param {string} name @param {string} kind svg or csv */
-async function exportFront(name, kind) {
-  const d = session.design;
-  if (d?.kind !== 'front') return;
-  const { plot, csv } = d.result[getState().units];
-  const m = await extraModule();
-  if (kind === 'svg') download(`${name}.svg`, new Blob([m.export_plot_svg(plot, getState(), 1280, 794)], { type: 'image/svg+xml' }));
-  else download(`${name}.csv`, new Blob([m.export_csv_with_notes(csv, getState())], { type: 'text/csv' }));
-}
+/** The compare's view of figure `id` (its ghosts and fixed axes), if the compare is loaded. @param {string} id */
+export const compareView = (id) => compare?.view(id);
 
 /** Whether a figure's canvas is on screen now. @param {string} id */
 export function onScreen(id) {

@@ -8,7 +8,7 @@
 // phone's text size), and the walkthrough's drawer lower, a focused control kept between them.
 // Fetched once the page is ready, only on a narrow screen.
 
-import { el } from './dom.js';
+import { dom, el } from './dom.js';
 import { getState, onStateChange, schema, setState } from './state.js';
 import { drawFigure, figureElement, figureIds, figures, markAllDirty, scheduleDraw, textScalePercent } from './figures.js';
 import { scheduleHash } from './links.js';
@@ -48,14 +48,15 @@ const TOP_AXIS_NOMINAL_PX = 40;
 const LIST_ASPECT = 0.62;
 
 /**
- * The docked canvas's height over its width: the list's, or taller where the vertical axis
- * label would not fit at the plot text the core draws on the phone (11 CSS px, which it does
- * not shrink below): "peak acceleration / track displacement (g per ft)" on Fig. 4 was cut at
- * the top. The label measured in the canvas font at the core's size for this canvas (10 px
- * scaled by its width over 640 and its text scale).
+ * A figure's canvas's height over its width on the phone, docked or in the list: the list's,
+ * or taller where the vertical axis label would not fit at the plot text the core draws on the
+ * phone (11 CSS px, which it does not shrink below): "peak acceleration / track displacement
+ * (g per ft)" on Fig. 4 was cut at the top, docked and in the list. The label measured in the
+ * canvas font at the core's size for this canvas (10 px scaled by its width over 640 and its
+ * text scale).
  * @param {string} id @param {HTMLCanvasElement} canvas
  */
-function dockAspect(id, canvas) {
+function labelAspect(id, canvas) {
   const plot = figures.get(id)?.plot;
   const width = Math.max(1, canvas.clientWidth);
   // One of the core's nominal text pixels in CSS px on this canvas.
@@ -93,11 +94,19 @@ function wanted() {
 function fillPicker() {
   const p = /** @type {HTMLSelectElement} */ (picker);
   const ids = dockable();
-  const options = ids.map((id) => {
+  const names = ids.map((id) => {
     const title = figures.get(id)?.plot?.title ?? '';
-    return el('option', { value: id }, title ? `Fig. ${id}: ${title.replace(/^Fig(ure|\.)\s*\S+\s*[:.]?\s*/i, '')}` : `Fig. ${id}`);
+    return title ? `Fig. ${id}: ${title.replace(/^Fig(ure|\.)\s*\S+\s*[:.]?\s*/i, '')}` : `Fig. ${id}`;
   });
-  p.replaceChildren(...options, el('option', { value: '' }, 'none (the figures below)'));
+  const had = [...p.options].map((o) => o.value);
+  if (had.join() === [...ids, ''].join()) {
+    // The same figures: their titles renamed in place (an open picker stays as it is).
+    names.forEach((name, i) => {
+      if (p.options[i].textContent !== name) p.options[i].textContent = name;
+    });
+  } else {
+    p.replaceChildren(...ids.map((id, i) => el('option', { value: id }, names[i])), el('option', { value: '' }, 'none (the figures below)'));
+  }
   p.value = docked?.id ?? '';
 }
 
@@ -105,8 +114,6 @@ function fillPicker() {
 function undock() {
   if (!docked) return;
   const f = figureElement(docked.id);
-  const canvas = f?.querySelector('canvas');
-  if (canvas) delete canvas.dataset.aspect;
   if (f) docked.slot.replaceWith(f);
   else docked.slot.remove();
   docked = null;
@@ -130,7 +137,7 @@ export function syncDock() {
     markAllDirty();
     scheduleDraw(false);
   }
-  if (fitDock()) {
+  if (fitCanvases().length) {
     markAllDirty();
     scheduleDraw(false);
   }
@@ -141,31 +148,43 @@ export function syncDock() {
 }
 
 /**
- * The docked canvas's shape to its vertical axis label (dockAspect: a figure, the units);
- * whether it changed. An extended car's figures are drawn by the on-demand module after the
- * dock took them, so their label is not known at docking (the modes' "normalised deflection,
- * each mode 2.5 above the last" was cut at both ends in the list's shape).
+ * Every shown figure's canvas, docked or in the list, shaped to its vertical axis label
+ * (labelAspect: a figure, the units; the list's shape where that fits); on a wide screen or in
+ * presentation mode the list's shape. Returns the figures whose shape changed. A figure's
+ * label is known once it is drawn (an extended car's by the on-demand module, after the dock
+ * took it: the modes' "normalised deflection, each mode 2.5 above the last" was cut at both
+ * ends in the list's shape).
  */
-function fitDock() {
-  const canvas = docked && figureElement(docked.id)?.querySelector('canvas');
-  if (!docked || !canvas) return false;
-  const aspect = dockAspect(docked.id, canvas);
-  if (canvas.dataset.aspect === aspect) return false;
-  canvas.dataset.aspect = aspect;
-  return true;
+function fitCanvases() {
+  const phone = media.matches && document.body.dataset.presentation !== 'true';
+  const list = LIST_ASPECT.toFixed(3);
+  /** @type {string[]} */
+  const changed = [];
+  for (const id of figureIds()) {
+    const canvas = figureElement(id)?.querySelector('canvas');
+    if (!canvas || id === schema().front || figureElement(id)?.hidden) continue;
+    const aspect = phone && figures.get(id)?.plot ? labelAspect(id, canvas) : list;
+    if ((canvas.dataset.aspect ?? list) === aspect) continue;
+    if (aspect === list) delete canvas.dataset.aspect;
+    else canvas.dataset.aspect = aspect;
+    changed.push(id);
+  }
+  return changed;
 }
 
 /**
- * After a draw of the docked figure (its canvas's aria-label set, figures.js drawFigure): the
- * canvas refitted to the label just drawn and, if its shape changed, the figure drawn again at
- * once, in the same task (a mutation observer's callback runs before the frame is painted), as
- * a draft if the draw was one: the label cut by the former shape is never shown.
+ * After figures were drawn (their canvases' aria-labels set, figures.js drawFigure): the
+ * canvases refitted to the labels just drawn, and each whose shape changed drawn again at once,
+ * in the same task (a mutation observer's callback runs before the frame is painted), as a
+ * draft if its draw was one: a label cut by the former shape is never shown (refitted at the
+ * next frame, p8 saw it so under load). Then the picker's titles.
  */
-function refitAfterDraw() {
-  if (!docked || !fitDock()) return;
-  const f = figures.get(docked.id);
-  drawFigure(docked.id, !!f?.dirty);
-  if (f?.dirty) scheduleDraw(false);
+function afterDraw() {
+  for (const id of fitCanvases()) {
+    const f = figures.get(id);
+    drawFigure(id, !!f?.dirty);
+  }
+  if (picker) fillPicker();
 }
 
 /**
@@ -213,8 +232,9 @@ export function startPhone() {
   window.addEventListener('hashchange', () => queueMicrotask(syncDock));
   new MutationObserver(() => syncDock()).observe(document.body, { attributes: true, attributeFilter: ['data-presentation', 'data-walk'] });
   media.addEventListener('change', syncDock);
-  // Each draw of the docked figure sets its canvas's aria-label (figures.js drawFigure).
-  new MutationObserver(refitAfterDraw).observe(dock, { subtree: true, attributes: true, attributeFilter: ['aria-label'] });
+  // Each draw of a figure sets its canvas's aria-label (figures.js drawFigure): its label, and
+  // its title for the picker (filled before the figures are drawn), are known then.
+  for (const where of [dock, dom.figureList]) new MutationObserver(afterDraw).observe(where, { subtree: true, attributes: true, attributeFilter: ['aria-label'] });
   new ResizeObserver(padScroll).observe(dock);
   syncDock();
 }

@@ -9,10 +9,10 @@
 // escaped; the SVGs come from the core, which escapes their text, and are parsed as XML before
 // they are put in.
 
-import { dom } from './dom.js';
-import { getState } from './state.js';
+import { dom, el } from './dom.js';
+import { getState, isExtended, schema } from './state.js';
 import { extraModule, session } from './session.js';
-import { currentSettings, download, drawFigure, figureIds, figurePng, figureSvg, figures } from './figures.js';
+import { compareView, currentSettings, download, drawFigure, drawPaper, figureIds, figures } from './figures.js';
 
 const REPORT_CSS = `
 body { font: 14px/1.4 system-ui, sans-serif; color: #1b1b1b; margin: 1.5rem auto; max-width: 60rem; padding: 0 1rem; }
@@ -174,4 +174,58 @@ function frontSvg(extra) {
   const plot = d?.plot;
   if (!plot) throw new Error('no front computed');
   return extra.export_plot_svg(plot, getState(), 1280, 794);
+}
+
+// --- a figure's exports (SVG, PNG, CSV), on demand with the report ------------------------------
+
+/**
+ * Figure `id` (any but the front) as an SVG document carrying the state's parameters, as the
+ * page shows it (ghosts, fixed axes): for the exports and the report. @param {string} id
+ */
+export async function figureSvg(id) {
+  const m = await extraModule();
+  return m.export_figure_svg(id, getState(), currentSettings(false), compareView(id), 1280, 794);
+}
+
+/**
+ * A PNG of figure `id` at `scale` times its CSS size, drawn again by the core on an offscreen
+ * canvas of that size (not the screen's bitmap scaled), its text scaled as on the page.
+ * @param {string} id @param {number} scale
+ * @returns {Promise<Blob | null>}
+ */
+export async function figurePng(id, scale) {
+  const f = /** @type {import('./figures.js').Figure} */ (figures.get(id));
+  const canvas = /** @type {HTMLCanvasElement} */ (el('canvas'));
+  canvas.width = Math.max(200, Math.round(f.canvas.clientWidth * scale));
+  canvas.height = Math.round(canvas.width * 0.62);
+  canvas.dataset.textScale = f.canvas.dataset.textScale ?? '100';
+  if (id === schema().front) {
+    const d = session.design;
+    if (d?.kind === 'front' && d.drawer) d.drawer.draw_plot(canvas, d.result[getState().units].plot);
+  } else if (isExtended(getState())) (await extraModule()).compare_draw_figure(canvas, id, getState(), currentSettings(false), compareView(id));
+  else drawPaper(canvas, id, false);
+  return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
+}
+
+/** @param {string} id @param {string} kind svg, png or csv */
+export async function exportFigure(id, kind) {
+  const name = `railcar-fig${id}`;
+  if (kind === 'png') return exportPng(id, name);
+  if (id === schema().front) return exportFront(name, kind);
+  // The SVG backend and the CSV writer live in the on-demand module, loaded on the first export.
+  const m = await extraModule();
+  const text = kind === 'svg'
+    ? await figureSvg(id)
+    : m.export_figure_csv(id, getState(), currentSettings(false), compareView(id));
+  download(`${name}.${kind}`, new Blob([text], { type: kind === 'svg' ? 'image/svg+xml' : 'text/csv' }));
+}
+
+/** @param {string} name @param {string} kind svg or csv */
+async function exportFront(name, kind) {
+  const d = session.design;
+  if (d?.kind !== 'front') return;
+  const { plot, csv } = d.result[getState().units];
+  const m = await extraModule();
+  if (kind === 'svg') download(`${name}.svg`, new Blob([m.export_plot_svg(plot, getState(), 1280, 794)], { type: 'image/svg+xml' }));
+  else download(`${name}.csv`, new Blob([m.export_csv_with_notes(csv, getState())], { type: 'text/csv' }));
 }

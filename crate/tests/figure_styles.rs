@@ -168,3 +168,74 @@ native_svg_test! {
         }
     }
 }
+
+/// A number attribute of an SVG element's text (`name="…"`).
+#[cfg(not(target_arch = "wasm32"))]
+fn attr(element: &str, name: &str) -> Option<f64> {
+    let at = element.find(&format!(" {name}=\""))? + name.len() + 3;
+    element[at..].split('"').next()?.parse().ok()
+}
+
+/// The legend's box in a drawn SVG, [x0, y0, x1, y1] pixels: its white, 85 % opaque rectangle.
+#[cfg(not(target_arch = "wasm32"))]
+fn legend_box(svg: &str) -> Option<[f64; 4]> {
+    let r = svg
+        .split("<rect")
+        .skip(1)
+        .find(|r| r.contains("opacity=\"0.85\""))?;
+    let (x, y) = (attr(r, "x")?, attr(r, "y")?);
+    Some([x, y, x + attr(r, "width")?, y + attr(r, "height")?])
+}
+
+/// The phone's canvas (390 CSS px wide at a 2× pixel ratio: 720 device px in the list) and its
+/// text scale there (www/figures.js textScalePercent: 11 CSS px of the smallest text).
+const PHONE_PX: u32 = 720;
+const PHONE_TEXT_SCALE: f64 = 1.96;
+
+native_svg_test! {
+    fn legends_fit_their_plotting_area_on_a_phone_and_the_modes_legend_covers_no_mode() {
+        use railcar::extended::ExtendedCar;
+        use railcar::figures::extended_figure_plot;
+        // The modes' entries ("mode 1: 0.9494 Hz, ζ = 0.079 (body bounce)") ran past the
+        // plotting area at the phone's text scale, and its box covered mode 4's transformer.
+        // Drawn at the phone's list shape (0.62) and at the taller one the page gives a figure
+        // whose vertical label needs it (www/phone.js: 0.791 for the modes'), where the shapes
+        // lie below the legend.
+        let modes = extended_figure_plot("modes", &ExtendedCar::paper(), &settings(), Units::Us).unwrap();
+        let mut plots: Vec<(Plot, (u32, u32))> = all_plots(&CarParameters::PAPER, &settings(), Units::Us)
+            .unwrap()
+            .into_iter()
+            .map(|p| (p, (PHONE_PX, 446)))
+            .collect();
+        plots.push((modes.clone(), (PHONE_PX, 446)));
+        plots.push((modes, (PHONE_PX, 570)));
+        for (plot, size) in &plots {
+            for (size, text_scale) in [(*size, PHONE_TEXT_SCALE), ((1280, 794), 1.0), ((1280, 794), 2.0)] {
+                let (svg, frame) = figure::draw_svg_sized(plot, size, text_scale);
+                let Some([x0, y0, x1, y1]) = legend_box(&svg) else {
+                    continue;
+                };
+                let [l, t, r, b] = frame.area_px.map(f64::from);
+                let at = format!("{} at {size:?}, text ×{text_scale}", plot.title);
+                assert!(x0 >= l && y0 >= t && x1 <= r && y1 <= b, "{at}: legend {:?} outside the plotting area {:?}", [x0, y0, x1, y1], frame.area_px);
+                // (Not at the list's shape, nor at twice the text on 1280 px, where the entries
+                // wrap: there the shapes keep 40 % of the height under the legend.)
+                if plot.title != "Modes of the car" || size.1 == 446 || text_scale == 2.0 {
+                    continue;
+                }
+                // Each mode's shape and its dots (5 px scaled) below the box.
+                let [v0, v1] = frame.y_range;
+                let y_px = |v: f64| t + (v1 - v) / (v1 - v0) * (b - t);
+                let dot_px = 5.0 * f64::from(size.0) / 640.0;
+                let top = plot
+                    .series
+                    .iter()
+                    .filter(|s| !s.faint)
+                    .flat_map(|s| s.y.iter().flatten().map(|&v| y_px(v)))
+                    .chain(plot.markers.iter().map(|m| y_px(m.y) - dot_px))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(top >= y1, "{at}: the legend's box (bottom {y1}) over a mode (top {top})");
+            }
+        }
+    }
+}

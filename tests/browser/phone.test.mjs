@@ -29,45 +29,107 @@ function recordFonts() {
 }
 
 /**
- * Records the box (device px, from the context's transform) of every rotated text the core
- * draws on a figure's canvas (its vertical axis label), with the canvas's size: the latest in
- * `__rotated`; in `__painted`, for a canvas in the dock, the latest of each task that drew one
- * (what that task leaves to be painted: a draw undone at once by a redraw in the same task is
- * not shown).
+ * Records what the core draws on each figure's canvas, from its latest draw (a fill of the
+ * whole canvas starts one), in device px through the context's transform: the box of its
+ * rotated text (the vertical axis label) with the canvas's size in `__rotated`; in `__drawn`
+ * the box and colour of every other text, the legend's box (the white 85 % opaque rectangle) and every
+ * dot (a filled arc: the markers, the legend's and the curves' symbols); in `__painted`, for a
+ * canvas in the dock, the rotated text of each task that drew one as the task left it (what is
+ * painted: a draw undone at once by a redraw in the same task is not shown).
  */
-function recordRotated() {
+function recordLayout() {
   const w = /** @type {any} */ (window);
   w.__rotated = {};
+  w.__drawn = {};
   w.__painted = {};
   /** @type {Map<string, unknown> | null} the dock's labels of the current task */
   let task = null;
-  const fill = CanvasRenderingContext2D.prototype.fillText;
-  CanvasRenderingContext2D.prototype.fillText = function (text, x, y, ...rest) {
+  const P = CanvasRenderingContext2D.prototype;
+  const { fillText, fillRect, arc } = P;
+  /** @param {DOMMatrix} m @param {number[][]} pts */
+  const boxOf = (m, pts) => {
+    const t = pts.map(([a, b]) => [m.a * a + m.c * b + m.e, m.b * a + m.d * b + m.f]);
+    const xs = t.map((p) => p[0]);
+    const ys = t.map((p) => p[1]);
+    return [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
+  };
+  /** @param {CanvasRenderingContext2D} ctx */
+  const drawn = (ctx) => (w.__drawn[ctx.canvas.dataset?.figure] ??= { texts: [], legend: null, dots: [], size: [0, 0] });
+  P.fillText = function (text, x, y, ...rest) {
     const id = this.canvas.dataset?.figure;
-    const m = this.getTransform();
-    if (id && Math.abs(m.b) > 0.5) {
+    if (id) {
+      const m = this.getTransform();
       const t = this.measureText(text);
       const x0 = x - (this.textAlign === 'center' ? t.width / 2 : this.textAlign === 'right' || this.textAlign === 'end' ? t.width : 0);
-      const corners = [[x0, y - t.actualBoundingBoxAscent], [x0 + t.width, y + t.actualBoundingBoxDescent]].flatMap(([a, b]) => [[a, y - t.actualBoundingBoxAscent], [a, b]]).concat([[x0 + t.width, y - t.actualBoundingBoxAscent], [x0, y + t.actualBoundingBoxDescent]]);
-      const pts = corners.map(([a, b]) => [m.a * a + m.c * b + m.e, m.b * a + m.d * b + m.f]);
-      const xs = pts.map((p) => p[0]);
-      const ys = pts.map((p) => p[1]);
-      w.__rotated[id] = { text, box: [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)], size: [this.canvas.width, this.canvas.height] };
-      if (this.canvas.closest('#dock')) {
-        if (!task) {
-          const drawn = (task = new Map());
-          // A new task, after this one's microtasks (the page's mutation observers) have run.
-          setTimeout(() => {
-            for (const [k, v] of drawn) (w.__painted[k] ??= []).push(v);
-            task = null;
-          });
+      const box = boxOf(m, [[x0, y - t.actualBoundingBoxAscent], [x0 + t.width, y + t.actualBoundingBoxDescent], [x0, y + t.actualBoundingBoxDescent], [x0 + t.width, y - t.actualBoundingBoxAscent]]);
+      if (Math.abs(m.b) > 0.5) {
+        w.__rotated[id] = { text, box, size: [this.canvas.width, this.canvas.height] };
+        if (this.canvas.closest('#dock')) {
+          if (!task) {
+            const drawn = (task = new Map());
+            // A new task, after this one's microtasks (the page's mutation observers) have run.
+            setTimeout(() => {
+              for (const [k, v] of drawn) (w.__painted[k] ??= []).push(v);
+              task = null;
+            });
+          }
+          task.set(id, w.__rotated[id]);
         }
-        task.set(id, w.__rotated[id]);
-      }
+      } else drawn(this).texts.push({ text, box, colour: String(this.fillStyle) });
     }
-    return fill.call(this, text, x, y, ...rest);
+    return fillText.call(this, text, x, y, ...rest);
+  };
+  P.fillRect = function (x, y, rw, rh) {
+    const id = this.canvas.dataset?.figure;
+    if (id && x <= 0 && y <= 0 && rw >= this.canvas.width - 1 && rh >= this.canvas.height - 1) {
+      w.__drawn[id] = { texts: [], legend: null, dots: [], size: [this.canvas.width, this.canvas.height] };
+    } else if (id && String(this.fillStyle).replace(/\s/g, '') === 'rgba(255,255,255,0.85)') {
+      drawn(this).legend = boxOf(this.getTransform(), [[x, y], [x + rw, y + rh]]);
+    }
+    return fillRect.call(this, x, y, rw, rh);
+  };
+  P.arc = function (x, y, r, ...rest) {
+    if (this.canvas.dataset?.figure) drawn(this).dots.push(boxOf(this.getTransform(), [[x - r, y - r], [x + r, y + r]]));
+    return arc.call(this, x, y, r, ...rest);
   };
 }
+
+/**
+ * What is wrong with a figure's latest draw (recordLayout), as messages: a text (or the vertical
+ * label) not inside the canvas, a legend's text not inside the legend's box or the box not
+ * inside the canvas, and (`dots`) a dot under the legend's box that is not the legend's own
+ * symbol (the modes' transformer and bogies).
+ * @param {import('playwright-core').Page} page @param {string} id @param {{ dots?: boolean }} [options]
+ */
+const layoutFaults = (page, id, { dots = false } = {}) => page.evaluate(({ id, dots }) => {
+  const w = /** @type {any} */ (window);
+  const d = w.__drawn[id];
+  if (!d) return [`Fig. ${id}: nothing recorded`];
+  const [cw, ch] = d.size;
+  const inside = (/** @type {number[]} */ [x0, y0, x1, y1], /** @type {number[]} */ [l, t, r, b], slack = 0.5) => x0 >= l - slack && y0 >= t - slack && x1 <= r + slack && y1 <= b + slack;
+  const f = (/** @type {number[]} */ b) => b.map((v) => v.toFixed(1)).join(',');
+  const faults = [];
+  const r = w.__rotated[id];
+  if (r && !inside(r.box, [0, 0, ...r.size])) faults.push(`the label “${r.text}” at ${f(r.box)} outside the ${r.size.join('×')} canvas`);
+  for (const t of d.texts) if (!inside(t.box, [0, 0, cw, ch])) faults.push(`“${t.text}” at ${f(t.box)} outside the ${cw}×${ch} canvas`);
+  const L = d.legend;
+  if (L) {
+    if (!inside(L, [0, 0, cw, ch])) faults.push(`the legend at ${f(L)} outside the canvas`);
+    // The legend's texts: the black ones that start inside its box (a boundary's name on its
+    // line is in the line's colour).
+    const own = (/** @type {any} */ t) => t.colour === '#000000' && t.box[0] >= L[0] && t.box[0] <= L[2] && t.box[1] >= L[1] && t.box[1] <= L[3];
+    for (const t of d.texts.filter(own)) {
+      if (!inside(t.box, L)) faults.push(`the legend's “${t.text}” at ${f(t.box)} outside its box ${f(L)}`);
+    }
+    if (dots) {
+      for (const b of d.dots) {
+        const over = b[0] < L[2] && b[2] > L[0] && b[1] < L[3] && b[3] > L[1];
+        if (over && !inside(b, L, 0)) faults.push(`a dot at ${f(b)} under the legend ${f(L)}`);
+      }
+    }
+  }
+  return faults.map((m) => `Fig. ${id}: ${m}`);
+}, { id, dots });
 
 /** @param {import('playwright-core').Page} page */
 const waitDock = (page) => page.waitForFunction(() => document.body.dataset.dock === 'on' && !!document.querySelector('#dock .figure canvas'));
@@ -236,7 +298,7 @@ test('p5. an off-screen figure’s text alternative follows a change without bei
 });
 
 test('p6. docked on the phone, each figure’s vertical axis label lies inside its canvas (Fig. 4’s was cut at the top)', { timeout: 120000 }, async () => {
-  const { context, page, errors } = await openReady('view=4', { viewport: PHONE, context: MOBILE, init: recordRotated });
+  const { context, page, errors } = await openReady('view=4', { viewport: PHONE, context: MOBILE, init: recordLayout });
   await waitDock(page);
   for (const id of ['4', '3', '5', '6', '7', '8', '9', '10a', '10b', '11', '12', '13a', '13b', '14']) {
     if (id !== '4') await page.selectOption('#dock-pick', id);
@@ -285,25 +347,25 @@ test('p7. the walkthrough’s drawer beside a docked figure: they do not overlap
 });
 
 /**
- * Waits until the docked figure `id` is drawn in full at the dock's shape as the page itself
- * draws it (no draw pending: its plot there, not dirty, the canvas's height over width its
- * data-aspect), and returns its recorded vertical label (recordRotated). The wait's predicate
- * is synchronous: Playwright's waitForFunction takes the promise an async one returns as true
- * and did not wait (p8 then read the label drawn in the list, 724×449 px, whenever the dock's
- * redraw came a frame late: under load).
- * @param {import('playwright-core').Page} page @param {string} id
+ * Waits until figure `id`, docked or in the list (`where`), is drawn in full at its shape as the
+ * page itself draws it (no draw pending: its plot there, not dirty, the canvas's height over
+ * width its data-aspect), and returns its recorded vertical label (recordLayout). The wait's
+ * predicate is synchronous: Playwright's waitForFunction takes the promise an async one returns
+ * as true and did not wait (p8 then read the label drawn in the list, 724×449 px, whenever the
+ * dock's redraw came a frame late: under load).
+ * @param {import('playwright-core').Page} page @param {string} id @param {string} [where] the dock or the list
  */
-async function settledLabel(page, id) {
+async function settledLabel(page, id, where = '#dock') {
   await page.evaluate(async () => {
     /** @type {any} */ (window).__figures = (await import('/www/figures.js')).figures;
   });
-  await page.waitForFunction((id) => {
+  await page.waitForFunction(({ id, where }) => {
     const w = /** @type {any} */ (window);
     const f = w.__figures.get(id);
-    const c = /** @type {HTMLCanvasElement | null} */ (document.querySelector(`#dock #fig-${id} canvas`));
+    const c = /** @type {HTMLCanvasElement | null} */ (document.querySelector(`${where} #fig-${id} canvas`));
     const r = w.__rotated[id];
     return !!(f?.plot && !f.dirty && c && r && Math.abs(c.height / c.width - (+(c.dataset.aspect ?? 0) || 0.62)) < 0.01 && r.size[0] === c.width && r.size[1] === c.height);
-  }, id);
+  }, { id, where });
   return page.evaluate((id) => /** @type {any} */ (window).__rotated[id], id);
 }
 
@@ -311,7 +373,7 @@ async function settledLabel(page, id) {
 const labelInside = ({ box: [x0, y0, x1, y1], size: [w, h] }) => x0 >= 0 && y0 >= 0 && x1 <= w && y1 <= h;
 
 test('p8. docked on the phone, each extended figure’s vertical axis label lies inside its canvas (the modes’, drawn after docking, was cut at both ends)', { timeout: 180000 }, async () => {
-  const { context, page, errors } = await openReady('model=extended&view=modes', { viewport: PHONE, context: MOBILE, init: recordRotated });
+  const { context, page, errors } = await openReady('model=extended&view=modes', { viewport: PHONE, context: MOBILE, init: recordLayout });
   await waitDock(page);
   await page.waitForFunction(() => document.querySelector('#dock .figure')?.id === 'fig-modes');
   // The picker offers every figure shown: the extended car's.
@@ -337,4 +399,78 @@ test('p8. docked on the phone, each extended figure’s vertical axis label lies
   }
   assert.deepEqual(errors, []);
   await context.close();
+});
+
+/**
+ * Each shown figure below the dock, scrolled into view and drawn as the page draws it: the
+ * faults of its latest draw (layoutFaults), its vertical label's among them.
+ * @param {import('playwright-core').Page} page @param {string[]} ids
+ */
+async function listFaults(page, ids) {
+  const faults = [];
+  for (const id of ids) {
+    await page.locator(`#figure-list #fig-${id} canvas`).scrollIntoViewIfNeeded();
+    const r = await settledLabel(page, id, '#figure-list');
+    assert.ok(r, `Fig. ${id}: no vertical label drawn`);
+    faults.push(...(await layoutFaults(page, id, { dots: id === 'modes' })));
+  }
+  return faults;
+}
+
+/** The figures shown in the list (not docked, not hidden), in order. @param {import('playwright-core').Page} page */
+const shownInList = (page) => page.evaluate(() => [...document.querySelectorAll('#figure-list figure:not([hidden]) canvas')].map((c) => /** @type {HTMLElement} */ (c).dataset.figure ?? '').filter((id) => id && id !== 'front'));
+
+test('p9. in the list below the dock at 390 px, each figure’s vertical axis label lies inside its canvas (Fig. 4’s was cut at the top), either model', { timeout: 240000 }, async () => {
+  for (const hash of ['view=3', 'model=extended&view=3']) {
+    const { context, page, errors } = await openReady(hash, { viewport: PHONE, context: MOBILE, init: recordLayout });
+    await waitDock(page);
+    if (hash.includes('extended')) await page.waitForFunction(() => document.body.dataset.extended === 'ready');
+    const ids = await shownInList(page);
+    assert.ok(ids.includes('4') && ids.includes('14') && !ids.includes('3'), `${hash}: ${ids}`);
+    if (hash.includes('extended')) assert.ok(ids.includes('modes') && ids.includes('filters'), String(ids));
+    assert.deepEqual(await listFaults(page, ids), [], hash);
+    // Fig. 4's canvas is taller than the list's shape for its label.
+    const aspect = await page.evaluate(() => Number(/** @type {HTMLElement} */ (document.querySelector('#fig-4 canvas')).dataset.aspect));
+    assert.ok(aspect > 0.62, `${hash}: Fig. 4's shape ${aspect}`);
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+});
+
+test('p10. the dock picker names each figure by its title once drawn (it was filled before the plots came)', { timeout: 90000 }, async () => {
+  const { context, page, errors } = await openReady('model=extended&view=modes', { viewport: PHONE, context: MOBILE });
+  await waitDock(page);
+  await page.waitForFunction(() => document.body.dataset.extended === 'ready');
+  await page.waitForFunction(() => [...document.querySelectorAll('#dock-pick option')].every((o) => !/** @type {HTMLOptionElement} */ (o).value || /: /.test(o.textContent ?? '')));
+  const names = await page.evaluate(() => Object.fromEntries([...document.querySelectorAll('#dock-pick option')].map((o) => [/** @type {HTMLOptionElement} */ (o).value, o.textContent])));
+  assert.equal(names.modes, 'Fig. modes: Modes of the car');
+  assert.equal(names['4'], 'Fig. 4: Peaks vs transformer frequency (sine input)');
+  assert.equal(await page.inputValue('#dock-pick'), 'modes');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('p11. the legends fit their canvas and the modes’ covers no mode: docked and in the list at 390 px, at 1280×800 and in presentation mode', { timeout: 300000 }, async () => {
+  // Docked on the phone: the modes (its first entry ran past the canvas, its box over mode
+  // 4's transformer), then every figure of the list.
+  const phone = await openReady('model=extended&view=modes', { viewport: PHONE, context: MOBILE, init: recordLayout });
+  await waitDock(phone.page);
+  await settledLabel(phone.page, 'modes');
+  assert.deepEqual(await layoutFaults(phone.page, 'modes', { dots: true }), []);
+  assert.deepEqual(await listFaults(phone.page, await shownInList(phone.page)), []);
+  assert.deepEqual(phone.errors, []);
+  await phone.context.close();
+  for (const hash of ['model=extended&view=modes', 'model=extended&view=modes&present=on']) {
+    const { context, page, errors } = await openReady(hash, { init: recordLayout });
+    await page.waitForFunction(() => document.body.dataset.extended === 'ready');
+    const faults = [];
+    for (const id of await shownInList(page)) {
+      await page.locator(`#fig-${id} canvas`).scrollIntoViewIfNeeded();
+      await settledLabel(page, id, '#figure-list');
+      faults.push(...(await layoutFaults(page, id, { dots: id === 'modes' })));
+    }
+    assert.deepEqual(faults, [], hash);
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
 });

@@ -76,10 +76,17 @@ fn cut_at_top(run: &[(f64, f64)], top: f64) -> (Vec<Points>, Points) {
     (parts, crossings)
 }
 
+/// Whether this build draws what only the on-demand module draws in the page: the extended
+/// car's figures (the modes among them) and the compare's fixed axes; the page's module is left
+/// without their code.
+const ON_DEMAND_DRAWING: bool = cfg!(any(not(target_arch = "wasm32"), feature = "extra"));
+
 /// Whether this build cuts curves at the bottom of the plot: only a fixed vertical range
-/// ([`draw_plot_in`]) can be above a curve, and the page's module never draws one (the
-/// on-demand module does), so it is left without the code.
-const CUT_AT_BOTTOM: bool = cfg!(any(not(target_arch = "wasm32"), feature = "extra"));
+/// ([`draw_plot_in`]) can be above a curve, and the page's module never draws one.
+const CUT_AT_BOTTOM: bool = ON_DEMAND_DRAWING;
+
+/// Whether this build draws the mode figure (an extended car's, [`ON_DEMAND_DRAWING`]).
+const MODES_DRAWN: bool = ON_DEMAND_DRAWING;
 
 /// [`cut_at_top`] at the bottom: the parts of a run above `bottom`, and where it crosses it
 /// (a fixed vertical range can leave a curve below the plot).
@@ -145,44 +152,187 @@ fn draw_mark<DB: DrawingBackend>(
     .map_err(err)
 }
 
-/// The legend: a row for each labelled series (its line sample, then its name) in a box at the
-/// upper right of the plotting area, or at its lower left (`lower_left`). It is the layout of
-/// plotters' series labels (a 30 px sample column, 10 px margins, rows 1.25 font sizes apart,
-/// 5 px from the edges), drawn here because plotters' own names its default font by a string,
-/// and parsing it links Unicode case tables: about 10 KB of the page's gzipped wasm.
+/// The series the legend names, in order, each with its name there: every thick series with a
+/// point drawn, but not those named on their line; a ghost design once, by the part of its
+/// name before ": ".
+fn legend_entries(plot: &Plot) -> Vec<(usize, &str)> {
+    let mut out: Vec<(usize, &str)> = Vec::new();
+    for (i, s) in plot.series.iter().enumerate() {
+        let name = if s.ghost {
+            s.name.split(": ").next().unwrap_or_default()
+        } else {
+            s.name.as_str()
+        };
+        let drawn =
+            s.y.iter()
+                .flatten()
+                .any(|v| v.is_finite() && (!plot.log_axes || *v > 0.0));
+        let named = s.ghost && out.iter().any(|e| e.1 == name);
+        if drawn && !s.faint && !s.style.label_on_line && !named {
+            out.push((i, name));
+        }
+    }
+    out
+}
+
+/// Where the legend's parts go, in pixels at a 640-pixel-wide figure (times the text's scale):
+/// the line sample's column, the margins inside the box, the box's distance from the edges.
+const LEGEND_SAMPLE_PX: f64 = 44.0;
+const LEGEND_MARGIN_PX: f64 = 8.0;
+const LEGEND_EDGE_PX: f64 = 5.0;
+
+/// A legend laid out to fit a plotting area `room_w` pixels wide: its font, its entries and the
+/// box's size. In wasm plotters measures a text with a span in the page's body; www/style.css
+/// keeps that span on one line (`white-space: pre`): it wrapped at the viewport's width, so on
+/// a phone an entry wider in device pixels than the screen is in CSS pixels came out as wide as
+/// the screen (the modes' box too narrow, "(body bounce)" cut at the canvas's edge) and a title
+/// two lines tall.
+struct LegendLayout<'a> {
+    /// The series named, by index ([`legend_entries`]).
+    series: Vec<usize>,
+    font_px: u32,
+    /// Each entry's name, as the lines it is drawn on (one unless it wraps).
+    names: Vec<Vec<&'a str>>,
+    w: i32,
+    h: i32,
+}
+
+/// The width of the widest of `names` at `size_px` (one call site of plotters' measure, which
+/// in wasm is a span in the page: inlined twice it cost the page's module 1 KB).
+#[inline(never)]
+fn widest_px<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    names: &[&str],
+    size_px: u32,
+) -> Result<i32, FigureError> {
+    let font = TextStyle::from((FONT, size_px).into_font());
+    let mut w = 0;
+    for name in names {
+        w = w.max(area.estimate_text_size(name, &font).map_err(err)?.0 as i32);
+    }
+    Ok(w)
+}
+
+/// Where `name` may wrap: the byte offsets of its spaces outside parentheses ("(body bounce)"
+/// stays whole), then its end.
+fn wrap_points(name: &str) -> Vec<usize> {
+    let mut depth = 0i32;
+    let mut at = Vec::new();
+    for (i, c) in name.char_indices() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            ' ' if depth <= 0 => at.push(i),
+            _ => {}
+        }
+    }
+    at.push(name.len());
+    at
+}
+
+/// The legend of `plot`'s entries ([`legend_entries`]) at `font_px` within `room_w` pixels
+/// (`tscale` the text's pixels per pixel at 640 wide): the font shrunk in proportion where the
+/// widest entry would run past the plotting area (a phone at its text scale: "mode 1: 0.9494
+/// Hz, ζ = 0.079 (body bounce)"), never below `min_px` (the page's smallest plot text); an entry
+/// still too wide then wraps at its spaces ([`wrap_points`]: on the phone's list canvas, 362 CSS
+/// px, the modes' legend needed 568 px of a 552-px plotting area at the smallest font, and its
+/// box, clipped to the area, left the text past its edge). Rows 1.25 font sizes apart, as
+/// plotters' own legend. Shrinking and wrapping only where the extended car's figures are drawn
+/// ([`ON_DEMAND_DRAWING`]): the paper's entries fit a phone's canvas as they are.
+fn legend_layout<'a, DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    plot: &'a Plot,
+    [font_px, min_px]: [u32; 2],
+    tscale: f64,
+    room_w: i32,
+) -> Result<LegendLayout<'a>, FigureError> {
+    let px = |v: f64| (v * tscale).round() as i32;
+    let entries = legend_entries(plot);
+    let mut names: Vec<Vec<&str>> = entries.iter().map(|e| vec![e.1]).collect();
+    let widest = |names: &[Vec<&str>], size: u32| -> Result<i32, FigureError> {
+        let mut w = 0;
+        for lines in names {
+            w = w.max(widest_px(area, lines, size)?);
+        }
+        Ok(w)
+    };
+    let text_room =
+        room_w - px(LEGEND_SAMPLE_PX) - 2 * px(LEGEND_MARGIN_PX) - 2 * px(LEGEND_EDGE_PX);
+    let (mut size, mut text_w) = (font_px, widest(&names, font_px)?);
+    if ON_DEMAND_DRAWING && text_w > text_room && text_room > 0 {
+        size = ((f64::from(size) * f64::from(text_room) / f64::from(text_w)).floor() as u32)
+            .max(min_px)
+            .min(font_px);
+        text_w = widest(&names, size)?;
+        if text_w > text_room {
+            for lines in &mut names {
+                let name = lines[0];
+                let mut rows = Vec::new();
+                let (mut start, mut end) = (0, None);
+                for b in wrap_points(name) {
+                    if let Some(e) = end {
+                        if widest_px(area, &[&name[start..b]], size)? > text_room {
+                            rows.push(&name[start..e]);
+                            start = e + 1;
+                        }
+                    }
+                    end = Some(b);
+                }
+                rows.push(&name[start..]);
+                *lines = rows;
+            }
+            text_w = widest(&names, size)?;
+        }
+    }
+    let row_px = (f64::from(size) * 1.25).round() as i32;
+    let rows: usize = names.iter().map(Vec::len).sum();
+    Ok(LegendLayout {
+        series: entries.iter().map(|e| e.0).collect(),
+        font_px: size,
+        w: text_w + px(LEGEND_SAMPLE_PX) + 2 * px(LEGEND_MARGIN_PX),
+        h: row_px * rows as i32 + 2 * px(LEGEND_MARGIN_PX),
+        names,
+    })
+}
+
+/// The legend laid out by [`legend_layout`]: a row for each entry (its line sample and symbol,
+/// then its name, on further rows where it wraps) in a box at the upper right of the plotting area, or at its lower left
+/// (`lower_left`). The layout of plotters' series labels, drawn here because plotters' own
+/// names its default font by a string, and parsing it links Unicode case tables: about 10 KB
+/// of the page's gzipped wasm.
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    entries: &[(&str, ShapeStyle, Style)],
+    entries: &[(ShapeStyle, Style)],
+    legend: &LegendLayout,
     lower_left: bool,
-    font_px: u32,
     scale: f64,
 ) -> Result<(), FigureError> {
     let px = |v: f64| (v * scale).round() as i32;
-    let (sample_px, margin_px, edge_px) = (px(44.0), px(8.0), px(5.0));
+    let (sample_px, margin_px, edge_px) = (
+        px(LEGEND_SAMPLE_PX),
+        px(LEGEND_MARGIN_PX),
+        px(LEGEND_EDGE_PX),
+    );
     if entries.is_empty() {
         return Ok(());
     }
-    let font = TextStyle::from((FONT, font_px).into_font());
-    let row_px = (f64::from(font_px) * 1.25).round() as i32;
-    let mut text_w = 0;
-    for (name, _, _) in entries {
-        text_w = text_w.max(area.estimate_text_size(name, &font).map_err(err)?.0 as i32);
-    }
-    let w = text_w + sample_px + 2 * margin_px;
-    let h = row_px * entries.len() as i32 + 2 * margin_px;
+    let font = TextStyle::from((FONT, legend.font_px).into_font());
+    let row_px = (f64::from(legend.font_px) * 1.25).round() as i32;
+    let (w, h) = (legend.w, legend.h);
     let (area_w, area_h) = area.dim_in_pixel();
     let (x, y) = if lower_left {
         (edge_px, area_h as i32 - h - edge_px)
     } else {
-        (area_w as i32 - w - edge_px, edge_px)
+        ((area_w as i32 - w - edge_px).max(edge_px), edge_px)
     };
     let corners = [(x, y), (x + w, y + h)];
     area.draw(&Rectangle::new(corners, WHITE.mix(0.85).filled()))
         .map_err(err)?;
     area.draw(&Rectangle::new(corners, RGBColor(180, 180, 180)))
         .map_err(err)?;
-    for (i, (name, pen, look)) in entries.iter().enumerate() {
-        let top = y + margin_px + row_px * i as i32;
+    let mut row = 0;
+    for ((pen, look), lines) in entries.iter().zip(&legend.names) {
+        let top = y + margin_px + row_px * row;
         let mid = top + row_px / 2;
         let (x0, x1) = (x + margin_px, x + margin_px + sample_px - px(8.0));
         draw_line(area, vec![(x0, mid), (x1, mid)], look.dash, *pen, scale)?;
@@ -195,8 +345,11 @@ fn draw_legend<DB: DrawingBackend>(
                 RGBColor(pen.color.0, pen.color.1, pen.color.2),
             )?;
         }
-        area.draw(&Text::new(*name, (x + sample_px + margin_px, top), &font))
-            .map_err(err)?;
+        for line in lines {
+            let at = (x + sample_px + margin_px, y + margin_px + row_px * row);
+            area.draw(&Text::new(*line, at, &font)).map_err(err)?;
+            row += 1;
+        }
     }
     Ok(())
 }
@@ -210,6 +363,7 @@ fn draw_content<DB: DrawingBackend>(
     to_px: &dyn Fn((f64, f64)) -> (i32, i32),
     plot: &Plot,
     frame: &Frame,
+    legend: &LegendLayout,
     scale: f64,
     text_scale: f64,
 ) -> Result<(), FigureError> {
@@ -217,7 +371,6 @@ fn draw_content<DB: DrawingBackend>(
     let tscale = scale * text_scale;
     let tpx = |v: f64| (v * tscale).round().max(1.0) as u32;
     let pixels = |pts: Vec<(f64, f64)>| pts.into_iter().map(to_px).collect::<Vec<_>>();
-    let mut legend: Vec<(&str, ShapeStyle, Style)> = Vec::new();
     for s in &plot.series {
         let c = rgb(s.colour);
         let style = if s.faint {
@@ -225,13 +378,6 @@ fn draw_content<DB: DrawingBackend>(
         } else {
             c.stroke_width(px(s.width))
         };
-        // A ghost design is named once in the legend, by the part before ": ".
-        let ghost_name = s
-            .ghost
-            .then(|| s.name.split(": ").next().unwrap_or_default());
-        let mut labelled = s.faint
-            || s.style.label_on_line
-            || ghost_name.is_some_and(|g| legend.iter().any(|e| e.0 == g));
         let [bottom, top] = frame.y_range;
         for run in segments(&s.x, &s.y, plot.log_axes) {
             let (parts, crossings) = cut_at_top(&run, top);
@@ -268,11 +414,6 @@ fn draw_content<DB: DrawingBackend>(
                         + Polygon::new(vec![(0, 0), (-size, -2 * size), (size, -2 * size)], mark)),
                 )
                 .map_err(err)?;
-            }
-            if !labelled {
-                let name = ghost_name.unwrap_or(s.name.as_str());
-                legend.push((name, c.stroke_width(px(s.width)), s.style));
-                labelled = true;
             }
         }
         // The symbol every few points (staggered by symbol, so that curves which
@@ -334,13 +475,21 @@ fn draw_content<DB: DrawingBackend>(
         ))
         .map_err(err)?;
     }
+    let entries: Vec<(ShapeStyle, Style)> = legend
+        .series
+        .iter()
+        .map(|&i| {
+            let s = &plot.series[i];
+            (rgb(s.colour).stroke_width(px(s.width)), s.style)
+        })
+        .collect();
     // The spectra fall from upper left to lower right: their legend goes below; so does the
     // ride's histogram's, whose values lie away from the scale's start at 0.
     draw_legend(
         area,
-        &legend,
+        &entries,
+        legend,
         plot.log_axes || plot.id.as_str() == "ride_rms",
-        tpx(if plot.series.len() > 6 { 10.0 } else { 12.0 }),
         tscale,
     )
 }
@@ -375,7 +524,7 @@ pub fn draw_plot_in<DB: DrawingBackend>(
     fixed: Option<[f64; 2]>,
 ) -> Result<Frame, FigureError> {
     root.fill(&WHITE).map_err(err)?;
-    let (w, h) = root.dim_in_pixel();
+    let (w, _) = root.dim_in_pixel();
     let scale = (w as f64 / 640.0).clamp(0.5, 4.0);
     let px = |v: f64| (v * scale).round().max(1.0) as u32;
     let text_scale = if text_scale.is_finite() {
@@ -397,14 +546,34 @@ pub fn draw_plot_in<DB: DrawingBackend>(
         plot.series.iter().flat_map(|s| s.x.iter().copied()),
         plot.log_axes,
     );
+    // The plotting area's size: the area under the title less the chart's margins and the
+    // axes' rooms (as the chart builder below splits it).
+    let (margin_px, x_axis_px, y_axis_px) = (
+        px(10.0),
+        tpx(40.0),
+        tpx(if plot.log_axes { 66.0 } else { 58.0 }),
+    );
+    let top_axis_px = if plot.reciprocal_x_label.is_some() {
+        tpx(40.0)
+    } else {
+        0
+    };
+    let (area_w, area_h) = area.dim_in_pixel();
+    let plot_w = area_w as i32 - (margin_px + margin_px.max(tpx(15.0)) + y_axis_px) as i32;
+    let plot_h = area_h as i32 - (2 * margin_px + x_axis_px + top_axis_px) as i32;
+    let legend_font = [
+        tpx(if plot.series.len() > 6 { 10.0 } else { 12.0 }),
+        tpx(10.0),
+    ];
+    let legend = legend_layout(&area, plot, legend_font, tscale, plot_w)?;
     let [y0, y1] = y_view_in(plot, fixed);
     let mut y = y0..y1;
-    if !plot.log_axes && plot.id == FigureId::Modes && fixed.is_none() {
-        // Room above the stacked shapes for the legend (one line per mode).
-        let lines = plot.series.iter().filter(|s| !s.faint).count() as f64;
-        let legend_px = (14.0 * lines + 12.0) * scale * text_scale;
-        let plot_px = (h as f64 - 90.0 * scale).max(1.0);
-        let free = (1.0 - legend_px / plot_px).clamp(0.4, 1.0);
+    if MODES_DRAWN && !plot.log_axes && plot.id == FigureId::Modes && fixed.is_none() {
+        // Room above the stacked shapes for the legend: the data's top (a marker's dot, 5 px
+        // scaled, on it) below the legend's box and its edge's gap, the shapes kept on at least
+        // 40 % of the height.
+        let room_px = legend.h + (2.0 * LEGEND_EDGE_PX * tscale + 5.0 * scale).round() as i32;
+        let free = (1.0 - f64::from(room_px) / f64::from(plot_h.max(1))).clamp(0.4, 1.0);
         y = y.start..y.start + (y.end - y.start) / free;
     }
     let frame = Frame {
@@ -414,30 +583,25 @@ pub fn draw_plot_in<DB: DrawingBackend>(
         log_axes: plot.log_axes,
     };
     let mut builder = ChartBuilder::on(&area);
-    if plot.reciprocal_x_label.is_some() {
-        builder.top_x_label_area_size(tpx(40.0));
-    }
+    // On the right, room for half the last tick label, centred on the frame's edge (four
+    // characters at 0.6 em of the ticks' 12 px scaled): "200" ran past a phone's canvas.
     builder
-        .margin(px(10.0))
-        .x_label_area_size(tpx(40.0))
-        .y_label_area_size(tpx(if plot.log_axes { 66.0 } else { 58.0 }));
+        .margin(margin_px)
+        .margin_right(margin_px.max(tpx(15.0)))
+        .top_x_label_area_size(top_axis_px)
+        .x_label_area_size(x_axis_px)
+        .y_label_area_size(y_axis_px);
     let label_style = (FONT, tpx(12.0));
     // The axis labels' font, 13 px scaled, shrunk where the vertical one would not fit the
     // plot's height: at a large text scale on a narrow canvas (a phone, the walkthrough's panel
     // beside the figures) "peak acceleration / track displacement (g per ft)" would otherwise
-    // run past the frame and be cut. An estimate (0.6 em a character of the sans-serif font,
-    // the plot's height less the title, the x axis's room and the margins), never below the
-    // legend's 10 px scaled, so the smallest plot text stays what the page asks for.
-    let top_room = if plot.reciprocal_x_label.is_some() {
-        40.0
-    } else {
-        0.0
-    };
-    let plot_height_px = h as f64 - (24.0 + 40.0 + top_room) * tscale - 20.0 * scale;
+    // run past the frame and be cut. An estimate (0.6 em a character of the sans-serif font
+    // against the plotting area's height), never below the legend's 10 px scaled, so the
+    // smallest plot text stays what the page asks for.
     // Bytes, not characters: a few non-ASCII ones (², ·) count double, which errs on the side of fitting.
     let y_chars = plot.y_label.len().max(1) as f64;
     let desc_px = tpx((13.0f64)
-        .min(plot_height_px / (0.6 * y_chars * tscale))
+        .min(f64::from(plot_h) / (0.6 * y_chars * tscale))
         .max(10.0));
     macro_rules! draw_on {
         ($chart:expr) => {{
@@ -467,6 +631,7 @@ pub fn draw_plot_in<DB: DrawingBackend>(
                 &to_px,
                 plot,
                 &frame,
+                &legend,
                 scale,
                 text_scale,
             )?;

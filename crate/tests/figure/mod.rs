@@ -43,10 +43,15 @@ pub fn plot(id: &str, p: &CarParameters) -> Plot {
 /// `plot` drawn as an SVG document of 1280 × 794 pixels (the page's export size) with its text
 /// `text_scale` times larger: the document and where the plotting area landed.
 pub fn draw_svg(plot: &Plot, text_scale: f64) -> (String, Frame) {
+    draw_svg_sized(plot, (1280, 794), text_scale)
+}
+
+/// [`draw_svg`] on a document of `size` pixels (a phone's canvas: 720 wide at its text scale).
+pub fn draw_svg_sized(plot: &Plot, size: (u32, u32), text_scale: f64) -> (String, Frame) {
     use plotters::prelude::*;
     let mut svg = String::new();
     let frame = {
-        let root = SVGBackend::with_string(&mut svg, (1280, 794)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         railcar::figures::draw_plot_scaled(&root, plot, text_scale).unwrap()
     };
     (svg, frame)
