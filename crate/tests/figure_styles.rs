@@ -201,8 +201,8 @@ native_svg_test! {
         // Drawn at the phone's list shape (0.62) and at the taller one the page gives a figure
         // whose vertical label needs it (www/phone.js: 0.791 for the modes'), where the shapes
         // lie below the legend.
-        let modes = extended_figure_plot("modes", &ExtendedCar::paper(), &settings(), Units::Us).unwrap();
-        let mut plots: Vec<(Plot, (u32, u32))> = all_plots(&CarParameters::PAPER, &settings(), Units::Us)
+        let modes = extended_figure_plot("modes", &ExtendedCar::paper(), &figure::draft(), Units::Us).unwrap();
+        let mut plots: Vec<(Plot, (u32, u32))> = all_plots(&CarParameters::PAPER, &figure::draft(), Units::Us)
             .unwrap()
             .into_iter()
             .map(|p| (p, (PHONE_PX, 446)))
@@ -221,6 +221,13 @@ native_svg_test! {
                 // (Not at the list's shape, nor at twice the text on 1280 px, where the entries
                 // wrap: there the shapes keep 40 % of the height under the legend.)
                 if plot.title != "Modes of the car" || size.1 == 446 || text_scale == 2.0 {
+                    continue;
+                }
+                // Where the legend takes more than 60 % of the plotting area's height (natively the
+                // text is estimated wider than a browser draws it, and the entries wrap), the shapes
+                // keep the lower 40 % and may reach under it: the page's canvases are checked by
+                // tests/browser/phone.test.mjs p11.
+                if y1 - t > 0.6 * (b - t) {
                     continue;
                 }
                 // Each mode's shape and its dots (5 px scaled) below the box.
