@@ -158,7 +158,9 @@ fn draw_mark<DB: DrawingBackend>(
 fn legend_entries(plot: &Plot) -> Vec<(usize, &str)> {
     let mut out: Vec<(usize, &str)> = Vec::new();
     for (i, s) in plot.series.iter().enumerate() {
-        let name = if s.ghost {
+        // Ghosts are the compare's, drawn by the on-demand module only.
+        let ghost = ON_DEMAND_DRAWING && s.ghost;
+        let name = if ghost {
             s.name.split(": ").next().unwrap_or_default()
         } else {
             s.name.as_str()
@@ -167,7 +169,7 @@ fn legend_entries(plot: &Plot) -> Vec<(usize, &str)> {
             s.y.iter()
                 .flatten()
                 .any(|v| v.is_finite() && (!plot.log_axes || *v > 0.0));
-        let named = s.ghost && out.iter().any(|e| e.1 == name);
+        let named = ghost && out.iter().any(|e| e.1 == name);
         if drawn && !s.faint && !s.style.label_on_line && !named {
             out.push((i, name));
         }
