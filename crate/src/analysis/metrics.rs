@@ -7,7 +7,10 @@ use crate::car::Location;
 use crate::car::{Mode, Response};
 use crate::excitation::{Band, Input, RandomInput};
 use crate::numeric::brent_minimise;
-use crate::numeric::{integrate, resonance_breaks, sort_by_f64_key, sort_f64, Integral};
+use crate::numeric::{
+    integrate_values, resonance_breaks, sort_by_f64_key, sort_f64, Integral, Integrand, OneAtATime,
+    MAX_NODES_PER_CALL,
+};
 use crate::units::GRAVITY_FT_S2;
 use serde::{Deserialize, Serialize};
 
@@ -308,26 +311,52 @@ pub(crate) fn integrate_pieces<const N: usize>(
 
 /// [`integrate_pieces`] to the relative tolerance `rel_tol` (the figures' looser one).
 pub(crate) fn integrate_pieces_at_tol<const N: usize>(
-    mut integrand: impl FnMut(f64) -> [f64; N],
+    integrand: impl FnMut(f64) -> [f64; N],
+    breaks: &[f64],
+    rel_tol: f64,
+) -> Integral<N> {
+    integrate_pieces_values(OneAtATime(integrand), breaks, rel_tol)
+}
+
+/// [`integrate_pieces_at_tol`] of an [`Integrand`] asked for a rule's 15
+/// frequencies at once: the same integral to the bit when its values are the same.
+pub(crate) fn integrate_pieces_values<const N: usize>(
+    mut integrand: impl Integrand<N>,
     breaks: &[f64],
     rel_tol: f64,
 ) -> Integral<N> {
     if breaks[0] > 0.0 || breaks.len() < 3 {
-        return integrate(integrand, breaks, rel_tol, MAX_PIECES);
+        return integrate_values(integrand, breaks, rel_tol, MAX_PIECES);
     }
-    let head = integrate(
-        |u| integrand(u * u).map(|v| 2.0 * u * v),
+    let head = integrate_values(
+        InSqrt(&mut integrand),
         &[0.0, breaks[1].sqrt()],
         rel_tol,
         MAX_PIECES,
     );
-    let mut total = integrate(&mut integrand, &breaks[1..], rel_tol, MAX_PIECES);
+    let mut total = integrate_values(&mut integrand, &breaks[1..], rel_tol, MAX_PIECES);
     for c in 0..N {
         total.value[c] += head.value[c];
         total.error[c] += head.error[c];
     }
     total.converged &= head.converged;
     total
+}
+
+/// An integrand over f taken in u = √f: f(u²) 2u (df = 2u du).
+struct InSqrt<I>(I);
+
+impl<const N: usize, I: Integrand<N>> Integrand<N> for InSqrt<I> {
+    fn values(&mut self, u: &[f64], out: &mut [[f64; N]]) {
+        let mut x = [0.0; MAX_NODES_PER_CALL];
+        for (x, &u) in x.iter_mut().zip(u) {
+            *x = u * u;
+        }
+        self.0.values(&x[..u.len()], out);
+        for (o, &u) in out.iter_mut().zip(u) {
+            *o = o.map(|v| 2.0 * u * v);
+        }
+    }
 }
 
 /// Most pieces the rms quadrature may split the band into.

@@ -84,22 +84,77 @@ struct Piece<const N: usize> {
     error: [f64; N],
 }
 
-fn gauss_kronrod<const N: usize, F>(f: &mut F, a: f64, b: f64) -> Piece<N>
-where
-    F: FnMut(f64) -> [f64; N] + ?Sized,
-{
+/// An integrand of [`integrate_values`]: its values at a Gauss–Kronrod rule's 15 abscissae
+/// per call, so that an integrand can share work between them.
+pub trait Integrand<const N: usize> {
+    /// The integrand at each of `x` (at most [`MAX_NODES_PER_CALL`]) into `out[..x.len()]`.
+    fn values(&mut self, x: &[f64], out: &mut [[f64; N]]);
+}
+
+/// Most abscissae an [`Integrand`] is asked for at once: one rule's.
+pub const MAX_NODES_PER_CALL: usize = 15;
+
+/// A function of one abscissa as an [`Integrand`].
+pub struct OneAtATime<F>(pub F);
+
+impl<const N: usize, F: FnMut(f64) -> [f64; N]> Integrand<N> for OneAtATime<F> {
+    fn values(&mut self, x: &[f64], out: &mut [[f64; N]]) {
+        for (o, &x) in out.iter_mut().zip(x) {
+            *o = (self.0)(x);
+        }
+    }
+}
+
+/// A function of several abscissae at once, `f(x, out)` filling `out[..x.len()]`, as an
+/// [`Integrand`].
+pub struct Batched<F>(pub F);
+
+impl<const N: usize, F: FnMut(&[f64], &mut [[f64; N]])> Integrand<N> for Batched<F> {
+    fn values(&mut self, x: &[f64], out: &mut [[f64; N]]) {
+        (self.0)(x, out)
+    }
+}
+
+impl<const N: usize, I: Integrand<N> + ?Sized> Integrand<N> for &mut I {
+    fn values(&mut self, x: &[f64], out: &mut [[f64; N]]) {
+        (**self).values(x, out)
+    }
+}
+
+/// The 15 Kronrod abscissae of [a, b] in the order [`combine`] takes their values:
+/// c − h x_j and c + h x_j for j = 0 … 6, then the centre c (c = (a + b)/2, h = (b − a)/2).
+fn kronrod_nodes(a: f64, b: f64) -> [f64; 15] {
     let centre = 0.5 * (a + b);
     let half = 0.5 * (b - a);
-    let fc = f(centre);
+    let mut x = [centre; 15];
+    for j in 0..7 {
+        let dx = half * XGK[j];
+        x[2 * j] = centre - dx;
+        x[2 * j + 1] = centre + dx;
+    }
+    x
+}
+
+/// The Gauss–Kronrod piece of [a, b], its 15 values from one call of `f`.
+fn gauss_kronrod<const N: usize, I>(f: &mut I, a: f64, b: f64) -> Piece<N>
+where
+    I: Integrand<N> + ?Sized,
+{
     let mut samples = [[0.0; N]; 15];
-    samples[14] = fc;
+    f.values(&kronrod_nodes(a, b), &mut samples);
+    combine(a, b, &samples)
+}
+
+/// The Gauss–Kronrod (7–15) piece of [a, b] from the integrand's values at
+/// [`kronrod_nodes`]: K = h Σ w_k f(x_k), the Gauss rule G on every second node, and
+/// QUADPACK's error estimate from |K − G|.
+fn combine<const N: usize>(a: f64, b: f64, samples: &[[f64; N]; 15]) -> Piece<N> {
+    let half = 0.5 * (b - a);
+    let fc = samples[14];
     let mut kronrod = fc.map(|v| v * WGK[7]);
     let mut gauss = fc.map(|v| v * WG[3]);
     for j in 0..7 {
-        let dx = half * XGK[j];
-        let (f1, f2) = (f(centre - dx), f(centre + dx));
-        samples[2 * j] = f1;
-        samples[2 * j + 1] = f2;
+        let (f1, f2) = (samples[2 * j], samples[2 * j + 1]);
         for c in 0..N {
             let s = f1[c] + f2[c];
             kronrod[c] += WGK[j] * s;
@@ -144,7 +199,18 @@ where
 /// coordinates: the amplitudes scatter between neighbouring frequencies), and further pieces
 /// only spend evaluations. The error then returned is the estimate reached.
 pub fn integrate<const N: usize>(
-    mut f: impl FnMut(f64) -> [f64; N],
+    f: impl FnMut(f64) -> [f64; N],
+    breaks: &[f64],
+    rel_tol: f64,
+    max_pieces: usize,
+) -> Integral<N> {
+    integrate_values(OneAtATime(f), breaks, rel_tol, max_pieces)
+}
+
+/// [`integrate`] of an [`Integrand`] asked for a rule's 15 values at once: the
+/// same pieces, nodes and sums, so the same integral to the bit when its values are.
+pub fn integrate_values<const N: usize>(
+    mut f: impl Integrand<N>,
     breaks: &[f64],
     rel_tol: f64,
     max_pieces: usize,
@@ -154,13 +220,13 @@ pub fn integrate<const N: usize>(
     // load for 1.7 % more instructions in drawing its figures (session 10, docs/benchmarks.md);
     // every other build keeps each integrand inlined into the rule.
     #[cfg(all(target_arch = "wasm32", not(feature = "extra")))]
-    let f: &mut dyn FnMut(f64) -> [f64; N] = &mut f;
+    let f: &mut dyn Integrand<N> = &mut f;
     #[cfg(not(all(target_arch = "wasm32", not(feature = "extra"))))]
     let f = &mut f;
     integrate_in(f, breaks, rel_tol, max_pieces)
 }
 
-/// [`integrate`] of the integrand `f`, a closure or (in the page's module) a `dyn` one.
+/// [`integrate`] of the integrand `f`, an [`Integrand`] or (in the page's module) a `dyn` one.
 fn integrate_in<const N: usize, F>(
     f: &mut F,
     breaks: &[f64],
@@ -168,7 +234,7 @@ fn integrate_in<const N: usize, F>(
     max_pieces: usize,
 ) -> Integral<N>
 where
-    F: FnMut(f64) -> [f64; N] + ?Sized,
+    F: Integrand<N> + ?Sized,
 {
     // Room for the bisections a figure's integral typically takes, so that the list is not
     // regrown piece by piece (the same pieces in the same order).

@@ -15,7 +15,7 @@
 
 use crate::analysis::extended::{peak_grid, peaks_of_samples};
 use crate::analysis::{
-    integrate_pieces_at_tol, sperling_from_weighted_ms, sperling_weighting, wk_weighting, Peak,
+    integrate_pieces_values, sperling_from_weighted_ms, sperling_weighting, wk_weighting, Peak,
     PEAK_F_TOL,
 };
 use crate::car::extended::{
@@ -25,7 +25,7 @@ use crate::car::extended::{
 use crate::car::{mode_shape, Location};
 use crate::error::InputError;
 use crate::excitation::{Band, Input, RandomInput, TrackInput};
-use crate::numeric::lin_space;
+use crate::numeric::{lin_space, Batched, MAX_NODES_PER_CALL};
 use crate::study::fast::PointEvaluator;
 use crate::study::figure_data::comfort_speeds_mph;
 use crate::study::sweeps::{peak_sweep_of, rms_sweep_of};
@@ -384,18 +384,25 @@ pub fn ext_mean_squares(
                 return vec![None; chunk.len()];
             }
             let e = PointEvaluator::new(r, car, chunk);
-            let integrand = |f: f64| {
-                let mut h = [Complex64::new(0.0, 0.0); CHUNK];
-                e.accelerations(f, &mut h[..chunk.len()]);
-                let w = spectrum.spectral_weight(f) * weighting(f).powi(2);
-                let mut out = h.map(|v| v.norm_sqr() * w);
-                // An unbounded point's pole must not drive the refinement of the others.
-                for (o, _) in out.iter_mut().zip(moved).filter(|(_, &m)| m) {
-                    *o = 0.0;
+            let n = chunk.len();
+            // A rule's 15 frequencies solved together, two at a time
+            // (`PointEvaluator::accelerations_many`): the same values as one at a time.
+            let integrand = |f_hz: &[f64], out: &mut [[f64; CHUNK]]| {
+                let mut all = [Complex64::new(0.0, 0.0); MAX_NODES_PER_CALL * CHUNK];
+                let all = &mut all[..f_hz.len() * n];
+                e.accelerations_many(f_hz, all);
+                for ((o, &f), h_n) in out.iter_mut().zip(f_hz).zip(all.chunks_exact(n)) {
+                    let mut h = [Complex64::new(0.0, 0.0); CHUNK];
+                    h[..n].copy_from_slice(h_n);
+                    let w = spectrum.spectral_weight(f) * weighting(f).powi(2);
+                    *o = h.map(|v| v.norm_sqr() * w);
+                    // An unbounded point's pole must not drive the refinement of the others.
+                    for (o, _) in o.iter_mut().zip(moved).filter(|(_, &m)| m) {
+                        *o = 0.0;
+                    }
                 }
-                out
             };
-            let res = integrate_pieces_at_tol(integrand, &breaks, rel_tol);
+            let res = integrate_pieces_values(Batched(integrand), &breaks, rel_tol);
             moved
                 .iter()
                 .enumerate()
@@ -476,11 +483,14 @@ pub fn ext_sweep_peaks(
         .iter()
         .map(|_| Vec::with_capacity(grid.len()))
         .collect();
-    let mut h = [Complex64::new(0.0, 0.0); MAX_POINTS_PER_SOLVE];
-    for &f in &grid {
+    // The grid's frequencies solved together, two at a time (the same values as one at a
+    // time: `PointEvaluator::accelerations_many`).
+    let n = points.len();
+    let mut h = vec![Complex64::new(0.0, 0.0); grid.len() * n];
+    e.accelerations_many(&grid, &mut h);
+    for (&f, h) in grid.iter().zip(h.chunks_exact(n.max(1))) {
         let phi = input.spectral_weight(f);
-        e.accelerations(f, &mut h[..points.len()]);
-        for (y, v) in ys.iter_mut().zip(&h) {
+        for (y, v) in ys.iter_mut().zip(h) {
             y.push(quantity_of(*v, phi));
         }
     }

@@ -11,11 +11,16 @@
 use crate::car::extended::{Dof, ExtendedCar, ExtendedResponse, ResponsePoint, MAX_AXLES, MAX_DOF};
 use crate::car::mode_shape;
 use crate::numeric::sin_cos;
+use crate::study::lanes::{C2, F2};
 use crate::units::GRAVITY_FT_S2;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
+
+/// Most points [`PointEvaluator::accelerations_lanes`] takes in lanes (the figures' rms
+/// integrals solve 8 together, their peak sweeps 4); more go one frequency at a time.
+const LANE_POINTS: usize = 8;
 
 /// The extended car's accelerations at a fixed list of points.
 #[derive(Clone, Debug)]
@@ -194,6 +199,103 @@ impl PointEvaluator {
         }
         for o in out.iter_mut() {
             *o *= to_g;
+        }
+    }
+
+    /// The complex accelerations at every frequency of `f_hz` into `out`, point k of
+    /// frequency i at `out[i * self.len() + k]`: the same values as [`Self::accelerations`] at
+    /// each frequency, to the bit (a test). In the on-demand wasm module (simd128) two
+    /// frequencies at a time in the lanes of a simd128 vector ([`Self::accelerations_lanes`]),
+    /// elsewhere one at a time (the lanes as two scalars cost more than they share).
+    pub fn accelerations_many(&self, f_hz: &[f64], out: &mut [Complex64]) {
+        if cfg!(all(target_arch = "wasm32", target_feature = "simd128")) && self.lanes_apply() {
+            return self.accelerations_lanes(f_hz, out);
+        }
+        let n = self.points;
+        assert_eq!(out.len(), f_hz.len() * n, "one row of points per frequency");
+        for (&f, o) in f_hz.iter().zip(out.chunks_exact_mut(n.max(1))) {
+            self.accelerations(f, o);
+        }
+    }
+
+    /// Whether [`Self::accelerations_lanes`] takes every block in lanes: at most
+    /// [`LANE_POINTS`] points, blocks of 1 or 3 coordinates only (the extended car without
+    /// bogies: the paper's car with pitch and delay, a transformer at the centre).
+    fn lanes_apply(&self) -> bool {
+        self.points <= LANE_POINTS && self.blocks.iter().all(|b| b.n == 1 || b.n == 3)
+    }
+
+    /// [`Self::accelerations_many`] two frequencies at a time in the lanes of [`F2`] (a wasm
+    /// simd128 vector in the on-demand module, two scalars elsewhere), where
+    /// [`Self::lanes_apply`]; else one at a time.
+    ///
+    /// The 1- and 3-coordinate blocks are eliminated in both lanes at once with the scalar
+    /// path's partial pivoting on |re| + |im|, its row exchanges made by lane-wise selects
+    /// (each lane takes the rows the scalar elimination takes at its frequency, then the same
+    /// operations in the same order, so the same bits); a frequency whose elimination meets a
+    /// zero pivot or gives a non-finite amplitude (an undamped resonance hit exactly, where the
+    /// scalar path returns +∞), or whose ω is not below 1e100, is solved by the scalar path.
+    pub fn accelerations_lanes(&self, f_hz: &[f64], out: &mut [Complex64]) {
+        let n = self.points;
+        assert_eq!(out.len(), f_hz.len() * n, "one row of points per frequency");
+        if n == 0 {
+            return;
+        }
+        let lanes = self.lanes_apply();
+        let mut pairs = f_hz.chunks_exact(2);
+        let mut rows = out.chunks_exact_mut(2 * n);
+        for (f, o) in (&mut pairs).zip(&mut rows) {
+            let (o0, o1) = o.split_at_mut(n);
+            if lanes {
+                self.accelerations2([f[0], f[1]], [o0, o1]);
+            } else {
+                self.accelerations(f[0], o0);
+                self.accelerations(f[1], o1);
+            }
+        }
+        if let [f] = pairs.remainder() {
+            self.accelerations(*f, rows.into_remainder());
+        }
+    }
+
+    /// [`Self::accelerations`] at two frequencies, lane j into `out[j]`.
+    fn accelerations2(&self, f_hz: [f64; 2], out: [&mut [Complex64]; 2]) {
+        let w = f_hz.map(|f| 2.0 * PI * f);
+        // |ω| below 1e100: ω² m far from overflow, and no NaN or ∞ to meet in the lanes'
+        // comparisons (their selects agree with the scalar branches for finite values only).
+        let mut ok = if w.iter().all(|w| w.abs() < 1e100) {
+            0b11
+        } else {
+            0
+        };
+        let mut acc = [C2::ZERO; LANE_POINTS];
+        if ok != 0 {
+            let phases = w.map(|w| self.phases(w));
+            let wl = F2::new(w[0], w[1]);
+            for b in &self.blocks {
+                ok &= if b.n == 1 {
+                    b.solve1_lanes(wl, &phases, &mut acc)
+                } else {
+                    b.solve3_lanes(wl, &phases, &mut acc)
+                };
+            }
+            // −ω²/G, as the scalar path.
+            let to_g = wl.mul(wl).div(F2::splat(GRAVITY_FT_S2)).neg();
+            for a in &mut acc {
+                *a = C2 {
+                    re: a.re.mul(to_g),
+                    im: a.im.mul(to_g),
+                };
+            }
+        }
+        for (j, o) in out.into_iter().enumerate() {
+            if ok & (1 << j) == 0 {
+                self.accelerations(f_hz[j], o);
+                continue;
+            }
+            for (v, a) in o.iter_mut().zip(&acc) {
+                *v = Complex64::new(a.re.lane(j), a.im.lane(j));
+            }
         }
     }
 
@@ -465,6 +567,152 @@ impl Block {
     }
 }
 
+/// Two values as the lanes of one [`C2`].
+#[inline(always)]
+fn lanes(v: [Complex64; 2]) -> C2 {
+    C2 {
+        re: F2::new(v[0].re, v[1].re),
+        im: F2::new(v[0].im, v[1].im),
+    }
+}
+
+impl Block {
+    /// [`Self::force_phases`] at both lanes' frequencies.
+    #[inline(always)]
+    fn force_phases_lanes(&self, phases: &[[Complex64; MAX_AXLES]; 2]) -> [C2; MAX_AXLES] {
+        let (s0, s1) = (self.force_phases(&phases[0]), self.force_phases(&phases[1]));
+        std::array::from_fn(|k| lanes([s0[k], s1[k]]))
+    }
+
+    /// [`Self::force`] in two lanes (ω per lane): the same products and sums in the same order.
+    #[inline(always)]
+    fn force_lanes(&self, w: F2, s: &[C2; MAX_AXLES], i: usize) -> C2 {
+        let (mut br, mut bi) = (F2::splat(0.0), F2::splat(0.0));
+        for (f, s) in self.forces.iter().zip(s) {
+            let (kr, ki) = (F2::splat(f.ks[i]), w.mul(F2::splat(f.cs[i])));
+            br = br.add(kr.mul(s.re).sub(ki.mul(s.im)));
+            bi = bi.add(kr.mul(s.im).add(ki.mul(s.re)));
+        }
+        C2 { re: br, im: bi }
+    }
+
+    /// [`Self::entry`] in two lanes: D_ij = K_ij − δ_ij ω² M_i + iω C_ij.
+    #[inline(always)]
+    fn entry_lanes(&self, w: F2, i: usize, j: usize) -> C2 {
+        let mut re = F2::splat(self.stiffness[i][j]);
+        if i == j {
+            re = re.sub(w.mul(w).mul(F2::splat(self.mass[i])));
+        }
+        C2 {
+            re,
+            im: w.mul(F2::splat(self.damping[i][j])),
+        }
+    }
+
+    /// Adds each point's Σ_i w_i q_i to `acc` in both lanes (as [`Self::add_weighed`]: from 0,
+    /// in the order of i).
+    #[inline(always)]
+    fn add_weighed_lanes(&self, q: &[C2], acc: &mut [C2; LANE_POINTS]) {
+        for (a, wt) in acc.iter_mut().zip(&self.weights) {
+            let (mut re, mut im) = (F2::splat(0.0), F2::splat(0.0));
+            for (x, &v) in q.iter().zip(wt) {
+                let v = F2::splat(v);
+                re = re.add(x.re.mul(v));
+                im = im.add(x.im.mul(v));
+            }
+            a.re = a.re.add(re);
+            a.im = a.im.add(im);
+        }
+    }
+
+    /// [`Self::solve1`] in two lanes: q = f/D. Bit j of the result is set where lane j's D is
+    /// not zero and its q finite.
+    fn solve1_lanes(
+        &self,
+        w: F2,
+        phases: &[[Complex64; MAX_AXLES]; 2],
+        acc: &mut [C2; LANE_POINTS],
+    ) -> u8 {
+        let d = self.entry_lanes(w, 0, 0);
+        let q = self
+            .force_lanes(w, &self.force_phases_lanes(phases), 0)
+            .mul(d.recip());
+        self.add_weighed_lanes(&[q], acc);
+        let zero = F2::splat(0.0);
+        d.size().gt(zero).and(q.re.add(q.im).finite()).bits()
+    }
+
+    /// [`Self::solve3`] in two lanes. Each lane makes the scalar elimination's row exchanges:
+    /// in column 0 row 1 comes up where s₁ > s₀ and s₂ ≤ s₁, else row 2 where s₂ > s₀ and
+    /// s₂ > s₁ (s_i = |re| + |im| of row i's entry; for finite sizes the scalar test
+    /// s₂ > max(s₁, s₀)), in column 1 row 2 where its size exceeds row 1's; the exchanges by
+    /// selects, then the same products in the same order. The elimination of a row by a zero
+    /// factor, which the scalar path skips, subtracts zeros here: the same values. Bit j of the
+    /// result is set where lane j's pivots are not zero (the scalar path's +∞) and its q finite.
+    fn solve3_lanes(
+        &self,
+        w: F2,
+        phases: &[[Complex64; MAX_AXLES]; 2],
+        acc: &mut [C2; LANE_POINTS],
+    ) -> u8 {
+        let s = self.force_phases_lanes(phases);
+        let row = |i: usize| {
+            [
+                self.entry_lanes(w, i, 0),
+                self.entry_lanes(w, i, 1),
+                self.entry_lanes(w, i, 2),
+                self.force_lanes(w, &s, i),
+            ]
+        };
+        let (r0, r1, r2) = (row(0), row(1), row(2));
+        let pick = |m, a: &[C2; 4], b: &[C2; 4]| -> [C2; 4] {
+            std::array::from_fn(|c| C2::select(m, a[c], b[c]))
+        };
+        // Column 0.
+        let (s0, s1, s2) = (r0[0].size(), r1[0].size(), r2[0].size());
+        let up1 = s1.gt(s0).and(s2.le(s1));
+        let up2 = s2.gt(s0).and(s2.gt(s1)).and_not(up1);
+        let (r0, r1, r2) = (
+            pick(up1, &r1, &pick(up2, &r2, &r0)),
+            pick(up1, &r0, &r1),
+            pick(up2, &r0, &r2),
+        );
+        let inv0 = r0[0].recip();
+        let eliminate = |r: [C2; 4]| {
+            let f = r[0].mul(inv0);
+            [
+                r[0],
+                r[1].sub(f.mul(r0[1])),
+                r[2].sub(f.mul(r0[2])),
+                r[3].sub(f.mul(r0[3])),
+            ]
+        };
+        let (r1, r2) = (eliminate(r1), eliminate(r2));
+        // Column 1.
+        let swap = r2[1].size().gt(r1[1].size());
+        let (r1, r2) = (pick(swap, &r2, &r1), pick(swap, &r1, &r2));
+        let inv1 = r1[1].recip();
+        let f = r2[1].mul(inv1);
+        let (r22, r23) = (r2[2].sub(f.mul(r1[2])), r2[3].sub(f.mul(r1[3])));
+        let q2 = r23.mul(r22.recip());
+        let q1 = r1[3].sub(r1[2].mul(q2)).mul(inv1);
+        let q0 = r0[3].sub(r0[1].mul(q1)).sub(r0[2].mul(q2)).mul(inv0);
+        let q = [q0, q1, q2];
+        self.add_weighed_lanes(&q, acc);
+        let zero = F2::splat(0.0);
+        // Σ of q's parts: finite only if every part is (an overflow of the sum to ∞ only
+        // sends the lane to the scalar path).
+        let sum = q0.re.add(q0.im).add(q1.re).add(q1.im).add(q2.re).add(q2.im);
+        r0[0]
+            .size()
+            .gt(zero)
+            .and(r1[1].size().gt(zero))
+            .and(r22.size().gt(zero))
+            .and(sum.finite())
+            .bits()
+    }
+}
+
 /// 1/z = z̄/|z|² with one division.
 #[inline(always)]
 fn reciprocal(z: Complex64) -> Complex64 {
@@ -542,6 +790,77 @@ mod tests {
             sizes.into_iter().collect::<Vec<_>>(),
             vec![3, 4, 5, 6, 7, 8]
         );
+    }
+
+    #[test]
+    fn two_frequencies_at_a_time_give_the_scalar_values_to_the_bit() {
+        // Every preset, every block size (the 1- and 3-coordinate blocks in lanes, the others
+        // lane by lane), the delay on and off, the car of tests/browser/plausible.test.mjs
+        // (a 10 lb car on a 13,000 lb transformer at 99 Hz, n_s = 5: pivots far from the
+        // diagonal) and an undamped car at its modes' frequencies; odd and even counts of
+        // frequencies, 0 Hz and frequencies whose ω² M overflows (the scalar path).
+        let implausible = ExtendedCar::from_paper(crate::CarParameters {
+            fg_hz: 99.0,
+            ns: 5.0,
+            car_weight_lb: 10.0,
+            ..crate::CarParameters::PAPER
+        });
+        let mut undamped = ExtendedCar::paper_with_pitch_and_delay(110.0);
+        undamped.car.ns = 0.0;
+        undamped.car.ng = 0.0;
+        let mut cars: Vec<ExtendedCar> = ExtendedCar::presets(110.0).map(|(_, c)| c).to_vec();
+        cars.extend(every_size(ExtendedCar::paper_with_pitch_and_delay(63.0)));
+        cars.extend(every_size(ExtendedCar::manchester_benchmark_1(160.0)));
+        cars.extend([
+            implausible,
+            ExtendedCar::from_paper(implausible.car),
+            undamped,
+        ]);
+        let (mut lanes_used, mut redone) = (0, 0);
+        for car in cars {
+            let r = ExtendedResponse::new(&car).unwrap();
+            let l = car.car.length_ft;
+            let mut points: Vec<ResponsePoint> = (0..=4)
+                .map(|i| ResponsePoint::Body(l * i as f64 / 4.0))
+                .collect();
+            points.push(ResponsePoint::Transformer);
+            let e = PointEvaluator::new(&r, &car, &points);
+            lanes_used += e
+                .block_sizes()
+                .iter()
+                .filter(|&&n| n == 1 || n == 3)
+                .count();
+            let mut f_hz: Vec<f64> = (0..=301).map(|i| 0.0331 * i as f64).collect();
+            for m in r.modes() {
+                f_hz.extend([m.f_hz, m.f_hz * (1.0 + 1e-12), m.f_hz * m.damping_ratio]);
+            }
+            f_hz.extend([1e3, 1e99, 1e300, 7.5]);
+            for count in [f_hz.len(), f_hz.len() - 1] {
+                let f_hz = &f_hz[..count];
+                let n = points.len();
+                let mut got = vec![ZERO; count * n];
+                e.accelerations_lanes(f_hz, &mut got);
+                let mut many = vec![ZERO; count * n];
+                e.accelerations_many(f_hz, &mut many);
+                let mut want = vec![ZERO; n];
+                for (i, &f) in f_hz.iter().enumerate() {
+                    e.accelerations(f, &mut want);
+                    for k in 0..n {
+                        let w = want[k];
+                        let same = |a: f64, b: f64| a == b || (a.is_nan() && b.is_nan());
+                        for g in [got[i * n + k], many[i * n + k]] {
+                            assert!(
+                                same(g.re, w.re) && same(g.im, w.im),
+                                "{car:?} at {f} Hz, point {k}: {g} vs {w}"
+                            );
+                        }
+                        redone += usize::from(!w.re.is_finite());
+                    }
+                }
+            }
+        }
+        assert!(lanes_used > 10, "{lanes_used}");
+        assert!(redone > 0, "no lane taken by the scalar path");
     }
 
     #[test]

@@ -5,6 +5,7 @@ mod compare;
 mod extended;
 mod fast;
 mod figure_data;
+mod lanes;
 mod reproduce;
 mod ride;
 mod sweeps;
