@@ -672,11 +672,17 @@ impl Block {
         let (s0, s1, s2) = (r0[0].size(), r1[0].size(), r2[0].size());
         let up1 = s1.gt(s0).and(s2.le(s1));
         let up2 = s2.gt(s0).and(s2.gt(s1)).and_not(up1);
-        let (r0, r1, r2) = (
-            pick(up1, &r1, &pick(up2, &r2, &r0)),
-            pick(up1, &r0, &r1),
-            pick(up2, &r0, &r2),
-        );
+        // Both lanes alike (the common case: neighbouring frequencies) by renaming the rows.
+        let (r0, r1, r2) = match (up1.bits(), up2.bits()) {
+            (0, 0) => (r0, r1, r2),
+            (0b11, _) => (r1, r0, r2),
+            (_, 0b11) => (r2, r1, r0),
+            _ => (
+                pick(up1, &r1, &pick(up2, &r2, &r0)),
+                pick(up1, &r0, &r1),
+                pick(up2, &r0, &r2),
+            ),
+        };
         let inv0 = r0[0].recip();
         let eliminate = |r: [C2; 4]| {
             let f = r[0].mul(inv0);
@@ -690,7 +696,11 @@ impl Block {
         let (r1, r2) = (eliminate(r1), eliminate(r2));
         // Column 1.
         let swap = r2[1].size().gt(r1[1].size());
-        let (r1, r2) = (pick(swap, &r2, &r1), pick(swap, &r1, &r2));
+        let (r1, r2) = match swap.bits() {
+            0 => (r1, r2),
+            0b11 => (r2, r1),
+            _ => (pick(swap, &r2, &r1), pick(swap, &r1, &r2)),
+        };
         let inv1 = r1[1].recip();
         let f = r2[1].mul(inv1);
         let (r22, r23) = (r2[2].sub(f.mul(r1[2])), r2[3].sub(f.mul(r1[3])));
@@ -816,6 +826,13 @@ mod tests {
             ExtendedCar::from_paper(implausible.car),
             undamped,
         ]);
+        // A light transformer: the bending row's entry the largest of column 0 near the
+        // bounce's K₀₀ = ω² M₀ (row 1 exchanged in).
+        for light_lb in [300.0, 1_000.0] {
+            let mut c = ExtendedCar::paper_with_pitch_and_delay(110.0);
+            c.car.transformer_weight_lb = light_lb;
+            cars.push(c);
+        }
         let (mut lanes_used, mut redone) = (0, 0);
         for car in cars {
             let r = ExtendedResponse::new(&car).unwrap();
@@ -834,6 +851,15 @@ mod tests {
             for m in r.modes() {
                 f_hz.extend([m.f_hz, m.f_hz * (1.0 + 1e-12), m.f_hz * m.damping_ratio]);
             }
+            // Where a block's first diagonal entry K₀₀ − ω² M₀ vanishes (a row exchange in
+            // column 0 in both lanes, or in one), then pairs far apart, whose lanes take
+            // different pivots (the selects), then 0 Hz
+            // beside the overflowing frequencies.
+            for b in &e.blocks {
+                let f0 = (b.stiffness[0][0] / b.mass[0]).sqrt() / (2.0 * PI);
+                f_hz.extend([f0, f0 * (1.0 + 1e-3), f0 * (1.0 - 1e-3), f0, f0, 3.0 * f0]);
+            }
+            f_hz.extend([0.05, 60.0, 0.5, 25.0, 2.0, 400.0, 9.0, 0.01]);
             f_hz.extend([1e3, 1e99, 1e300, 7.5]);
             for count in [f_hz.len(), f_hz.len() - 1] {
                 let f_hz = &f_hz[..count];
