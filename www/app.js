@@ -11,7 +11,7 @@ import { getDefaults, getState, initState, onStateChange, replaceState, schema, 
 import { errorText, session } from './session.js';
 import { dom, el, lookupDom } from './dom.js';
 import { buildParameterFields, renderControls, wireControls } from './controls.js';
-import { buildFigures, drawFigure, drawOutOfView, figureElement, figureIds, layoutFigure, onScreen, scrollToView, syncCompare } from './figures.js';
+import { buildFigures, drawFigure, drawOutOfView, figureElement, figureIds, layoutFigure, onDemandDrawn, onScreen, scrollToView, syncCompare } from './figures.js';
 import { dropResult, reopenRun, wireDesign } from './design.js';
 import { renderProfile, showProfileOptions, wireProfile } from './profile-panel.js';
 import { renderSummary } from './summary.js';
@@ -196,6 +196,7 @@ export async function start(loadWasm, { serviceWorker = true, makeWorker, worker
         }
       }
       await drawOutOfView();
+      await onDemandDrawn(); // the figures the on-demand module draws (www/figures.js drawnByExtra)
       performance.mark('railcar:complete');
       document.body.dataset.complete = 'true';
     };

@@ -58,18 +58,35 @@ export function figureIds() {
 /** Whether a figure is drawn for the extended car only. @param {string} id */
 const extendedOnly = (id) => !schema().figures.includes(id) && id !== schema().front;
 
+/** Whether the current model shows figure `id` (the extended car's own only for it). @param {string} id */
+const shownFor = (id) => !extendedOnly(id) || isExtended(getState());
+
 /** The on-demand module once loaded (the extended car's figures are drawn by it). @type {any} */
 let extra = null;
 
+/**
+ * Whether figure `id` is drawn by the on-demand module for the current state: every figure of
+ * the extended car, and the paper model's comfort figures (the core's `on_demand_figures`, which
+ * the page's module does not lay out: they would be a twentieth of the first load).
+ * @param {string} id
+ */
+export const drawnByExtra = (id) => isExtended(getState()) || schema().on_demand_figures.includes(id);
+
+/** @type {Promise<void> | null} the on-demand module's arrival and the figures it drew then */
+let extraArrival = null;
+
+/** Resolves once the figures waiting for the on-demand module are drawn (at once when none waits). */
+export const onDemandDrawn = () => extraArrival ?? Promise.resolve();
+
 /** The on-demand module, loaded now if need be; the figures are drawn again once it is there. */
 function needExtra() {
-  extraModule().then((m) => {
+  extraArrival ??= extraModule().then((m) => {
     if (extra) return;
     extra = m;
-    // Every figure at once, as the page's first draw does: those out of view as drafts.
-    for (const id of figureIds()) if (id !== schema().front) drawFigure(id, !onScreen(id));
+    // Every figure it draws at once, as the page's first draw does: those out of view as drafts.
+    for (const id of figureIds()) if (id !== schema().front && drawnByExtra(id)) drawFigure(id, !onScreen(id));
     document.body.dataset.extended = 'ready';
-  }).catch((e) => dom.messages.replaceChildren(el('p', {}, `The extended car’s module failed to load: ${errorText(e)}`)));
+  }).catch((e) => dom.messages.replaceChildren(el('p', {}, `The on-demand module (the extended car’s and the comfort figures) failed to load: ${errorText(e)}`)));
 }
 
 /** A figure's <figure> element (undefined for an id that is none). @param {string} id */
@@ -276,7 +293,7 @@ export function currentSettings(draft) {
  */
 export function layoutFigure(id) {
   const f = figure(id);
-  if (id !== schema().front) f.element.hidden = extendedOnly(id) && !isExtended(getState());
+  if (id !== schema().front) f.element.hidden = !shownFor(id);
   if (f.element.hidden) return false;
   sizeCanvas(f.canvas);
   return true;
@@ -286,15 +303,14 @@ export function layoutFigure(id) {
 export function drawFigure(id, draft) {
   if (!layoutFigure(id)) return;
   const f = figure(id);
-  const ext = isExtended(getState());
   let res;
   if (id === schema().front) res = drawFront(f);
-  else if (!ext) res = drawPaper(f.canvas, id, draft);
+  else if (!drawnByExtra(id)) res = drawPaper(f.canvas, id, draft);
   else if (!extra) {
     needExtra();
-    f.desc.textContent = 'The extended car’s figures are loading…';
+    f.desc.textContent = isExtended(getState()) ? 'The extended car’s figures are loading…' : 'This figure is loading…';
     return;
-  } else res = drawExtended(f, draft);
+  } else res = drawOnDemand(f, draft);
   if (!res) return;
   delete f.element.dataset.note;
   f.plot = res.plot;
@@ -306,8 +322,9 @@ export function drawFigure(id, draft) {
 }
 
 /**
- * A figure of the paper's model on `canvas`: with the compare's ghosts and fixed axes through the
- * on-demand module (loaded with the compare module), else by the page's.
+ * A figure of the paper's model (one the page's module lays out, not `drawnByExtra`) on
+ * `canvas`: with the compare's ghosts and fixed axes through the on-demand module (loaded with
+ * the compare module), else by the page's.
  * @param {HTMLCanvasElement} canvas @param {string} id @param {boolean} draft
  */
 export function drawPaper(canvas, id, draft) {
@@ -318,12 +335,12 @@ export function drawPaper(canvas, id, draft) {
 }
 
 /**
- * An extended car's figure, drawn by the on-demand module with the compare's ghosts and fixed
- * axes; one it cannot draw for this car (the
+ * A figure the on-demand module draws (`drawnByExtra`: an extended car's, or a comfort figure of
+ * either model), with the compare's ghosts and fixed axes; one it cannot draw for this car (the
  * filters with the delay off) is cleared and says why.
  * @param {Figure} f @param {boolean} draft
  */
-function drawExtended(f, draft) {
+function drawOnDemand(f, draft) {
   try {
     return extra.compare_draw_figure(f.canvas, f.id, getState(), currentSettings(draft), compare?.view(f.id));
   } catch (e) {
@@ -414,7 +431,10 @@ export function drawOutOfView() {
  */
 function refreshHidden() {
   const pending = hiddenQueue === null;
-  hiddenQueue = figureIds().filter((id) => id !== schema().front && !visible.has(id) && figure(id).dirty && !figure(id).element.hidden);
+  // The figures shown, and those the model shows now though hidden (the extended car's filters
+  // and modes after the model changed: shown when drawn); one shown that the model hides now is
+  // hidden when its turn comes, without drawing.
+  hiddenQueue = figureIds().filter((id) => id !== schema().front && !visible.has(id) && figure(id).dirty && (shownFor(id) || !figure(id).element.hidden));
   // body[data-offscreen]: "drawing" while figures out of view are refreshed, then "done".
   document.body.dataset.offscreen = hiddenQueue.length ? 'drawing' : 'done';
   if (!pending) return;

@@ -10,9 +10,9 @@
 // they are put in.
 
 import { dom, el } from './dom.js';
-import { getState, isExtended, schema } from './state.js';
+import { getState, schema } from './state.js';
 import { extraModule, session } from './session.js';
-import { compareView, currentSettings, download, drawFigure, drawPaper, figureIds, figures } from './figures.js';
+import { compareView, currentSettings, download, drawFigure, drawnByExtra, drawPaper, figureIds, figures } from './figures.js';
 
 const REPORT_CSS = `
 body { font: 14px/1.4 system-ui, sans-serif; color: #1b1b1b; margin: 1.5rem auto; max-width: 60rem; padding: 0 1rem; }
@@ -202,7 +202,7 @@ export async function figurePng(id, scale) {
   if (id === schema().front) {
     const d = session.design;
     if (d?.kind === 'front' && d.drawer) d.drawer.draw_plot(canvas, d.result[getState().units].plot);
-  } else if (isExtended(getState())) (await extraModule()).compare_draw_figure(canvas, id, getState(), currentSettings(false), compareView(id));
+  } else if (drawnByExtra(id)) (await extraModule()).compare_draw_figure(canvas, id, getState(), currentSettings(false), compareView(id));
   else drawPaper(canvas, id, false);
   return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
 }

@@ -16,7 +16,7 @@
  *   slider: Slider | null, label: string | null, quantity: string | null, field: string | null }} KeySchema
  * @typedef {{ key: string, field: string, label: string, quantity: string, slider: Slider }} Param a car parameter's control
  * @typedef {{ keys: KeySchema[], link_keys: string[], text_keys: string[], figures: string[], front: string,
- *   extended_figures: string[], extended_params: string[], presets: string[], free_free_bending_ratio: number, blank_is_none: string[],
+ *   extended_figures: string[], on_demand_figures: string[], extended_params: string[], presets: string[], free_free_bending_ratio: number, blank_is_none: string[],
  *   reproduce: string, tracks: string[], measured: string[], track_sources: Record<string, string>,
  *   slopes: { high: number, middle: number }, max_seats: number, front_points: number, figure_points: number,
  *   draft_points: number, walk_steps: number, max_pins: number, max_pin_name_chars: number, criteria: string[], locations: string[], varied: string[], runs: string[], units: string[],

@@ -17,10 +17,16 @@ async function figureLists(page) {
     .filter((id) => id !== 'front'));
 }
 
-/** @param {import('playwright-core').Page} page */
+/**
+ * Until the on-demand module is there and the figures are drawn again after a change: those in
+ * view settled, those out of view redrawn as drafts when idle (body[data-offscreen], which the
+ * figures' refresh sets to "drawing" while it runs).
+ * @param {import('playwright-core').Page} page
+ */
 async function waitExtended(page) {
   await page.waitForFunction(() => document.body.dataset.extended === 'ready', null, { timeout: 30000 });
   await page.waitForTimeout(SETTLE_WAIT_MS);
+  await page.waitForFunction(() => document.body.dataset.offscreen === 'done', null, { timeout: 30000 });
 }
 
 test('E1. choosing the extended model draws every extended figure, the filters and modes only for it', { timeout: 90000 }, async () => {

@@ -114,3 +114,40 @@ test('figures 3. pinned designs and the paper’s car drawn as ghosts', { timeou
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('figures 4. the comfort figures are the on-demand module\'s: the page\'s module refuses exactly the schema\'s on_demand_figures, and the page draws them', { timeout: 60000 }, async () => {
+  const { context, page, errors } = await openReady('');
+  const r = await page.evaluate(async () => {
+    // The page's own module, as the page loaded it (the same module instance, initialised).
+    const rc = await import(new URL('railcar.js', document.baseURI).href);
+    const schema = rc.state_schema();
+    const params = rc.paper_parameters();
+    const canvas = document.createElement('canvas');
+    canvas.width = 640;
+    canvas.height = 400;
+    /** @type {Record<string, string>} */
+    const refused = {};
+    for (const id of schema.figures) {
+      try {
+        rc.draw_figure(canvas, id, params, { points: 21, draft: true });
+      } catch (e) {
+        refused[id] = String(/** @type {any} */ (e)?.message ?? e);
+      }
+    }
+    const drawn = Object.fromEntries(schema.on_demand_figures.map((/** @type {string} */ id) => {
+      const c = /** @type {HTMLCanvasElement} */ (document.querySelector(`canvas[data-figure="${id}"]`));
+      return [id, c.getAttribute('aria-label') ?? ''];
+    }));
+    return { onDemand: schema.on_demand_figures, refused, drawn };
+  });
+  assert.deepEqual(r.onDemand, ['12', '13a', '13b', '14']);
+  assert.deepEqual(Object.keys(r.refused).sort(), [...r.onDemand].sort(), JSON.stringify(r.refused));
+  for (const [id, message] of Object.entries(r.refused)) assert.match(message, new RegExp(`figure ${id} is drawn by the on-demand module`), message);
+  // The page drew them all the same (with the on-demand module), each with its description.
+  assert.match(r.drawn['12'], /^Fig\. 12 .*rms acceleration/, r.drawn['12']);
+  assert.match(r.drawn['13a'], /^Fig\. 13a .*a_w: car end [\d.]+ m\/s²/, r.drawn['13a']);
+  assert.match(r.drawn['13b'], /^Fig\. 13b .*W_z/, r.drawn['13b']);
+  assert.match(r.drawn['14'], /^Fig\. 14 /, r.drawn['14']);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

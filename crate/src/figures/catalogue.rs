@@ -582,6 +582,31 @@ pub fn extended_figure_ids() -> Vec<&'static str> {
     FigureId::EXTENDED.iter().map(|f| f.as_str()).collect()
 }
 
+impl Layout {
+    /// Whether the page's own module leaves figures of this layout to the on-demand module
+    /// (`railcar_extra`): the comfort figures (Figs. 12–14), out of view at the page's first
+    /// picture, whose speed sweeps, seat profiles and weighting filters would be about 10 KB
+    /// of the first load (189,830 against 200,373 bytes gzipped when measured, session 12).
+    /// The page module's [`crate::figures::plot_figure`] refuses them; everywhere else (natively,
+    /// the on-demand module) every layout is drawn.
+    pub const fn drawn_on_demand(self) -> bool {
+        matches!(
+            self,
+            Layout::Speed | Layout::SeatsAw | Layout::SeatsWz | Layout::ComfortSpeed
+        )
+    }
+}
+
+/// The ids of the study's figures the page draws with the on-demand module whatever the car
+/// model ([`Layout::drawn_on_demand`]), in order.
+pub fn on_demand_figure_ids() -> Vec<&'static str> {
+    FigureId::ALL
+        .iter()
+        .filter(|f| f.spec().layout.drawn_on_demand())
+        .map(|f| f.as_str())
+        .collect()
+}
+
 impl fmt::Display for FigureId {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.as_str())

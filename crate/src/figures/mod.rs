@@ -29,8 +29,8 @@ pub use animation::{
     SUGGESTED_DISPLACEMENT_FT, TRANSFORMER_DROP_FT, TRANSFORMER_HALF_HEIGHT_FT, WHEEL_RADIUS_FT,
 };
 pub use catalogue::{
-    extended_figure_ids, figure_ids, figure_sweep, figure_title, FigureId, FigureInput, FigureSpec,
-    Layout, SweptRange, XAxis, YAxis, FIGURES, FIGURE_COUNT,
+    extended_figure_ids, figure_ids, figure_sweep, figure_title, on_demand_figure_ids, FigureId,
+    FigureInput, FigureSpec, Layout, SweptRange, XAxis, YAxis, FIGURES, FIGURE_COUNT,
 };
 pub use diagram::{
     diagram_frame, diagram_svg, draw_diagram, model_diagram, Align, Diagram, DiagramFrame, Label,

@@ -400,6 +400,9 @@ pub struct Schema {
     /// The extended car's figures, by id, in the page's order (the core's
     /// [`crate::figures::FigureId::EXTENDED`]).
     pub extended_figures: Vec<&'static str>,
+    /// The study's figures the page draws with the on-demand module whatever the car model
+    /// ([`crate::figures::Layout::drawn_on_demand`]: the page's module does not lay them out).
+    pub on_demand_figures: Vec<&'static str>,
     /// The extended car's parameter keys, in the order of their group on the page.
     pub extended_params: Vec<&'static str>,
     /// The extended car's presets (the core's [`ExtendedCar::presets`]), by name.
@@ -618,6 +621,7 @@ pub fn schema() -> Schema {
         text_keys: TEXT_KEYS.to_vec(),
         figures,
         extended_figures,
+        on_demand_figures: crate::figures::on_demand_figure_ids(),
         extended_params: EXT_PARAMS
             .iter()
             .map(|p| p.parameter.key())

@@ -6,6 +6,8 @@ mod comfort;
 mod extended;
 mod front;
 #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
+mod paper_comfort;
+#[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
 mod ride;
 mod spectra;
 mod sweeps;
@@ -143,9 +145,22 @@ pub fn plot_figure(
         }
         Layout::Roughness => spectra::roughness_plot(spec, s, units),
         Layout::InputSpectra => spectra::input_plot(spec, s, units),
-        Layout::Speed => comfort::speed_plot(spec, p, s, units),
-        Layout::SeatsAw | Layout::SeatsWz => comfort::seat_plot(spec, p, s, units)?,
-        Layout::ComfortSpeed => comfort::comfort_speed_plot(spec, p, s, units),
+        #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
+        Layout::Speed => paper_comfort::speed_plot(spec, p, s, units),
+        #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
+        Layout::SeatsAw | Layout::SeatsWz => paper_comfort::seat_plot(spec, p, s, units)?,
+        #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
+        Layout::ComfortSpeed => paper_comfort::comfort_speed_plot(spec, p, s, units),
+        // The page's module: Layout::drawn_on_demand.
+        #[cfg(all(target_arch = "wasm32", not(feature = "extra")))]
+        Layout::Speed | Layout::SeatsAw | Layout::SeatsWz | Layout::ComfortSpeed => {
+            return Err(InputError::new(
+                "figure",
+                format!(
+                    "figure {id} is drawn by the on-demand module (railcar_extra), not the page's"
+                ),
+            ))
+        }
         Layout::Front => return Err(front_refused()),
         Layout::Diagram => return Err(diagram_refused()),
         #[cfg(any(not(target_arch = "wasm32"), feature = "extra"))]
