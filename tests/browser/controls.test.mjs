@@ -16,9 +16,11 @@ test('2. moving a control redraws the figure and updates the hash without new hi
   const logBefore = await page.evaluate(async () => (await import('/www/app.js')).metricsLog.length);
 
   await page.fill('input[name=ns]', '0.2'); // dispatches 'input'
-  // The draft redraw comes in the next frame: the pixels change well before the settle.
-  await page.waitForFunction(async () => (await import('/www/app.js')).metricsLog.length > 0, null, { timeout: 2000 })
-    .catch(() => {});
+  // The draft redraw comes in the next frame: the pixels change well before the settle. (Polled
+  // here, not by waitForFunction: its predicate must be synchronous, and the log is reached
+  // through an import.)
+  const logged = () => page.evaluate(async () => (await import('/www/app.js')).metricsLog.length);
+  for (const t0 = Date.now(); (await logged()) <= logBefore && Date.now() - t0 < 2000;) await page.waitForTimeout(20);
   await page.waitForTimeout(SETTLE_WAIT_MS);
   const after3 = (await canvasStats(page, ['3']))['3'];
   assert.notEqual(after3.hash, before3.hash, 'Fig. 3 pixels did not change after n_s = 0.2');
