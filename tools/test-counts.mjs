@@ -28,7 +28,11 @@ const NATIVE_ONLY = new Map([
   ['figure_diagram', new Map([['the_svg_draws_a_wheel_at_every_axle_and_every_label', 'reads the drawn SVG: plotters measures SVG text with a canvas, no document under node']])],
   ['figure_export', new Map([['an_svg_export_carries_its_notes_escaped_in_a_footer_desc_and_metadata', 'reads the drawn SVG: plotters measures SVG text with a canvas, no document under node']])],
   ['figure_compare', new Map([['the_legend_names_each_ghost_design_once', 'reads the drawn SVG: plotters measures SVG text with a canvas, no document under node']])],
-  ['figure_styles', new Map([['drawn_symbols_labels_and_text_scale', 'reads the drawn SVG: plotters measures SVG text with a canvas, no document under node']])],
+  ['figure_styles', new Map([
+    ['drawn_symbols_labels_and_text_scale', 'reads the drawn SVG: plotters measures SVG text with a canvas, no document under node'],
+    ['legends_fit_their_plotting_area_on_a_phone_and_the_modes_legend_covers_no_mode', 'reads the drawn SVG: plotters measures SVG text with a canvas, no document under node'],
+    ['fig14s_boundary_labels_stay_clear_of_the_legend', 'reads the drawn SVG: plotters measures SVG text with a canvas, no document under node'],
+  ])],
   ['state', new Map([
     ['properties::any_text_decodes_without_panic', PROPTEST],
     ['properties::hostile_pairs_are_named', PROPTEST],

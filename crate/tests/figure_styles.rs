@@ -330,3 +330,46 @@ native_svg_test! {
         }
     }
 }
+
+native_svg_test! {
+    fn fig14s_boundary_labels_stay_clear_of_the_legend() {
+        // On a phone's canvas the legend (upper right) covered "ISO 2631: 1 m/s²" at the right
+        // end of its line: such a label goes to the line's left end, or below the line. Each
+        // label's box is taken
+        // at its least (half a font size a character, a font size high), so an overlap found is
+        // a real one.
+        let plot = fig14(Units::Us);
+        let mut moved = 0;
+        for (size, text_scale) in [((PHONE_PX, 446), PHONE_TEXT_SCALE), ((1280, 794), 1.0), ((1280, 794), 2.0)] {
+            let (svg, frame) = figure::draw_svg_sized(&plot, size, text_scale);
+            let [lx0, ly0, lx1, ly1] = legend_box(&svg).expect("Fig. 14 has a legend");
+            let labels: Vec<&str> = svg
+                .split("<text")
+                .skip(1)
+                .filter(|t| t.contains(">\nISO 2631: "))
+                .collect();
+            assert!(!labels.is_empty(), "{size:?}: no boundary label");
+            for t in labels {
+                let name = t.split('\n').nth(1).unwrap_or("");
+                let (x, y, fs) = (attr(t, "x").unwrap(), attr(t, "y").unwrap(), attr(t, "font-size").unwrap());
+                let w = 0.5 * fs * name.chars().count() as f64;
+                let start = t.contains("text-anchor=\"start\"");
+                let [bx0, bx1] = if start { [x, x + w] } else { [x - w, x] };
+                // Above its line the text ends at y; below it, it begins there.
+                let below = !t.contains("dy=\"-0.5ex\"");
+                let [by0, by1] = if below { [y, y + fs] } else { [y - fs, y] };
+                let clear = bx1 <= lx0 || lx1 <= bx0 || by1 <= ly0 || ly1 <= by0;
+                assert!(clear, "{size:?} ×{text_scale}: {name} at [{bx0}, {bx1}] × [{by0}, {by1}] under the legend [{lx0}, {ly0}, {lx1}, {ly1}]");
+                if start {
+                    // At the left end: by the frame's left edge.
+                    assert!(x - f64::from(frame.area_px[0]) <= 3.0 * fs, "{name} at x {x}");
+                }
+                if start || below {
+                    moved += 1;
+                }
+            }
+        }
+        // The phone's case is one where a label had to move.
+        assert!(moved > 0, "no label moved: the case no longer arises");
+    }
+}

@@ -297,6 +297,30 @@ fn legend_layout<'a, DB: DrawingBackend>(
     })
 }
 
+/// Where the legend's box lies in the plotting area `area`, its corners in pixels: at the upper
+/// right, or at the lower left (`lower_left`), [`LEGEND_EDGE_PX`] in from the edges.
+fn legend_box<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    legend: &LegendLayout,
+    lower_left: bool,
+    scale: f64,
+) -> [(i32, i32); 2] {
+    let edge_px = (LEGEND_EDGE_PX * scale).round() as i32;
+    let (w, h) = (legend.w, legend.h);
+    let (area_w, area_h) = area.dim_in_pixel();
+    let (x, y) = if lower_left {
+        (edge_px, area_h as i32 - h - edge_px)
+    } else {
+        ((area_w as i32 - w - edge_px).max(edge_px), edge_px)
+    };
+    [(x, y), (x + w, y + h)]
+}
+
+/// Whether the rectangles `a` and `b` (corners in pixels) overlap.
+fn overlaps(a: [(i32, i32); 2], b: [(i32, i32); 2]) -> bool {
+    a[0].0 < b[1].0 && b[0].0 < a[1].0 && a[0].1 < b[1].1 && b[0].1 < a[1].1
+}
+
 /// The legend laid out by [`legend_layout`]: a row for each entry (its line sample and symbol,
 /// then its name, on further rows where it wraps) in a box at the upper right of the plotting area, or at its lower left
 /// (`lower_left`). The layout of plotters' series labels, drawn here because plotters' own
@@ -310,24 +334,14 @@ fn draw_legend<DB: DrawingBackend>(
     scale: f64,
 ) -> Result<(), FigureError> {
     let px = |v: f64| (v * scale).round() as i32;
-    let (sample_px, margin_px, edge_px) = (
-        px(LEGEND_SAMPLE_PX),
-        px(LEGEND_MARGIN_PX),
-        px(LEGEND_EDGE_PX),
-    );
+    let (sample_px, margin_px) = (px(LEGEND_SAMPLE_PX), px(LEGEND_MARGIN_PX));
     if entries.is_empty() {
         return Ok(());
     }
     let font = TextStyle::from((FONT, legend.font_px).into_font());
     let row_px = (f64::from(legend.font_px) * 1.25).round() as i32;
-    let (w, h) = (legend.w, legend.h);
-    let (area_w, area_h) = area.dim_in_pixel();
-    let (x, y) = if lower_left {
-        (edge_px, area_h as i32 - h - edge_px)
-    } else {
-        ((area_w as i32 - w - edge_px).max(edge_px), edge_px)
-    };
-    let corners = [(x, y), (x + w, y + h)];
+    let corners = legend_box(area, legend, lower_left, scale);
+    let [(x, y), _] = corners;
     area.draw(&Rectangle::new(corners, WHITE.mix(0.85).filled()))
         .map_err(err)?;
     area.draw(&Rectangle::new(corners, RGBColor(180, 180, 180)))
@@ -373,6 +387,9 @@ fn draw_content<DB: DrawingBackend>(
     let tscale = scale * text_scale;
     let tpx = |v: f64| (v * tscale).round().max(1.0) as u32;
     let pixels = |pts: Vec<(f64, f64)>| pts.into_iter().map(to_px).collect::<Vec<_>>();
+    // The spectra fall from upper left to lower right: their legend goes below; so does the
+    // ride's histogram's, whose values lie away from the scale's start at 0.
+    let legend_lower_left = plot.log_axes || plot.id.as_str() == "ride_rms";
     for s in &plot.series {
         let c = rgb(s.colour);
         let style = if s.faint {
@@ -438,22 +455,49 @@ fn draw_content<DB: DrawingBackend>(
                 }
             }
         }
-        // A boundary's name on its line, at the right end, above it.
+        // A boundary's name on its line: above it at the right end, or where the legend's box
+        // does not cover it (above at the left end, then below at either end); above at the
+        // right end when it covers every place.
         if s.style.label_on_line {
-            if let (Some(&x), Some(Some(y))) = (s.x.last(), s.y.last()) {
-                if *y <= top {
-                    let font = TextStyle::from((FONT, tpx(12.0)).into_font())
-                        .color(&c)
-                        .pos(Pos::new(HPos::Right, VPos::Bottom));
-                    area.draw(
-                        &(EmptyElement::at(to_px((x, *y)))
-                            + Text::new(
-                                s.name.clone(),
-                                (-(px(6.0) as i32), -(px(2.0) as i32)),
-                                font,
-                            )),
-                    )
-                    .map_err(err)?;
+            if let (Some(&x1), Some(Some(y1)), Some(&x0), Some(Some(y0))) =
+                (s.x.last(), s.y.last(), s.x.first(), s.y.first())
+            {
+                if *y1 <= top {
+                    let font = TextStyle::from((FONT, tpx(12.0)).into_font()).color(&c);
+                    let (w, h) = area.estimate_text_size(&s.name, &font).map_err(err)?;
+                    let (w, h) = (w as i32, h as i32);
+                    let (gx, gy) = (px(6.0) as i32, px(2.0) as i32);
+                    let (right, left) = (to_px((x1, *y1)), to_px((x0, *y0)));
+                    let legend_at = legend_box(area, legend, legend_lower_left, tscale);
+                    // (anchor, offset, horizontal and vertical alignment, the text's box)
+                    let places = [
+                        (right, (-gx, -gy), HPos::Right, VPos::Bottom),
+                        (left, (gx, -gy), HPos::Left, VPos::Bottom),
+                        (right, (-gx, gy), HPos::Right, VPos::Top),
+                        (left, (gx, gy), HPos::Left, VPos::Top),
+                    ];
+                    let boxed = |&((ax, ay), (dx, dy), hp, vp): &(_, (i32, i32), HPos, VPos)| {
+                        let (tx, ty) = (ax + dx, ay + dy);
+                        let x = if matches!(hp, HPos::Right) {
+                            tx - w
+                        } else {
+                            tx
+                        };
+                        let y = if matches!(vp, VPos::Bottom) {
+                            ty - h
+                        } else {
+                            ty
+                        };
+                        [(x, y), (x + w, y + h)]
+                    };
+                    let (at, offset, hp, vp) = places
+                        .iter()
+                        .find(|p| legend.series.is_empty() || !overlaps(boxed(p), legend_at))
+                        .copied()
+                        .unwrap_or(places[0]);
+                    let font = font.pos(Pos::new(hp, vp));
+                    area.draw(&(EmptyElement::at(at) + Text::new(s.name.clone(), offset, font)))
+                        .map_err(err)?;
                 }
             }
         }
@@ -485,15 +529,7 @@ fn draw_content<DB: DrawingBackend>(
             (rgb(s.colour).stroke_width(px(s.width)), s.style)
         })
         .collect();
-    // The spectra fall from upper left to lower right: their legend goes below; so does the
-    // ride's histogram's, whose values lie away from the scale's start at 0.
-    draw_legend(
-        area,
-        &entries,
-        legend,
-        plot.log_axes || plot.id.as_str() == "ride_rms",
-        tscale,
-    )
+    draw_legend(area, &entries, legend, legend_lower_left, tscale)
 }
 
 /// Draws `plot` on `root` and tells where its plotting area landed.
