@@ -254,14 +254,12 @@ fn the_seat_figures_mark_and_quote_their_places_for_both_models() {
 }
 
 /// A number attribute of an SVG element's text (`name="…"`).
-#[cfg(not(target_arch = "wasm32"))]
 fn attr(element: &str, name: &str) -> Option<f64> {
     let at = element.find(&format!(" {name}=\""))? + name.len() + 3;
     element[at..].split('"').next()?.parse().ok()
 }
 
 /// The legend's box in a drawn SVG, [x0, y0, x1, y1] pixels: its white, 85 % opaque rectangle.
-#[cfg(not(target_arch = "wasm32"))]
 fn legend_box(svg: &str) -> Option<[f64; 4]> {
     let r = svg
         .split("<rect")
