@@ -267,11 +267,18 @@ export function textScalePercent(cssWidth, presenting) {
   return Math.ceil(100 * Math.min(4, Math.max(1, need)) - 1e-9);
 }
 
+/**
+ * A figure canvas's height over its width: the list's 0.62, or the shape the phone layout gave it
+ * for its vertical label (`data-aspect`, www/phone.js).
+ * @param {HTMLCanvasElement} canvas
+ */
+export const canvasAspect = (canvas) => +(canvas.dataset.aspect ?? 0) || 0.62;
+
 /** Sizes `canvas` to its CSS width at the device's pixel ratio (its height `data-aspect` times that, 0.62 unless set) and sets its text scale. @param {HTMLCanvasElement} canvas */
 export function sizeCanvas(canvas) {
   const dpr = window.devicePixelRatio || 1;
   const w = Math.max(200, Math.round(canvas.clientWidth * dpr));
-  const h = Math.round(w * (+(canvas.dataset.aspect ?? 0) || 0.62));
+  const h = Math.round(w * canvasAspect(canvas));
   if (canvas.width !== w || canvas.height !== h) {
     canvas.width = w;
     canvas.height = h;

@@ -12,7 +12,7 @@
 import { dom, el } from './dom.js';
 import { getState, schema } from './state.js';
 import { extraModule, session } from './session.js';
-import { compareView, currentSettings, download, drawFigure, drawnByExtra, drawPaper, figureIds, figures } from './figures.js';
+import { canvasAspect, compareView, currentSettings, download, drawFigure, drawnByExtra, drawPaper, figureIds, figures } from './figures.js';
 
 const REPORT_CSS = `
 body { font: 14px/1.4 system-ui, sans-serif; color: #1b1b1b; margin: 1.5rem auto; max-width: 60rem; padding: 0 1rem; }
@@ -197,7 +197,7 @@ export async function figurePng(id, scale) {
   const f = /** @type {import('./figures.js').Figure} */ (figures.get(id));
   const canvas = /** @type {HTMLCanvasElement} */ (el('canvas'));
   canvas.width = Math.max(200, Math.round(f.canvas.clientWidth * scale));
-  canvas.height = Math.round(canvas.width * 0.62);
+  canvas.height = Math.round(canvas.width * canvasAspect(f.canvas)); // the page's shape (a phone's, fitted to its label)
   canvas.dataset.textScale = f.canvas.dataset.textScale ?? '100';
   if (id === schema().front) {
     const d = session.design;

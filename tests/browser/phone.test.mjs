@@ -8,6 +8,7 @@
 //   node --test tests/browser/phone.test.mjs   (needs ./build.sh build; see helpers.mjs)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { PHONE, SETTLE_WAIT_MS, canvasStats, docScreenshot, hashParams, setup, openReady } from './helpers.mjs';
 
 setup();
@@ -435,6 +436,20 @@ test('p9. in the list below the dock at 390 px, each figure’s vertical axis la
     assert.deepEqual(errors, []);
     await context.close();
   }
+});
+
+test('p9b. a PNG export on the phone has the shape of the figure on the page (Fig. 4 fitted to its label, not the list\'s 0.62)', { timeout: 90000 }, async () => {
+  const { context, page, errors } = await openReady('view=3', { viewport: PHONE, context: { ...MOBILE, acceptDownloads: true } });
+  await waitDock(page);
+  const aspect = await page.evaluate(() => Number(/** @type {HTMLElement} */ (document.querySelector('#fig-4 canvas')).dataset.aspect));
+  assert.ok(aspect > 0.62, `Fig. 4's shape ${aspect}`);
+  await page.locator('#fig-4').scrollIntoViewIfNeeded();
+  const [d] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.click('button[data-export=png][data-figure-id="4"]')]);
+  const png = readFileSync(/** @type {string} */ (await d.path()));
+  const [w, h] = [png.readUInt32BE(16), png.readUInt32BE(20)];
+  assert.ok(Math.abs(h - w * aspect) <= 1, `${w} × ${h} against the page's shape ${aspect}`);
+  assert.deepEqual(errors, []);
+  await context.close();
 });
 
 test('p10. the dock picker names each figure by its title once drawn (it was filled before the plots came)', { timeout: 90000 }, async () => {
